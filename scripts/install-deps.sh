@@ -8,8 +8,11 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   # core libraries
   libeigen3-dev nlohmann-json3-dev libcli11-dev libpagmo-dev
+  # URDF export/import and symbolic models
+  liburdfdom-dev libginac-dev
   # tests, oracles and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev liborocos-kdl-dev
+  libkdl-parser-dev liburdfdom-tools
   # desktop application: Qt 6, VTK 9 (without its Qt 5 module)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
   qt6-translations-l10n libvtk9-dev
