@@ -12,7 +12,7 @@
 #include "dynamics/dynamics.hpp"
 #include "indices/indices.hpp"
 #include "indices/task_analysis.hpp"
-#include "io/design_checkpoint.hpp"
+#include "io/design_run.hpp"
 #include "io/project_file.hpp"
 #include "io/table_export.hpp"
 #include "kinematics/jacobian.hpp"
@@ -62,6 +62,8 @@ struct Options {
   bool asJson = false;
   bool overwrite = false;
   bool resume = false;
+  std::string free, bounds, indices; // design: design space and index set
+  const CLI::App* designCommand = nullptr;
 };
 
 std::vector<double> parseList(const std::string& text, const char* option) {
@@ -587,58 +589,149 @@ json reportJson(const GenerationReport& r) {
           {"seconds", r.seconds},           {"best_design", vectorJson(r.bestDesign)}};
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+/// The design settings: those stored in the project's "design" section (when they are for this
+/// template), then the command line's.
+DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& stored,
+                              const Robot& robot) {
+  DesignSettings s;
+  if (stored &&
+      (stored->settings.templateRobot.empty() || stored->settings.templateRobot == robot.name))
+    s = stored->settings;
+  s.templateRobot = robot.name;
+  const CLI::App& cmd = *o.designCommand;
+  const auto given = [&](const char* option) { return cmd.count(option) > 0; };
+  if (given("--algorithm")) s.algorithm = o.algorithm;
+  requireAlgorithmName(s.algorithm);
+  if (given("--fitness")) {
+    if (o.fitness != "thesis" && o.fitness != "weighted")
+      throw std::invalid_argument("--fitness must be thesis or weighted");
+    s.fitness = o.fitness == "weighted" ? FitnessForm::Weighted : FitnessForm::Thesis;
+  }
+  if (given("--population")) s.population = o.population;
+  if (given("--generations")) s.generations = o.generations;
+  if (given("--seed")) s.seed = o.seed;
+  if (given("--seeded")) s.seeded = o.seeded;
+  if (s.population < 2 || s.generations < 1)
+    throw std::invalid_argument("--population must be >= 2, --generations >= 1");
+
+  if (given("--free")) {
+    const DesignSpace defaults = DesignSpace::thesisDefault(robot);
+    std::vector<DesignParameter> chosen;
+    for (const std::string& name : splitList(o.free)) {
+      const DesignParameter p = parseDesignParameter(name, 0.0, 0.0);
+      const auto found = std::find_if(
+          defaults.parameters.begin(), defaults.parameters.end(),
+          [&](const DesignParameter& d) { return d.joint == p.joint && d.quantity == p.quantity; });
+      if (found != defaults.parameters.end())
+        chosen.push_back(*found);
+      else if (o.bounds.find(name + "=") == std::string::npos)
+        throw std::invalid_argument("--free " + name +
+                                    ": not in the default design space; give its bounds with "
+                                    "--bounds " +
+                                    name + "=LOWER:UPPER");
+    }
+    s.parameters = chosen;
+  }
+  if (given("--bounds")) {
+    if (s.parameters.empty()) s.parameters = DesignSpace::thesisDefault(robot).parameters;
+    for (const std::string& item : splitList(o.bounds)) {
+      const auto eq = item.find('='), colon = item.find(':');
+      if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+        throw std::invalid_argument("--bounds " + item +
+                                    ": expected NAME=LOWER:UPPER, e.g. a2=0.1:0.9");
+      const std::vector<double> lo = parseList(item.substr(eq + 1, colon - eq - 1), "--bounds");
+      const std::vector<double> hi = parseList(item.substr(colon + 1), "--bounds");
+      if (lo.size() != 1 || hi.size() != 1)
+        throw std::invalid_argument("--bounds " + item + ": expected NAME=LOWER:UPPER");
+      const DesignParameter p = parseDesignParameter(item.substr(0, eq), lo[0], hi[0]);
+      const auto found =
+          std::find_if(s.parameters.begin(), s.parameters.end(), [&](const DesignParameter& d) {
+            return d.joint == p.joint && d.quantity == p.quantity;
+          });
+      if (found != s.parameters.end())
+        *found = p;
+      else
+        s.parameters.push_back(p);
+    }
+  }
+  if (given("--indices")) {
+    s.useIndex.fill(false);
+    for (const std::string& item : splitList(o.indices)) {
+      const auto colon = item.find(':');
+      const std::string name = item.substr(0, colon);
+      std::size_t k = 0;
+      while (k < 6 && indexName(kAllIndices[k]) != name)
+        ++k;
+      if (k == 6)
+        throw std::invalid_argument("--indices: '" + name +
+                                    "' is not an index (CN, KM, FM, MSV, DM, DI)");
+      s.useIndex[k] = true;
+      if (colon != std::string::npos) {
+        const std::string better = item.substr(colon + 1);
+        if (better != "lower" && better != "higher")
+          throw std::invalid_argument("--indices " + item +
+                                      ": the direction must be lower or higher");
+        s.directions[k] = better == "lower" ? Better::Lower : Better::Higher;
+      }
+    }
+  }
+  return s;
+}
+
 int runDesign(const Options& given) {
   Options o = given;
-  std::optional<DesignCheckpoint> resume;
-  std::string previousResult;
-  if (o.resume) {
+  std::optional<DesignRun> stored;
+  {
     const Project saved = loadProject(o.project);
-    // Continue the run stored in the project: its template, settings and state.
     const auto found = saved.extra.find("design");
-    if (found == saved.extra.end())
+    if (found != saved.extra.end()) stored = designRunFromJson(found->second);
+  }
+  if (o.resume) {
+    if (!stored)
       throw std::invalid_argument(o.project +
                                   ": there is no design run to resume (no \"design\" section)");
-    const json run = json::parse(found->second);
-    if (!run.contains("checkpoint"))
+    if (!stored->checkpoint)
       throw std::invalid_argument(
           o.project + ": the design run has no checkpoint (only EvoNorm runs can be resumed)");
-    o.robot = run.at("template").get<std::string>();
-    o.algorithm = run.at("algorithm").get<std::string>();
-    o.fitness = run.at("fitness").get<std::string>();
-    o.population = run.at("population").get<int>();
-    o.seed = run.at("seed").get<std::uint64_t>();
-    o.seeded = run.at("seeded").get<bool>();
-    previousResult = run.at("result").get<std::string>();
-    resume = checkpointFromJson(run.at("checkpoint").dump());
-    if (o.generations <= static_cast<int>(resume->history.size()))
-      throw std::invalid_argument(
-          "--generations " + std::to_string(o.generations) + " is not more than the " +
-          std::to_string(resume->history.size()) + " generations already run");
+    if (o.designCommand->count("--generations") == 0)
+      throw std::invalid_argument("--resume needs --generations, the number of generations in all");
+    // Continue the run stored in the project: its template, settings and state.
+    o.robot = stored->settings.templateRobot;
   }
   Loaded l = load(o);
   requireTask(l, o);
-  if (o.resume && o.algorithm != "evonorm")
-    throw std::invalid_argument("only EvoNorm runs can be resumed");
-  if (o.algorithm != "evonorm" && o.algorithm != "nsga2" && o.algorithm != "cmaes")
-    throw std::invalid_argument("--algorithm must be evonorm, nsga2 or cmaes, not '" + o.algorithm +
-                                "'");
   if (o.out.empty()) throw std::invalid_argument("design needs --out RESULT.json");
   if (std::filesystem::exists(o.out) && !o.overwrite)
     throw std::invalid_argument(o.out + " exists; pass --force to replace it");
-  if (o.population < 2 || o.generations < 1)
-    throw std::invalid_argument("--population must be >= 2, --generations >= 1");
   const Robot robot = *l.robot;
-  const DesignSpace space = DesignSpace::thesisDefault(robot);
-  DesignOptions d;
-  d.evonorm.population = o.population;
-  d.evonorm.generations = o.generations;
-  d.evonorm.seed = o.seed;
+  DesignSettings settings;
+  if (o.resume) {
+    for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
+                               "--free", "--bounds", "--indices"})
+      if (o.designCommand->count(option) > 0)
+        throw std::invalid_argument(std::string(option) +
+                                    " cannot change a resumed run: it keeps its settings");
+    settings = stored->settings;
+    if (o.generations <= static_cast<int>(stored->checkpoint->history.size()))
+      throw std::invalid_argument(
+          "--generations " + std::to_string(o.generations) + " is not more than the " +
+          std::to_string(stored->checkpoint->history.size()) + " generations already run");
+    settings.generations = o.generations;
+  } else {
+    settings = designSettings(o, stored, robot);
+  }
+  const DesignSpace space = settings.space(robot);
+  DesignOptions d = settings.options();
   d.threads = o.threads;
-  d.seedWithTemplate = o.seeded;
-  if (o.fitness == "weighted")
-    d.fitness = FitnessForm::Weighted;
-  else if (o.fitness != "thesis")
-    throw std::invalid_argument("--fitness must be thesis or weighted");
   for (const Waypoint& w : l.project.task.waypoints)
     if (needsCharacteristicLength(w.constrained)) {
       d.characteristicLength = analyzeTask(robot, l.project.task).characteristicLength;
@@ -660,18 +753,19 @@ int runDesign(const Options& given) {
                  std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done,
                  r.generations, r.bestFitness, r.best.qep, r.best.reached, eta);
   };
+  const std::string& algorithm = settings.algorithm;
   const DesignResult result =
-      o.algorithm == "nsga2"   ? optimizeDesignNsga2(space, l.project.task, d, progress, &control)
-      : o.algorithm == "cmaes" ? optimizeDesignCmaes(space, l.project.task, d, progress, &control)
-                               : optimizeDesign(space, l.project.task, d, progress, &control,
-                                                resume ? &*resume : nullptr);
+      algorithm == "nsga2"   ? optimizeDesignNsga2(space, l.project.task, d, progress, &control)
+      : algorithm == "cmaes" ? optimizeDesignCmaes(space, l.project.task, d, progress, &control)
+                             : optimizeDesign(space, l.project.task, d, progress, &control,
+                                              o.resume ? &*stored->checkpoint : nullptr);
   g_control = nullptr;
   std::signal(SIGINT, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
 
   Project out = l.project;
-  if (!previousResult.empty()) // a resumed run replaces its earlier result robot
-    std::erase_if(out.robots, [&](const Robot& r) { return r.name == previousResult; });
+  if (o.resume) // a resumed run replaces its earlier result robot
+    std::erase_if(out.robots, [&](const Robot& r) { return r.name == stored->resultRobot; });
   Robot designed = result.bestRobot;
   std::string name = robot.name + "-designed";
   for (int k = 2; std::any_of(out.robots.begin(), out.robots.end(),
@@ -679,38 +773,21 @@ int runDesign(const Options& given) {
        ++k)
     name = robot.name + "-designed-" + std::to_string(k);
   designed.name = name;
-  designed.description = "Designed by " + o.algorithm + " from '" + robot.name + "' (seed " +
-                         std::to_string(o.seed) + ")";
+  designed.description = "Designed by " + algorithm + " from '" + robot.name + "' (seed " +
+                         std::to_string(settings.seed) + ")";
   out.robots.push_back(designed);
-  json parameters = json::array();
-  for (const DesignParameter& p : space.parameters)
-    parameters.push_back({{"name", p.name()}, {"lower", p.lower}, {"upper", p.upper}});
-  json history = json::array();
-  for (const GenerationReport& r : result.history)
-    history.push_back(reportJson(r));
-  json pareto = json::array();
-  for (const ParetoPoint& p : result.pareto)
-    pareto.push_back({{"design", vectorJson(p.design)},
-                      {"objectives", p.objectives},
-                      {"evaluation", evaluationJson(p.evaluation)}});
-  json run = json{{"algorithm", o.algorithm},
-                  {"template", robot.name},
-                  {"result", name},
-                  {"fitness", o.fitness},
-                  {"population", o.population},
-                  {"generations", o.generations},
-                  {"seed", o.seed},
-                  {"seeded", o.seeded},
-                  {"stopped", result.stopped},
-                  {"parameters", parameters},
-                  {"best_design", vectorJson(result.bestDesign)},
-                  {"best_fitness", number(result.bestFitness)},
-                  {"best", evaluationJson(result.best)},
-                  {"history", history},
-                  {"pareto_front", pareto}};
-  if (o.algorithm == "evonorm")
-    run["checkpoint"] = json::parse(checkpointToJson(result.checkpoint));
-  out.extra["design"] = run.dump();
+  DesignRun run;
+  run.settings = settings;
+  run.settings.parameters = space.parameters; // the space actually used, written out in full
+  run.resultRobot = name;
+  run.stopped = result.stopped;
+  run.bestFitness = result.bestFitness;
+  run.best = result.best;
+  run.bestDesign = result.bestDesign;
+  run.history = result.history;
+  run.pareto = result.pareto;
+  if (algorithm == "evonorm") run.checkpoint = result.checkpoint;
+  out.extra["design"] = designRunToJson(run);
   saveProject(out, o.out);
   std::cerr << (result.stopped ? "stopped; " : "") << "best fitness " << text(result.bestFitness)
             << " (QEP " << text(result.best.qep) << ", " << result.best.reached << " of "
@@ -797,6 +874,15 @@ int main(int argc, char** argv) {
   des->add_option("--fitness", o.fitness, "thesis (Eq. 3.3.2, default) or weighted");
   des->add_flag("--seeded", o.seeded, "put the template robot into the first generation");
   des->add_flag("--jsonl", o.jsonLines, "print one JSON line per generation on stdout");
+  des->add_option("--free", o.free,
+                  "free quantities, comma separated, e.g. a2,a3,d1,mass2 (default: every DH "
+                  "length and mass, as the thesis)");
+  des->add_option("--bounds", o.bounds,
+                  "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2 (adds them if not free)");
+  des->add_option("--indices", o.indices,
+                  "indices in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction "
+                  "(default: all six, in the thesis' directions)");
+  o.designCommand = des;
   des->add_option("-o,--out", o.out,
                   "result project: the input plus the designed robot and the run")
       ->required();

@@ -16,7 +16,7 @@ add_library(ms_core STATIC
   optimize/pagmo_algorithms.cpp
   io/project_file.cpp
   io/table_export.cpp
-  io/design_checkpoint.cpp
+  io/design_run.cpp
 )
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -56,15 +56,25 @@ DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& 
   return e;
 }
 
-bool betterOn(Index index, double a, double b) {
+bool betterOn(Better better, double a, double b) {
   if (std::isnan(a)) return false;
   if (std::isnan(b)) return true;
-  return indexDirection(index) == Better::Lower ? a < b : a > b;
+  return better == Better::Lower ? a < b : a > b;
 }
 
-void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e) {
+bool betterOn(Index index, double a, double b) {
+  return betterOn(indexDirection(index), a, b);
+}
+
+void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e,
+                     const DesignOptions& o) {
   for (std::size_t k = 0; k < 6; ++k)
-    if (betterOn(kAllIndices[k], e.indices[k], bestSoFar[k])) bestSoFar[k] = e.indices[k];
+    if (betterOn(o.directions[k], e.indices[k], bestSoFar[k])) bestSoFar[k] = e.indices[k];
+}
+
+double indexScore(Better better, double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) return 50.0;
+  return better == Better::Lower ? std::log(v) : -std::log(v);
 }
 
 void requireRunnable(const DesignSpace& space, const Task& task) {
@@ -74,8 +84,12 @@ void requireRunnable(const DesignSpace& space, const Task& task) {
   if (task.waypoints.empty()) throw std::invalid_argument("the task has no waypoints");
 }
 
+double metDisc(double penalty, Better better, double bestSoFar, double current) {
+  return betterOn(better, current, bestSoFar) ? 0.0 : penalty;
+}
+
 double metDisc(double penalty, Index index, double bestSoFar, double current) {
-  return betterOn(index, current, bestSoFar) ? 0.0 : penalty;
+  return metDisc(penalty, indexDirection(index), bestSoFar, current);
 }
 
 double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,
@@ -84,7 +98,7 @@ double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bes
   if (!bestSoFar) return fe;
   for (std::size_t k = 0; k < 6; ++k)
     if (o.useIndex[k])
-      fe += o.weights[k] * metDisc(e.qep / 6.0, kAllIndices[k], (*bestSoFar)[k], e.indices[k]);
+      fe += o.weights[k] * metDisc(e.qep / 6.0, o.directions[k], (*bestSoFar)[k], e.indices[k]);
   return fe;
 }
 
@@ -96,12 +110,7 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Design
   double score = 0.0;
   for (std::size_t k = 0; k < 6; ++k) {
     if (!o.useIndex[k]) continue;
-    const double v = e.indices[k];
-    const double s =
-        !(v > 0.0) || !std::isfinite(v)
-            ? 50.0
-            : (indexDirection(kAllIndices[k]) == Better::Lower ? std::log(v) : -std::log(v));
-    score += o.weights[k] * s;
+    score += o.weights[k] * indexScore(o.directions[k], e.indices[k]);
   }
   return score;
 }
@@ -203,7 +212,7 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
       result.best = evals[top];
     }
     for (const DesignEvaluation& e : evals)
-      updateBestSoFar(bestSoFar, e);
+      updateBestSoFar(bestSoFar, e, o);
     haveBestSoFar = true;
     evo.tell(fitness);
 

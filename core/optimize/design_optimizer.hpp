@@ -46,6 +46,13 @@ struct DesignOptions {
   FitnessForm fitness = FitnessForm::Thesis;
   std::array<bool, 6> useIndex{true, true, true, true, true, true}; ///< in kAllIndices order
   std::array<double, 6> weights{1, 1, 1, 1, 1, 1};
+  /// Direction of each index (kAllIndices order); the default is the thesis' (indexDirection()).
+  std::array<Better, 6> directions = [] {
+    std::array<Better, 6> d{};
+    for (std::size_t k = 0; k < 6; ++k)
+      d[k] = indexDirection(kAllIndices[k]);
+    return d;
+  }();
   int threads = 0;                 ///< 0: all hardware threads
   bool seedWithTemplate = false;   ///< put the template robot into the first generation
   double characteristicLength = 0; ///< for mixed-row tasks; 0: 1 m
@@ -130,18 +137,29 @@ optimizeDesignCmaes(const DesignSpace& space, const Task& task, const DesignOpti
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
                                 IndexData& data, double characteristicLength);
 
-/// True when a is strictly better than b on `index` (NaN is never better; anything beats NaN).
+/// True when a is strictly better than b in direction `better` (NaN is never better; anything
+/// beats NaN).
+bool betterOn(Better better, double a, double b);
+/// betterOn() in the index's own direction.
 bool betterOn(Index index, double a, double b);
 
-/// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better.
-void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e);
+/// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better
+/// in the options' directions.
+void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e,
+                     const DesignOptions& options);
 
 /// Throws std::invalid_argument unless the space and the task can be optimised over.
 void requireRunnable(const DesignSpace& space, const Task& task);
 
 /// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
-/// `bestSoFar` on `index`.
+/// `bestSoFar` in direction `better`.
+double metDisc(double penalty, Better better, double bestSoFar, double current);
+/// metDisc() in the index's own direction.
 double metDisc(double penalty, Index index, double bestSoFar, double current);
+
+/// s_k of the weighted fitness and of NSGA-II's objectives: log(v) when lower is better,
+/// -log(v) when higher is; an undefined or non-positive value gives +50.
+double indexScore(Better better, double value);
 
 /// Eq. 3.3.2 for one evaluation, given the best-so-far values (bestSoFar empty: generation 0).
 double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,

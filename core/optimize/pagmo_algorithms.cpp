@@ -140,7 +140,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
       }
     }
     for (const auto& entry : shared->generationLog)
-      updateBestSoFar(shared->bestSoFar, entry.second);
+      updateBestSoFar(shared->bestSoFar, entry.second, shared->options);
     shared->haveBestSoFar = true;
     r.evaluations = static_cast<long>(pop.get_problem().get_fevals());
     shared->generationLog.clear();
@@ -187,11 +187,7 @@ std::vector<double> paretoObjectives(const DesignEvaluation& e, const DesignOpti
   std::vector<double> f{std::isfinite(e.qep) ? e.qep : 1e300};
   for (std::size_t k = 0; k < 6; ++k) {
     if (!o.useIndex[k]) continue;
-    const double v = e.indices[k];
-    f.push_back(
-        !(v > 0.0) || !std::isfinite(v)
-            ? 50.0
-            : (indexDirection(kAllIndices[k]) == Better::Lower ? std::log(v) : -std::log(v)));
+    f.push_back(indexScore(o.directions[k], e.indices[k]));
   }
   return f;
 }

@@ -245,6 +245,61 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
   std::remove(file.c_str());
 }
 
+TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
+  const std::string file = ::testing::TempDir() + "/ms-design-space.json";
+  std::remove(file.c_str());
+  Result r = run("design " + kPlate +
+                     " --robot angular-3dof --population 8 --generations 2 --threads 1 "
+                     "--free a2,a3 --bounds a3=0.2:0.6,mass2=1:3 --indices CN,KM:lower -o '" +
+                     file + "'",
+                 true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const ms::Project p = ms::loadProject(file);
+  const auto design = nlohmann::json::parse(p.extra.at("design"));
+  ASSERT_EQ(design["parameters"].size(), 3u);
+  EXPECT_EQ(design["parameters"][0]["name"], "a2");
+  EXPECT_EQ(design["parameters"][1]["name"], "a3");
+  EXPECT_EQ(design["parameters"][1]["lower"], 0.2);
+  EXPECT_EQ(design["parameters"][2]["name"], "mass2");
+  EXPECT_EQ(design["indices"][0]["use"], true);
+  EXPECT_EQ(design["indices"][1]["better"], "lower");
+  EXPECT_EQ(design["indices"][2]["use"], false);
+  // Only the free quantities moved, within their bounds.
+  const ms::Project input =
+      ms::loadProject(std::string(MS_RESOURCE_DIR) + "/examples/thesis-plate.json");
+  const ms::Robot& before = input.robot("angular-3dof");
+  const ms::Robot& after = p.robots.back();
+  EXPECT_EQ(after.joints[0].a, before.joints[0].a);
+  EXPECT_EQ(after.joints[0].d, before.joints[0].d);
+  EXPECT_EQ(after.links[0].mass, before.links[0].mass);
+  EXPECT_GE(after.joints[2].a, 0.2);
+  EXPECT_LE(after.joints[2].a, 0.6);
+  EXPECT_GE(after.links[1].mass, 1.0);
+  // The result project's settings are the defaults of the next run on it.
+  const std::string again = ::testing::TempDir() + "/ms-design-again.json";
+  r = run("design '" + file + "' --robot angular-3dof --generations 1 --force -o '" + again + "'",
+          true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto next = nlohmann::json::parse(ms::loadProject(again).extra.at("design"));
+  EXPECT_EQ(next["parameters"], design["parameters"]);
+  EXPECT_EQ(next["population"], 8);
+  EXPECT_EQ(next["generations"], 1);
+  std::remove(again.c_str());
+  // Mistakes are named.
+  r = run("design '" + file + "' --robot angular-3dof --free b2 --force -o '" + again + "'", true);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("'b2' is not a design quantity"), std::string::npos) << r.out;
+  r = run("design '" + file + "' --robot angular-3dof --free theta1 --force -o '" + again + "'",
+          true);
+  EXPECT_NE(r.out.find("--bounds theta1=LOWER:UPPER"), std::string::npos) << r.out;
+  r = run("design '" + file + "' --robot angular-3dof --indices CN:up --force -o '" + again + "'",
+          true);
+  EXPECT_NE(r.out.find("lower or higher"), std::string::npos) << r.out;
+  r = run("design '" + file + "' --resume --generations 9 --seed 3 -o '" + again + "'", true);
+  EXPECT_NE(r.out.find("cannot change a resumed run"), std::string::npos) << r.out;
+  std::remove(file.c_str());
+}
+
 TEST(Cli, ErrorsGoToStderrWithNonZeroExit) {
   Result r = run("fk " + kPlate + " --robot angular-3dof --q 1,2", true);
   EXPECT_NE(r.status, 0);

@@ -54,6 +54,14 @@ TEST(ThesisFitness, MetDiscAndEquation332OnKnownValues) {
   EXPECT_EQ(thesisFitness(e, nullptr, o), 0.6); // generation 0: no best so far
   o.useIndex = {true, false, false, false, false, true};
   EXPECT_NEAR(thesisFitness(e, &best, o), 0.6 + 0.1, 1e-15);
+  // Reversing CN's direction: 1.5 is no longer better than 2.0, a fourth penalty.
+  DesignOptions reversed;
+  reversed.directions[0] = Better::Higher;
+  EXPECT_NEAR(thesisFitness(e, &best, reversed), 0.6 + 4 * 0.1, 1e-15);
+  std::array<double, 6> bestSoFar = best;
+  updateBestSoFar(bestSoFar, e, reversed);
+  EXPECT_EQ(bestSoFar[0], 2.0); // CN 1.5 does not replace 2.0 when higher is better
+  EXPECT_EQ(bestSoFar[1], 3.0); // KM 3.0 replaces 2.0
   // The blind spot: QEP = 0 scores 0 whatever the indices.
   e.qep = 0.0;
   EXPECT_EQ(thesisFitness(e, &best, DesignOptions{}), 0.0);
@@ -204,7 +212,7 @@ TEST(Pagmo, CmaesImprovesTheThesisFitnessAndStops) {
 } // namespace
 } // namespace ms::test
 
-#include "io/design_checkpoint.hpp"
+#include "io/design_run.hpp"
 
 namespace ms::test {
 namespace {
@@ -230,6 +238,84 @@ TEST(DesignOptimizer, ResumingFromACheckpointRepeatsTheUninterruptedRun) {
   EXPECT_EQ(rest.bestDesign, full.bestDesign);
   EXPECT_EQ(rest.history.back().evaluations, full.history.back().evaluations);
   EXPECT_THROW(checkpointFromJson("{}"), std::invalid_argument);
+}
+
+} // namespace
+} // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+TEST(DesignRun, SettingsAndResultSurviveTheProjectSection) {
+  const Project p = plate();
+  DesignRun run;
+  run.settings.algorithm = "cmaes";
+  run.settings.templateRobot = "angular-3dof";
+  run.settings.fitness = FitnessForm::Weighted;
+  run.settings.population = 12;
+  run.settings.generations = 2;
+  run.settings.seed = 9;
+  run.settings.parameters = {parseDesignParameter("a2", 0.1, 0.9),
+                             parseDesignParameter("mass3", 0.5, 2.0)};
+  run.settings.useIndex = {true, false, true, false, false, true};
+  run.settings.weights = {1, 1, 2.5, 1, 1, 0.5};
+  run.settings.directions[1] = Better::Lower;
+  const DesignSpace space = run.settings.space(p.robot("angular-3dof"));
+  ASSERT_EQ(space.size(), 2);
+  EXPECT_EQ(space.parameters[0].joint, 1);
+  EXPECT_EQ(space.parameters[0].quantity, DesignQuantity::A);
+  const DesignResult result = optimizeDesignCmaes(space, p.task, run.settings.options());
+  run.resultRobot = "angular-3dof-designed";
+  run.bestFitness = result.bestFitness;
+  run.best = result.best;
+  run.bestDesign = result.bestDesign;
+  run.history = result.history;
+  const DesignRun back = designRunFromJson(designRunToJson(run));
+  EXPECT_EQ(back.settings.algorithm, "cmaes");
+  EXPECT_EQ(back.settings.fitness, FitnessForm::Weighted);
+  EXPECT_EQ(back.settings.seed, 9u);
+  ASSERT_EQ(back.settings.parameters.size(), 2u);
+  EXPECT_EQ(back.settings.parameters[1].name(), "mass3");
+  EXPECT_EQ(back.settings.parameters[1].upper, 2.0);
+  EXPECT_EQ(back.settings.useIndex, run.settings.useIndex);
+  EXPECT_EQ(back.settings.weights, run.settings.weights);
+  EXPECT_EQ(back.settings.directions, run.settings.directions);
+  EXPECT_EQ(back.bestDesign, run.bestDesign);
+  ASSERT_EQ(back.history.size(), run.history.size());
+  EXPECT_EQ(back.history.back().bestFitness, run.history.back().bestFitness);
+  EXPECT_EQ(back.best.indices[0], run.best.indices[0]);
+  EXPECT_FALSE(back.checkpoint.has_value());
+  // Settings alone are a valid section; defaults fill the rest.
+  const DesignRun settingsOnly = designRunFromJson(R"({"template": "scara"})");
+  EXPECT_EQ(settingsOnly.settings.algorithm, "evonorm");
+  EXPECT_TRUE(settingsOnly.settings.parameters.empty());
+}
+
+TEST(DesignRun, BadSectionsSayWhere) {
+  const auto message = [](const std::string& text) {
+    try {
+      designRunFromJson(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(R"({"algorithm": "ga"})").rfind("design.algorithm:", 0), 0u);
+  EXPECT_NE(message(R"({"parameters": [{"name": "b2", "lower": 0, "upper": 1}]})")
+                .find("design.parameters[0]: 'b2' is not a design quantity"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"indices": [{"index": "XX"}]})").find("'XX' is not an index"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"indices": [{"index": "CN", "better": "up"}]})").find("design.indices[0]"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"population": 1})").find("design.population"), std::string::npos);
+  EXPECT_NE(message("[1, 2").find("design:"), std::string::npos);
+  // Names: the longest quantity wins ("alpha2" is not "a" + "lpha2"), joints count from 1.
+  EXPECT_EQ(parseDesignParameter("alpha2", 0, 1).quantity, DesignQuantity::Alpha);
+  EXPECT_EQ(parseDesignParameter("com_z12", 0, 1).joint, 11);
+  EXPECT_THROW(parseDesignParameter("a0", 0, 1), std::invalid_argument);
+  EXPECT_THROW(parseDesignParameter("a", 0, 1), std::invalid_argument);
+  EXPECT_THROW(parseDesignParameter("a2x", 0, 1), std::invalid_argument);
 }
 
 } // namespace
