@@ -10,17 +10,18 @@
 namespace ms {
 namespace {
 
-/// a is strictly better than b on `index` (NaN is never better; values within 1e-9 relative tie).
-bool better(Index index, double a, double b) {
-  if (std::isnan(a)) return false;
-  if (std::isnan(b)) return true;
-  if (a == b || std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b))) return false;
-  return indexDirection(index) == Better::Lower ? a < b : a > b;
-}
-
+/// Equal up to rounding (1e-9 relative); an infinite value ties only with itself.
 bool ties(double a, double b) {
   return a == b || (std::isfinite(a) && std::isfinite(b) &&
                     std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)));
+}
+
+/// a is strictly better than b on `index` (NaN is never better; tied values are not better).
+bool better(Index index, double a, double b) {
+  if (std::isnan(a)) return false;
+  if (std::isnan(b)) return true;
+  if (ties(a, b)) return false;
+  return indexDirection(index) == Better::Lower ? a < b : a > b;
 }
 
 double jointDistance(const Robot& robot, const JointVector& a, const Eigen::VectorXd& b) {

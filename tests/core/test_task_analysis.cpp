@@ -150,6 +150,26 @@ TEST(Comparison, MarksTheKnownBestCells) {
   EXPECT_NE(text.find("4 *"), std::string::npos) << text;
 }
 
+TEST(Comparison, AFiniteValueBeatsAnInfiniteOne) {
+  // A singular robot has CN = inf: any finite CN is better, and inf ties only with inf.
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<TaskAnalysis> analyses = {fake("S", IkStatus::Converged, inf, 0.0, 0.0),
+                                              fake("R", IkStatus::Converged, 3.7, 4.0, 10.0),
+                                              fake("T", IkStatus::Converged, inf, 0.0, 0.0)};
+  const Comparison c = compareAnalyses(analyses);
+  const auto marked = [&](Index k) {
+    std::string s;
+    for (std::size_t r = 0; r < analyses.size(); ++r)
+      if (c.best[0][static_cast<std::size_t>(k)][r]) s += analyses[r].robot;
+    return s;
+  };
+  EXPECT_EQ(marked(Index::CN), "R");
+  EXPECT_EQ(marked(Index::KM), "R");
+  EXPECT_EQ(marked(Index::FM), "ST"); // 1/KM = inf: higher is better by the definition
+  EXPECT_TRUE(c.bestMean[0][1]);
+  EXPECT_FALSE(c.bestMean[0][0]);
+}
+
 TEST(Comparison, DifferentWaypointCountsAreRefused) {
   std::vector<TaskAnalysis> a = {fake("A", IkStatus::Converged, 1, 1, 1),
                                  fake("B", IkStatus::Converged, 1, 1, 1)};
