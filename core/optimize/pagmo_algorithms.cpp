@@ -7,6 +7,8 @@
 
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
+#include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <pagmo/utils/multi_objective.hpp>
@@ -18,6 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <unordered_map>
 
 namespace ms {
@@ -48,19 +51,29 @@ struct Shared {
   bool multiObjective = false;
   IkSolver solver;
   IndexData data;
+  struct Worker {
+    IkSolver solver;
+    IndexData data;
+  };
+  std::vector<Worker> workers; ///< one per thread of batch evaluations
   std::array<double, 6> bestSoFar{};
   bool haveBestSoFar = false;
   std::vector<std::pair<pagmo::vector_double, DesignEvaluation>> generationLog;
   std::unordered_map<std::uint64_t, DesignEvaluation> evaluated; ///< by hashOf(x, 0)
   std::mutex mutex;
 
-  DesignEvaluation evaluate(const pagmo::vector_double& x) {
-    const Eigen::Map<const Eigen::VectorXd> v(x.data(), static_cast<Eigen::Index>(x.size()));
+  /// Evaluates x with a solver seeded from x alone, so the result does not depend on which
+  /// thread or worker evaluates it.
+  DesignEvaluation evaluate(const double* x, std::size_t size, IkSolver& ik, IndexData& d) const {
+    const Eigen::Map<const Eigen::VectorXd> v(x, static_cast<Eigen::Index>(size));
     const Robot robot = space.robotAt(v);
     if (!validate(robot).empty())
       return DesignEvaluation{kInf, 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
-    solver.reseed(hashOf(x, options.evonorm.seed));
-    return evaluateDesign(robot, task, solver, data, L);
+    ik.reseed(hashOf(pagmo::vector_double(x, x + size), options.evonorm.seed));
+    return evaluateDesign(robot, task, ik, d, L);
+  }
+  DesignEvaluation evaluate(const pagmo::vector_double& x) {
+    return evaluate(x.data(), x.size(), solver, data);
   }
 };
 
@@ -69,7 +82,44 @@ struct DesignProblem {
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     std::lock_guard<std::mutex> lock(s->mutex);
-    const DesignEvaluation e = s->evaluate(x);
+    return record(x, s->evaluate(x));
+  }
+
+  /// A generation at once, on all workers (pagmo's member_bfe calls this). The evaluations are
+  /// recorded in the order of the batch, so the run does not depend on the thread count.
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& dvs) const {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    const std::size_t dim = static_cast<std::size_t>(s->space.size());
+    const std::size_t n = dim ? dvs.size() / dim : 0;
+    std::vector<DesignEvaluation> evals(n);
+    std::atomic<std::size_t> next{0};
+    auto work = [&](Shared::Worker& w) {
+      for (std::size_t i = next++; i < n; i = next++)
+        evals[i] = s->evaluate(dvs.data() + i * dim, dim, w.solver, w.data);
+    };
+    if (s->workers.size() <= 1 || n <= 1) {
+      work(s->workers.front());
+    } else {
+      std::vector<std::thread> pool;
+      for (Shared::Worker& w : s->workers)
+        pool.emplace_back(work, std::ref(w));
+      for (std::thread& t : pool)
+        t.join();
+    }
+    pagmo::vector_double out;
+    for (std::size_t i = 0; i < n; ++i) {
+      const pagmo::vector_double f =
+          record(pagmo::vector_double(dvs.begin() + static_cast<std::ptrdiff_t>(i * dim),
+                                      dvs.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim)),
+                 evals[i]);
+      out.insert(out.end(), f.begin(), f.end());
+    }
+    return out;
+  }
+  bool has_batch_fitness() const { return true; }
+
+  /// Logs an evaluation (the caller holds the mutex) and returns its fitness vector.
+  pagmo::vector_double record(const pagmo::vector_double& x, const DesignEvaluation& e) const {
     s->generationLog.emplace_back(x, e);
     s->evaluated[hashOf(x, 0)] = e;
     if (s->multiObjective) return paretoObjectives(e, s->options);
@@ -105,8 +155,13 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
   shared->multiObjective = multiObjective;
   shared->bestSoFar.fill(kNaN); // none yet: anything beats NaN
   shared->solver.setOptions(o.ik);
+  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  for (int t = 0; t < threads; ++t)
+    shared->workers.push_back({IkSolver(o.ik), IndexData{}});
   pagmo::problem prob{DesignProblem{shared}};
-  pagmo::population pop{prob, static_cast<pagmo::population::size_type>(population),
+  // The initial population (and NSGA-II's offspring) are evaluated as batches on all threads.
+  pagmo::population pop{prob, pagmo::bfe{pagmo::member_bfe{}},
+                        static_cast<pagmo::population::size_type>(population),
                         static_cast<unsigned>(o.evonorm.seed)};
   if (o.seedWithTemplate) {
     const Eigen::VectorXd x = space.vectorOf(space.robot);
@@ -196,9 +251,9 @@ DesignResult optimizeDesignNsga2(const DesignSpace& space, const Task& task, con
                                  const std::function<void(const GenerationReport&)>& onGeneration,
                                  RunControl* control) {
   const int population = std::max(8, (o.evonorm.population + 3) / 4 * 4);
-  return run(space, task, o, true, population,
-             pagmo::nsga2(1u, 0.95, 10.0, 0.01, 50.0, static_cast<unsigned>(o.evonorm.seed)),
-             onGeneration, control);
+  pagmo::nsga2 nsga2(1u, 0.95, 10.0, 0.01, 50.0, static_cast<unsigned>(o.evonorm.seed));
+  nsga2.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
+  return run(space, task, o, true, population, nsga2, onGeneration, control);
 }
 
 DesignResult optimizeDesignCmaes(const DesignSpace& space, const Task& task, const DesignOptions& o,

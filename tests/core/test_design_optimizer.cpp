@@ -169,8 +169,12 @@ TEST(Pagmo, Nsga2GivesANonDominatedFrontAndIsReproducible) {
   DesignOptions o = smallRun(1);
   o.evonorm.population = 14; // rounded up to 16
   const DesignResult a = optimizeDesignNsga2(s, p.task, o);
+  o.threads = 2; // generations are evaluated as batches on two threads: the same run
   const DesignResult b = optimizeDesignNsga2(s, p.task, o);
   ASSERT_EQ(a.history.size(), 4u);
+  ASSERT_EQ(b.history.size(), 4u);
+  for (std::size_t g = 0; g < 4; ++g)
+    EXPECT_EQ(a.history[g].meanFitness, b.history[g].meanFitness) << g;
   EXPECT_EQ(a.history.back().evaluations, 16 * 4);
   ASSERT_FALSE(a.pareto.empty());
   ASSERT_EQ(a.pareto.size(), b.pareto.size());
