@@ -15,6 +15,8 @@ option(MS_BUILD_TESTS "Build the tests (needs GoogleTest and Orocos KDL)" ON)
 option(MS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark and Orocos KDL)" ON)
 option(MS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MS_BUILD_URDF "Build URDF export and import (needs urdfdom)" ON)
+option(MS_BUILD_SYMBOLIC "Build the symbolic models (needs GiNaC)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

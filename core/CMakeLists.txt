@@ -25,10 +25,10 @@ target_link_libraries(ms_core PUBLIC Eigen3::Eigen Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json Pagmo::pagmo ms_warnings)
 
 # URDF export and import (urdfdom): a library of its own, so the core stays free of it.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/urdf/CMakeLists.txt)
+if(MS_BUILD_URDF AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/urdf/CMakeLists.txt)
   add_subdirectory(urdf)
 endif()
 # Symbolic models (GiNaC): a library of its own.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/symbolic/CMakeLists.txt)
+if(MS_BUILD_SYMBOLIC AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/symbolic/CMakeLists.txt)
   add_subdirectory(symbolic)
 endif()
