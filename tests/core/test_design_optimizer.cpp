@@ -324,3 +324,28 @@ TEST(DesignRun, BadSectionsSayWhere) {
 
 } // namespace
 } // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+TEST(DesignRun, BundledDesignResultsAreTheirRunsBestDesigns) {
+  for (const char* file : {"examples/designs/thesis-plate-designed.json",
+                           "examples/designs/thesis-tube-designed.json"}) {
+    SCOPED_TRACE(file);
+    const Project p = loadProject(resource(file));
+    const DesignRun run = designRunFromJson(p.extra.at("design"));
+    const Robot& templ = p.robot(run.settings.templateRobot);
+    const DesignSpace space = run.settings.space(templ);
+    ASSERT_TRUE(space.problems().empty());
+    ASSERT_EQ(run.bestDesign.size(), space.size());
+    // The robot the run names as its result is the template with the best design applied.
+    EXPECT_TRUE(compareMatrices(space.vectorOf(p.robot(run.resultRobot)), run.bestDesign, 0.0));
+    ASSERT_FALSE(run.history.empty());
+    EXPECT_EQ(run.history.back().bestFitness, run.bestFitness);
+    ASSERT_TRUE(run.checkpoint.has_value());
+    EXPECT_EQ(run.checkpoint->history.size(), run.history.size());
+  }
+}
+
+} // namespace
+} // namespace ms::test
