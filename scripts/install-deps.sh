@@ -15,7 +15,7 @@ packages=(
   libkdl-parser-dev liburdfdom-tools
   # desktop application: Qt 6, VTK 9 (without its Qt 5 module)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
-  qt6-translations-l10n libvtk9-dev
+  qt6-translations-l10n qt6-svg-dev libvtk9-dev
   # GUI tests and screenshots under a virtual X server
   xvfb xauth libgl1-mesa-dri
 )

@@ -230,6 +230,12 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.history.push_back(report);
+    if (control && control->keepCheckpoint) {
+      DesignCheckpoint c{evo.state(),       bestSoFar,          haveBestSoFar, result.history,
+                         result.bestDesign, result.bestFitness, result.best,   evaluations};
+      std::lock_guard<std::mutex> lock(control->mutex);
+      control->latest = std::move(c);
+    }
     if (onGeneration) onGeneration(report);
     if (control && control->stop.load()) {
       result.stopped = true;

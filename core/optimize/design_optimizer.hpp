@@ -30,6 +30,8 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <mutex>
+#include <optional>
 
 namespace ms {
 
@@ -86,12 +88,6 @@ struct GenerationReport {
   std::vector<ParetoPoint> pareto; ///< NSGA-II: the first non-dominated front of the population
 };
 
-/// Stop and pause, shared with the thread that runs optimizeDesign().
-struct RunControl {
-  std::atomic<bool> stop{false};
-  std::atomic<bool> pause{false};
-};
-
 /// The state after a finished generation, from which optimizeDesign() continues exactly.
 struct DesignCheckpoint {
   EvoNormState evonorm;
@@ -102,6 +98,23 @@ struct DesignCheckpoint {
   double bestFitness = 0.0;
   DesignEvaluation best;
   long evaluations = 0;
+};
+
+/// Stop and pause, shared with the thread that runs optimizeDesign().
+struct RunControl {
+  std::atomic<bool> stop{false};
+  std::atomic<bool> pause{false};
+  /// When set before the run, optimizeDesign() (EvoNorm) keeps the checkpoint of the last
+  /// finished generation in `latest`, so that another thread can save a running run.
+  bool keepCheckpoint = false;
+  std::mutex mutex; ///< guards latest
+  std::optional<DesignCheckpoint> latest;
+
+  /// A copy of `latest` (empty before the first generation or without keepCheckpoint).
+  std::optional<DesignCheckpoint> latestCheckpoint() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return latest;
+  }
 };
 
 struct DesignResult {

@@ -242,6 +242,25 @@ TEST(DesignOptimizer, ResumingFromACheckpointRepeatsTheUninterruptedRun) {
   EXPECT_EQ(rest.bestDesign, full.bestDesign);
   EXPECT_EQ(rest.history.back().evaluations, full.history.back().evaluations);
   EXPECT_THROW(checkpointFromJson("{}"), std::invalid_argument);
+
+  // A running run's latest checkpoint (as another thread saves it) resumes the same way.
+  RunControl control;
+  control.keepCheckpoint = true;
+  std::optional<DesignCheckpoint> seen;
+  optimizeDesign(
+      s, p.task, whole,
+      [&](const GenerationReport& r) {
+        if (r.generation == 2) {
+          seen = control.latestCheckpoint();
+          control.stop = true;
+        }
+      },
+      &control);
+  ASSERT_TRUE(seen.has_value());
+  EXPECT_EQ(seen->history.size(), 3u);
+  const DesignResult fromLatest = optimizeDesign(s, p.task, whole, {}, nullptr, &*seen);
+  EXPECT_EQ(fromLatest.bestDesign, full.bestDesign);
+  EXPECT_EQ(fromLatest.history.back().meanFitness, full.history.back().meanFitness);
 }
 
 } // namespace
