@@ -1,0 +1,202 @@
+// Robot -> urdfdom model -> URDF text (the layout is documented in urdf_export.hpp).
+
+#include "urdf/urdf_export.hpp"
+#include "urdf/urdf_model.hpp"
+
+#include "io/project_file.hpp"
+#include "model/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace ms {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+constexpr const char* kMaterial = "manipulator_studio_grey";
+
+urdf::Pose toPose(const Isometry3d& X) {
+  urdf::Pose p;
+  const Vector3d& t = X.translation();
+  p.position = urdf::Vector3(t.x(), t.y(), t.z());
+  const Eigen::Quaterniond q(X.linear());
+  p.rotation = urdf::Rotation(q.x(), q.y(), q.z(), q.w());
+  return p;
+}
+
+Isometry3d rotZ(double angle) {
+  return Isometry3d(Eigen::AngleAxisd(angle, Vector3d::UnitZ()));
+}
+Isometry3d rotX(double angle) {
+  return Isometry3d(Eigen::AngleAxisd(angle, Vector3d::UnitX()));
+}
+Isometry3d trans(double x, double y, double z) {
+  return Isometry3d(Eigen::Translation3d(x, y, z));
+}
+
+double bound(double v) {
+  return std::isinf(v) ? std::copysign(kUrdfUnboundedLimit, v) : v;
+}
+
+class Builder {
+public:
+  explicit Builder(const Robot& robot) : m_model(std::make_shared<urdf::ModelInterface>()) {
+    m_model->name_ = robot.name.empty() ? "robot" : robot.name;
+    auto grey = std::make_shared<urdf::Material>();
+    grey->name = kMaterial;
+    grey->color.r = 0.7f;
+    grey->color.g = 0.7f;
+    grey->color.b = 0.72f;
+    grey->color.a = 1.0f;
+    m_model->materials_[kMaterial] = grey;
+    m_radius = std::max(0.01 * lengthScale(robot), 1e-3);
+  }
+
+  urdf::ModelInterfaceSharedPtr model() const { return m_model; }
+
+  urdf::LinkSharedPtr link(const std::string& name) {
+    auto l = std::make_shared<urdf::Link>();
+    l->name = name;
+    m_model->links_[name] = l;
+    if (!m_model->root_link_) m_model->root_link_ = l;
+    return l;
+  }
+
+  /// A joint name that no other joint has: `wanted`, else `wanted_2`, `wanted_3`, ...
+  std::string reserve(const std::string& wanted) {
+    std::string name = wanted;
+    for (int k = 2; m_jointNames.count(name); ++k)
+      name = wanted + "_" + std::to_string(k);
+    m_jointNames.insert(name);
+    return name;
+  }
+
+  urdf::JointSharedPtr joint(const std::string& name, int type, const urdf::LinkSharedPtr& parent,
+                             const urdf::LinkSharedPtr& child, const Isometry3d& origin) {
+    auto j = std::make_shared<urdf::Joint>();
+    j->name = name;
+    j->type = static_cast<decltype(j->type)>(type);
+    j->parent_link_name = parent->name;
+    j->child_link_name = child->name;
+    j->parent_to_joint_origin_transform = toPose(origin);
+    m_model->joints_[name] = j;
+    parent->child_joints.push_back(j);
+    parent->child_links.push_back(child);
+    child->parent_joint = j;
+    child->setParent(parent);
+    return j;
+  }
+
+  /// A cylinder from p0 to p1 (in the link's frame) as a visual and a collision of the link.
+  void segment(urdf::Link& link, const Vector3d& p0, const Vector3d& p1) {
+    const double length = (p1 - p0).norm();
+    if (length < 1e-12) return;
+    Isometry3d X = Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), p1 - p0).toRotationMatrix();
+    X.translation() = 0.5 * (p0 + p1);
+    auto cylinder = std::make_shared<urdf::Cylinder>();
+    cylinder->radius = m_radius;
+    cylinder->length = length;
+    auto visual = std::make_shared<urdf::Visual>();
+    visual->origin = toPose(X);
+    visual->geometry = cylinder;
+    visual->material_name = kMaterial;
+    visual->material = m_model->materials_[kMaterial];
+    auto collision = std::make_shared<urdf::Collision>();
+    collision->origin = visual->origin;
+    collision->geometry = cylinder;
+    if (!link.visual) link.visual = visual;
+    link.visual_array.push_back(visual);
+    if (!link.collision) link.collision = collision;
+    link.collision_array.push_back(collision);
+  }
+
+private:
+  urdf::ModelInterfaceSharedPtr m_model;
+  std::set<std::string> m_jointNames;
+  double m_radius = 0.01;
+};
+
+void setInertial(urdf::Link& link, const Link& l) {
+  if (l.mass == 0.0 && l.inertia.isZero(0.0)) return;
+  auto in = std::make_shared<urdf::Inertial>();
+  in->origin.position = urdf::Vector3(l.com.x(), l.com.y(), l.com.z());
+  in->mass = l.mass;
+  const Eigen::Matrix3d& I = l.inertia;
+  in->ixx = I(0, 0);
+  in->ixy = I(0, 1);
+  in->ixz = I(0, 2);
+  in->iyy = I(1, 1);
+  in->iyz = I(1, 2);
+  in->izz = I(2, 2);
+  link.inertial = in;
+}
+
+} // namespace
+
+urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
+  requireValid(robot);
+  Builder b(robot);
+  const int n = robot.dof();
+  // The robot's joint names first, so that they survive unchanged when they are unique.
+  std::vector<std::string> jointNames;
+  for (int i = 0; i < n; ++i)
+    jointNames.push_back(b.reserve(robot.joints[i].name.empty() ? "joint" + std::to_string(i + 1)
+                                                                : robot.joints[i].name));
+
+  urdf::LinkSharedPtr world = b.link("base_link");
+  urdf::LinkSharedPtr previous = b.link("link0");
+  b.joint(b.reserve("base_joint"), urdf::Joint::FIXED, world, previous, robot.base);
+  const bool standard = robot.convention == DhConvention::Standard;
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = robot.joints[i];
+    const std::string index = std::to_string(i + 1);
+    // The part of the row before the joint's motion, and (standard DH) the part after it.
+    const Isometry3d slide =
+        j.isRevolute() ? rotZ(j.offset) * trans(0, 0, j.d) : rotZ(j.theta) * trans(0, 0, j.offset);
+    const Isometry3d twist = rotX(j.alpha) * trans(j.a, 0, 0); // = Tx(a) Rx(alpha), commuting
+    urdf::LinkSharedPtr moved = b.link(standard ? "link" + index + "_joint" : "link" + index);
+    const int type = j.isRevolute()
+                         ? (std::isinf(j.lower) && std::isinf(j.upper) ? urdf::Joint::CONTINUOUS
+                                                                       : urdf::Joint::REVOLUTE)
+                         : urdf::Joint::PRISMATIC;
+    urdf::JointSharedPtr joint =
+        b.joint(jointNames[i], type, previous, moved, standard ? slide : twist * slide);
+    joint->axis = urdf::Vector3(0.0, 0.0, j.sign);
+    joint->limits = std::make_shared<urdf::JointLimits>();
+    if (type != urdf::Joint::CONTINUOUS) {
+      joint->limits->lower = bound(j.lower);
+      joint->limits->upper = bound(j.upper);
+    }
+    const double d = j.isRevolute() ? j.d : 0.0; // a prismatic joint's travel is not drawn
+    if (standard) {
+      urdf::LinkSharedPtr frame = b.link("link" + index);
+      b.joint(b.reserve("link" + index + "_dh"), urdf::Joint::FIXED, moved, frame, twist);
+      b.segment(*moved, Vector3d(0, 0, -d), Vector3d::Zero());
+      b.segment(*moved, Vector3d::Zero(), Vector3d(j.a, 0, 0));
+      moved = frame;
+    } else {
+      b.segment(*previous, Vector3d::Zero(), Vector3d(j.a, 0, 0));
+      b.segment(*moved, Vector3d(0, 0, -d), Vector3d::Zero());
+    }
+    setInertial(*moved, robot.links[i]);
+    previous = moved;
+  }
+  urdf::LinkSharedPtr tool = b.link("tool");
+  b.joint(b.reserve("tool_joint"), urdf::Joint::FIXED, previous, tool, robot.tool);
+  b.segment(*previous, Vector3d::Zero(), robot.tool.translation());
+  return b.model();
+}
+
+std::string robotToUrdf(const Robot& robot) {
+  return writeUrdfXml(*robotToUrdfModel(robot));
+}
+
+void saveUrdf(const Robot& robot, const std::filesystem::path& file) {
+  writeFileAtomically(file, robotToUrdf(robot));
+}
+
+} // namespace ms

@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// URDF export: a robot as a URDF document that ROS tools (RViz, kdl_parser, MoveIt) read.
+///
+/// Layout of the document, for a robot with n joints:
+/// - `base_link`, the root, is the world (base) frame. A fixed joint `base_joint` with origin
+///   Robot::base carries `link0`, the DH frame {S_0}.
+/// - `link<i>` (i = 1..n) is the DH frame {S_i}: its frame is exactly that DH frame, so its
+///   `<inertial>` holds Link::mass, the origin at Link::com and Link::inertia unchanged.
+/// - Modified DH: joint i (a URDF joint named after the robot's joint) connects link<i-1> to
+///   link<i> with origin Rx(alpha) Tx(a) Rz(offset) Tz(d) (revolute) or Rx(alpha) Tx(a) Rz(theta)
+///   Tz(offset) (prismatic) and axis (0, 0, sign).
+/// - Standard DH: the joint axis is z_{i-1}, but {S_i} is not on it, so each row is a joint from
+///   link<i-1> to a massless `link<i>_joint` (origin Rz(offset) Tz(d) or Rz(theta) Tz(offset),
+///   axis (0, 0, sign)) followed by a fixed joint `link<i>_dh` with origin Tx(a) Rx(alpha).
+/// - A fixed joint `tool_joint` with origin Robot::tool carries the link `tool`.
+/// - URDF q equals our q: sign and offset are in the axis and the origins, so q = 0 is the same
+///   pose in both. Limits are those of q; a revolute joint with no limits becomes `continuous`;
+///   an infinite bound of any other joint is written as +-kUrdfUnboundedLimit (URDF has no
+///   infinity) and read back as infinite. Effort and velocity limits are unknown and written 0.
+/// - `<visual>` and `<collision>`: cylinders along the constant a and d segments and from the
+///   last frame to the tool, as the 3D view draws the arm (a prismatic joint's travel is not
+///   drawn). Gravity is not part of URDF and is not written.
+///
+/// Numbers are written with the shortest decimal form that reads back to the same double.
+
+#include "model/robot.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace ms {
+
+/// The magnitude that stands for an infinite joint limit in a URDF file [rad or m].
+inline constexpr double kUrdfUnboundedLimit = 1e9;
+
+/// The robot as URDF text (layout above).
+/// \throws ValidationError if the robot is not valid (see validate()).
+std::string robotToUrdf(const Robot& robot);
+
+/// Writes robotToUrdf(robot) to `file` atomically (see writeFileAtomically()).
+/// \throws ValidationError for an invalid robot, std::runtime_error if the file cannot be written.
+void saveUrdf(const Robot& robot, const std::filesystem::path& file);
+
+} // namespace ms

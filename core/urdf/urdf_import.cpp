@@ -1,0 +1,347 @@
+// URDF text -> urdfdom model -> Robot in standard DH (the rules are in urdf_import.hpp).
+
+#include "urdf/urdf_import.hpp"
+#include "urdf/urdf_export.hpp"
+#include "urdf/urdf_model.hpp"
+
+#include "kinematics/forward_kinematics.hpp"
+#include "model/validation.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ms {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+/// Sine of the angle below which two joint axes count as parallel.
+constexpr double kParallel = 1e-8;
+/// Distance [m] below which two axes count as intersecting.
+constexpr double kIntersect = 1e-10;
+/// Largest axis length error accepted (the axis is then normalised).
+constexpr double kAxisTolerance = 1e-3;
+/// Largest tool pose error of the DH model against the URDF chain, relative to its size.
+constexpr double kCheckTolerance = 1e-8;
+
+Isometry3d fromPose(const urdf::Pose& p) {
+  Isometry3d X = Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = Vector3d(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+std::string show(const urdf::Vector3& v) {
+  return "(" + show(v.x) + "," + show(v.y) + "," + show(v.z) + ")";
+}
+
+/// A joint of the chain with its frame's pose in the root frame at q = 0.
+struct ChainJoint {
+  urdf::JointConstSharedPtr joint;
+  Isometry3d X_WJ;
+  Vector3d axis; ///< unit axis in the joint frame (moving joints)
+  bool moving = false;
+};
+
+/// Mass, centre of mass and inertia about it of one URDF inertial, in the root frame.
+struct Mass {
+  double m = 0.0;
+  Vector3d c_W = Vector3d::Zero();
+  Matrix3d I_W = Matrix3d::Zero();
+};
+
+/// Pose of the chain's last link in the root frame at joint values q (one per moving joint).
+Isometry3d chainPose(const std::vector<ChainJoint>& chain, const Eigen::VectorXd& q) {
+  Isometry3d X = Isometry3d::Identity();
+  Eigen::Index k = 0;
+  for (const ChainJoint& c : chain) {
+    X = X * fromPose(c.joint->parent_to_joint_origin_transform);
+    if (!c.moving) continue;
+    if (c.joint->type == urdf::Joint::PRISMATIC)
+      X = X * Eigen::Translation3d(c.axis * q(k));
+    else
+      X = X * Eigen::AngleAxisd(q(k), c.axis);
+    ++k;
+  }
+  return X;
+}
+
+} // namespace
+
+Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& sourceName) {
+  auto fail = [&](const std::string& what) { throw UrdfError(sourceName + ": " + what); };
+  urdf::LinkConstSharedPtr link = model.getRoot();
+  if (!link) fail("the model has no root link");
+  const std::string rootName = link->name;
+
+  // The chain from the root to the only leaf.
+  std::vector<ChainJoint> chain;
+  std::vector<urdf::LinkConstSharedPtr> links{link};
+  std::set<std::string> seen{link->name};
+  Isometry3d X_WJ = Isometry3d::Identity();
+  while (!link->child_joints.empty()) {
+    if (link->child_joints.size() > 1) {
+      std::string names;
+      for (const urdf::JointSharedPtr& j : link->child_joints)
+        names += (names.empty() ? "'" : ", '") + j->name + "'";
+      fail("the chain is not serial: link '" + link->name + "' has " +
+           std::to_string(link->child_joints.size()) + " child joints (" + names +
+           "); only a serial chain can be imported");
+    }
+    const urdf::JointConstSharedPtr joint = link->child_joints.front();
+    const std::string where = "joint '" + joint->name + "'";
+    const urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);
+    if (!child) fail(where + ": its child link '" + joint->child_link_name + "' does not exist");
+    if (!seen.insert(child->name).second)
+      fail(where + ": the chain returns to link '" + child->name + "'");
+    ChainJoint c;
+    c.joint = joint;
+    switch (joint->type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+    case urdf::Joint::PRISMATIC: c.moving = true; break;
+    case urdf::Joint::FIXED: break;
+    default:
+      fail(where + " is " + urdfJointTypeName(joint->type) +
+           ": only revolute, continuous, prismatic and fixed joints can be imported");
+    }
+    if (joint->mimic)
+      fail(where + " mimics joint '" + joint->mimic->joint_name +
+           "': a mimic joint has no variable of its own and cannot be imported");
+    const urdf::Pose& origin = joint->parent_to_joint_origin_transform;
+    const Isometry3d X_PJ = fromPose(origin);
+    if (!X_PJ.matrix().allFinite()) fail(where + ": its origin is not finite");
+    if (c.moving) {
+      const urdf::Vector3& a = joint->axis;
+      const Vector3d axis(a.x, a.y, a.z);
+      const double length = axis.norm();
+      if (!std::isfinite(length)) fail(where + ": axis " + show(a) + " is not finite");
+      if (length == 0.0) fail(where + ": axis " + show(a) + " is zero");
+      if (std::abs(length - 1.0) > kAxisTolerance)
+        fail(where + ": axis " + show(a) + " is not a unit vector (length " + show(length) + ")");
+      c.axis = axis / length;
+    }
+    X_WJ = X_WJ * X_PJ;
+    c.X_WJ = X_WJ;
+    chain.push_back(c);
+    links.push_back(child);
+    link = child;
+  }
+  const std::string tipName = link->name;
+
+  int n = 0;
+  for (const ChainJoint& c : chain)
+    n += c.moving ? 1 : 0;
+  if (n == 0)
+    fail("the chain from link '" + rootName + "' to link '" + tipName +
+         "' has no revolute, continuous or prismatic joint");
+  if (n > kMaxJoints)
+    fail("the chain has " + std::to_string(n) + " moving joints; at most " +
+         std::to_string(kMaxJoints) + " are supported");
+
+  // Joints: type, name, limits.
+  Robot robot;
+  robot.name = model.getName().empty() ? "urdf" : model.getName();
+  robot.description =
+      "Imported from URDF (root link '" + rootName + "', tip link '" + tipName + "')";
+  robot.convention = DhConvention::Standard;
+  std::vector<const ChainJoint*> moving;
+  for (const ChainJoint& c : chain) {
+    if (!c.moving) continue;
+    moving.push_back(&c);
+    const urdf::Joint& u = *c.joint;
+    Joint j;
+    j.name = u.name;
+    j.type = u.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+    if (u.type != urdf::Joint::CONTINUOUS && u.limits) {
+      const auto unbounded = [](double v) {
+        return std::abs(v) >= kUrdfUnboundedLimit ? std::copysign(INFINITY, v) : v;
+      };
+      j.lower = unbounded(u.limits->lower);
+      j.upper = unbounded(u.limits->upper);
+      if (std::isnan(j.lower) || std::isnan(j.upper) || j.lower > j.upper)
+        fail("joint '" + u.name + "': lower limit " + show(u.limits->lower) +
+             " is above the upper limit " + show(u.limits->upper));
+    }
+    robot.joints.push_back(j);
+  }
+
+  // DH frames at q = 0. Joint k+1 (0-based k) turns about line k: point p[k], direction z[k].
+  std::vector<Vector3d> p(n), z(n + 1), x(n + 1), o(n + 1), foot(n + 1);
+  std::vector<double> a(n + 1, 0.0);
+  for (int k = 0; k < n; ++k) {
+    p[k] = moving[k]->X_WJ.translation();
+    z[k] = moving[k]->X_WJ.linear() * moving[k]->axis;
+  }
+  z[n] = z[n - 1];
+  {
+    // A provisional x_0 from the first joint's frame; it only matters for a 1-joint chain or
+    // when axes 1 and 2 intersect or coincide.
+    const Matrix3d& R = moving[0]->X_WJ.linear();
+    Vector3d x0 = R.col(0) - R.col(0).dot(z[0]) * z[0];
+    if (x0.norm() < 1e-6) x0 = R.col(1) - R.col(1).dot(z[0]) * z[0];
+    x[0] = x0.normalized();
+    o[0] = p[0];
+  }
+  for (int i = 1; i < n; ++i) {
+    const Vector3d &zp = z[i - 1], &op = o[i - 1], &zc = z[i], &pc = p[i];
+    const Vector3d cross = zp.cross(zc);
+    const double s = cross.norm();
+    if (s > kParallel) {
+      // Closest points of the two lines op + tp zp and pc + tc zc.
+      const Vector3d w = op - pc;
+      const double b = zp.dot(zc), dp = zp.dot(w), dc = zc.dot(w);
+      const double tp = (b * dc - dp) / (s * s), tc = (dc - b * dp) / (s * s);
+      const Vector3d fp = op + tp * zp, fc = pc + tc * zc;
+      const Vector3d normal = cross / s;
+      const double gap = (fc - fp).dot(normal);
+      if (std::abs(gap) <= kIntersect) {
+        x[i] = normal.dot(x[i - 1]) < 0 ? -normal : normal;
+        foot[i] = o[i] = 0.5 * (fp + fc);
+      } else {
+        x[i] = gap > 0 ? normal : -normal;
+        a[i] = std::abs(gap);
+        foot[i] = fp;
+        o[i] = fc;
+      }
+    } else {
+      const Vector3d v = pc - op;
+      const Vector3d across = v - v.dot(zp) * zp;
+      const double dist = across.norm();
+      foot[i] = op;
+      if (dist > kIntersect) {
+        x[i] = across / dist;
+        a[i] = dist;
+        o[i] = op + across;
+      } else {
+        x[i] = x[i - 1];
+        o[i] = op;
+      }
+    }
+    if (i == 1) { // {S_0} where x_1 meets axis 1, x_0 = x_1
+      o[0] = foot[1];
+      x[0] = x[1];
+    }
+  }
+  for (int i = 1; i < n; ++i) {
+    Joint& j = robot.joints[i - 1];
+    const double d = (foot[i] - o[i - 1]).dot(z[i - 1]);
+    const double theta = std::atan2(x[i - 1].cross(x[i]).dot(z[i - 1]), x[i - 1].dot(x[i]));
+    j.a = a[i];
+    j.alpha = std::atan2(z[i - 1].cross(z[i]).dot(x[i]), z[i - 1].dot(z[i]));
+    if (j.isRevolute()) {
+      j.d = d;
+      j.offset = theta;
+    } else {
+      j.theta = theta;
+      j.offset = d;
+    }
+  }
+  // The last row is the joint's motion alone: {S_n} = {S_{n-1}} at q = 0.
+  robot.base.linear().col(0) = x[0];
+  robot.base.linear().col(1) = z[0].cross(x[0]);
+  robot.base.linear().col(2) = z[0];
+  robot.base.translation() = o[0];
+
+  // Mass properties, in the root frame, grouped by the moving joint that carries them.
+  std::vector<std::vector<Mass>> bodies(n + 1);
+  int body = 0;
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    if (k > 0 && chain[k - 1].moving) ++body;
+    const urdf::Link& l = *links[k];
+    if (!l.inertial) continue;
+    const urdf::Inertial& in = *l.inertial;
+    const std::string where = "link '" + l.name + "'";
+    if (!std::isfinite(in.mass)) fail(where + ": mass is not finite");
+    if (in.mass < 0) fail(where + ": mass " + show(in.mass) + " is negative");
+    Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const std::vector<Problem> problems = validateInertia(I, where + " inertia");
+    if (!problems.empty()) fail(problems.front().toString());
+    const Isometry3d X_WL = k == 0 ? Isometry3d::Identity() : chain[k - 1].X_WJ;
+    const Isometry3d X_WI = X_WL * fromPose(in.origin);
+    if (!X_WI.matrix().allFinite()) fail(where + ": the inertial origin is not finite");
+    bodies[body].push_back(
+        {in.mass, X_WI.translation(), X_WI.linear() * I * X_WI.linear().transpose()});
+  }
+
+  // The tool, and the bodies in their DH frames, from our own kinematics at q = 0.
+  robot.links.assign(n, Link{});
+  KinematicsData kin;
+  forwardKinematics(robot, Eigen::VectorXd::Zero(n), kin);
+  robot.tool = kin.frames[n].inverse() * X_WJ;
+  for (int i = 1; i <= n; ++i) {
+    const Isometry3d& X_WS = kin.frames[i];
+    double m = 0.0;
+    Vector3d c = Vector3d::Zero();
+    for (const Mass& part : bodies[i]) {
+      m += part.m;
+      c += part.m * part.c_W;
+    }
+    c = m > 0 ? Vector3d(c / m) : X_WS.translation();
+    Matrix3d I = Matrix3d::Zero();
+    for (const Mass& part : bodies[i]) {
+      const Vector3d r = part.c_W - c;
+      I += part.I_W + part.m * (r.squaredNorm() * Matrix3d::Identity() - r * r.transpose());
+    }
+    Link& l = robot.links[i - 1];
+    l.mass = m;
+    l.com = X_WS.inverse() * c;
+    l.inertia = X_WS.linear().transpose() * I * X_WS.linear();
+    l.inertia = 0.5 * (l.inertia + l.inertia.transpose()).eval();
+  }
+
+  // The DH model must reproduce the chain.
+  double size = 1.0;
+  for (const ChainJoint& c : chain)
+    size += fromPose(c.joint->parent_to_joint_origin_transform).translation().norm();
+  for (int k = 0; k < 4; ++k) {
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i)
+      q(i) = k == 0 ? 0.0 : 0.7 * std::sin(1.3 * (i + 1) + k);
+    const Isometry3d want = chainPose(chain, q), got = toolPose(robot, q);
+    const double error = std::max((want.translation() - got.translation()).norm() / size,
+                                  (want.linear() - got.linear()).cwiseAbs().maxCoeff());
+    if (!(error <= kCheckTolerance))
+      fail("the chain cannot be expressed in DH to " + show(kCheckTolerance) +
+           " (the DH model's tool pose is off by " + show(error) +
+           " of the robot's size; nearly parallel joint axes?)");
+  }
+  const std::vector<Problem> problems = validate(robot);
+  if (!problems.empty()) {
+    std::string why;
+    for (const Problem& pr : problems)
+      why += (why.empty() ? "" : "; ") + pr.toString();
+    fail("the imported robot is not valid: " + why);
+  }
+  return robot;
+}
+
+Robot robotFromUrdf(const std::string& xml, const std::string& sourceName) {
+  const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, sourceName);
+  return robotFromUrdfModel(*model, sourceName);
+}
+
+Robot loadUrdf(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw UrdfError(file.string() + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw UrdfError(file.string() + ": cannot read the file");
+  return robotFromUrdf(text.str(), file.string());
+}
+
+} // namespace ms

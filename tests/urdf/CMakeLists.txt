@@ -1,0 +1,15 @@
+# URDF export and import, checked with urdfdom's parser, check_urdf (liburdfdom-tools) and
+# kdl_parser (libkdl-parser-dev, a test-only dependency found by hand: its CMake config pulls in
+# ROS packages).
+find_library(MS_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+find_path(MS_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
+find_program(MS_CHECK_URDF check_urdf REQUIRED)
+
+add_executable(ms_urdf_tests test_urdf.cpp)
+target_include_directories(ms_urdf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+target_include_directories(ms_urdf_tests SYSTEM PRIVATE ${MS_KDL_PARSER_INCLUDE_DIR})
+target_link_libraries(ms_urdf_tests PRIVATE ms_urdf ms_kdl_oracle ${MS_KDL_PARSER_LIBRARY}
+                      GTest::gtest_main ms_warnings)
+target_compile_definitions(ms_urdf_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
+                           MS_CHECK_URDF="${MS_CHECK_URDF}")
+gtest_discover_tests(ms_urdf_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

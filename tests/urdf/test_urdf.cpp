@@ -1,0 +1,585 @@
+// URDF export and import against independent oracles: urdfdom's parser, check_urdf, kdl_parser
+// with KDL's FK and dynamics, and the round trip through our own importer.
+
+#include "dynamics/dynamics.hpp"
+#include "kdl_oracle.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "test_support.hpp"
+#include "urdf/urdf_export.hpp"
+#include "urdf/urdf_import.hpp"
+#include "urdf/urdf_model.hpp"
+
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sys/wait.h>
+
+namespace ms::test {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+std::vector<std::string> presetFiles() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(resource("robots")))
+    if (e.path().extension() == ".json") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+KDL::JntArray toKdl(const Eigen::VectorXd& q) {
+  KDL::JntArray k(static_cast<unsigned>(q.size()));
+  k.data = q;
+  return k;
+}
+
+/// The chain from `root` to `tip` of a URDF document, through kdl_parser.
+KDL::Chain kdlChain(const std::string& xml, const std::string& root, const std::string& tip) {
+  KDL::Tree tree;
+  EXPECT_TRUE(kdl_parser::treeFromString(xml, tree));
+  KDL::Chain chain;
+  EXPECT_TRUE(tree.getChain(root, tip, chain)) << root << " -> " << tip;
+  return chain;
+}
+
+/// Pose of the chain's segment called `segment` (or the tip when empty) at q.
+Eigen::Isometry3d kdlPose(const KDL::Chain& chain, const Eigen::VectorXd& q,
+                          const std::string& segment = "") {
+  int count = static_cast<int>(chain.getNrOfSegments());
+  if (!segment.empty())
+    for (unsigned s = 0; s < chain.getNrOfSegments(); ++s)
+      if (chain.getSegment(s).getName() == segment) count = static_cast<int>(s) + 1;
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::Frame f;
+  EXPECT_GE(fk.JntToCart(toKdl(q), f, count), 0);
+  return fromKdl(f);
+}
+
+Eigen::VectorXd randomQ(std::mt19937_64& rng, const Robot& robot) {
+  Eigen::VectorXd q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i)
+    q(i) = robot.joints[i].isRevolute() ? uniform(rng, -M_PI, M_PI) : uniform(rng, -0.5, 0.5);
+  return q;
+}
+
+::testing::AssertionResult samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                    double tol = kTol) {
+  return compareMatrices(a.matrix(), b.matrix(), tol);
+}
+
+/// Mass, first moment and rotational inertia about the world origin of every link at q: a
+/// description of the mass distribution that does not depend on the choice of DH frames.
+struct WorldInertia {
+  double mass;
+  Eigen::Vector3d moment;
+  Eigen::Matrix3d inertia;
+};
+
+std::vector<WorldInertia> worldInertias(const Robot& robot, const Eigen::VectorXd& q) {
+  KinematicsData kin;
+  forwardKinematics(robot, q, kin);
+  std::vector<WorldInertia> out;
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Link& l = robot.links[i];
+    const Eigen::Isometry3d& X = kin.frames[i + 1];
+    const Eigen::Vector3d c = X * l.com;
+    const Eigen::Matrix3d I =
+        X.linear() * l.inertia * X.linear().transpose() +
+        l.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    out.push_back({l.mass, l.mass * c, I});
+  }
+  return out;
+}
+
+/// Runs a command and returns its exit status and output.
+std::pair<int, std::string> runCommand(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) return {-1, out};
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe))
+    out.append(buf.data(), n);
+  const int st = ::pclose(pipe);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+/// Export checked against kdl_parser + KDL: every DH frame and the tool, M(q) and G(q).
+void expectKdlAgrees(const Robot& robot, const std::string& xml, std::mt19937_64& rng,
+                     int samples) {
+  const KDL::Chain chain = kdlChain(xml, "base_link", "tool");
+  ASSERT_EQ(chain.getNrOfJoints(), static_cast<unsigned>(robot.dof()));
+  KDL::ChainDynParam dyn(chain,
+                         KDL::Vector(robot.gravity.x(), robot.gravity.y(), robot.gravity.z()));
+  KinematicsData kin;
+  DynamicsData data;
+  for (int s = 0; s < samples; ++s) {
+    const Eigen::VectorXd q = randomQ(rng, robot);
+    forwardKinematics(robot, q, kin);
+    ASSERT_TRUE(samePose(kdlPose(chain, q), kin.tool)) << "tool, sample " << s;
+    for (int i = 0; i <= robot.dof(); ++i)
+      ASSERT_TRUE(samePose(kdlPose(chain, q, "link" + std::to_string(i)), kin.frames[i]))
+          << "frame " << i << ", sample " << s;
+    KDL::JntSpaceInertiaMatrix M(chain.getNrOfJoints());
+    ASSERT_GE(dyn.JntToMass(toKdl(q), M), 0);
+    ASSERT_TRUE(compareMatrices(massMatrix(robot, data, q), M.data, kTol)) << "M, sample " << s;
+    KDL::JntArray G(chain.getNrOfJoints());
+    ASSERT_GE(dyn.JntToGravity(toKdl(q), G), 0);
+    ASSERT_TRUE(compareMatrices(gravityTorques(robot, data, q), G.data, kTol)) << "G, sample " << s;
+  }
+}
+
+/// Round trip export -> import: the same tool pose and the same mass distribution at every q.
+void expectRoundTrip(const Robot& robot, std::mt19937_64& rng, int samples) {
+  const Robot back = robotFromUrdf(robotToUrdf(robot));
+  ASSERT_EQ(back.dof(), robot.dof());
+  EXPECT_EQ(back.name, robot.name);
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint &a = robot.joints[i], &b = back.joints[i];
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.type, a.type);
+    // URDF keeps q as it is, so the limits do not change (a negative sign is in the axis).
+    EXPECT_EQ(b.lower, a.lower) << a.name;
+    EXPECT_EQ(b.upper, a.upper) << a.name;
+  }
+  double mass = 0.0, backMass = 0.0;
+  for (int i = 0; i < robot.dof(); ++i) {
+    mass += robot.links[i].mass;
+    backMass += back.links[i].mass;
+  }
+  EXPECT_NEAR(backMass, mass, kTol * std::max(1.0, mass));
+  KinematicsData kin, backKin;
+  for (int s = 0; s < samples; ++s) {
+    const Eigen::VectorXd q = randomQ(rng, robot);
+    ASSERT_TRUE(samePose(toolPose(back, q), toolPose(robot, q))) << "sample " << s;
+    const std::vector<WorldInertia> want = worldInertias(robot, q), got = worldInertias(back, q);
+    for (int i = 0; i < robot.dof(); ++i) {
+      ASSERT_NEAR(got[i].mass, want[i].mass, kTol) << "link " << i;
+      ASSERT_TRUE(compareMatrices(got[i].moment, want[i].moment, kTol)) << "link " << i;
+      ASSERT_TRUE(compareMatrices(got[i].inertia, want[i].inertia, kTol)) << "link " << i;
+    }
+  }
+}
+
+TEST(UrdfExport, EveryPresetParsesAndPassesCheckUrdf) {
+  for (const std::string& file : presetFiles()) {
+    SCOPED_TRACE(file);
+    const Robot robot = loadPreset(file);
+    const std::string xml = robotToUrdf(robot);
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    ASSERT_TRUE(model);
+    EXPECT_EQ(model->getName(), robot.name);
+    EXPECT_EQ(model->getRoot()->name, "base_link");
+    // One URDF joint per robot joint with its type, its limits and the axis (0, 0, sign).
+    for (const Joint& j : robot.joints) {
+      const urdf::JointConstSharedPtr u = model->getJoint(j.name);
+      ASSERT_TRUE(u) << j.name;
+      if (j.isRevolute()) {
+        EXPECT_TRUE(u->type == urdf::Joint::REVOLUTE || u->type == urdf::Joint::CONTINUOUS);
+      } else {
+        EXPECT_EQ(u->type, urdf::Joint::PRISMATIC);
+      }
+      EXPECT_EQ(u->axis.z, j.sign);
+      if (u->type != urdf::Joint::CONTINUOUS) {
+        ASSERT_TRUE(u->limits);
+        EXPECT_EQ(u->limits->lower, std::isinf(j.lower) ? -kUrdfUnboundedLimit : j.lower);
+        EXPECT_EQ(u->limits->upper, std::isinf(j.upper) ? kUrdfUnboundedLimit : j.upper);
+      }
+    }
+    // Link i carries link i's inertial unchanged (its frame is DH frame {S_i}).
+    for (int i = 0; i < robot.dof(); ++i) {
+      const Link& l = robot.links[i];
+      const urdf::LinkConstSharedPtr u = model->getLink("link" + std::to_string(i + 1));
+      ASSERT_TRUE(u);
+      if (l.mass == 0 && l.inertia.isZero(0)) continue;
+      ASSERT_TRUE(u->inertial);
+      EXPECT_EQ(u->inertial->mass, l.mass);
+      EXPECT_EQ(u->inertial->origin.position.x, l.com.x());
+      EXPECT_EQ(u->inertial->origin.position.z, l.com.z());
+      EXPECT_EQ(u->inertial->ixx, l.inertia(0, 0));
+      EXPECT_EQ(u->inertial->iyz, l.inertia(1, 2));
+    }
+    // A cylinder along every a and constant d segment and to the tool, of that length.
+    std::multiset<long> want, got;
+    const auto key = [](double length) { return std::lround(std::abs(length) * 1e9); };
+    for (const Joint& j : robot.joints) {
+      if (j.a != 0) want.insert(key(j.a));
+      if (j.isRevolute() && j.d != 0) want.insert(key(j.d));
+    }
+    if (!robot.tool.translation().isZero(0)) want.insert(key(robot.tool.translation().norm()));
+    for (const auto& [name, link] : model->links_) {
+      ASSERT_EQ(link->visual_array.size(), link->collision_array.size()) << name;
+      for (const urdf::VisualSharedPtr& v : link->visual_array) {
+        ASSERT_EQ(v->geometry->type, urdf::Geometry::CYLINDER) << name;
+        got.insert(key(static_cast<const urdf::Cylinder&>(*v->geometry).length));
+      }
+    }
+    EXPECT_EQ(got, want);
+
+    const std::string path = ::testing::TempDir() + "/ms-" + robot.name + ".urdf";
+    saveUrdf(robot, path);
+    const auto [status, out] = runCommand(std::string("'") + MS_CHECK_URDF + "' '" + path + "'");
+    EXPECT_EQ(status, 0) << out;
+    EXPECT_NE(out.find("Successfully Parsed XML"), std::string::npos) << out;
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(UrdfExport, CheckUrdfRejectsABrokenFile) { // the check above can fail
+  const std::string path = ::testing::TempDir() + "/ms-broken.urdf";
+  std::ofstream(path) << "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\">"
+                         "<parent link=\"a\"/><child link=\"missing\"/></joint></robot>";
+  EXPECT_NE(runCommand(std::string("'") + MS_CHECK_URDF + "' '" + path + "'").first, 0);
+  std::filesystem::remove(path);
+}
+
+TEST(UrdfExport, PresetsAgreeWithKdlParser) {
+  std::mt19937_64 rng(11);
+  for (const std::string& file : presetFiles()) {
+    SCOPED_TRACE(file);
+    const Robot robot = loadPreset(file);
+    expectKdlAgrees(robot, robotToUrdf(robot), rng, 100);
+  }
+}
+
+TEST(UrdfExport, RandomRobotsOfBothConventionsAgreeWithKdlParser) {
+  std::mt19937_64 rng(12);
+  int modified = 0;
+  for (int r = 0; r < 200; ++r) {
+    SCOPED_TRACE("robot " + std::to_string(r));
+    const Robot robot = randomRobot(rng);
+    modified += robot.convention == DhConvention::Modified;
+    expectKdlAgrees(robot, robotToUrdf(robot), rng, 5);
+  }
+  EXPECT_GT(modified, 50);
+}
+
+TEST(UrdfExport, NamesAreUniqueAndLimitsSurviveInfinity) {
+  Robot robot = planar2R(1.0, 0.5);
+  robot.name = "a & <b>";
+  robot.joints[0].name = "tool_joint"; // collides with the fixed tool joint's name
+  robot.joints[1].name = "tool_joint"; // and with the first joint
+  robot.joints[1].lower = -1.0;        // upper stays infinite
+  Joint slide;
+  slide.name = "slide";
+  slide.type = JointType::Prismatic;
+  robot.joints.push_back(slide);
+  robot.links.push_back(Link{});
+  const std::string xml = robotToUrdf(robot);
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->getName(), "a & <b>");
+  EXPECT_EQ(model->getJoint("tool_joint")->type, urdf::Joint::CONTINUOUS);
+  EXPECT_EQ(model->getJoint("tool_joint_2")->type, urdf::Joint::REVOLUTE);
+  EXPECT_EQ(model->getJoint("tool_joint_2")->limits->upper, kUrdfUnboundedLimit);
+  EXPECT_EQ(model->getJoint("slide")->limits->lower, -kUrdfUnboundedLimit);
+  EXPECT_EQ(model->getJoint("tool_joint_3")->child_link_name, "tool");
+  const Robot back = robotFromUrdf(xml);
+  EXPECT_EQ(back.joints[1].lower, -1.0);
+  EXPECT_TRUE(std::isinf(back.joints[1].upper));
+  EXPECT_TRUE(std::isinf(back.joints[0].lower) && std::isinf(back.joints[0].upper));
+  EXPECT_TRUE(std::isinf(back.joints[2].lower) && std::isinf(back.joints[2].upper));
+}
+
+TEST(UrdfRoundTrip, PresetsKeepKinematicsAndMasses) {
+  std::mt19937_64 rng(13);
+  for (const std::string& file : presetFiles()) {
+    SCOPED_TRACE(file);
+    expectRoundTrip(loadPreset(file), rng, 100);
+  }
+}
+
+TEST(UrdfRoundTrip, RandomRobotsOfBothConventions) {
+  std::mt19937_64 rng(14);
+  for (int r = 0; r < 300; ++r) {
+    SCOPED_TRACE("robot " + std::to_string(r));
+    expectRoundTrip(randomRobot(rng), rng, 10);
+  }
+}
+
+TEST(UrdfRoundTrip, ImportIsAFixedPoint) {
+  // Importing an exported import gives the same DH table: the recovered frames depend only on
+  // the geometry.
+  std::mt19937_64 rng(15);
+  for (int r = 0; r < 50; ++r) {
+    const Robot once = robotFromUrdf(robotToUrdf(randomRobot(rng)));
+    const Robot twice = robotFromUrdf(robotToUrdf(once));
+    for (int i = 0; i < once.dof(); ++i) {
+      const Joint &a = once.joints[i], &b = twice.joints[i];
+      EXPECT_NEAR(b.a, a.a, kTol);
+      EXPECT_NEAR(b.d, a.d, kTol);
+      EXPECT_NEAR(b.alpha, a.alpha, kTol);
+      EXPECT_NEAR(b.theta, a.theta, kTol);
+      EXPECT_NEAR(b.offset, a.offset, kTol);
+      EXPECT_EQ(b.sign, 1.0);
+    }
+    EXPECT_TRUE(samePose(twice.base, once.base));
+    EXPECT_TRUE(samePose(twice.tool, once.tool));
+  }
+}
+
+TEST(UrdfImport, ParallelAndIntersectingAxesGiveTheTextbookTable) {
+  // The Puma 560 has parallel axes 2 and 3 and a spherical wrist: the recovered table must have
+  // a = 0 between intersecting axes and the arm lengths where the axes are parallel.
+  const Robot puma = loadPreset("puma560.json");
+  const Robot back = robotFromUrdf(robotToUrdf(puma));
+  EXPECT_NEAR(back.joints[1].a, puma.joints[1].a, kTol);  // 0.4318 between parallel 2, 3
+  EXPECT_NEAR(std::abs(back.joints[1].alpha), 0.0, kTol); // parallel
+  EXPECT_NEAR(back.joints[3].a, 0.0, kTol);               // wrist axes intersect
+  EXPECT_NEAR(back.joints[4].a, 0.0, kTol);
+  EXPECT_NEAR(std::abs(back.joints[3].alpha), M_PI / 2, kTol); // perpendicular
+}
+
+const char* kHandWritten = R"(<?xml version="1.0"?>
+<!-- Written the way ROS packages write them: rpy origins, axes along x and y, a fixed joint in
+     the middle with a mass of its own, a prismatic joint along a slanted axis, a TCP frame. -->
+<robot name="handmade_arm">
+  <material name="blue"><color rgba="0 0 0.8 1"/></material>
+  <link name="world"/>
+  <joint name="world_to_base" type="fixed">
+    <parent link="world"/>
+    <child link="base"/>
+    <origin xyz="0.1 -0.2 0.05" rpy="0 0 0.3"/>
+  </joint>
+  <link name="base">
+    <inertial>
+      <origin xyz="0 0 0.05"/>
+      <mass value="3"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+    <visual><geometry><cylinder radius="0.06" length="0.1"/></geometry><material name="blue"/></visual>
+  </link>
+  <joint name="shoulder_pan" type="revolute">
+    <parent link="base"/>
+    <child link="shoulder"/>
+    <origin xyz="0 0 0.2" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.1" upper="3.1" effort="100" velocity="2"/>
+  </joint>
+  <link name="shoulder">
+    <inertial>
+      <origin xyz="0.01 0.02 0.05" rpy="0.1 0.2 0.3"/>
+      <mass value="2.5"/>
+      <inertia ixx="0.02" ixy="0.001" ixz="-0.002" iyy="0.03" iyz="0.0005" izz="0.025"/>
+    </inertial>
+  </link>
+  <joint name="shoulder_lift" type="revolute">
+    <parent link="shoulder"/>
+    <child link="upper_arm"/>
+    <origin xyz="0.05 0 0.1" rpy="1.5707963267948966 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="100" velocity="2"/>
+  </joint>
+  <link name="upper_arm">
+    <inertial>
+      <origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="4"/>
+      <inertia ixx="0.08" ixy="0" ixz="0" iyy="0.08" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <joint name="upper_arm_to_elbow_mount" type="fixed">
+    <parent link="upper_arm"/>
+    <child link="elbow_mount"/>
+    <origin xyz="0.4 0 0.02" rpy="0 0.2 0"/>
+  </joint>
+  <link name="elbow_mount">
+    <inertial>
+      <origin xyz="0 0.01 0" rpy="0.3 0 0"/>
+      <mass value="0.8"/>
+      <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.003" iyz="0" izz="0.004"/>
+    </inertial>
+  </link>
+  <joint name="elbow" type="continuous">
+    <parent link="elbow_mount"/>
+    <child link="forearm"/>
+    <origin xyz="0.03 0.01 0" rpy="0 0 1.2"/>
+    <axis xyz="-1 0 0"/>
+  </joint>
+  <link name="forearm">
+    <inertial>
+      <origin xyz="0.1 0 0.02"/>
+      <mass value="1.5"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/>
+    </inertial>
+  </link>
+  <joint name="slide" type="prismatic">
+    <parent link="forearm"/>
+    <child link="carriage"/>
+    <origin xyz="0.25 0 0" rpy="0 0 0"/>
+    <axis xyz="0.6 0 0.8"/>
+    <limit lower="-0.1" upper="0.3" effort="50" velocity="0.5"/>
+  </joint>
+  <link name="carriage">
+    <inertial>
+      <origin xyz="0 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/>
+    </inertial>
+  </link>
+  <joint name="wrist" type="revolute">
+    <parent link="carriage"/>
+    <child link="hand"/>
+    <origin xyz="0 0.05 0.02" rpy="0.4 -0.3 0.2"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="10" velocity="3"/>
+  </joint>
+  <link name="hand">
+    <inertial>
+      <origin xyz="0 0 0.04" rpy="0 0 0.5"/>
+      <mass value="0.3"/>
+      <inertia ixx="0.0004" ixy="0" ixz="0" iyy="0.0005" iyz="0" izz="0.0002"/>
+    </inertial>
+  </link>
+  <joint name="hand_to_tcp" type="fixed">
+    <parent link="hand"/>
+    <child link="tcp"/>
+    <origin xyz="0 0 0.12" rpy="3.141592653589793 0 0"/>
+  </joint>
+  <link name="tcp"/>
+</robot>
+)";
+
+TEST(UrdfImport, HandWrittenUrdfMatchesKdlParser) {
+  const std::string xml = kHandWritten;
+  const Robot robot = robotFromUrdf(xml, "handmade.urdf");
+  ASSERT_EQ(robot.dof(), 5);
+  EXPECT_EQ(robot.name, "handmade_arm");
+  EXPECT_EQ(robot.joints[0].name, "shoulder_pan");
+  EXPECT_EQ(robot.joints[3].type, JointType::Prismatic);
+  EXPECT_EQ(robot.joints[0].lower, -3.1);
+  EXPECT_EQ(robot.joints[3].upper, 0.3);
+  EXPECT_TRUE(std::isinf(robot.joints[2].lower)); // continuous
+  const KDL::Chain chain = kdlChain(xml, "world", "tcp");
+  ASSERT_EQ(chain.getNrOfJoints(), 5u);
+  KDL::ChainDynParam dyn(chain, KDL::Vector(0, 0, -9.81));
+  DynamicsData data;
+  std::mt19937_64 rng(16);
+  for (int s = 0; s < 100; ++s) {
+    const Eigen::VectorXd q = randomQ(rng, robot);
+    ASSERT_TRUE(samePose(toolPose(robot, q), kdlPose(chain, q))) << "sample " << s;
+    // KDL folds the fixed link's mass into its own segments: an independent check of moving the
+    // inertials into the DH frames.
+    KDL::JntSpaceInertiaMatrix M(5);
+    ASSERT_GE(dyn.JntToMass(toKdl(q), M), 0);
+    ASSERT_TRUE(compareMatrices(massMatrix(robot, data, q), M.data, kTol)) << "sample " << s;
+    KDL::JntArray G(5);
+    ASSERT_GE(dyn.JntToGravity(toKdl(q), G), 0);
+    ASSERT_TRUE(compareMatrices(gravityTorques(robot, data, q), G.data, kTol)) << "sample " << s;
+  }
+  // The fixed joint's link is part of the upper arm; the base's mass is fixed to the world.
+  EXPECT_NEAR(robot.links[1].mass, 4.8, 1e-12);
+  double total = 0;
+  for (const Link& l : robot.links)
+    total += l.mass;
+  EXPECT_NEAR(total, 2.5 + 4.8 + 1.5 + 0.5 + 0.3, 1e-12);
+}
+
+std::string oneJoint(const std::string& joint, const std::string& extraLinks = "") {
+  return "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>" + extraLinks + joint + "</robot>";
+}
+
+void expectError(const std::string& xml, const std::vector<std::string>& parts) {
+  try {
+    robotFromUrdf(xml, "bad.urdf");
+    ADD_FAILURE() << "no error for\n" << xml;
+  } catch (const UrdfError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("bad.urdf: ", 0), 0u) << what;
+    for (const std::string& p : parts)
+      EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+  }
+}
+
+TEST(UrdfErrors, EachProblemIsNamed) {
+  const std::string limit = "<limit lower=\"-1\" upper=\"1\" effort=\"0\" velocity=\"0\"/>";
+  auto joint = [&](const std::string& type, const std::string& axis, const std::string& more = "") {
+    return "<joint name=\"elbow\" type=\"" + type +
+           "\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"" + axis + "\"/>" + limit + more +
+           "</joint>";
+  };
+  expectError("<robot name=\"r\"><link name=\"a\">", {"malformed XML", "Error reading"});
+  expectError("<robot name=\"r\">\n  <link name=\"a\"></robot>",
+              {"malformed XML at line 2, column", "end tag"});
+  expectError("", {"malformed XML"});
+  expectError("<model name=\"r\"/>", {"<model>", "not <robot>"});
+  expectError(oneJoint(joint("revolute", "0 0 0")), {"joint 'elbow'", "axis (0,0,0) is zero"});
+  expectError(oneJoint(joint("prismatic", "0 2 0")),
+              {"joint 'elbow'", "axis (0,2,0) is not a unit vector", "length 2"});
+  expectError(oneJoint(joint("floating", "0 0 1")), {"joint 'elbow' is floating"});
+  expectError(oneJoint(joint("planar", "0 0 1")), {"joint 'elbow' is planar"});
+  expectError(oneJoint(joint("fixed", "0 0 1")), {"no revolute, continuous or prismatic joint"});
+  expectError("<robot name=\"r\"><link name=\"a\"/></robot>", {"no revolute"});
+  expectError(oneJoint("<joint name=\"elbow\" type=\"revolute\"><parent link=\"a\"/><child "
+                       "link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"2\" upper=\"1\" "
+                       "effort=\"0\" velocity=\"0\"/></joint>"),
+              {"joint 'elbow'", "lower limit 2 is above the upper limit 1"});
+  // A joint whose child link does not exist: urdfdom's reason, with the names.
+  expectError("<robot name=\"r\"><link name=\"a\"/>" + joint("revolute", "0 0 1") + "</robot>",
+              {"b"});
+  // A branching tree.
+  expectError(oneJoint(joint("revolute", "0 0 1") +
+                           "<joint name=\"side\" type=\"fixed\"><parent link=\"a\"/><child "
+                           "link=\"c\"/></joint>",
+                       "<link name=\"c\"/>"),
+              {"not serial", "link 'a' has 2 child joints", "'elbow'", "'side'"});
+  // A link with two parents, and a loop (urdfdom leaks these; they are refused before it).
+  expectError(oneJoint(joint("revolute", "0 0 1") +
+                       "<joint name=\"again\" type=\"fixed\"><parent link=\"a\"/><child "
+                       "link=\"b\"/></joint>"),
+              {"link 'b' is the child of two joints ('elbow' and 'again')"});
+  expectError(oneJoint(joint("revolute", "0 0 1") +
+                       "<joint name=\"back\" type=\"fixed\"><parent link=\"b\"/><child "
+                       "link=\"a\"/></joint>"),
+              {"the joints form a loop through link"});
+  // Two roots.
+  expectError(oneJoint(joint("revolute", "0 0 1"), "<link name=\"c\"/>"), {"root"});
+  // A mimic joint.
+  expectError(oneJoint(joint("revolute", "0 0 1") +
+                           "<joint name=\"finger\" type=\"revolute\"><parent link=\"b\"/><child "
+                           "link=\"c\"/><axis xyz=\"0 0 1\"/>" +
+                           limit + "<mimic joint=\"elbow\"/></joint>",
+                       "<link name=\"c\"/>"),
+              {"joint 'finger' mimics joint 'elbow'"});
+  // Bad inertials.
+  const std::string negative =
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"><inertial><mass value=\"-1\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>" +
+      joint("revolute", "0 0 1") + "</robot>";
+  expectError(negative, {"link 'b'", "mass -1 is negative"});
+  const std::string unphysical =
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"3\"/></inertial></link>" +
+      joint("revolute", "0 0 1") + "</robot>";
+  expectError(unphysical, {"link 'b' inertia"});
+  // Garbage numbers, as urdfdom reports them.
+  expectError(oneJoint(joint("revolute", "0 0 x")), {"elbow"});
+}
+
+TEST(UrdfErrors, TooManyJoints) {
+  std::string xml = "<robot name=\"r\"><link name=\"l0\"/>";
+  for (int i = 1; i <= kMaxJoints + 1; ++i)
+    xml += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+           "\" type=\"continuous\"><parent link=\"l" + std::to_string(i - 1) +
+           "\"/><child link=\"l" + std::to_string(i) + "\"/><origin xyz=\"0.1 0 0\"/></joint>";
+  expectError(xml + "</robot>", {"13 moving joints; at most 12"});
+}
+
+TEST(UrdfErrors, FilesThatCannotBeRead) {
+  try {
+    loadUrdf("/nonexistent/robot.urdf");
+    ADD_FAILURE();
+  } catch (const UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"),
+              std::string::npos);
+  }
+}
+
+} // namespace
+} // namespace ms::test
