@@ -2,6 +2,13 @@ find_package(CLI11 2.1 REQUIRED)
 add_executable(manipulator-cli cli_main.cpp cli_output.cpp)
 target_link_libraries(manipulator-cli PRIVATE ms_core CLI11::CLI11 nlohmann_json::nlohmann_json
                       ms_warnings)
+target_sources(manipulator-cli PRIVATE cli_symbolic.cpp)
+target_link_libraries(manipulator-cli PRIVATE ms_symbolic)
+if(TARGET ms_urdf) # URDF verbs (core/urdf)
+  target_sources(manipulator-cli PRIVATE cli_urdf.cpp)
+  target_link_libraries(manipulator-cli PRIVATE ms_urdf)
+  target_compile_definitions(manipulator-cli PRIVATE MS_HAVE_URDF)
+endif()
 install(TARGETS manipulator-cli)
 
 if(MS_BUILD_GUI)

@@ -6,8 +6,16 @@
 //   manipulator-cli jacobian PROJECT ...
 //   manipulator-cli dynamics PROJECT ... [--qd LIST] [--qdd LIST] [--wrench fx,fy,fz,nx,ny,nz]
 //   manipulator-cli indices  PROJECT ... [--rows position|pose|x,y,z,...] [--length L|auto]
+//   manipulator-cli symbolic PROJECT --robot NAME --what fk|jacobian|mass|gravity|tau
+//                            --format latex|c|text [--symbolic-constants] [-o FILE [--force]]
+//   manipulator-cli export-urdf PROJECT [--robot ...] -o ROBOT.urdf [--force]
+//   manipulator-cli import-urdf ROBOT.urdf -o PROJECT.json [--force]
 
 #include "cli_output.hpp"
+#include "cli_symbolic.hpp"
+#ifdef MS_HAVE_URDF
+#include "cli_urdf.hpp"
+#endif
 
 #include "dynamics/dynamics.hpp"
 #include "indices/indices.hpp"
@@ -890,7 +898,11 @@ int main(int argc, char** argv) {
   des->add_flag(
       "--resume", o.resume,
       "continue the EvoNorm run stored in PROJECT (a design result) up to --generations in all");
+  addSymbolicCommand(app);
 
+#ifdef MS_HAVE_URDF
+  addUrdfCommands(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -346,6 +347,124 @@ TEST(Cli, ErrorsGoToStderrWithNonZeroExit) {
 
   r = run("frobnicate " + kPuma, true);
   EXPECT_NE(r.status, 0);
+}
+
+} // namespace
+
+// URDF verbs (core/urdf); skipped when the build has no URDF support.
+namespace {
+
+bool haveUrdfVerbs() {
+  return run("export-urdf --help").status == 0;
+}
+
+TEST(CliUrdf, ExportThenImportKeepsTheRobot) {
+  if (!haveUrdfVerbs()) GTEST_SKIP() << "built without URDF support";
+  const std::string urdf = ::testing::TempDir() + "/ms-cli-puma.urdf";
+  const std::string project = ::testing::TempDir() + "/ms-cli-puma.json";
+  std::remove(urdf.c_str());
+  std::remove(project.c_str());
+  Result r = run("export-urdf " + kPuma + " -o '" + urdf + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote"), std::string::npos) << r.out;
+  r = run("import-urdf '" + urdf + "' -o '" + project + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const ms::Robot original = ms::loadProject(MS_RESOURCE_DIR "/robots/puma560.json").robots[0];
+  const ms::Project imported = ms::loadProject(project);
+  ASSERT_EQ(imported.robots.size(), 1u);
+  EXPECT_TRUE(imported.task.waypoints.empty());
+  const ms::Robot& robot = imported.robots[0];
+  EXPECT_EQ(robot.name, "puma560");
+  ASSERT_EQ(robot.dof(), 6);
+  Eigen::VectorXd q(6);
+  q << 0.3, -0.4, 0.5, 1.0, -0.7, 2.0;
+  const Eigen::Isometry3d a = ms::toolPose(original, q), b = ms::toolPose(robot, q);
+  EXPECT_LT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  // Existing files are not replaced without --force.
+  r = run("export-urdf " + kPuma + " -o '" + urdf + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("--force"), std::string::npos) << r.out;
+  r = run("import-urdf '" + urdf + "' -o '" + project + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("--force"), std::string::npos) << r.out;
+  EXPECT_EQ(run("export-urdf " + kPuma + " --force -o '" + urdf + "'").status, 0);
+  EXPECT_EQ(run("import-urdf '" + urdf + "' --force -o '" + project + "'").status, 0);
+  std::remove(urdf.c_str());
+  std::remove(project.c_str());
+}
+
+TEST(CliUrdf, ErrorsNameTheProblem) {
+  if (!haveUrdfVerbs()) GTEST_SKIP() << "built without URDF support";
+  const std::string out = ::testing::TempDir() + "/ms-cli-never.urdf";
+  Result r = run("export-urdf " + kPlate + " -o '" + out + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("choose one with --robot"), std::string::npos) << r.out;
+  r = run("export-urdf " + kPlate + " --robot nope -o '" + out + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no robot \"nope\""), std::string::npos) << r.out;
+
+  const std::string bad = ::testing::TempDir() + "/ms-cli-bad.urdf";
+  std::FILE* f = std::fopen(bad.c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("<robot name=\"r\">\n<link name=\"a\"></robot>\n", f);
+  std::fclose(f);
+  r = run("import-urdf '" + bad + "' -o '" + out + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("manipulator-cli: error: " + bad + ": malformed XML at line 2"),
+            std::string::npos)
+      << r.out;
+  EXPECT_TRUE(run("import-urdf '" + bad + "' -o '" + out + "'").out.empty()); // nothing on stdout
+  std::remove(bad.c_str());
+  EXPECT_NE(run("import-urdf", true).status, 0); // a bad command line
+}
+
+// manipulator-cli symbolic (the models themselves are checked in tests/symbolic).
+
+TEST(Cli, SymbolicTextOfTheThesisArm) {
+  const Result r = run("symbolic " + kPlate + " --robot angular-3dof --what fk --format text");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("# fk of robot 'angular-3dof'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\npx = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("T(4,4) = 1\n"), std::string::npos) << r.out;
+  const Result tex = run("symbolic " + kPuma + " --what mass --format latex --symbolic-constants");
+  ASSERT_EQ(tex.status, 0) << tex.out;
+  EXPECT_NE(tex.out.find("\\begin{align*}"), std::string::npos) << tex.out;
+  EXPECT_NE(tex.out.find("a_{2}"), std::string::npos) << tex.out;
+}
+
+TEST(Cli, SymbolicCToAFileRefusesToOverwriteWithoutForce) {
+  const std::string file = ::testing::TempDir() + "/ms-symbolic-puma-mass.c";
+  std::remove(file.c_str());
+  Result r = run("symbolic " + kPuma + " --what mass --format c -o '" + file + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(file);
+  const std::string c((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(c.find("void ms_puma560_mass(const double q[6], double out[36])"), std::string::npos)
+      << c.substr(0, 2000);
+  r = run("symbolic " + kPuma + " --what mass --format c -o '" + file + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("exists; pass --force to replace it"), std::string::npos) << r.out;
+  r = run("symbolic " + kPuma + " --what tau --format c --force -o '" + file + "'", true);
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::remove(file.c_str());
+}
+
+TEST(Cli, SymbolicErrorsNameTheProblem) {
+  Result r = run("symbolic " + kPlate + " --robot nosuch --what fk", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("manipulator-cli: error: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nosuch"), std::string::npos) << r.out;
+  r = run("symbolic " + kPlate + " --what fk", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("choose one with --robot"), std::string::npos) << r.out;
+  r = run("symbolic " + kPuma + " --what inertia", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("use fk, jacobian, mass, gravity or tau"), std::string::npos) << r.out;
+  r = run("symbolic " + kPuma + " --what fk --format pdf", true);
+  EXPECT_NE(r.out.find("use latex, c or text"), std::string::npos) << r.out;
+  r = run("symbolic " + kPuma, true); // a command-line error, reported by CLI11
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--what is required"), std::string::npos) << r.out;
 }
 
 } // namespace
