@@ -12,7 +12,9 @@
 //   manipulator-cli import-urdf ROBOT.urdf -o PROJECT.json [--force]
 
 #include "cli_output.hpp"
+#ifdef MS_HAVE_SYMBOLIC
 #include "cli_symbolic.hpp"
+#endif
 #ifdef MS_HAVE_URDF
 #include "cli_urdf.hpp"
 #endif
@@ -898,7 +900,9 @@ int main(int argc, char** argv) {
   des->add_flag(
       "--resume", o.resume,
       "continue the EvoNorm run stored in PROJECT (a design result) up to --generations in all");
+#ifdef MS_HAVE_SYMBOLIC
   addSymbolicCommand(app);
+#endif
 
 #ifdef MS_HAVE_URDF
   addUrdfCommands(app);
