@@ -49,7 +49,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 if(MS_BUILD_GUI)
   # Found here so that their imported targets are visible to ui/, app/ and tests/.
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Charts Concurrent LinguistTools Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Charts Concurrent Svg LinguistTools Test)
   # Only the listed components: without COMPONENTS, Debian's VTK config pulls in Qt 5.
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms FiltersCore

@@ -8,9 +8,12 @@ add_library(ms_ui STATIC
   analysis_model.cpp
   main_window.cpp
   robot_view.cpp
+  design_controller.cpp
+  design_panel.cpp
+  comparison_view.cpp
 )
 target_include_directories(ms_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ms_ui PUBLIC ms_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts Qt6::Concurrent
+target_link_libraries(ms_ui PUBLIC ms_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts Qt6::Concurrent Qt6::Svg
                       PRIVATE ${VTK_LIBRARIES} ms_warnings)
 vtk_module_autoinit(TARGETS ms_ui MODULES ${VTK_LIBRARIES})
 

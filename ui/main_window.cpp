@@ -1,9 +1,12 @@
 #include "ui/main_window.hpp"
 
 #include "ui/analysis_model.hpp"
+#include "ui/comparison_view.hpp"
+#include "ui/design_panel.hpp"
 #include "ui/robot_view.hpp"
 #include "ui/table_models.hpp"
 
+#include "ik/ik_solver.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
@@ -36,6 +39,7 @@
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
+#include <QtConcurrent/QtConcurrent>
 
 #include <cmath>
 
@@ -46,7 +50,7 @@ struct MainWindow::Actions {
   QAction *newProject, *open, *save, *saveAs, *revert, *exportPng, *quit;
   QAction *undo, *redo, *degrees, *millimetres;
   QAction *removeRobot, *duplicateRobot;
-  QAction *frames, *ellipsoid, *resetCamera, *restoreLayout, *animate;
+  QAction *frames, *ellipsoid, *resetCamera, *restoreLayout, *animate, *showDesign;
   QAction *langSystem, *langEnglish, *langSpanish;
 };
 
@@ -236,6 +240,13 @@ void MainWindow::buildActions() {
   a->frames->setCheckable(true);
   a->frames->setChecked(true);
   connect(a->frames, &QAction::toggled, m_view, &RobotView::setFramesVisible);
+  a->showDesign = make(tr("Show the Best &Design over the Robot"));
+  a->showDesign->setObjectName("actionShowDesign");
+  a->showDesign->setCheckable(true);
+  a->showDesign->setChecked(true);
+  a->showDesign->setToolTip(
+      tr("During and after a design run, the best design drawn translucent over the robot"));
+  connect(a->showDesign, &QAction::toggled, this, [this] { updateGhost(); });
   a->ellipsoid = make(tr("Manipulability &Ellipsoid"));
   a->ellipsoid->setCheckable(true);
   connect(a->ellipsoid, &QAction::toggled, m_view, &RobotView::setEllipsoidVisible);
@@ -298,6 +309,7 @@ void MainWindow::buildMenus() {
   view->setObjectName("menuView");
   view->addAction(a->frames);
   view->addAction(a->ellipsoid);
+  view->addAction(a->showDesign);
   view->addAction(a->animate);
   view->addAction(a->resetCamera);
   view->addSeparator();
@@ -438,7 +450,76 @@ void MainWindow::buildDocks() {
   m_log->setReadOnly(true);
   m_log->setMaximumBlockCount(2000);
   auto* logDock = dock(tr("Log"), "dockLog", m_log, Qt::BottomDockWidgetArea);
-  logDock->setMaximumHeight(160);
+
+  // Optimisation and comparison, tabbed with the log at the bottom.
+  m_designPanel = new DesignPanel(&m_doc, this);
+  connect(m_designPanel, &DesignPanel::message, this, &MainWindow::log);
+  connect(m_designPanel, &DesignPanel::designToShow, this, [this](const Robot& r) {
+    m_ghost = r;
+    updateGhost();
+  });
+  connect(m_designPanel, &DesignPanel::runningChanged, this, [this](bool running) {
+    if (running) m_ghost.reset();
+    statusBar()->showMessage(running ? tr("Design run in progress") : tr("Design run ended"), 4000);
+  });
+  auto* designDock =
+      dock(tr("Optimisation"), "dockOptimisation", m_designPanel, Qt::BottomDockWidgetArea);
+  m_comparison = new ComparisonView(&m_doc, this);
+  auto* comparisonDock =
+      dock(tr("Comparison"), "dockComparison", m_comparison, Qt::BottomDockWidgetArea);
+  connect(&m_ghostIk, &QFutureWatcherBase::finished, this, &MainWindow::showGhostPose);
+  tabifyDockWidget(logDock, designDock);
+  tabifyDockWidget(designDock, comparisonDock);
+  designDock->raise();
+  connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
+    m_ghost.reset();
+    updateGhost();
+  });
+}
+
+void MainWindow::updateGhost() {
+  const Robot* robot = m_doc.robot();
+  const Task& task = m_doc.project().task;
+  if (!a->showDesign->isChecked() || !m_ghost || !robot || task.waypoints.empty()) {
+    m_view->clearGhostRobot();
+    return;
+  }
+  if (m_ghostIk.isRunning()) { // the latest request is solved when this one ends
+    m_ghostPending = true;
+    return;
+  }
+  m_ghostPending = false;
+  // The design at the waypoint the robot shows, solved in the background from the robot's pose
+  // there.
+  const int w =
+      std::clamp(m_waypointSlider->value(), 0, static_cast<int>(task.waypoints.size()) - 1);
+  std::vector<JointVector> starts;
+  const AnalysisResult* r = m_analysisModel->result();
+  if (r && r->robot.dof() == m_ghost->dof() && w < static_cast<int>(r->analysis.waypoints.size()) &&
+      r->analysis.waypoints[static_cast<std::size_t>(w)].q.size() == m_ghost->dof())
+    starts.push_back(r->analysis.waypoints[static_cast<std::size_t>(w)].q);
+  const Robot design = *m_ghost;
+  const Waypoint waypoint = task.waypoints[static_cast<std::size_t>(w)];
+  m_ghostIk.setFuture(QtConcurrent::run([design, waypoint, starts] {
+    IkOptions o;
+    o.restarts = 8;
+    IkSolver solver(o);
+    const IkResult& ik = solver.solve(design, waypoint, starts);
+    return std::make_pair(design, Eigen::VectorXd(ik.best.q));
+  }));
+}
+
+void MainWindow::showGhostPose() {
+  if (m_ghostPending) {
+    updateGhost();
+    return;
+  }
+  const auto [design, q] = m_ghostIk.result();
+  if (!a->showDesign->isChecked() || !m_ghost || q.size() != design.dof()) {
+    m_view->clearGhostRobot();
+    return;
+  }
+  m_view->setGhostRobot(design, q);
 }
 
 void MainWindow::log(const QString& message) {
@@ -552,6 +633,7 @@ void MainWindow::showWaypoint(int index) {
       index >= static_cast<int>(r->analysis.waypoints.size()))
     return;
   m_view->setRobot(*robot, r->analysis.waypoints[index].q);
+  if (m_ghost) updateGhost();
 }
 
 void MainWindow::setUnits(const Units& units) {
@@ -603,6 +685,8 @@ void MainWindow::open() {
 }
 
 bool MainWindow::saveTo(const QString& path) {
+  // Saving during a design run writes the run so far, with the state to continue it.
+  if (m_designPanel->controller()->running()) m_designPanel->recordRun();
   try {
     m_doc.save(path);
   } catch (const std::exception& e) {
@@ -638,6 +722,8 @@ void MainWindow::revert() {
 }
 
 bool MainWindow::maybeSave() {
+  // A running design run is stopped first (its best design goes into the project).
+  if (!m_designPanel->finishBeforeClosing()) return false;
   if (!m_doc.isModified()) return true;
   const auto answer = QMessageBox::warning(
       this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them?"),

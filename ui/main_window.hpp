@@ -6,8 +6,11 @@
 #include "ui/project_document.hpp"
 #include "ui/units.hpp"
 
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTimer>
+
+#include <optional>
 
 class QAction;
 class QComboBox;
@@ -24,6 +27,8 @@ namespace ms {
 namespace ui {
 
 class AnalysisModel;
+class ComparisonView;
+class DesignPanel;
 class EditableTableModel;
 class IndexPlot;
 class JointTableModel;
@@ -44,6 +49,8 @@ public:
   LinkTableModel* linkModel() { return m_linkModel; }
   WaypointTableModel* waypointModel() { return m_waypointModel; }
   AnalysisRunner* analysisRunner() { return &m_runner; }
+  DesignPanel* designPanel() { return m_designPanel; }
+  ComparisonView* comparisonView() { return m_comparison; }
 
   /// Opens a project file; on failure shows why and keeps the current project.
   bool openFile(const QString& path);
@@ -89,6 +96,8 @@ private:
   void addRecent(const QString& path);
   void updateRecentMenu();
   void autosave();
+  void updateGhost();
+  void showGhostPose();
 
   ProjectDocument m_doc;
   AnalysisRunner m_runner;
@@ -108,6 +117,12 @@ private:
   QSlider* m_waypointSlider = nullptr;
   QLabel* m_analysisStatus = nullptr;
   QPlainTextEdit* m_log = nullptr;
+  DesignPanel* m_designPanel = nullptr;
+  ComparisonView* m_comparison = nullptr;
+  std::optional<Robot> m_ghost; ///< the design drawn over the robot
+  QFutureWatcher<std::pair<Robot, Eigen::VectorXd>>
+      m_ghostIk; ///< its pose, solved in the background
+  bool m_ghostPending = false;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_presetMenu = nullptr;
   QTimer m_analysisDelay;

@@ -28,6 +28,7 @@
 
 #include <Eigen/SVD>
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -63,6 +64,8 @@ constexpr Colour kToolColour{1.00, 0.82, 0.05};
 constexpr Colour kWaypointColour{0.58, 0.27, 0.82};
 constexpr Colour kPathColour{0.45, 0.22, 0.66};
 constexpr Colour kEllipsoidColour{0.22, 0.50, 0.95};
+constexpr Colour kGhostColour{0.16, 0.62, 0.86}; // the overlaid second robot (a design)
+constexpr double kGhostOpacity = 0.55;
 constexpr Colour kAxisColours[3] = {{0.88, 0.13, 0.13}, {0.12, 0.66, 0.20}, {0.13, 0.33, 0.94}};
 constexpr Colour kBackgroundBottom{0.72, 0.75, 0.79};
 constexpr Colour kBackgroundTop{0.95, 0.96, 0.97};
@@ -198,6 +201,58 @@ const char* keySym(int key) {
   }
 }
 
+/// Cylinders along the DH segments of `robot` at q (kinematics already computed) and a glyph per
+/// joint, sized by the scene extent L.
+void placeArm(const Robot& robot, const Eigen::VectorXd& q, const KinematicsData& kinematics,
+              double L, ActorPool& links, ActorPool& revoluteJoints, ActorPool& prismaticJoints) {
+  const double minLength = 1e-6 * L;
+  const int n = robot.dof();
+  const auto& frames = kinematics.frames;
+  auto addSegment = [&](const Vec3& from, const Vec3& to) {
+    const Vec3 delta = to - from;
+    const double length = delta.norm();
+    if (length < minLength) return;
+    const double r = kLinkRadius * L;
+    setPlacement(links.next(), frameAlongY(delta / length), Vec3(r, length, r), 0.5 * (from + to));
+  };
+
+  links.begin();
+  revoluteJoints.begin();
+  prismaticJoints.begin();
+  const bool standard = robot.convention == DhConvention::Standard;
+  for (int i = 0; i < n; ++i) {
+    const Joint& joint = robot.joints[i];
+    const Eigen::Isometry3d& previous = frames[i];
+    const Vec3 from = previous.translation();
+    // Standard DH reaches frame i by d along z_{i-1}, then a along x_i; modified DH first goes
+    // a_{i-1} along x_{i-1}, then d along z_i.
+    Vec3 corner;
+    if (standard) {
+      const double d = joint.isRevolute() ? joint.d : dhVariable(joint, q(i));
+      corner = from + d * previous.linear().col(2);
+    } else {
+      corner = from + joint.a * previous.linear().col(0);
+    }
+    addSegment(from, corner);
+    addSegment(corner, frames[i + 1].translation());
+
+    const Vec3& axis = kinematics.jointAxis[i];
+    const Vec3& origin = kinematics.jointOrigin[i];
+    if (joint.isRevolute()) {
+      const double r = kJointRadius * L;
+      setPlacement(revoluteJoints.next(), frameAlongY(axis), Vec3(r, kJointLength * L, r), origin);
+    } else {
+      const Mat3& carrier = (standard ? previous : frames[i + 1]).linear();
+      const double w = kPrismaticWidth * L;
+      setPlacement(prismaticJoints.next(), carrier, Vec3(w, w, kPrismaticLength * L), origin);
+    }
+  }
+  addSegment(frames[n].translation(), kinematics.tool.translation());
+  links.end();
+  revoluteJoints.end();
+  prismaticJoints.end();
+}
+
 } // namespace
 
 struct RobotView::Impl {
@@ -219,6 +274,7 @@ struct RobotView::Impl {
   void layoutRobot();
   void layoutEllipsoid();
   void layoutTask();
+  void layoutGhost();
 
   void setEventPosition(const QInputEvent* event, const QPointF& position, int repeat = 0);
   void forwardKey(QKeyEvent* event, unsigned long vtkEvent);
@@ -253,6 +309,10 @@ struct RobotView::Impl {
   ActorPool tools{renderer, sphereMapper, kToolColour};
   ActorPool ellipsoids{renderer, sphereMapper, kEllipsoidColour, 0.35};
   ActorPool waypoints{renderer, sphereMapper, kWaypointColour};
+  ActorPool ghostLinks{renderer, cylinderMapper, kGhostColour, kGhostOpacity};
+  ActorPool ghostRevolute{renderer, cylinderMapper, kGhostColour, kGhostOpacity};
+  ActorPool ghostPrismatic{renderer, cubeMapper, kGhostColour, kGhostOpacity};
+  ActorPool ghostTool{renderer, sphereMapper, kGhostColour, kGhostOpacity};
   std::array<ActorPool, 3> axes{ActorPool{overlay, arrowMapper, kAxisColours[0]},
                                 ActorPool{overlay, arrowMapper, kAxisColours[1]},
                                 ActorPool{overlay, arrowMapper, kAxisColours[2]}};
@@ -264,6 +324,10 @@ struct RobotView::Impl {
   Eigen::VectorXd q;
   KinematicsData kinematics;
   bool hasRobot = false;
+  Robot ghost; // a second robot drawn translucent over the first (e.g. an optimised design)
+  Eigen::VectorXd ghostQ;
+  KinematicsData ghostKinematics;
+  bool hasGhost = false;
   double extent = 1.0;
   Task task;
   bool framesVisible = true;
@@ -459,55 +523,13 @@ void RobotView::Impl::layoutRobot() {
   const int n = robot.dof();
   const auto& frames = kinematics.frames;
 
-  auto addSegment = [&](const Vec3& from, const Vec3& to) {
-    const Vec3 delta = to - from;
-    const double length = delta.norm();
-    if (length < minLength) return;
-    const double r = kLinkRadius * L;
-    setPlacement(links.next(), frameAlongY(delta / length), Vec3(r, length, r), 0.5 * (from + to));
-  };
+  placeArm(robot, q, kinematics, L, links, revoluteJoints, prismaticJoints);
 
   bases.begin();
   const Vec3 baseUp = frames[0].linear().col(2);
   setPlacement(bases.next(), frameAlongY(baseUp), Vec3(kBaseRadius, kBaseHeight, kBaseRadius) * L,
                frames[0].translation() - 0.5 * kBaseHeight * L * baseUp);
   bases.end();
-
-  links.begin();
-  revoluteJoints.begin();
-  prismaticJoints.begin();
-  const bool standard = robot.convention == DhConvention::Standard;
-  for (int i = 0; i < n; ++i) {
-    const Joint& joint = robot.joints[i];
-    const Eigen::Isometry3d& previous = frames[i];
-    const Vec3 from = previous.translation();
-    // Standard DH reaches frame i by d along z_{i-1}, then a along x_i; modified DH first goes
-    // a_{i-1} along x_{i-1}, then d along z_i.
-    Vec3 corner;
-    if (standard) {
-      const double d = joint.isRevolute() ? joint.d : dhVariable(joint, q(i));
-      corner = from + d * previous.linear().col(2);
-    } else {
-      corner = from + joint.a * previous.linear().col(0);
-    }
-    addSegment(from, corner);
-    addSegment(corner, frames[i + 1].translation());
-
-    const Vec3& axis = kinematics.jointAxis[i];
-    const Vec3& origin = kinematics.jointOrigin[i];
-    if (joint.isRevolute()) {
-      const double r = kJointRadius * L;
-      setPlacement(revoluteJoints.next(), frameAlongY(axis), Vec3(r, kJointLength * L, r), origin);
-    } else {
-      const Mat3& carrier = (standard ? previous : frames[i + 1]).linear();
-      const double w = kPrismaticWidth * L;
-      setPlacement(prismaticJoints.next(), carrier, Vec3(w, w, kPrismaticLength * L), origin);
-    }
-  }
-  addSegment(frames[n].translation(), kinematics.tool.translation());
-  links.end();
-  revoluteJoints.end();
-  prismaticJoints.end();
 
   tools.begin();
   const double toolRadius = kToolRadius * L;
@@ -544,6 +566,24 @@ void RobotView::Impl::layoutRobot() {
     pool.end();
 
   layoutEllipsoid();
+  layoutGhost();
+}
+
+void RobotView::Impl::layoutGhost() {
+  if (!hasGhost) {
+    for (ActorPool* pool : {&ghostLinks, &ghostRevolute, &ghostPrismatic, &ghostTool}) {
+      pool->begin();
+      pool->end();
+    }
+    return;
+  }
+  forwardKinematics(ghost, ghostQ, ghostKinematics);
+  const double L = extent;
+  placeArm(ghost, ghostQ, ghostKinematics, L, ghostLinks, ghostRevolute, ghostPrismatic);
+  ghostTool.begin();
+  setPlacement(ghostTool.next(), Mat3::Identity(), Vec3::Constant(kToolRadius * L),
+               ghostKinematics.tool.translation());
+  ghostTool.end();
 }
 
 void RobotView::Impl::layoutEllipsoid() {
@@ -680,6 +720,25 @@ void RobotView::setRobot(const ms::Robot& robot, const Eigen::VectorXd& q) {
   if (d->extent != oldExtent) d->layoutTask();
   if (fit) resetCamera();
   d->requestRender();
+}
+
+void RobotView::setGhostRobot(const ms::Robot& robot, const Eigen::VectorXd& q) {
+  d->ghost = robot;
+  d->ghostQ = q;
+  d->hasGhost = true;
+  d->layoutGhost();
+  d->requestRender();
+}
+
+void RobotView::clearGhostRobot() {
+  if (!d->hasGhost) return;
+  d->hasGhost = false;
+  d->layoutGhost();
+  d->requestRender();
+}
+
+bool RobotView::hasGhostRobot() const {
+  return d->hasGhost;
 }
 
 void RobotView::setTask(const ms::Task& task) {

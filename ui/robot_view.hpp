@@ -40,6 +40,11 @@ public:
   /// Shows the robot at joint values q (size robot.dof(); the caller guarantees a valid robot).
   /// The camera is fitted to the scene the first time and whenever the number of joints changes.
   void setRobot(const ms::Robot& robot, const Eigen::VectorXd& q);
+  /// A second robot drawn translucent blue over the first, at joint values q (size
+  /// robot.dof(); a valid robot), e.g. the best design of an optimisation over its template.
+  void setGhostRobot(const ms::Robot& robot, const Eigen::VectorXd& q);
+  void clearGhostRobot();
+  bool hasGhostRobot() const;
   /// Waypoints as small spheres and the task path as a polyline; an empty task clears them.
   void setTask(const ms::Task& task);
   /// DH frame triads (x red, y green, z blue), drawn on top of the robot; default on.

@@ -16,3 +16,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_robot_view.cpp)
   set_tests_properties(ms_robot_view_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
 endif()
+
+add_executable(ms_design_panel_tests test_design_panel.cpp)
+target_link_libraries(ms_design_panel_tests PRIVATE ms_ui Qt6::Test ms_warnings)
+target_compile_definitions(ms_design_panel_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+add_test(NAME ms_design_panel_tests COMMAND ms_design_panel_tests)
+set_tests_properties(ms_design_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")

@@ -1,0 +1,313 @@
+// The optimisation workspace under Xvfb: a short run from the panel (plots fill, the progress
+// bar moves, Stop acts within 100 ms, the best design joins the project), the UI thread stays
+// responsive during a run, the comparison table marks the known best cells, and a run saved
+// mid-way continues after reopening with its history intact.
+
+#include "ui/comparison_view.hpp"
+#include "ui/design_panel.hpp"
+#include "ui/main_window.hpp"
+#include "ui/robot_view.hpp"
+
+#include "io/project_file.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <cmath>
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+
+QString resource(const char* relative) {
+  return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
+}
+
+/// Sets the panel's settings for a long EvoNorm run of the plate's 3-DOF arm.
+void prepareRun(DesignPanel* panel, int population, int generations, int threads) {
+  DesignSettings s = panel->settings();
+  s.templateRobot = "angular-3dof";
+  s.algorithm = "evonorm";
+  s.population = population;
+  s.generations = generations;
+  s.seed = 3;
+  panel->setSettings(s);
+  panel->findChild<QSpinBox*>("designThreads")->setValue(threads);
+}
+
+/// Clicks `button` of the next modal message box, whenever it shows.
+void answerNextMessageBox(QMessageBox::StandardButton button) {
+  auto* timer = new QTimer(qApp);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, button] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      timer->deleteLater();
+      timer->stop();
+      box->button(button)->click();
+    }
+  });
+  timer->start(20);
+}
+
+TaskAnalysis fake(const std::string& name, IkStatus status, double cn, double km) {
+  TaskAnalysis a;
+  a.robot = name;
+  WaypointAnalysis w;
+  w.status = status;
+  w.indices.cn = cn;
+  w.indices.km = km;
+  w.indices.fm = 1.0 / km;
+  w.indices.msv = km / 2;
+  w.indices.dm = km / 10;
+  w.indices.di = cn - 1.0;
+  a.waypoints = {w};
+  a.reachedCount = status == IkStatus::Converged ? 1 : 0;
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double v = w.indices.value(kAllIndices[k]);
+    a.summary[k] = a.reachedCount ? IndexSummary{v, v, v, 1} : IndexSummary{};
+  }
+  return a;
+}
+
+} // namespace
+
+class DesignPanelTest : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName("ManipulatorStudioTest");
+    QCoreApplication::setApplicationName("manipulator-studio-design-test");
+  }
+
+  void aShortRunFromThePanel() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DesignPanel* panel = w.designPanel();
+    prepareRun(panel, 20, 20000, 1);
+    const std::size_t robotsBefore = w.document()->project().robots.size();
+    QVERIFY(panel->startRun());
+    QVERIFY(panel->controller()->running());
+    QVERIFY(!panel->startRun()); // one run at a time
+    // The plots receive points and the progress bar moves.
+    QTRY_VERIFY_WITH_TIMEOUT(panel->progressBar()->value() >= 2, 20000);
+    const int plotted = panel->plottedGenerations();
+    QVERIFY(plotted > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->plottedGenerations() > plotted, 5000);
+    // The best design is drawn over the template in 3D.
+    QTRY_VERIFY_WITH_TIMEOUT(w.view()->hasGhostRobot(), 5000);
+
+    // Stop acts within 100 ms: the worker has ended that soon after stop(), and finished()
+    // says the run was stopped.
+    QSignalSpy finished(panel->controller(), &DesignController::finished);
+    QElapsedTimer clock;
+    clock.start();
+    panel->stopRun();
+    QVERIFY(panel->controller()->wait(2000));
+    const qint64 stoppedAfter = clock.elapsed();
+    QVERIFY2(stoppedAfter < 100, qPrintable(QString::number(stoppedAfter) + " ms"));
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toBool(), true);
+    QVERIFY(!panel->controller()->running());
+    // The stopped run is in the project, and its best design can join it as a robot.
+    QVERIFY(w.document()->extra("design").has_value());
+    const DesignRun recorded = designRunFromJson(*w.document()->extra("design"));
+    QVERIFY(recorded.checkpoint.has_value());
+    QCOMPARE(static_cast<int>(recorded.history.size()), panel->plottedGenerations());
+    QVERIFY(panel->addBestDesign());
+    const auto& robots = w.document()->project().robots;
+    QCOMPARE(robots.size(), robotsBefore + 1);
+    QCOMPARE(QString::fromStdString(robots.back().name), QStringLiteral("angular-3dof-designed"));
+    const DesignSpace space = recorded.settings.space(robots.front());
+    QCOMPARE(space.vectorOf(robots.back()), recorded.bestDesign);
+    // Undo removes it again.
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->project().robots.size(), robotsBefore);
+    w.document()->undoStack()->setClean();
+  }
+
+  void theUiThreadStaysResponsiveDuringARun() {
+    // The plots, the progress and the status follow the run; a 10 ms timer on the UI thread is
+    // never late by more than 50 ms. The live 3D overlay is off here: under Xvfb the view is
+    // drawn by Mesa's software renderer, which takes 25 to 60 ms a frame during a run on this
+    // machine (a GPU takes about 1 ms); its lateness is measured and reported, not asserted.
+    for (const bool overlay : {false, true}) {
+      MainWindow w;
+      QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      w.findChild<QAction*>("actionShowDesign")->setChecked(overlay);
+      DesignPanel* panel = w.designPanel();
+      prepareRun(panel, 60, 100000, 2);
+      QVERIFY(panel->startRun());
+      QTRY_VERIFY_WITH_TIMEOUT(panel->plottedGenerations() > 0, 10000);
+      QTimer timer;
+      timer.setTimerType(Qt::PreciseTimer);
+      timer.setInterval(10);
+      QElapsedTimer since;
+      qint64 worst = 0;
+      int ticks = 0;
+      connect(&timer, &QTimer::timeout, this, [&] {
+        if (ticks++ > 0) worst = std::max(worst, since.elapsed() - 10);
+        since.restart();
+      });
+      const int plottedBefore = panel->plottedGenerations();
+      since.start();
+      timer.start();
+      QTest::qWait(1500);
+      timer.stop();
+      QVERIFY(panel->controller()->running());
+      QVERIFY(panel->plottedGenerations() > plottedBefore); // the plots kept up meanwhile
+      panel->stopRun();
+      QVERIFY(panel->controller()->wait(2000));
+      qInfo("3D overlay %s: 10 ms timer, %d ticks in 1.5 s, late by at most %lld ms",
+            overlay ? "on" : "off", ticks, worst);
+      if (!overlay) {
+        QVERIFY(ticks > 50);
+        QVERIFY2(worst <= 50, qPrintable(QString::number(worst) + " ms late"));
+      }
+      w.document()->undoStack()->setClean();
+    }
+  }
+
+  void aScreenshotOfARunInProgress() {
+    // For the README: MS_SCREENSHOT_DIR=dir writes dir/design-run.png.
+    const QByteArray dir = qgetenv("MS_SCREENSHOT_DIR");
+    if (dir.isEmpty()) QSKIP("MS_SCREENSHOT_DIR is not set");
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.document()->setCurrentRobot(2); // the 6-DOF arm
+    DesignPanel* panel = w.designPanel();
+    DesignSettings s = panel->settings();
+    s.templateRobot = "angular-6dof";
+    s.population = 100;
+    s.generations = 300;
+    s.fitness = FitnessForm::Weighted;
+    s.useIndex = {true, true, false, true, false, true};
+    panel->setSettings(s);
+    panel->findChild<QSpinBox*>("designThreads")->setValue(1);
+    QVERIFY(panel->startRun());
+    QTRY_VERIFY_WITH_TIMEOUT(panel->progressBar()->value() >= 40, 60000);
+    QTest::qWait(600); // the 3D overlay follows within half a second
+    QVERIFY(w.grab().save(QString::fromLocal8Bit(dir) + "/design-run.png"));
+    panel->stopRun();
+    QVERIFY(panel->controller()->wait(2000));
+    w.document()->undoStack()->setClean();
+  }
+
+  void theComparisonMarksTheKnownBestCells() {
+    ComparisonModel model;
+    model.setAnalyses({fake("A", IkStatus::Converged, 2.0, 1.0),     // best CN, DI
+                       fake("B", IkStatus::Converged, 3.0, 4.0),     // best KM, MSV, DM
+                       fake("C", IkStatus::Converged, 2.5, 0.5),     // best FM (1/KM)
+                       fake("D", IkStatus::Unreachable, 1.0, 9.0)}); // does not reach
+    // Rows: waypoint 1's six indices, then the six means; columns: waypoint, index, better, A..D.
+    QCOMPARE(model.rowCount(), 12);
+    QCOMPARE(model.columnCount(), ComparisonModel::FirstRobot + 4);
+    const int a = ComparisonModel::FirstRobot, b = a + 1, c = a + 2, d = a + 3;
+    const int cn = 0, km = 1, fm = 2;
+    QVERIFY(model.isBest(cn, a));
+    QVERIFY(!model.isBest(cn, b) && !model.isBest(cn, c) && !model.isBest(cn, d));
+    QVERIFY(model.isBest(km, b));
+    QVERIFY(!model.isBest(km, d)); // 9 would win, but D does not reach the waypoint
+    QVERIFY(model.isBest(fm, c));
+    QVERIFY(model.isBest(6 + km, b)); // the mean row
+    // The best cell is bold on a background; the others are plain.
+    QVERIFY(model.data(model.index(km, b), Qt::FontRole).value<QFont>().bold());
+    QVERIFY(model.data(model.index(km, b), Qt::BackgroundRole).isValid());
+    QVERIFY(!model.data(model.index(km, a), Qt::BackgroundRole).isValid());
+    QCOMPARE(model.data(model.index(km, d), Qt::DisplayRole).toString(),
+             QStringLiteral("unreachable"));
+    QCOMPARE(model.data(model.index(cn, ComparisonModel::BetterColumn), Qt::DisplayRole)
+                 .toString()
+                 .left(5),
+             QStringLiteral("lower"));
+
+    // The view on a real project analyses the ticked robots and exports the table.
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    ComparisonView* view = w.comparisonView();
+    QSignalSpy updated(view, &ComparisonView::updated);
+    view->setChosenRobots({"angular-3dof", "scara-4dof"});
+    QTRY_VERIFY_WITH_TIMEOUT(!view->busy() && view->model()->analyses().size() == 2, 20000);
+    QCOMPARE(view->model()->rowCount(), 5 * 6 + 6);
+    QTemporaryDir dir;
+    const QString md = dir.filePath("comparison.md");
+    QVERIFY(view->exportTable(md));
+    QFile f(md);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll().contains("| mean | CN | lower |"));
+  }
+
+  void aRunSavedMidwayContinuesAfterReopening() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("plate.json");
+    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    int saved = 0;
+    std::vector<double> savedFitness;
+    {
+      MainWindow w;
+      QVERIFY(w.openFile(file));
+      DesignPanel* panel = w.designPanel();
+      prepareRun(panel, 20, 50000, 1);
+      QVERIFY(panel->startRun());
+      QTRY_VERIFY_WITH_TIMEOUT(panel->plottedGenerations() >= 20, 20000);
+      QVERIFY(w.saveTo(file)); // during the run
+      const DesignRun run = designRunFromJson(loadProject(file.toStdString()).extra.at("design"));
+      QVERIFY(run.checkpoint.has_value());
+      saved = static_cast<int>(run.history.size());
+      QCOMPARE(static_cast<int>(run.checkpoint->history.size()), saved);
+      for (const GenerationReport& r : run.history)
+        savedFitness.push_back(r.bestFitness);
+      QVERIFY(saved >= 20);
+      // Closing asks, stops the run and offers to save; the file saved mid-run stays as it was.
+      answerNextMessageBox(QMessageBox::Yes);
+      QTimer::singleShot(300, [] { answerNextMessageBox(QMessageBox::Discard); });
+      QVERIFY(w.close());
+      QVERIFY(!panel->controller()->running());
+    }
+    MainWindow w;
+    QVERIFY(w.openFile(file));
+    DesignPanel* panel = w.designPanel();
+    QCOMPARE(panel->plottedGenerations(), saved);
+    auto* continueButton = panel->findChild<QPushButton*>("designContinue");
+    QVERIFY(continueButton->isEnabled());
+    panel->findChild<QSpinBox*>("designGenerations")->setValue(saved + 30);
+    QSignalSpy finished(panel->controller(), &DesignController::finished);
+    QVERIFY(panel->continueRun());
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
+    QCOMPARE(finished.at(0).at(0).toBool(), false); // completed, not stopped
+    const DesignRun run = panel->controller()->snapshot();
+    QCOMPARE(static_cast<int>(run.history.size()), saved + 30);
+    for (int g = 0; g < saved; ++g)
+      QCOMPARE(run.history[static_cast<std::size_t>(g)].bestFitness,
+               savedFitness[static_cast<std::size_t>(g)]);
+    QCOMPARE(panel->plottedGenerations(), saved + 30);
+    w.document()->undoStack()->setClean();
+  }
+};
+
+int main(int argc, char** argv) {
+  ms::ui::RobotView::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  DesignPanelTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_design_panel.moc"

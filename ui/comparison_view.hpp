@@ -1,0 +1,89 @@
+#pragma once
+// The comparison of robots on the task (the thesis' Tables 4.2.11 and 4.3.21): a row per
+// (waypoint, index) and a mean row per index, a column per robot; the best cell of each row
+// highlighted and each index's direction shown. The analyses run in the background.
+
+#include "indices/task_analysis.hpp"
+#include "io/table_export.hpp"
+
+#include <QAbstractTableModel>
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include <memory>
+
+class QLabel;
+class QListWidget;
+class QTableView;
+
+namespace ms {
+namespace ui {
+
+class ProjectDocument;
+
+/// What a background comparison produces.
+struct ComparisonResult {
+  std::vector<TaskAnalysis> analyses;
+  QString error; ///< non-empty when a robot could not be analysed
+};
+
+class ComparisonModel : public QAbstractTableModel {
+  Q_OBJECT
+public:
+  enum Column { WaypointColumn, IndexColumn, BetterColumn, FirstRobot };
+  explicit ComparisonModel(QObject* parent = nullptr);
+
+  /// Shows these analyses (same task, same waypoint count; throws std::invalid_argument if not).
+  void setAnalyses(std::vector<TaskAnalysis> analyses);
+  const Comparison& comparison() const { return m_comparison; }
+  const std::vector<TaskAnalysis>& analyses() const { return m_analyses; }
+  /// True when the cell shows a best value of its row.
+  bool isBest(int row, int column) const;
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+  QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+
+private:
+  int waypointRows() const { return m_comparison.waypoints * 6; }
+  std::vector<TaskAnalysis> m_analyses;
+  Comparison m_comparison;
+};
+
+class ComparisonView : public QWidget {
+  Q_OBJECT
+public:
+  explicit ComparisonView(ProjectDocument* doc, QWidget* parent = nullptr);
+  ~ComparisonView() override;
+
+  ComparisonModel* model() { return m_model; }
+  /// Robots ticked for the comparison (all by default).
+  QStringList chosenRobots() const;
+  void setChosenRobots(const QStringList& names);
+  /// Analyses the chosen robots in the background; a later request replaces a running one.
+  void refresh();
+  bool busy() const;
+  /// Writes the table (CSV, Markdown or LaTeX by the file's suffix); false with a message on
+  /// failure.
+  bool exportTable(const QString& path, QString* error = nullptr) const;
+
+signals:
+  void updated(); ///< the table shows the latest analyses
+
+private:
+  void fillRobotList();
+  void onFinished();
+
+  ProjectDocument* m_doc;
+  ComparisonModel* m_model;
+  QListWidget* m_robots;
+  QTableView* m_table;
+  QLabel* m_status;
+  QFutureWatcher<std::shared_ptr<const ComparisonResult>> m_watcher;
+  QStringList m_known; ///< robots listed before; new ones start ticked
+  bool m_pending = false;
+};
+
+} // namespace ui
+} // namespace ms

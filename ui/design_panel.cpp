@@ -1,0 +1,1012 @@
+#include "ui/design_panel.hpp"
+
+#include "ik/ik_solver.hpp"
+#include "model/validation.hpp"
+#include "ui/analysis_model.hpp"
+#include "ui/project_document.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QSvgGenerator>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QLogValueAxis>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+
+#include <cmath>
+#include <limits>
+
+namespace ms {
+namespace ui {
+
+namespace {
+
+constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
+
+enum SpaceColumn { QuantityColumn, ValueColumn, FreeColumn, LowerColumn, UpperColumn };
+enum IndexColumn { IndexNameColumn, UseColumn, WeightColumn, BetterColumn };
+
+QString latin1(std::string_view s) {
+  return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
+}
+
+double valueOf(const Robot& r, const DesignParameter& p) {
+  DesignSpace s;
+  s.robot = r;
+  s.parameters = {p};
+  return s.vectorOf(r)(0);
+}
+
+bool isLength(const Robot& r, const DesignParameter& p) {
+  switch (p.quantity) {
+  case DesignQuantity::D:
+  case DesignQuantity::A:
+  case DesignQuantity::ComX:
+  case DesignQuantity::ComY:
+  case DesignQuantity::ComZ: return true;
+  case DesignQuantity::Offset: return !r.joints.at(p.joint).isRevolute();
+  default: return false;
+  }
+}
+
+QString unitOf(const Robot& r, const DesignParameter& p) {
+  if (p.quantity == DesignQuantity::Mass) return QStringLiteral("kg");
+  return isLength(r, p) ? QStringLiteral("m") : QStringLiteral("rad");
+}
+
+/// Bounds offered for a quantity the default space leaves fixed.
+std::pair<double, double> offeredBounds(const Robot& r, const DesignParameter& p) {
+  double total = 0.0;
+  for (const Joint& j : r.joints)
+    total += std::abs(j.a) + std::abs(j.d);
+  const double span = std::max(0.25 * total, 1e-3);
+  const double v = valueOf(r, p);
+  if (p.quantity == DesignQuantity::Mass)
+    return v > 0 ? std::pair{v / 4, 4 * v} : std::pair{0.0, 1.0};
+  if (isLength(r, p)) {
+    const double w = std::max(std::abs(v), span);
+    return {v - w, v + w};
+  }
+  return {v - M_PI / 2, v + M_PI / 2};
+}
+
+/// Every quantity a design can free, in table order.
+std::vector<DesignParameter> allQuantities(const Robot& r) {
+  std::vector<DesignParameter> out;
+  for (int i = 0; i < r.dof(); ++i) {
+    const bool revolute = r.joints[i].isRevolute();
+    out.push_back({i, revolute ? DesignQuantity::D : DesignQuantity::Theta, 0, 0});
+    out.push_back({i, DesignQuantity::A, 0, 0});
+    out.push_back({i, DesignQuantity::Alpha, 0, 0});
+    out.push_back({i, DesignQuantity::Offset, 0, 0});
+  }
+  for (int i = 0; i < r.dof(); ++i)
+    for (DesignQuantity q :
+         {DesignQuantity::Mass, DesignQuantity::ComX, DesignQuantity::ComY, DesignQuantity::ComZ})
+      out.push_back({i, q, 0, 0});
+  return out;
+}
+
+QString indexLabel(std::size_t k) {
+  return latin1(indexName(kAllIndices[k]));
+}
+
+} // namespace
+
+/// A chart that follows a run: the points are kept in full, and the series show every
+/// `stride`-th generation (at most about kMaxShown points), appended incrementally when the
+/// chart is visible. Axes are made once; only their ranges change.
+class LivePlot {
+public:
+  static constexpr int kMaxShown = 800;
+
+  LivePlot(const QString& title, const QStringList& names, bool withLog, QWidget* parent)
+      : view(new QChartView(new QChart, parent)) {
+    QChart* chart = view->chart();
+    chart->setTitle(title);
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->legend()->setVisible(names.size() > 1);
+    // No antialiasing: these redraw many times a second, and software rasterisers pay for it.
+    view->setRenderHint(QPainter::Antialiasing, false);
+    view->setMinimumSize(220, 160);
+    x = new QValueAxis;
+    x->setLabelFormat("%d");
+    x->setTitleText(QObject::tr("generation"));
+    chart->addAxis(x, Qt::AlignBottom);
+    linear = new QValueAxis;
+    linear->setLabelFormat("%.3g");
+    chart->addAxis(linear, Qt::AlignLeft);
+    if (withLog) {
+      logAxis = new QLogValueAxis;
+      logAxis->setLabelFormat("%.0e");
+    }
+    for (const QString& name : names) {
+      auto* s = new QLineSeries;
+      s->setName(name);
+      chart->addSeries(s);
+      s->attachAxis(x);
+      s->attachAxis(linear);
+      series.push_back(s);
+    }
+    data.resize(series.size());
+    consumed.assign(series.size(), 0);
+    reset(1);
+  }
+
+  void reset(int generations) {
+    for (auto& d : data)
+      d.clear();
+    consumed.assign(series.size(), 0);
+    for (QLineSeries* s : series)
+      s->clear();
+    stride = std::max(1, (generations + kMaxShown - 1) / kMaxShown);
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    x->setRange(0, std::max(1, generations));
+  }
+
+  void setGenerations(int generations) { x->setRange(0, std::max(1, generations)); }
+
+  void add(std::size_t s, double generation, double value) {
+    data[s].append(QPointF(generation, value));
+  }
+
+  bool shows(const QPointF& p) const {
+    return std::isfinite(p.y()) && (!log || p.y() > 0) && static_cast<long>(p.x()) % stride == 0;
+  }
+
+  /// Appends the points received since the last sync.
+  void sync() {
+    bool widened = false;
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      QList<QPointF> tail;
+      for (qsizetype i = consumed[s]; i < data[s].size(); ++i) {
+        const QPointF& p = data[s][i];
+        if (!shows(p)) continue;
+        tail.append(p);
+        if (p.y() < lo) lo = p.y(), widened = true;
+        if (p.y() > hi) hi = p.y(), widened = true;
+      }
+      consumed[s] = data[s].size();
+      if (!tail.isEmpty()) series[s]->append(tail);
+    }
+    if (widened) fitY();
+  }
+
+  /// Switches the y axis between linear and logarithmic (only positive values show).
+  void setLog(bool on) {
+    if (!logAxis || on == log) return;
+    QChart* chart = view->chart();
+    QAbstractAxis* from = log ? static_cast<QAbstractAxis*>(logAxis) : linear;
+    QAbstractAxis* to = on ? static_cast<QAbstractAxis*>(logAxis) : linear;
+    for (QLineSeries* s : series)
+      s->detachAxis(from);
+    chart->removeAxis(from); // the chart gives the axis back; it is kept for later
+    chart->addAxis(to, Qt::AlignLeft);
+    for (QLineSeries* s : series)
+      s->attachAxis(to);
+    log = on;
+    // Rebuild the shown points under the new rule.
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    consumed.assign(series.size(), 0);
+    for (QLineSeries* s : series)
+      s->clear();
+    sync();
+  }
+
+  int size() const { return data.empty() ? 0 : static_cast<int>(data.front().size()); }
+
+  QChartView* view;
+  QValueAxis* x = nullptr;
+  QValueAxis* linear = nullptr;
+  QLogValueAxis* logAxis = nullptr;
+  std::vector<QLineSeries*> series;
+  std::vector<QList<QPointF>> data;
+  std::vector<qsizetype> consumed;
+  bool log = false;
+  int stride = 1;
+  double lo = 0, hi = 0;
+
+private:
+  void fitY() {
+    if (!std::isfinite(lo)) return;
+    if (log) {
+      logAxis->setRange(lo / 2, hi * 2);
+    } else {
+      const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(hi) * 0.05 + 1e-12;
+      linear->setRange(lo - pad, hi + pad);
+    }
+  }
+};
+
+DesignPanel::DesignPanel(ProjectDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
+  setObjectName("designPanel");
+  buildUi();
+  connect(&m_controller, &DesignController::reports, this, &DesignPanel::appendReports);
+  connect(&m_controller, &DesignController::finished, this, &DesignPanel::onFinished);
+  connect(&m_controller, &DesignController::failed, this, [this](const QString& m) {
+    m_status->setText(tr("The run failed: %1").arg(m));
+    emit message(tr("Design run failed: %1").arg(m));
+    updateButtons();
+    emit runningChanged(false);
+  });
+  connect(doc, &ProjectDocument::projectReset, this, &DesignPanel::loadFromProject);
+  connect(doc, &ProjectDocument::robotsChanged, this, &DesignPanel::fillTemplates);
+  connect(doc, &ProjectDocument::robotChanged, this, [this](int index) {
+    if (m_controller.running()) return;
+    const auto& robots = m_doc->project().robots;
+    if (index >= 0 && index < static_cast<int>(robots.size()) &&
+        QString::fromStdString(robots[static_cast<std::size_t>(index)].name) ==
+            m_template->currentText()) {
+      try {
+        fillSpace(robots[static_cast<std::size_t>(index)], settings().parameters);
+      } catch (const std::exception&) {
+        fillSpace(robots[static_cast<std::size_t>(index)], {});
+      }
+    }
+  });
+  loadFromProject();
+}
+
+DesignPanel::~DesignPanel() = default;
+
+void DesignPanel::buildUi() {
+  // --- settings ---
+  m_template = new QComboBox(this);
+  m_template->setObjectName("designTemplate");
+  m_algorithm = new QComboBox(this);
+  m_algorithm->setObjectName("designAlgorithm");
+  m_algorithm->addItem(tr("EvoNorm (the thesis)"), "evonorm");
+  m_algorithm->addItem(tr("NSGA-II (Pareto front)"), "nsga2");
+  m_algorithm->addItem(tr("CMA-ES"), "cmaes");
+  m_fitness = new QComboBox(this);
+  m_fitness->setObjectName("designFitness");
+  m_fitness->addItem(tr("Thesis, Eq. 3.3.2"), "thesis");
+  m_fitness->addItem(tr("Weighted log indices"), "weighted");
+  m_fitness->setToolTip(tr("The thesis' fitness stops telling designs apart once QEP is 0; the "
+                           "weighted form keeps rewarding the indices."));
+  auto spin = [this](const char* name, int lo, int hi, int value) {
+    auto* s = new QSpinBox(this);
+    s->setObjectName(name);
+    s->setRange(lo, hi);
+    s->setValue(value);
+    return s;
+  };
+  m_population = spin("designPopulation", 4, 100000, 100);
+  m_generations = spin("designGenerations", 1, 1000000, 100);
+  m_seed = spin("designSeed", 0, std::numeric_limits<int>::max(), 1);
+  m_threads = spin("designThreads", 0, 256, 0);
+  m_threads->setSpecialValueText(tr("all cores"));
+  m_seeded = new QCheckBox(tr("Seed with the template"), this);
+  m_seeded->setObjectName("designSeeded");
+
+  // Two columns of label and field, so the design space table gets the height.
+  auto* form = new QGridLayout;
+  const auto field = [&](int row, int column, const QString& label, QWidget* w) {
+    auto* l = new QLabel(label, this);
+    l->setBuddy(w);
+    form->addWidget(l, row, 2 * column);
+    form->addWidget(w, row, 2 * column + 1);
+  };
+  field(0, 0, tr("&Template:"), m_template);
+  field(0, 1, tr("&Algorithm:"), m_algorithm);
+  field(1, 0, tr("&Fitness:"), m_fitness);
+  form->addWidget(m_seeded, 1, 2, 1, 2);
+  field(2, 0, tr("&Population:"), m_population);
+  field(2, 1, tr("&Generations:"), m_generations);
+  field(3, 0, tr("S&eed:"), m_seed);
+  field(3, 1, tr("T&hreads:"), m_threads);
+  form->setColumnStretch(1, 1);
+  form->setColumnStretch(3, 1);
+
+  m_space = new QTableWidget(0, 5, this);
+  m_space->setObjectName("designSpace");
+  m_space->setHorizontalHeaderLabels(
+      {tr("Quantity"), tr("Value"), tr("Free"), tr("Lower"), tr("Upper")});
+  m_space->verticalHeader()->hide();
+  m_space->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_indices = new QTableWidget(6, 4, this);
+  m_indices->setObjectName("designIndices");
+  m_indices->setHorizontalHeaderLabels({tr("Index"), tr("Use"), tr("Weight"), tr("Better")});
+  m_indices->verticalHeader()->hide();
+  m_indices->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  for (int k = 0; k < 6; ++k) {
+    auto* name = new QTableWidgetItem(indexLabel(static_cast<std::size_t>(k)));
+    name->setFlags(Qt::ItemIsEnabled);
+    name->setToolTip(AnalysisModel::indexText(kAllIndices[static_cast<std::size_t>(k)]));
+    m_indices->setItem(k, IndexNameColumn, name);
+    auto* use = new QTableWidgetItem;
+    use->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    use->setCheckState(Qt::Checked);
+    m_indices->setItem(k, UseColumn, use);
+    m_indices->setItem(k, WeightColumn, new QTableWidgetItem("1"));
+    auto* better = new QComboBox(m_indices);
+    better->addItem(tr("lower ↓"), "lower");
+    better->addItem(tr("higher ↑"), "higher");
+    better->setCurrentIndex(
+        indexDirection(kAllIndices[static_cast<std::size_t>(k)]) == Better::Lower ? 0 : 1);
+    m_indices->setCellWidget(k, BetterColumn, better);
+  }
+  auto* tables = new QTabWidget(this);
+  tables->addTab(m_space, tr("Design space"));
+  tables->addTab(m_indices, tr("Indices"));
+
+  // --- run controls ---
+  m_start = new QPushButton(tr("Start"), this);
+  m_start->setObjectName("designStart");
+  m_pause = new QPushButton(tr("Pause"), this);
+  m_pause->setObjectName("designPause");
+  m_stop = new QPushButton(tr("Stop"), this);
+  m_stop->setObjectName("designStop");
+  m_continue = new QPushButton(tr("Continue"), this);
+  m_continue->setObjectName("designContinue");
+  m_continue->setToolTip(tr("Continue the project's stopped EvoNorm run up to Generations"));
+  m_add = new QPushButton(tr("Add Best Design to Project"), this);
+  m_add->setObjectName("designAdd");
+  m_progress = new QProgressBar(this);
+  m_progress->setObjectName("designProgress");
+  m_progress->setRange(0, 100);
+  m_progress->setValue(0);
+  m_status = new QLabel(tr("Choose a template robot and press Start."), this);
+  m_status->setObjectName("designStatus");
+  m_status->setWordWrap(true);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_start);
+  buttons->addWidget(m_pause);
+  buttons->addWidget(m_stop);
+  buttons->addWidget(m_continue);
+
+  auto* left = new QWidget(this);
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(0, 0, 0, 0);
+  leftLayout->addLayout(form);
+  leftLayout->addWidget(tables, 1);
+  leftLayout->addLayout(buttons);
+  leftLayout->addWidget(m_progress);
+  leftLayout->addWidget(m_status);
+  leftLayout->addWidget(m_add);
+
+  // --- plots ---
+  m_plots = new QTabWidget(this);
+  m_plots->setObjectName("designPlots");
+  auto* convergence = new QWidget(this);
+  auto* convergenceLayout = new QVBoxLayout(convergence);
+  m_convergence = std::make_unique<LivePlot>(
+      tr("Best fitness and its QEP per generation"),
+      QStringList{tr("best fitness"), tr("QEP of the best [m²]")}, true, convergence);
+  m_logScale = new QCheckBox(tr("Logarithmic scale"), convergence);
+  m_logScale->setObjectName("designLogScale");
+  m_logScale->setChecked(true);
+  m_convergence->setLog(true);
+  convergenceLayout->addWidget(m_convergence->view, 1);
+  convergenceLayout->addWidget(m_logScale);
+  m_plots->addTab(convergence, tr("Convergence"));
+
+  auto* indices = new QWidget(this);
+  auto* grid = new QGridLayout(indices);
+  for (std::size_t k = 0; k < 6; ++k) {
+    m_indexPlots[k] = std::make_unique<LivePlot>(
+        QStringLiteral("%1 (%2)").arg(indexLabel(k), indexDirection(kAllIndices[k]) == Better::Lower
+                                                         ? tr("lower is better")
+                                                         : tr("higher is better")),
+        QStringList{indexLabel(k)}, false, indices);
+    grid->addWidget(m_indexPlots[k]->view, static_cast<int>(k / 3), static_cast<int>(k % 3));
+  }
+  m_plots->addTab(indices, tr("Indices of the best"));
+
+  m_populationPlot =
+      std::make_unique<LivePlot>(tr("Fitness of each generation"),
+                                 QStringList{tr("mean"), tr("standard deviation")}, false, this);
+  m_plots->addTab(m_populationPlot->view, tr("Population"));
+
+  auto* pareto = new QWidget(this);
+  auto* paretoLayout = new QVBoxLayout(pareto);
+  m_paretoView = new QChartView(new QChart, pareto);
+  m_paretoView->setObjectName("designParetoView");
+  m_paretoView->chart()->setTitle(tr("NSGA-II: the non-dominated designs of the last generation"));
+  m_paretoView->chart()->legend()->hide();
+  m_paretoView->setRenderHint(QPainter::Antialiasing);
+  m_paretoSeries = new QScatterSeries;
+  m_paretoSeries->setMarkerSize(9);
+  m_paretoView->chart()->addSeries(m_paretoSeries);
+  m_paretoX = new QComboBox(pareto);
+  m_paretoY = new QComboBox(pareto);
+  m_paretoX->setObjectName("designParetoX");
+  m_paretoY->setObjectName("designParetoY");
+  for (QComboBox* c : {m_paretoX, m_paretoY}) {
+    c->addItem(tr("QEP"), -1);
+    for (std::size_t k = 0; k < 6; ++k)
+      c->addItem(indexLabel(k), static_cast<int>(k));
+  }
+  m_paretoY->setCurrentIndex(1);
+  m_paretoInfo = new QLabel(tr("Click a point to show that design in 3D."), pareto);
+  m_paretoInfo->setWordWrap(true);
+  auto* axes = new QHBoxLayout;
+  axes->addWidget(new QLabel(tr("x:"), pareto));
+  axes->addWidget(m_paretoX);
+  axes->addWidget(new QLabel(tr("y:"), pareto));
+  axes->addWidget(m_paretoY);
+  axes->addStretch();
+  paretoLayout->addLayout(axes);
+  paretoLayout->addWidget(m_paretoView, 1);
+  paretoLayout->addWidget(m_paretoInfo);
+  m_plots->addTab(pareto, tr("Pareto front"));
+
+  auto* exportPlotButton = new QPushButton(tr("Export Plot…"), this);
+  exportPlotButton->setObjectName("designExportPlot");
+  m_plots->setCornerWidget(exportPlotButton);
+
+  auto* splitter = new QSplitter(this);
+  splitter->addWidget(left);
+  splitter->addWidget(m_plots);
+  splitter->setStretchFactor(1, 3);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(splitter);
+
+  connect(m_start, &QPushButton::clicked, this, [this] { startRun(); });
+  connect(m_pause, &QPushButton::clicked, this, &DesignPanel::togglePause);
+  connect(m_stop, &QPushButton::clicked, this, &DesignPanel::stopRun);
+  connect(m_continue, &QPushButton::clicked, this, [this] { continueRun(); });
+  connect(m_add, &QPushButton::clicked, this, [this] { addBestDesign(); });
+  connect(m_logScale, &QCheckBox::toggled, this, [this](bool on) { m_convergence->setLog(on); });
+  connect(m_plots, &QTabWidget::currentChanged, this, &DesignPanel::syncVisiblePlots);
+  connect(m_template, &QComboBox::currentTextChanged, this, [this] {
+    if (const Robot* r = templateRobot()) fillSpace(*r, {});
+  });
+  for (QComboBox* c : {m_paretoX, m_paretoY})
+    connect(c, &QComboBox::currentIndexChanged, this, [this] { updatePareto(m_front); });
+  connect(m_paretoSeries, &QScatterSeries::clicked, this, [this](const QPointF& p) {
+    // The nearest point on screen.
+    const QPointF at = m_paretoView->chart()->mapToPosition(p, m_paretoSeries);
+    int best = -1;
+    double bestDistance = 0.0;
+    const auto points = m_paretoSeries->points();
+    for (int i = 0; i < points.size(); ++i) {
+      const QPointF q = m_paretoView->chart()->mapToPosition(points[i], m_paretoSeries);
+      const double d = QLineF(at, q).length();
+      if (best < 0 || d < bestDistance) {
+        best = i;
+        bestDistance = d;
+      }
+    }
+    if (best >= 0) selectParetoPoint(best);
+  });
+  connect(exportPlotButton, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Plot"), "plot.png",
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!exportPlot(path, &error)) QMessageBox::warning(this, tr("Export Plot"), error);
+  });
+  clearPlots();
+  updateButtons();
+}
+
+const Robot* DesignPanel::templateRobot() const {
+  for (const Robot& r : m_doc->project().robots)
+    if (QString::fromStdString(r.name) == m_template->currentText()) return &r;
+  return nullptr;
+}
+
+void DesignPanel::fillTemplates() {
+  const QString current = m_template->currentText();
+  QSignalBlocker block(m_template);
+  m_template->clear();
+  for (const Robot& r : m_doc->project().robots)
+    m_template->addItem(QString::fromStdString(r.name));
+  const int found = m_template->findText(current);
+  m_template->setCurrentIndex(found >= 0 ? found : (m_template->count() ? 0 : -1));
+  if (found < 0)
+    if (const Robot* r = templateRobot()) fillSpace(*r, {});
+  updateButtons();
+}
+
+void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen) {
+  const std::vector<DesignParameter> free =
+      chosen.empty() ? DesignSpace::thesisDefault(templ).parameters : chosen;
+  const std::vector<DesignParameter> all = allQuantities(templ);
+  m_space->setRowCount(static_cast<int>(all.size()));
+  for (int row = 0; row < static_cast<int>(all.size()); ++row) {
+    DesignParameter p = all[static_cast<std::size_t>(row)];
+    const auto found = std::find_if(free.begin(), free.end(), [&](const DesignParameter& f) {
+      return f.joint == p.joint && f.quantity == p.quantity;
+    });
+    const std::pair<double, double> bounds =
+        found != free.end() ? std::pair{found->lower, found->upper} : offeredBounds(templ, p);
+    auto* name = new QTableWidgetItem(
+        QStringLiteral("%1 [%2]").arg(QString::fromStdString(p.name()), unitOf(templ, p)));
+    name->setFlags(Qt::ItemIsEnabled);
+    name->setData(Qt::UserRole, p.joint);
+    name->setData(Qt::UserRole + 1, static_cast<int>(p.quantity));
+    m_space->setItem(row, QuantityColumn, name);
+    auto* value = new QTableWidgetItem(QString::number(valueOf(templ, p), 'g', 6));
+    value->setFlags(Qt::ItemIsEnabled);
+    m_space->setItem(row, ValueColumn, value);
+    auto* isFree = new QTableWidgetItem;
+    isFree->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    isFree->setCheckState(found != free.end() ? Qt::Checked : Qt::Unchecked);
+    m_space->setItem(row, FreeColumn, isFree);
+    m_space->setItem(row, LowerColumn, new QTableWidgetItem(QString::number(bounds.first, 'g', 6)));
+    m_space->setItem(row, UpperColumn,
+                     new QTableWidgetItem(QString::number(bounds.second, 'g', 6)));
+  }
+}
+
+DesignSettings DesignPanel::settings() const {
+  DesignSettings s;
+  s.algorithm = m_algorithm->currentData().toString().toStdString();
+  s.templateRobot = m_template->currentText().toStdString();
+  s.fitness = m_fitness->currentData().toString() == "weighted" ? FitnessForm::Weighted
+                                                                : FitnessForm::Thesis;
+  s.population = m_population->value();
+  s.generations = m_generations->value();
+  s.seed = static_cast<std::uint64_t>(m_seed->value());
+  s.seeded = m_seeded->isChecked();
+  for (int row = 0; row < m_space->rowCount(); ++row) {
+    if (m_space->item(row, FreeColumn)->checkState() != Qt::Checked) continue;
+    const QTableWidgetItem* name = m_space->item(row, QuantityColumn);
+    DesignParameter p{name->data(Qt::UserRole).toInt(),
+                      static_cast<DesignQuantity>(name->data(Qt::UserRole + 1).toInt()), 0, 0};
+    bool okLower = false, okUpper = false;
+    p.lower = m_space->item(row, LowerColumn)->text().toDouble(&okLower);
+    p.upper = m_space->item(row, UpperColumn)->text().toDouble(&okUpper);
+    if (!okLower || !okUpper)
+      throw std::invalid_argument(
+          tr("design space, %1: the bounds must be numbers").arg(name->text()).toStdString());
+    s.parameters.push_back(p);
+  }
+  if (s.parameters.empty())
+    throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
+  for (int k = 0; k < 6; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    s.useIndex[i] = m_indices->item(k, UseColumn)->checkState() == Qt::Checked;
+    bool ok = false;
+    s.weights[i] = m_indices->item(k, WeightColumn)->text().toDouble(&ok);
+    if (!ok || !(s.weights[i] >= 0) || !std::isfinite(s.weights[i]))
+      throw std::invalid_argument(
+          tr("indices, %1: the weight must be a number >= 0").arg(indexLabel(i)).toStdString());
+    const auto* better = static_cast<QComboBox*>(m_indices->cellWidget(k, BetterColumn));
+    s.directions[i] = better->currentData().toString() == "lower" ? Better::Lower : Better::Higher;
+  }
+  return s;
+}
+
+void DesignPanel::setSettings(const DesignSettings& s) {
+  {
+    QSignalBlocker block(m_template);
+    m_template->setCurrentIndex(m_template->findText(QString::fromStdString(s.templateRobot)));
+  }
+  m_algorithm->setCurrentIndex(m_algorithm->findData(QString::fromStdString(s.algorithm)));
+  m_fitness->setCurrentIndex(s.fitness == FitnessForm::Weighted ? 1 : 0);
+  m_population->setValue(s.population);
+  m_generations->setValue(s.generations);
+  m_seed->setValue(
+      static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
+  m_seeded->setChecked(s.seeded);
+  if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters);
+  for (int k = 0; k < 6; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    m_indices->item(k, UseColumn)->setCheckState(s.useIndex[i] ? Qt::Checked : Qt::Unchecked);
+    m_indices->item(k, WeightColumn)->setText(QString::number(s.weights[i]));
+    static_cast<QComboBox*>(m_indices->cellWidget(k, BetterColumn))
+        ->setCurrentIndex(s.directions[i] == Better::Lower ? 0 : 1);
+  }
+}
+
+void DesignPanel::loadFromProject() {
+  if (m_controller.running()) return;
+  m_controller.reset(); // the last run belonged to the previous project
+  fillTemplates();
+  m_stored.reset();
+  m_recorded = false;
+  m_selectedPareto = -1;
+  clearPlots();
+  if (const auto text = m_doc->extra("design")) {
+    try {
+      m_stored = designRunFromJson(*text);
+      if (!m_stored->settings.templateRobot.empty() &&
+          m_template->findText(QString::fromStdString(m_stored->settings.templateRobot)) >= 0)
+        setSettings(m_stored->settings);
+      appendReports(QVector<GenerationReport>(m_stored->history.begin(), m_stored->history.end()));
+      if (!m_stored->pareto.empty()) updatePareto(m_stored->pareto);
+      m_status->setText(
+          m_stored->history.empty()
+              ? tr("Settings from the project.")
+              : tr("The project's run: %n generation(s)%1.", nullptr,
+                   static_cast<int>(m_stored->history.size()))
+                    .arg(m_stored->checkpoint ? tr("; Continue runs it further") : QString()));
+      m_recorded = true;
+    } catch (const std::exception& e) {
+      m_stored.reset();
+      m_status->setText(tr("The project's design section is not usable: %1")
+                            .arg(QString::fromStdString(e.what())));
+    }
+  } else if (const Robot* r = templateRobot()) {
+    fillSpace(*r, {});
+  }
+  updateButtons();
+}
+
+void DesignPanel::clearPlots() {
+  const int generations = m_generations->value();
+  m_convergence->reset(generations);
+  for (auto& p : m_indexPlots)
+    p->reset(generations);
+  m_populationPlot->reset(generations);
+  m_plotted = 0;
+  m_front.clear();
+  updatePareto({});
+  m_progress->setValue(0);
+}
+
+void DesignPanel::syncVisiblePlots() {
+  // Only the visible charts take the new points; the others catch up when shown.
+  QWidget* page = m_plots->currentWidget();
+  if (page && page->isAncestorOf(m_convergence->view)) m_convergence->sync();
+  if (page && page->isAncestorOf(m_indexPlots[0]->view))
+    for (auto& p : m_indexPlots)
+      p->sync();
+  if (page == m_populationPlot->view) m_populationPlot->sync();
+}
+
+void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
+  if (batch.isEmpty()) return;
+  const GenerationReport& last = batch.back();
+  const int total = last.generations > 0 ? last.generations : m_generations->value();
+  if (m_plotted == 0 || total != static_cast<int>(m_convergence->x->max())) {
+    if (m_plotted == 0) {
+      m_convergence->reset(total);
+      for (auto& p : m_indexPlots)
+        p->reset(total);
+      m_populationPlot->reset(total);
+    } else {
+      m_convergence->setGenerations(total);
+      for (auto& p : m_indexPlots)
+        p->setGenerations(total);
+      m_populationPlot->setGenerations(total);
+    }
+  }
+  // A logarithmic axis cannot show the weighted fitness once it turns negative.
+  if (m_logScale->isChecked() &&
+      std::any_of(batch.begin(), batch.end(),
+                  [](const GenerationReport& r) { return !(r.bestFitness > 0); })) {
+    m_logScale->setChecked(false);
+    emit message(tr("The best fitness is not positive: the convergence plot is now linear."));
+  }
+  for (const GenerationReport& r : batch) {
+    const double g = r.generation;
+    m_convergence->add(0, g, r.bestFitness);
+    m_convergence->add(1, g, r.best.qep);
+    for (std::size_t k = 0; k < 6; ++k)
+      m_indexPlots[k]->add(0, g, r.best.indices[k]);
+    m_populationPlot->add(0, g, r.meanFitness);
+    m_populationPlot->add(1, g, r.spread);
+  }
+  if (m_plotted == 0) m_add->setEnabled(true); // there is a best design from now on
+  m_plotted += static_cast<int>(batch.size());
+  syncVisiblePlots();
+  if (!last.pareto.empty()) updatePareto(last.pareto);
+  m_progress->setValue(static_cast<int>(100.0 * (last.generation + 1) / std::max(1, total)));
+  if (m_controller.running()) {
+    updateStatus(last);
+    showDesignThrottled(false);
+  }
+}
+
+void DesignPanel::updateStatus(const GenerationReport& r) {
+  const int done = r.generation + 1;
+  const int total = r.generations > 0 ? r.generations : m_generations->value();
+  // r.seconds counts from the start of this run (a continued run starts later than 0).
+  const double perGeneration = r.seconds / std::max(1, done - m_firstGeneration);
+  const double eta = perGeneration * (total - done);
+  m_status->setText(tr("Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · "
+                       "%7 designs/s · ETA %8 s%9")
+                        .arg(done)
+                        .arg(total)
+                        .arg(r.bestFitness, 0, 'g', 4)
+                        .arg(r.best.qep, 0, 'g', 3)
+                        .arg(r.best.reached)
+                        .arg(m_controller.task().waypoints.size())
+                        .arg(m_controller.evaluationsPerSecond(), 0, 'f', 0)
+                        .arg(eta, 0, 'f', 1)
+                        .arg(m_controller.paused() ? tr(" · paused") : QString()));
+}
+
+void DesignPanel::updatePareto(const std::vector<ParetoPoint>& front) {
+  m_front = front;
+  const int xi = m_paretoX->currentData().toInt(), yi = m_paretoY->currentData().toInt();
+  auto value = [](const ParetoPoint& p, int i) {
+    return i < 0 ? p.evaluation.qep : p.evaluation.indices[static_cast<std::size_t>(i)];
+  };
+  QList<QPointF> points;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const ParetoPoint& p : front) {
+    const double x = value(p, xi), y = value(p, yi);
+    points.append(QPointF(x, y));
+    if (std::isfinite(x) && std::isfinite(y)) {
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  QChart* chart = m_paretoView->chart();
+  for (QAbstractAxis* axis : chart->axes())
+    chart->removeAxis(axis), delete axis;
+  m_paretoSeries->replace(points);
+  auto* x = new QValueAxis;
+  auto* y = new QValueAxis;
+  x->setTitleText(m_paretoX->currentText());
+  y->setTitleText(m_paretoY->currentText());
+  x->setLabelFormat("%.3g");
+  y->setLabelFormat("%.3g");
+  if (std::isfinite(x0)) {
+    const double px = x1 > x0 ? 0.05 * (x1 - x0) : std::abs(x0) * 0.05 + 1e-12;
+    const double py = y1 > y0 ? 0.05 * (y1 - y0) : std::abs(y0) * 0.05 + 1e-12;
+    x->setRange(x0 - px, x1 + px);
+    y->setRange(y0 - py, y1 + py);
+  }
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  m_paretoSeries->attachAxis(x);
+  m_paretoSeries->attachAxis(y);
+  if (m_selectedPareto >= static_cast<int>(front.size())) m_selectedPareto = -1;
+}
+
+int DesignPanel::paretoPoints() const {
+  return static_cast<int>(m_paretoSeries->count());
+}
+
+void DesignPanel::selectParetoPoint(int i) {
+  if (i < 0 || i >= static_cast<int>(m_front.size())) return;
+  m_selectedPareto = i;
+  const ParetoPoint& p = m_front[static_cast<std::size_t>(i)];
+  QStringList values;
+  values << tr("QEP %1").arg(p.evaluation.qep, 0, 'g', 3)
+         << tr("%1 of %2 waypoints")
+                .arg(p.evaluation.reached)
+                .arg(m_doc->project().task.waypoints.size());
+  for (std::size_t k = 0; k < 6; ++k)
+    values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
+  m_paretoInfo->setText(tr("Design %1 of the front: %2. \"Add\" adds this design.")
+                            .arg(i + 1)
+                            .arg(values.join(QStringLiteral(", "))));
+  showDesignThrottled(true);
+}
+
+std::optional<Robot> DesignPanel::bestRobot() const {
+  Eigen::VectorXd x;
+  DesignSettings s;
+  const Robot* templ = nullptr;
+  if (m_controller.hasRun()) {
+    s = m_controller.settings();
+    templ = &m_controller.templateRobot();
+    x = m_controller.bestDesign();
+  } else if (m_stored) {
+    s = m_stored->settings;
+    for (const Robot& r : m_doc->project().robots)
+      if (r.name == s.templateRobot) templ = &r;
+    x = m_stored->bestDesign;
+  }
+  if (m_selectedPareto >= 0 && m_selectedPareto < static_cast<int>(m_front.size()))
+    x = m_front[static_cast<std::size_t>(m_selectedPareto)].design;
+  if (!templ) return std::nullopt;
+  const DesignSpace space = s.space(*templ);
+  if (x.size() != space.size() || space.size() == 0) return std::nullopt;
+  return space.robotAt(x);
+}
+
+void DesignPanel::showDesignThrottled(bool force) {
+  if (!force && m_sinceShown.isValid() && m_sinceShown.elapsed() < kShowEveryMilliseconds) return;
+  m_sinceShown.restart();
+  if (const auto r = bestRobot(); r && validate(*r).empty()) emit designToShow(*r);
+}
+
+int DesignPanel::plottedGenerations() const {
+  return m_plotted;
+}
+
+bool DesignPanel::startRun() {
+  const Robot* templ = templateRobot();
+  if (!templ) {
+    m_status->setText(tr("Choose a template robot first."));
+    return false;
+  }
+  DesignSettings s;
+  try {
+    s = settings();
+  } catch (const std::exception& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  if (!m_controller.start(s, *templ, m_doc->project().task, m_threads->value())) {
+    m_status->setText(m_controller.lastError());
+    return false;
+  }
+  m_firstGeneration = 0;
+  m_stored.reset();
+  m_recorded = false;
+  m_selectedPareto = -1;
+  clearPlots();
+  m_status->setText(tr("Running…"));
+  emit message(tr("Design run started: %1 from '%2', %3 x %4, seed %5")
+                   .arg(m_algorithm->currentText(), m_template->currentText())
+                   .arg(s.population)
+                   .arg(s.generations)
+                   .arg(s.seed));
+  updateButtons();
+  emit runningChanged(true);
+  return true;
+}
+
+bool DesignPanel::continueRun() {
+  if (!m_stored || !m_stored->checkpoint) {
+    m_status->setText(tr("The project has no stopped EvoNorm run to continue."));
+    return false;
+  }
+  const Robot* templ = nullptr;
+  for (const Robot& r : m_doc->project().robots)
+    if (r.name == m_stored->settings.templateRobot) templ = &r;
+  if (!templ) {
+    m_status->setText(tr("The run's template robot '%1' is no longer in the project.")
+                          .arg(QString::fromStdString(m_stored->settings.templateRobot)));
+    return false;
+  }
+  DesignSettings s = m_stored->settings; // a continued run keeps its settings
+  s.generations = m_generations->value();
+  if (!m_controller.start(s, *templ, m_doc->project().task, m_threads->value(),
+                          m_stored->checkpoint)) {
+    m_status->setText(m_controller.lastError());
+    return false;
+  }
+  m_firstGeneration = static_cast<int>(m_stored->checkpoint->history.size());
+  m_recorded = false;
+  m_status->setText(tr("Continuing…"));
+  emit message(tr("Design run continued to %1 generations").arg(s.generations));
+  updateButtons();
+  emit runningChanged(true);
+  return true;
+}
+
+void DesignPanel::togglePause() {
+  if (!m_controller.running()) return;
+  if (m_controller.paused())
+    m_controller.resume();
+  else
+    m_controller.pause();
+  updateButtons();
+  if (m_controller.hasRun()) updateStatus(m_controller.history().back());
+}
+
+void DesignPanel::stopRun() {
+  m_controller.stop();
+}
+
+void DesignPanel::onFinished(bool stopped) {
+  const DesignRun run = m_controller.snapshot();
+  m_status->setText(
+      (stopped
+           ? tr("Stopped after %n generation(s). ", nullptr, static_cast<int>(run.history.size()))
+           : tr("Finished %n generation(s). ", nullptr, static_cast<int>(run.history.size()))) +
+      tr("Best fitness %1, QEP %2.").arg(run.bestFitness, 0, 'g', 4).arg(run.best.qep, 0, 'g', 3));
+  emit message(m_status->text());
+  recordRun();
+  showDesignThrottled(true);
+  updateButtons();
+  emit runningChanged(false);
+}
+
+void DesignPanel::recordRun() {
+  DesignRun run = m_controller.snapshot();
+  if (run.history.empty()) return;
+  if (m_stored && !m_stored->resultRobot.empty()) run.resultRobot = m_stored->resultRobot;
+  m_doc->setExtra("design", designRunToJson(run), tr("Record Design Run"));
+  if (!m_controller.running()) {
+    m_stored = run;
+    m_recorded = true;
+  }
+}
+
+bool DesignPanel::addBestDesign() {
+  const std::optional<Robot> best = bestRobot();
+  if (!best) {
+    m_status->setText(tr("There is no design to add yet."));
+    return false;
+  }
+  Robot r = *best;
+  const std::string base = r.name + "-designed";
+  std::string name = base;
+  const auto taken = [&](const std::string& n) {
+    return std::any_of(m_doc->project().robots.begin(), m_doc->project().robots.end(),
+                       [&](const Robot& x) { return x.name == n; });
+  };
+  for (int k = 2; taken(name); ++k)
+    name = base + "-" + std::to_string(k);
+  r.name = name;
+  DesignRun run = m_controller.snapshot();
+  if (run.history.empty() && m_stored) run = *m_stored;
+  r.description = "Designed by " + run.settings.algorithm + " from '" + best->name + "' (seed " +
+                  std::to_string(run.settings.seed) + ")";
+  if (m_selectedPareto < 0) run.resultRobot = name;
+  if (run.history.empty())
+    m_doc->addRobot(r, tr("Add Designed Robot"));
+  else
+    m_doc->addRobotAndExtra(r, "design", designRunToJson(run), tr("Add Designed Robot"));
+  if (!m_controller.running() && !run.history.empty()) m_stored = run;
+  emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(name)));
+  return true;
+}
+
+bool DesignPanel::finishBeforeClosing(bool ask) {
+  if (!m_controller.running()) return true;
+  if (ask) {
+    const auto answer = QMessageBox::question(
+        this, tr("Design run in progress"),
+        tr("A design run is in progress. Stop it? The best design so far is kept in the project."),
+        QMessageBox::Yes | QMessageBox::No);
+    if (answer != QMessageBox::Yes) return false;
+  }
+  m_controller.stop();
+  m_controller.wait(10000);
+  return true;
+}
+
+void DesignPanel::updateButtons() {
+  const bool running = m_controller.running();
+  m_start->setEnabled(!running && m_template->count() > 0);
+  m_pause->setEnabled(running);
+  m_pause->setText(m_controller.paused() ? tr("Resume") : tr("Pause"));
+  m_stop->setEnabled(running);
+  m_continue->setEnabled(!running && m_stored && m_stored->checkpoint.has_value());
+  m_add->setEnabled(m_controller.hasRun() || (m_stored && m_stored->bestDesign.size() > 0));
+  m_threads->setEnabled(!running);
+  for (QWidget* w : std::initializer_list<QWidget*>{
+           m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices})
+    w->setEnabled(!running);
+  m_generations->setEnabled(!running);
+}
+
+bool DesignPanel::exportPlot(const QString& path, QString* error) const {
+  QWidget* page = m_plots->currentWidget();
+  const bool svg = QFileInfo(path).suffix().compare("svg", Qt::CaseInsensitive) == 0;
+  bool ok = false;
+  if (svg) {
+    QSvgGenerator generator;
+    generator.setFileName(path + ".part");
+    generator.setSize(page->size());
+    generator.setViewBox(QRect(QPoint(0, 0), page->size()));
+    generator.setTitle(m_plots->tabText(m_plots->currentIndex()));
+    {
+      QPainter painter;
+      ok = painter.begin(&generator);
+      if (ok) page->render(&painter);
+    }
+    ok = ok && (!QFileInfo::exists(path) || QFile::remove(path)) &&
+         QFile::rename(path + ".part", path);
+  } else {
+    ok = page->grab().save(path, "PNG");
+  }
+  if (!ok && error) *error = tr("Cannot write %1").arg(path);
+  return ok;
+}
+
+} // namespace ui
+} // namespace ms
