@@ -73,6 +73,17 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>robot &apos;%1&apos;: %2</source>
+        <translation>robot «%1»: %2</translation>
+    </message>
+    <message>
+        <source>generation</source>
+        <translation>generación</translation>
+    </message>
+</context>
+<context>
     <name>TableHeader</name>
     <message>
         <source>Name</source>
@@ -278,6 +289,472 @@
     <message>
         <source>undefined</source>
         <translation>indefinido</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::ComparisonModel</name>
+    <message>
+        <source>%1
+(%2 of %3 reached)</source>
+        <translation>%1
+(%2 de %3 alcanzados)</translation>
+    </message>
+    <message>
+        <source>Waypoint</source>
+        <translation>Punto de paso</translation>
+    </message>
+    <message>
+        <source>Index</source>
+        <translation>Índice</translation>
+    </message>
+    <message>
+        <source>Better</source>
+        <translation>Mejor</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <source>lower ↓</source>
+        <translation>menor ↓</translation>
+    </message>
+    <message>
+        <source>higher ↑</source>
+        <translation>mayor ↑</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>best of the robots</source>
+        <translation>el mejor de los robots</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::ComparisonView</name>
+    <message>
+        <source>Export Table…</source>
+        <translation>Exportar tabla…</translation>
+    </message>
+    <message>
+        <source>Robots to compare:</source>
+        <translation>Robots a comparar:</translation>
+    </message>
+    <message>
+        <source>Export Comparison</source>
+        <translation>Exportar comparación</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
+        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
+    </message>
+    <message>
+        <source>The task has no waypoints.</source>
+        <translation>La tarea no tiene puntos de paso.</translation>
+    </message>
+    <message>
+        <source>Tick the robots to compare.</source>
+        <translation>Marque los robots que desea comparar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Analysing %n robot(s)…</source>
+        <translation>
+            <numerusform>Analizando %n robot…</numerusform>
+            <numerusform>Analizando %n robots…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot compare: %1</source>
+        <translation>No se puede comparar: %1</translation>
+    </message>
+    <message>
+        <source>The best value of each row is in bold on green; only robots that reach a waypoint compete there. Means are over the reached waypoints.</source>
+        <translation>El mejor valor de cada fila aparece en negrita sobre fondo verde; en cada punto de paso solo compiten los robots que lo alcanzan. Las medias se calculan sobre los puntos de paso alcanzados.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::DesignController</name>
+    <message>
+        <source>A design run is already active.</source>
+        <translation>Ya hay una ejecución de diseño activa.</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::DesignPanel</name>
+    <message>
+        <source>The run failed: %1</source>
+        <translation>La ejecución falló: %1</translation>
+    </message>
+    <message>
+        <source>Design run failed: %1</source>
+        <translation>La ejecución de diseño falló: %1</translation>
+    </message>
+    <message>
+        <source>EvoNorm (the thesis)</source>
+        <translation>EvoNorm (la tesis)</translation>
+    </message>
+    <message>
+        <source>NSGA-II (Pareto front)</source>
+        <translation>NSGA-II (frente de Pareto)</translation>
+    </message>
+    <message>
+        <source>CMA-ES</source>
+        <translation>CMA-ES</translation>
+    </message>
+    <message>
+        <source>Thesis, Eq. 3.3.2</source>
+        <translation>Tesis, ec. 3.3.2</translation>
+    </message>
+    <message>
+        <source>Weighted log indices</source>
+        <translation>Índices logarítmicos ponderados</translation>
+    </message>
+    <message>
+        <source>The thesis&apos; fitness stops telling designs apart once QEP is 0; the weighted form keeps rewarding the indices.</source>
+        <translation>La aptitud de la tesis deja de distinguir entre diseños cuando QEP es 0; la forma ponderada sigue premiando los índices.</translation>
+    </message>
+    <message>
+        <source>all cores</source>
+        <translation>todos los núcleos</translation>
+    </message>
+    <message>
+        <source>Seed with the template</source>
+        <translation>Sembrar con la plantilla</translation>
+    </message>
+    <message>
+        <source>&amp;Template:</source>
+        <translation>&amp;Plantilla:</translation>
+    </message>
+    <message>
+        <source>&amp;Algorithm:</source>
+        <translation>&amp;Algoritmo:</translation>
+    </message>
+    <message>
+        <source>&amp;Fitness:</source>
+        <translation>Ap&amp;titud:</translation>
+    </message>
+    <message>
+        <source>&amp;Population:</source>
+        <translation>P&amp;oblación:</translation>
+    </message>
+    <message>
+        <source>&amp;Generations:</source>
+        <translation>&amp;Generaciones:</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>&amp;Semilla:</translation>
+    </message>
+    <message>
+        <source>T&amp;hreads:</source>
+        <translation>&amp;Hilos:</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Magnitud</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valor</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>Libre</translation>
+    </message>
+    <message>
+        <source>Lower</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <source>Upper</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Index</source>
+        <translation>Índice</translation>
+    </message>
+    <message>
+        <source>Use</source>
+        <translation>Usar</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Peso</translation>
+    </message>
+    <message>
+        <source>Better</source>
+        <translation>Mejor</translation>
+    </message>
+    <message>
+        <source>lower ↓</source>
+        <translation>menor ↓</translation>
+    </message>
+    <message>
+        <source>higher ↑</source>
+        <translation>mayor ↑</translation>
+    </message>
+    <message>
+        <source>Design space</source>
+        <translation>Espacio de diseño</translation>
+    </message>
+    <message>
+        <source>Indices</source>
+        <translation>Índices</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Iniciar</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausar</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Detener</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>Continuar</translation>
+    </message>
+    <message>
+        <source>Continue the project&apos;s stopped EvoNorm run up to Generations</source>
+        <translation>Continuar la ejecución de EvoNorm detenida del proyecto hasta el valor de Generaciones</translation>
+    </message>
+    <message>
+        <source>Add Best Design to Project</source>
+        <translation>Añadir el mejor diseño al proyecto</translation>
+    </message>
+    <message>
+        <source>Choose a template robot and press Start.</source>
+        <translation>Elija un robot plantilla y pulse Iniciar.</translation>
+    </message>
+    <message>
+        <source>Best fitness and its QEP per generation</source>
+        <translation>Mejor aptitud y su QEP por generación</translation>
+    </message>
+    <message>
+        <source>best fitness</source>
+        <translation>mejor aptitud</translation>
+    </message>
+    <message>
+        <source>QEP of the best [m²]</source>
+        <translation>QEP del mejor [m²]</translation>
+    </message>
+    <message>
+        <source>Logarithmic scale</source>
+        <translation>Escala logarítmica</translation>
+    </message>
+    <message>
+        <source>Convergence</source>
+        <translation>Convergencia</translation>
+    </message>
+    <message>
+        <source>lower is better</source>
+        <translation>menor es mejor</translation>
+    </message>
+    <message>
+        <source>higher is better</source>
+        <translation>mayor es mejor</translation>
+    </message>
+    <message>
+        <source>Indices of the best</source>
+        <translation>Índices del mejor</translation>
+    </message>
+    <message>
+        <source>Fitness of each generation</source>
+        <translation>Aptitud de cada generación</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <source>standard deviation</source>
+        <translation>desviación estándar</translation>
+    </message>
+    <message>
+        <source>Population</source>
+        <translation>Población</translation>
+    </message>
+    <message>
+        <source>NSGA-II: the non-dominated designs of the last generation</source>
+        <translation>NSGA-II: los diseños no dominados de la última generación</translation>
+    </message>
+    <message>
+        <source>QEP</source>
+        <translation>QEP</translation>
+    </message>
+    <message>
+        <source>Click a point to show that design in 3D.</source>
+        <translation>Haga clic en un punto para mostrar ese diseño en 3D.</translation>
+    </message>
+    <message>
+        <source>x:</source>
+        <translation>x:</translation>
+    </message>
+    <message>
+        <source>y:</source>
+        <translation>y:</translation>
+    </message>
+    <message>
+        <source>Pareto front</source>
+        <translation>Frente de Pareto</translation>
+    </message>
+    <message>
+        <source>Export Plot…</source>
+        <translation>Exportar gráfica…</translation>
+    </message>
+    <message>
+        <source>Export Plot</source>
+        <translation>Exportar gráfica</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>design space, %1: the bounds must be numbers</source>
+        <translation>espacio de diseño, %1: los límites deben ser números</translation>
+    </message>
+    <message>
+        <source>design space: no quantity is free</source>
+        <translation>espacio de diseño: ninguna magnitud es libre</translation>
+    </message>
+    <message>
+        <source>indices, %1: the weight must be a number &gt;= 0</source>
+        <translation>índices, %1: el peso debe ser un número &gt;= 0</translation>
+    </message>
+    <message>
+        <source>Settings from the project.</source>
+        <translation>Configuración del proyecto.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The project&apos;s run: %n generation(s)%1.</source>
+        <translation>
+            <numerusform>La ejecución del proyecto: %n generación%1.</numerusform>
+            <numerusform>La ejecución del proyecto: %n generaciones%1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; Continue runs it further</source>
+        <translation>; «Continuar» la prolonga</translation>
+    </message>
+    <message>
+        <source>The project&apos;s design section is not usable: %1</source>
+        <translation>La sección de diseño del proyecto no se puede usar: %1</translation>
+    </message>
+    <message>
+        <source>The best fitness is not positive: the convergence plot is now linear.</source>
+        <translation>La mejor aptitud no es positiva: la gráfica de convergencia pasa a ser lineal.</translation>
+    </message>
+    <message>
+        <source>Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · %7 designs/s · ETA %8 s%9</source>
+        <translation>Generación %1 de %2 · mejor aptitud %3 · QEP %4 · %5 de %6 puntos de paso · %7 diseños/s · tiempo restante %8 s%9</translation>
+    </message>
+    <message>
+        <source> · paused</source>
+        <translation> · en pausa</translation>
+    </message>
+    <message>
+        <source>QEP %1</source>
+        <translation>QEP %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 waypoints</source>
+        <translation>%1 de %2 puntos de paso</translation>
+    </message>
+    <message>
+        <source>Choose a template robot first.</source>
+        <translation>Elija primero un robot plantilla.</translation>
+    </message>
+    <message>
+        <source>Running…</source>
+        <translation>Ejecutando…</translation>
+    </message>
+    <message>
+        <source>Design run started: %1 from &apos;%2&apos;, %3 x %4, seed %5</source>
+        <translation>Ejecución de diseño iniciada: %1 a partir de «%2», %3 x %4, semilla %5</translation>
+    </message>
+    <message>
+        <source>The project has no stopped EvoNorm run to continue.</source>
+        <translation>El proyecto no tiene ninguna ejecución de EvoNorm detenida que continuar.</translation>
+    </message>
+    <message>
+        <source>The run&apos;s template robot &apos;%1&apos; is no longer in the project.</source>
+        <translation>El robot plantilla de la ejecución, «%1», ya no está en el proyecto.</translation>
+    </message>
+    <message>
+        <source>Continuing…</source>
+        <translation>Continuando…</translation>
+    </message>
+    <message>
+        <source>Design run continued to %1 generations</source>
+        <translation>Ejecución de diseño continuada hasta %1 generaciones</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped after %n generation(s). </source>
+        <translation>
+            <numerusform>Detenida tras %n generación. </numerusform>
+            <numerusform>Detenida tras %n generaciones. </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Finished %n generation(s). </source>
+        <translation>
+            <numerusform>Se completó %n generación. </numerusform>
+            <numerusform>Se completaron %n generaciones. </numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Best fitness %1, QEP %2.</source>
+        <translation>Mejor aptitud %1, QEP %2.</translation>
+    </message>
+    <message>
+        <source>Record Design Run</source>
+        <translation>Registrar la ejecución de diseño</translation>
+    </message>
+    <message>
+        <source>There is no design to add yet.</source>
+        <translation>Aún no hay ningún diseño que añadir.</translation>
+    </message>
+    <message>
+        <source>Add Designed Robot</source>
+        <translation>Añadir robot diseñado</translation>
+    </message>
+    <message>
+        <source>Added the robot &apos;%1&apos; to the project</source>
+        <translation>Se añadió el robot «%1» al proyecto</translation>
+    </message>
+    <message>
+        <source>Design run in progress</source>
+        <translation>Ejecución de diseño en curso</translation>
+    </message>
+    <message>
+        <source>A design run is in progress. Stop it? The best design so far is kept in the project.</source>
+        <translation>Hay una ejecución de diseño en curso. ¿Detenerla? El mejor diseño obtenido hasta ahora se conserva en el proyecto.</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>No se puede escribir %1</translation>
+    </message>
+    <message>
+        <source>Add the Selected Design to Project</source>
+        <translation>Añadir el diseño seleccionado al proyecto</translation>
+    </message>
+    <message>
+        <source>Design %1 of the front: %2.</source>
+        <translation>Diseño %1 del frente: %2.</translation>
     </message>
 </context>
 <context>
@@ -742,6 +1219,173 @@ El archivo anterior no se modificó.</translation>
     <message>
         <source>Recovered the autosaved project; save it under a name.</source>
         <translation>Se recuperó el proyecto guardado automáticamente; guárdelo con un nombre.</translation>
+    </message>
+    <message>
+        <source>&amp;Import URDF…</source>
+        <translation>&amp;Importar URDF…</translation>
+    </message>
+    <message>
+        <source>E&amp;xport Robot as URDF…</source>
+        <translation>E&amp;xportar el robot como URDF…</translation>
+    </message>
+    <message>
+        <source>&amp;Symbolic Model…</source>
+        <translation>Modelo &amp;simbólico…</translation>
+    </message>
+    <message>
+        <source>Import URDF</source>
+        <translation>Importar URDF</translation>
+    </message>
+    <message>
+        <source>URDF files (*.urdf *.xml)</source>
+        <translation>Archivos URDF (*.urdf *.xml)</translation>
+    </message>
+    <message>
+        <source>Export URDF</source>
+        <translation>Exportar URDF</translation>
+    </message>
+    <message>
+        <source>URDF files (*.urdf)</source>
+        <translation>Archivos URDF (*.urdf)</translation>
+    </message>
+    <message>
+        <source>Show the Best &amp;Design over the Robot</source>
+        <translation>Mostrar el &amp;mejor diseño sobre el robot</translation>
+    </message>
+    <message>
+        <source>During and after a design run, the best design drawn translucent over the robot</source>
+        <translation>Durante y después de una ejecución de diseño, el mejor diseño se dibuja translúcido sobre el robot</translation>
+    </message>
+    <message>
+        <source>Design run in progress</source>
+        <translation>Ejecución de diseño en curso</translation>
+    </message>
+    <message>
+        <source>Design run ended</source>
+        <translation>Ejecución de diseño finalizada</translation>
+    </message>
+    <message>
+        <source>Optimisation</source>
+        <translation>Optimización</translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation>Comparación</translation>
+    </message>
+    <message>
+        <source>Cannot import URDF</source>
+        <translation>No se puede importar el URDF</translation>
+    </message>
+    <message>
+        <source>URDF import failed: %1</source>
+        <translation>Error al importar el URDF: %1</translation>
+    </message>
+    <message>
+        <source>Imported %1 as the robot &apos;%2&apos; (%3 joints)</source>
+        <translation>Importado %1 como el robot «%2» (%3 articulaciones)</translation>
+    </message>
+    <message>
+        <source>Cannot export URDF</source>
+        <translation>No se puede exportar el URDF</translation>
+    </message>
+    <message>
+        <source>%1
+
+No file was written.</source>
+        <translation>%1
+
+No se escribió ningún archivo.</translation>
+    </message>
+    <message>
+        <source>URDF export failed: %1</source>
+        <translation>Error al exportar el URDF: %1</translation>
+    </message>
+    <message>
+        <source>Exported the robot &apos;%1&apos; to %2</source>
+        <translation>Exportado el robot «%1» a %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::SymbolicDialog</name>
+    <message>
+        <source>Keep DH lengths and masses as symbols</source>
+        <translation>Mantener las longitudes DH y las masas como símbolos</translation>
+    </message>
+    <message>
+        <source>Generate</source>
+        <translation>Generar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportar…</translation>
+    </message>
+    <message>
+        <source>Symbolic Model of %1</source>
+        <translation>Modelo simbólico de %1</translation>
+    </message>
+    <message>
+        <source>Forward kinematics: T, p, roll-pitch-yaw</source>
+        <translation>Cinemática directa: T, p, alabeo-cabeceo-guiñada</translation>
+    </message>
+    <message>
+        <source>Geometric Jacobian J</source>
+        <translation>Jacobiana geométrica J</translation>
+    </message>
+    <message>
+        <source>Mass matrix M(q)</source>
+        <translation>Matriz de masas M(q)</translation>
+    </message>
+    <message>
+        <source>Gravity torques G(q)</source>
+        <translation>Pares de gravedad G(q)</translation>
+    </message>
+    <message>
+        <source>Torques tau(q, qd, qdd), Newton-Euler</source>
+        <translation>Pares tau(q, qd, qdd), Newton-Euler</translation>
+    </message>
+    <message>
+        <source>LaTeX</source>
+        <translation>LaTeX</translation>
+    </message>
+    <message>
+        <source>C function</source>
+        <translation>Función en C</translation>
+    </message>
+    <message>
+        <source>Text</source>
+        <translation>Texto</translation>
+    </message>
+    <message>
+        <source>Choose what to generate and press Generate.</source>
+        <translation>Elija qué generar y pulse Generar.</translation>
+    </message>
+    <message>
+        <source>Export Symbolic Model</source>
+        <translation>Exportar modelo simbólico</translation>
+    </message>
+    <message>
+        <source>Generating %1…</source>
+        <translation>Generando %1…</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>Cannot generate: %1</source>
+        <translation>No se puede generar: %1</translation>
+    </message>
+    <message>
+        <source>Generated in %1 s; %2 terms after simplification.</source>
+        <translation>Generado en %1 s; %2 términos tras la simplificación.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
     </message>
 </context>
 <context>

@@ -12,6 +12,16 @@ add_library(ms_ui STATIC
   design_panel.cpp
   comparison_view.cpp
 )
+# URDF import/export and the symbolic model dialog, when those libraries are built.
+if(TARGET ms_urdf)
+  target_link_libraries(ms_ui PRIVATE ms_urdf)
+  target_compile_definitions(ms_ui PUBLIC MS_HAVE_URDF)
+endif()
+if(TARGET ms_symbolic)
+  target_sources(ms_ui PRIVATE symbolic_dialog.cpp)
+  target_link_libraries(ms_ui PRIVATE ms_symbolic)
+  target_compile_definitions(ms_ui PUBLIC MS_HAVE_SYMBOLIC)
+endif()
 target_include_directories(ms_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ms_ui PUBLIC ms_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts Qt6::Concurrent Qt6::Svg
                       PRIVATE ${VTK_LIBRARIES} ms_warnings)

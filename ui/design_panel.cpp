@@ -621,6 +621,7 @@ void DesignPanel::loadFromProject() {
   m_stored.reset();
   m_recorded = false;
   m_selectedPareto = -1;
+  m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
   if (const auto text = m_doc->extra("design")) {
     try {
@@ -786,7 +787,8 @@ void DesignPanel::selectParetoPoint(int i) {
                 .arg(m_doc->project().task.waypoints.size());
   for (std::size_t k = 0; k < 6; ++k)
     values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
-  m_paretoInfo->setText(tr("Design %1 of the front: %2. \"Add\" adds this design.")
+  m_add->setText(tr("Add the Selected Design to Project"));
+  m_paretoInfo->setText(tr("Design %1 of the front: %2.")
                             .arg(i + 1)
                             .arg(values.join(QStringLiteral(", "))));
   showDesignThrottled(true);
@@ -845,6 +847,7 @@ bool DesignPanel::startRun() {
   m_stored.reset();
   m_recorded = false;
   m_selectedPareto = -1;
+  m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
   m_status->setText(tr("Running…"));
   emit message(tr("Design run started: %1 from '%2', %3 x %4, seed %5")

@@ -3,6 +3,13 @@
 #include "ui/analysis_model.hpp"
 #include "ui/comparison_view.hpp"
 #include "ui/design_panel.hpp"
+#ifdef MS_HAVE_SYMBOLIC
+#include "ui/symbolic_dialog.hpp"
+#endif
+#ifdef MS_HAVE_URDF
+#include "urdf/urdf_export.hpp"
+#include "urdf/urdf_import.hpp"
+#endif
 #include "ui/robot_view.hpp"
 #include "ui/table_models.hpp"
 
@@ -48,6 +55,7 @@ namespace ui {
 
 struct MainWindow::Actions {
   QAction *newProject, *open, *save, *saveAs, *revert, *exportPng, *quit;
+  QAction *importUrdf, *exportUrdf, *symbolic;
   QAction *undo, *redo, *degrees, *millimetres;
   QAction *removeRobot, *duplicateRobot;
   QAction *frames, *ellipsoid, *resetCamera, *restoreLayout, *animate, *showDesign;
@@ -200,6 +208,33 @@ void MainWindow::buildActions() {
   connect(a->revert, &QAction::triggered, this, &MainWindow::revert);
   connect(a->exportPng, &QAction::triggered, this, &MainWindow::exportViewPng);
   connect(a->quit, &QAction::triggered, this, &QWidget::close);
+  a->importUrdf = make(tr("&Import URDF…"));
+  a->importUrdf->setObjectName("actionImportUrdf");
+  a->exportUrdf = make(tr("E&xport Robot as URDF…"));
+  a->exportUrdf->setObjectName("actionExportUrdf");
+  a->symbolic = make(tr("&Symbolic Model…"));
+  a->symbolic->setObjectName("actionSymbolic");
+  connect(a->importUrdf, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import URDF"), QString(),
+                                                      tr("URDF files (*.urdf *.xml)"));
+    if (!path.isEmpty()) importUrdf(path);
+  });
+  connect(a->exportUrdf, &QAction::triggered, this, [this] {
+    const Robot* r = m_doc.robot();
+    if (!r) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export URDF"),
+                                                      QString::fromStdString(r->name) + ".urdf",
+                                                      tr("URDF files (*.urdf)"));
+    if (!path.isEmpty()) exportUrdf(path);
+  });
+  connect(a->symbolic, &QAction::triggered, this, [this] { openSymbolicModel(); });
+#ifndef MS_HAVE_URDF
+  a->importUrdf->setEnabled(false);
+  a->exportUrdf->setEnabled(false);
+#endif
+#ifndef MS_HAVE_SYMBOLIC
+  a->symbolic->setEnabled(false);
+#endif
 
   a->undo = m_doc.undoStack()->createUndoAction(this, tr("&Undo"));
   a->undo->setShortcut(QKeySequence::Undo);
@@ -283,6 +318,8 @@ void MainWindow::buildMenus() {
   file->addAction(a->revert);
   file->addSeparator();
   file->addAction(a->exportPng);
+  file->addAction(a->importUrdf);
+  file->addAction(a->exportUrdf);
   file->addSeparator();
   file->addAction(a->quit);
 
@@ -304,6 +341,8 @@ void MainWindow::buildMenus() {
   }
   robot->addAction(a->duplicateRobot);
   robot->addAction(a->removeRobot);
+  robot->addSeparator();
+  robot->addAction(a->symbolic);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName("menuView");
@@ -522,6 +561,69 @@ void MainWindow::showGhostPose() {
   m_view->setGhostRobot(design, q);
 }
 
+bool MainWindow::importUrdf(const QString& path) {
+#ifdef MS_HAVE_URDF
+  Robot robot;
+  try {
+    robot = loadUrdf(path.toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot import URDF"), QString::fromStdString(e.what()));
+    log(tr("URDF import failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  const std::string base = robot.name.empty() ? "imported" : robot.name;
+  std::string name = base;
+  const auto taken = [&](const std::string& n) {
+    return std::any_of(m_doc.project().robots.begin(), m_doc.project().robots.end(),
+                       [&](const Robot& r) { return r.name == n; });
+  };
+  for (int k = 2; taken(name); ++k)
+    name = base + "-" + std::to_string(k);
+  robot.name = name;
+  m_doc.addRobot(robot, tr("Import URDF"));
+  log(tr("Imported %1 as the robot '%2' (%3 joints)")
+          .arg(path, QString::fromStdString(name))
+          .arg(robot.dof()));
+  return true;
+#else
+  Q_UNUSED(path);
+  return false;
+#endif
+}
+
+bool MainWindow::exportUrdf(const QString& path) {
+#ifdef MS_HAVE_URDF
+  const Robot* r = m_doc.robot();
+  if (!r) return false;
+  try {
+    saveUrdf(*r, path.toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot export URDF"),
+                         tr("%1\n\nNo file was written.").arg(QString::fromStdString(e.what())));
+    log(tr("URDF export failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  log(tr("Exported the robot '%1' to %2").arg(QString::fromStdString(r->name), path));
+  return true;
+#else
+  Q_UNUSED(path);
+  return false;
+#endif
+}
+
+SymbolicDialog* MainWindow::openSymbolicModel() {
+#ifdef MS_HAVE_SYMBOLIC
+  const Robot* r = m_doc.robot();
+  if (!r) return nullptr;
+  auto* dialog = new SymbolicDialog(*r, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
+  return dialog;
+#else
+  return nullptr;
+#endif
+}
+
 void MainWindow::log(const QString& message) {
   m_log->appendPlainText(QTime::currentTime().toString("HH:mm:ss ") + message);
 }
@@ -655,6 +757,7 @@ void MainWindow::setLanguage(const QString& code) {
 }
 
 void MainWindow::newProject() {
+  m_designPanel->finishBeforeClosing(false);
   Project p;
   try {
     QFile f(":/presets/thesis-a-angular-3dof.json");
@@ -665,6 +768,9 @@ void MainWindow::newProject() {
 }
 
 bool MainWindow::openFile(const QString& path) {
+  // The menus ask first (maybeSave); any other way here still never leaves a run behind that
+  // would write into the next project.
+  m_designPanel->finishBeforeClosing(false);
   try {
     m_doc.load(path);
   } catch (const std::exception& e) {

@@ -29,6 +29,7 @@ namespace ui {
 class AnalysisModel;
 class ComparisonView;
 class DesignPanel;
+class SymbolicDialog;
 class EditableTableModel;
 class IndexPlot;
 class JointTableModel;
@@ -56,6 +57,12 @@ public:
   bool openFile(const QString& path);
   /// Saves to path; on failure shows why (the previous file is untouched).
   bool saveTo(const QString& path);
+  /// Adds the serial chain of a URDF file as a new robot; on failure shows why.
+  bool importUrdf(const QString& path);
+  /// Writes the current robot as URDF (atomically); on failure shows why.
+  bool exportUrdf(const QString& path);
+  /// Opens the symbolic model dialog of the current robot (nullptr without GiNaC or a robot).
+  SymbolicDialog* openSymbolicModel();
   /// Writes a PNG of the whole window.
   bool saveWindowScreenshot(const QString& path);
   /// Where the autosave of the current session goes.

@@ -542,3 +542,12 @@ Model generate(const Robot& robot, Quantity what, const Options& options) {
 }
 
 } // namespace ms::symbolic
+
+#if defined(__SANITIZE_ADDRESS__)
+// CLN, GiNaC's number library, allocates 26 bytes during its static initialisation and never
+// frees them; LeakSanitizer would fail every program that links GiNaC. The suppression names
+// only that library, so a leak of ours is still reported.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libcln.so\n";
+}
+#endif

@@ -21,5 +21,13 @@ add_executable(ms_design_panel_tests test_design_panel.cpp)
 target_link_libraries(ms_design_panel_tests PRIVATE ms_ui Qt6::Test ms_warnings)
 target_compile_definitions(ms_design_panel_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
 add_test(NAME ms_design_panel_tests COMMAND ms_design_panel_tests)
-set_tests_properties(ms_design_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
+# Alone: it times the UI thread, which other tests running beside it would disturb.
+set_tests_properties(ms_design_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300 RUN_SERIAL TRUE
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
+
+add_executable(ms_ui_tools_tests test_tools.cpp)
+target_link_libraries(ms_ui_tools_tests PRIVATE ms_ui Qt6::Test ms_warnings)
+target_compile_definitions(ms_ui_tools_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+add_test(NAME ms_ui_tools_tests COMMAND ms_ui_tools_tests)
+set_tests_properties(ms_ui_tools_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")

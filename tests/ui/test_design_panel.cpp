@@ -7,6 +7,7 @@
 #include "ui/design_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/robot_view.hpp"
+#include "ui_test_support.hpp"
 
 #include "io/project_file.hpp"
 
@@ -15,6 +16,7 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QImage>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -28,12 +30,10 @@
 
 using namespace ms;
 using namespace ms::ui;
+using ms::ui::test::answerNextMessageBox;
+using ms::ui::test::resource;
 
 namespace {
-
-QString resource(const char* relative) {
-  return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
-}
 
 /// Sets the panel's settings for a long EvoNorm run of the plate's 3-DOF arm.
 void prepareRun(DesignPanel* panel, int population, int generations, int threads) {
@@ -45,19 +45,6 @@ void prepareRun(DesignPanel* panel, int population, int generations, int threads
   s.seed = 3;
   panel->setSettings(s);
   panel->findChild<QSpinBox*>("designThreads")->setValue(threads);
-}
-
-/// Clicks `button` of the next modal message box, whenever it shows.
-void answerNextMessageBox(QMessageBox::StandardButton button) {
-  auto* timer = new QTimer(qApp);
-  QObject::connect(timer, &QTimer::timeout, timer, [timer, button] {
-    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
-      timer->deleteLater();
-      timer->stop();
-      box->button(button)->click();
-    }
-  });
-  timer->start(20);
 }
 
 TaskAnalysis fake(const std::string& name, IkStatus status, double cn, double km) {
@@ -181,6 +168,45 @@ private slots:
       }
       w.document()->undoStack()->setClean();
     }
+  }
+
+  void nsga2ShowsItsParetoFrontAndAPointCanBeAdded() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DesignPanel* panel = w.designPanel();
+    DesignSettings s = panel->settings();
+    s.templateRobot = "angular-3dof";
+    s.algorithm = "nsga2";
+    s.population = 16;
+    s.generations = 6;
+    panel->setSettings(s);
+    QSignalSpy finished(panel->controller(), &DesignController::finished);
+    QVERIFY(panel->startRun());
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
+    QCOMPARE(panel->plottedGenerations(), 6);
+    const DesignRun run = designRunFromJson(*w.document()->extra("design"));
+    QVERIFY(!run.pareto.empty());
+    QCOMPARE(panel->paretoPoints(), static_cast<int>(run.pareto.size()));
+    // Clicking a point shows that design; adding adds exactly it.
+    const int last = static_cast<int>(run.pareto.size()) - 1;
+    QSignalSpy shown(panel, &DesignPanel::designToShow);
+    panel->selectParetoPoint(last);
+    QCOMPARE(shown.count(), 1);
+    QVERIFY(panel->addBestDesign());
+    const auto& robots = w.document()->project().robots;
+    const DesignSpace space = run.settings.space(robots.front());
+    QCOMPARE(space.vectorOf(robots.back()), run.pareto[static_cast<std::size_t>(last)].design);
+    // The plots export as PNG and SVG.
+    QTemporaryDir dir;
+    QVERIFY(panel->exportPlot(dir.filePath("convergence.png")));
+    QVERIFY(panel->exportPlot(dir.filePath("convergence.svg")));
+    QFile svg(dir.filePath("convergence.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QVERIFY(svg.readAll().contains("<svg"));
+    QVERIFY(QImage(dir.filePath("convergence.png")).width() > 100);
+    w.document()->undoStack()->setClean();
   }
 
   void aScreenshotOfARunInProgress() {

@@ -255,8 +255,10 @@ private slots:
       // Core's validation problems reach the user in Spanish too.
       QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
       QSignalSpy refused(w.linkModel(), &EditableTableModel::editRejected);
-      QVERIFY(!w.linkModel()->setData(w.linkModel()->index(1, LinkTableModel::Mass), "-1", Qt::EditRole));
-      QVERIFY2(refused.last().at(0).toString().contains("es negativa"), qPrintable(refused.last().at(0).toString()));
+      QVERIFY(!w.linkModel()->setData(w.linkModel()->index(1, LinkTableModel::Mass), "-1",
+                                      Qt::EditRole));
+      QVERIFY2(refused.last().at(0).toString().contains("es negativa"),
+               qPrintable(refused.last().at(0).toString()));
     }
     QCoreApplication::removeTranslator(&tr);
   }

@@ -1,0 +1,34 @@
+#pragma once
+// Helpers shared by the desktop application's tests.
+
+#include <QApplication>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QString>
+#include <QTimer>
+
+namespace ms::ui::test {
+
+inline QString resource(const char* relative) {
+  return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
+}
+
+/// Clicks `button` of the next modal message box whenever it shows (keeping its text in `text`
+/// when given).
+inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr) {
+  auto* timer = new QTimer(qApp);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, button, text] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      timer->stop();
+      timer->deleteLater();
+      if (text) *text = box->text();
+      if (QAbstractButton* b = box->button(button))
+        b->click();
+      else
+        box->accept();
+    }
+  });
+  timer->start(20);
+}
+
+} // namespace ms::ui::test
