@@ -2,6 +2,7 @@
 
 #include "model/validation.hpp"
 
+#include <barrier>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -155,35 +156,62 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
   std::vector<Worker> workers(static_cast<std::size_t>(threads),
                               Worker{IkSolver(o.ik), IndexData{}});
 
-  while (!evo.done()) {
-    const auto& pop = evo.population();
-    const int g = evo.generation();
-    std::atomic<int> next{0};
-    auto work = [&](Worker& w) {
-      for (int i = next++; i < n; i = next++) {
-        while (control && control->pause.load() && !control->stop.load())
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        if (control && control->stop.load()) {
-          aborted = true;
-          return;
-        }
-        w.solver.reseed(
-            mix(o.evonorm.seed, static_cast<std::uint64_t>(g), static_cast<std::uint64_t>(i)));
-        const Robot robot = space.robotAt(pop[i]);
-        evals[i] = validate(robot).empty()
-                       ? evaluateDesign(robot, task, w.solver, w.data, L)
-                       : DesignEvaluation{kInf, 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+  // The generation being evaluated; individuals are taken in turn from `next`.
+  const std::vector<Eigen::VectorXd>* population = nullptr;
+  int g = 0;
+  std::atomic<int> next{0};
+  auto work = [&](Worker& w) {
+    const std::vector<Eigen::VectorXd>& pop = *population;
+    for (int i = next++; i < n; i = next++) {
+      while (control && control->pause.load() && !control->stop.load())
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (control && control->stop.load()) {
+        aborted = true;
+        return;
       }
-    };
-    if (threads == 1) {
-      work(workers[0]);
-    } else {
-      std::vector<std::thread> pool;
-      for (int t = 0; t < threads; ++t)
-        pool.emplace_back(work, std::ref(workers[t]));
-      for (std::thread& t : pool)
+      w.solver.reseed(
+          mix(o.evonorm.seed, static_cast<std::uint64_t>(g), static_cast<std::uint64_t>(i)));
+      const Robot robot = space.robotAt(pop[i]);
+      evals[i] = validate(robot).empty()
+                     ? evaluateDesign(robot, task, w.solver, w.data, L)
+                     : DesignEvaluation{kInf, 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+    }
+  };
+  // threads - 1 helpers live for the whole run (starting threads for every generation cost
+  // about 5 % of a 100 x 500 run) and meet the calling thread, which works too, at two
+  // barriers per generation.
+  std::barrier begin(threads), finish(threads);
+  bool quit = false;
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < threads; ++t)
+    helpers.emplace_back([&, t] {
+      for (;;) {
+        begin.arrive_and_wait();
+        if (quit) return;
+        work(workers[static_cast<std::size_t>(t)]);
+        finish.arrive_and_wait();
+      }
+    });
+  struct Helpers { // ends the helpers on every way out of this function
+    std::barrier<>& begin;
+    bool& quit;
+    std::vector<std::thread>& threads;
+    ~Helpers() {
+      if (threads.empty()) return;
+      quit = true;
+      begin.arrive_and_wait();
+      for (std::thread& t : threads)
         t.join();
     }
+  } helpersGuard{begin, quit, helpers};
+
+  while (!evo.done()) {
+    population = &evo.population();
+    g = evo.generation();
+    next = 0;
+    begin.arrive_and_wait();
+    work(workers[0]);
+    finish.arrive_and_wait();
     if (aborted) {
       result.stopped = true;
       break;
@@ -208,7 +236,7 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     }
     if (fitness[top] < result.bestFitness || result.bestDesign.size() == 0) {
       result.bestFitness = fitness[top];
-      result.bestDesign = pop[top];
+      result.bestDesign = (*population)[static_cast<std::size_t>(top)];
       result.best = evals[top];
     }
     for (const DesignEvaluation& e : evals)
