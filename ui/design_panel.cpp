@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPainter>
 #include <QProgressBar>
@@ -103,6 +104,16 @@ std::vector<DesignParameter> allQuantities(const Robot& r) {
          {DesignQuantity::Mass, DesignQuantity::ComX, DesignQuantity::ComY, DesignQuantity::ComZ})
       out.push_back({i, q, 0, 0});
   return out;
+}
+
+/// Numbers in the tables follow the user's locale (1,5 in Spanish); a dot is read as well.
+QString showNumber(double v) {
+  return QLocale().toString(v, 'g', 10);
+}
+
+double readNumber(const QString& text, bool* ok) {
+  const double v = QLocale().toDouble(text.trimmed(), ok);
+  return *ok ? v : QLocale::c().toDouble(text.trimmed(), ok);
 }
 
 QString indexLabel(std::size_t k) {
@@ -540,16 +551,15 @@ void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParamete
     name->setData(Qt::UserRole, p.joint);
     name->setData(Qt::UserRole + 1, static_cast<int>(p.quantity));
     m_space->setItem(row, QuantityColumn, name);
-    auto* value = new QTableWidgetItem(QString::number(valueOf(templ, p), 'g', 6));
+    auto* value = new QTableWidgetItem(showNumber(valueOf(templ, p)));
     value->setFlags(Qt::ItemIsEnabled);
     m_space->setItem(row, ValueColumn, value);
     auto* isFree = new QTableWidgetItem;
     isFree->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
     isFree->setCheckState(found != free.end() ? Qt::Checked : Qt::Unchecked);
     m_space->setItem(row, FreeColumn, isFree);
-    m_space->setItem(row, LowerColumn, new QTableWidgetItem(QString::number(bounds.first, 'g', 6)));
-    m_space->setItem(row, UpperColumn,
-                     new QTableWidgetItem(QString::number(bounds.second, 'g', 6)));
+    m_space->setItem(row, LowerColumn, new QTableWidgetItem(showNumber(bounds.first)));
+    m_space->setItem(row, UpperColumn, new QTableWidgetItem(showNumber(bounds.second)));
   }
 }
 
@@ -569,8 +579,8 @@ DesignSettings DesignPanel::settings() const {
     DesignParameter p{name->data(Qt::UserRole).toInt(),
                       static_cast<DesignQuantity>(name->data(Qt::UserRole + 1).toInt()), 0, 0};
     bool okLower = false, okUpper = false;
-    p.lower = m_space->item(row, LowerColumn)->text().toDouble(&okLower);
-    p.upper = m_space->item(row, UpperColumn)->text().toDouble(&okUpper);
+    p.lower = readNumber(m_space->item(row, LowerColumn)->text(), &okLower);
+    p.upper = readNumber(m_space->item(row, UpperColumn)->text(), &okUpper);
     if (!okLower || !okUpper)
       throw std::invalid_argument(
           tr("design space, %1: the bounds must be numbers").arg(name->text()).toStdString());
@@ -582,7 +592,7 @@ DesignSettings DesignPanel::settings() const {
     const auto i = static_cast<std::size_t>(k);
     s.useIndex[i] = m_indices->item(k, UseColumn)->checkState() == Qt::Checked;
     bool ok = false;
-    s.weights[i] = m_indices->item(k, WeightColumn)->text().toDouble(&ok);
+    s.weights[i] = readNumber(m_indices->item(k, WeightColumn)->text(), &ok);
     if (!ok || !(s.weights[i] >= 0) || !std::isfinite(s.weights[i]))
       throw std::invalid_argument(
           tr("indices, %1: the weight must be a number >= 0").arg(indexLabel(i)).toStdString());
@@ -608,7 +618,7 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   for (int k = 0; k < 6; ++k) {
     const auto i = static_cast<std::size_t>(k);
     m_indices->item(k, UseColumn)->setCheckState(s.useIndex[i] ? Qt::Checked : Qt::Unchecked);
-    m_indices->item(k, WeightColumn)->setText(QString::number(s.weights[i]));
+    m_indices->item(k, WeightColumn)->setText(showNumber(s.weights[i]));
     static_cast<QComboBox*>(m_indices->cellWidget(k, BetterColumn))
         ->setCurrentIndex(s.directions[i] == Better::Lower ? 0 : 1);
   }
@@ -788,9 +798,8 @@ void DesignPanel::selectParetoPoint(int i) {
   for (std::size_t k = 0; k < 6; ++k)
     values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
   m_add->setText(tr("Add the Selected Design to Project"));
-  m_paretoInfo->setText(tr("Design %1 of the front: %2.")
-                            .arg(i + 1)
-                            .arg(values.join(QStringLiteral(", "))));
+  m_paretoInfo->setText(
+      tr("Design %1 of the front: %2.").arg(i + 1).arg(values.join(QStringLiteral(", "))));
   showDesignThrottled(true);
 }
 

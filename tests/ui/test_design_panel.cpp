@@ -17,11 +17,13 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
+#include <QLocale>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -207,6 +209,42 @@ private slots:
     QVERIFY(svg.readAll().contains("<svg"));
     QVERIFY(QImage(dir.filePath("convergence.png")).width() > 100);
     w.document()->undoStack()->setClean();
+  }
+
+  void theDesignSpaceTableReadsWhatItShowsInTheUsersLocale() {
+    QLocale::setDefault(QLocale(QLocale::Spanish, QLocale::Spain));
+    {
+      MainWindow w;
+      QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+      DesignPanel* panel = w.designPanel();
+      DesignSettings s = panel->settings();
+      s.templateRobot = "angular-3dof";
+      s.parameters = {parseDesignParameter("a2", 0.123456789, 4.5),
+                      parseDesignParameter("mass3", 0.25, 4)};
+      s.weights[2] = 2.5;
+      panel->setSettings(s);
+      auto* table = panel->findChild<QTableWidget*>("designSpace");
+      QList<QTableWidgetItem*> a2 = table->findItems("a2 [m]", Qt::MatchExactly);
+      QCOMPARE(a2.size(), 1);
+      QTableWidgetItem* lower = table->item(a2.front()->row(), 3);
+      QCOMPARE(lower->text(), QStringLiteral("0,123456789")); // a decimal comma in Spanish
+      const DesignSettings back = panel->settings();
+      QCOMPARE(back.parameters.size(), std::size_t{2});
+      QCOMPARE(back.parameters[0].lower, 0.123456789);
+      QCOMPARE(back.weights[2], 2.5);
+      lower->setText("0.5"); // a dot is read as well
+      QCOMPARE(panel->settings().parameters[0].lower, 0.5);
+      lower->setText("abc");
+      try {
+        panel->settings();
+        QFAIL("a bound that is not a number was accepted");
+      } catch (const std::invalid_argument& e) {
+        QVERIFY2(QString(e.what()).contains("a2 [m]"), e.what());
+      }
+      QVERIFY(!panel->startRun()); // and nothing starts
+      QVERIFY(!panel->controller()->running());
+    }
+    QLocale::setDefault(QLocale::c());
   }
 
   void aScreenshotOfARunInProgress() {
