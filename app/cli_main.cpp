@@ -585,20 +585,6 @@ extern "C" void onInterrupt(int) {
   if (g_control) g_control->stop = true;
 }
 
-json evaluationJson(const DesignEvaluation& e) {
-  json indices = json::object();
-  for (std::size_t k = 0; k < 6; ++k)
-    indices[std::string(indexName(kAllIndices[k]))] = number(e.indices[k]);
-  return {{"qep", number(e.qep)}, {"reached", e.reached}, {"indices", indices}};
-}
-
-json reportJson(const GenerationReport& r) {
-  return {{"generation", r.generation},     {"best_fitness", number(r.bestFitness)},
-          {"best", evaluationJson(r.best)}, {"mean_fitness", number(r.meanFitness)},
-          {"spread", number(r.spread)},     {"evaluations", r.evaluations},
-          {"seconds", r.seconds},           {"best_design", vectorJson(r.bestDesign)}};
-}
-
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream in(text);
@@ -753,7 +739,7 @@ int runDesign(const Options& given) {
   std::signal(SIGINT, onInterrupt);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   auto progress = [&](const GenerationReport& r) {
-    if (o.jsonLines) std::cout << reportJson(r).dump() << std::endl;
+    if (o.jsonLines) std::cout << reportToJson(r) << std::endl; // as the history stores it
     if (!tty) return;
     const int done = r.generation + 1;
     const double eta = r.seconds / done * (r.generations - done);

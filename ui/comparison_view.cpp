@@ -34,10 +34,12 @@ QString latin1(std::string_view s) {
 ComparisonModel::ComparisonModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void ComparisonModel::setAnalyses(std::vector<TaskAnalysis> analyses) {
-  Comparison c = compareAnalyses(analyses); // throws before anything changes
+  // Throws before anything changes. The comparison points into the vector's elements, which
+  // moving the vector keeps where they are.
+  Comparison c = compareAnalyses(analyses);
   beginResetModel();
   m_analyses = std::move(analyses);
-  m_comparison = compareAnalyses(m_analyses); // its pointers refer to m_analyses
+  m_comparison = std::move(c);
   endResetModel();
 }
 

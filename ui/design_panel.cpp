@@ -49,61 +49,9 @@ QString latin1(std::string_view s) {
   return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
 }
 
-double valueOf(const Robot& r, const DesignParameter& p) {
-  DesignSpace s;
-  s.robot = r;
-  s.parameters = {p};
-  return s.vectorOf(r)(0);
-}
-
-bool isLength(const Robot& r, const DesignParameter& p) {
-  switch (p.quantity) {
-  case DesignQuantity::D:
-  case DesignQuantity::A:
-  case DesignQuantity::ComX:
-  case DesignQuantity::ComY:
-  case DesignQuantity::ComZ: return true;
-  case DesignQuantity::Offset: return !r.joints.at(p.joint).isRevolute();
-  default: return false;
-  }
-}
-
 QString unitOf(const Robot& r, const DesignParameter& p) {
   if (p.quantity == DesignQuantity::Mass) return QStringLiteral("kg");
-  return isLength(r, p) ? QStringLiteral("m") : QStringLiteral("rad");
-}
-
-/// Bounds offered for a quantity the default space leaves fixed.
-std::pair<double, double> offeredBounds(const Robot& r, const DesignParameter& p) {
-  double total = 0.0;
-  for (const Joint& j : r.joints)
-    total += std::abs(j.a) + std::abs(j.d);
-  const double span = std::max(0.25 * total, 1e-3);
-  const double v = valueOf(r, p);
-  if (p.quantity == DesignQuantity::Mass)
-    return v > 0 ? std::pair{v / 4, 4 * v} : std::pair{0.0, 1.0};
-  if (isLength(r, p)) {
-    const double w = std::max(std::abs(v), span);
-    return {v - w, v + w};
-  }
-  return {v - M_PI / 2, v + M_PI / 2};
-}
-
-/// Every quantity a design can free, in table order.
-std::vector<DesignParameter> allQuantities(const Robot& r) {
-  std::vector<DesignParameter> out;
-  for (int i = 0; i < r.dof(); ++i) {
-    const bool revolute = r.joints[i].isRevolute();
-    out.push_back({i, revolute ? DesignQuantity::D : DesignQuantity::Theta, 0, 0});
-    out.push_back({i, DesignQuantity::A, 0, 0});
-    out.push_back({i, DesignQuantity::Alpha, 0, 0});
-    out.push_back({i, DesignQuantity::Offset, 0, 0});
-  }
-  for (int i = 0; i < r.dof(); ++i)
-    for (DesignQuantity q :
-         {DesignQuantity::Mass, DesignQuantity::ComX, DesignQuantity::ComY, DesignQuantity::ComZ})
-      out.push_back({i, q, 0, 0});
-  return out;
+  return DesignSpace::isLength(r, p) ? QStringLiteral("m") : QStringLiteral("rad");
 }
 
 /// Numbers in the tables follow the user's locale (1,5 in Spanish); a dot is read as well.
@@ -536,30 +484,31 @@ void DesignPanel::fillTemplates() {
 void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen) {
   const std::vector<DesignParameter> free =
       chosen.empty() ? DesignSpace::thesisDefault(templ).parameters : chosen;
-  const std::vector<DesignParameter> all = allQuantities(templ);
+  const std::vector<DesignParameter> all = DesignSpace::freeableQuantities(templ);
   m_space->setRowCount(static_cast<int>(all.size()));
   for (int row = 0; row < static_cast<int>(all.size()); ++row) {
-    DesignParameter p = all[static_cast<std::size_t>(row)];
+    const DesignParameter& q = all[static_cast<std::size_t>(row)];
     const auto found = std::find_if(free.begin(), free.end(), [&](const DesignParameter& f) {
-      return f.joint == p.joint && f.quantity == p.quantity;
+      return f.joint == q.joint && f.quantity == q.quantity;
     });
-    const std::pair<double, double> bounds =
-        found != free.end() ? std::pair{found->lower, found->upper} : offeredBounds(templ, p);
+    // A free quantity keeps its bounds; the others offer the default ones.
+    const DesignParameter p =
+        found != free.end() ? *found : DesignSpace::withDefaultBounds(templ, q.joint, q.quantity);
     auto* name = new QTableWidgetItem(
         QStringLiteral("%1 [%2]").arg(QString::fromStdString(p.name()), unitOf(templ, p)));
     name->setFlags(Qt::ItemIsEnabled);
     name->setData(Qt::UserRole, p.joint);
     name->setData(Qt::UserRole + 1, static_cast<int>(p.quantity));
     m_space->setItem(row, QuantityColumn, name);
-    auto* value = new QTableWidgetItem(showNumber(valueOf(templ, p)));
+    auto* value = new QTableWidgetItem(showNumber(DesignSpace::valueOf(templ, p)));
     value->setFlags(Qt::ItemIsEnabled);
     m_space->setItem(row, ValueColumn, value);
     auto* isFree = new QTableWidgetItem;
     isFree->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
     isFree->setCheckState(found != free.end() ? Qt::Checked : Qt::Unchecked);
     m_space->setItem(row, FreeColumn, isFree);
-    m_space->setItem(row, LowerColumn, new QTableWidgetItem(showNumber(bounds.first)));
-    m_space->setItem(row, UpperColumn, new QTableWidgetItem(showNumber(bounds.second)));
+    m_space->setItem(row, LowerColumn, new QTableWidgetItem(showNumber(p.lower)));
+    m_space->setItem(row, UpperColumn, new QTableWidgetItem(showNumber(p.upper)));
   }
 }
 

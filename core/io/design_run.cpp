@@ -43,40 +43,27 @@ Eigen::VectorXd vec(const json& j) {
 }
 
 json evaluation(const DesignEvaluation& e) {
-  json idx = json::array();
-  for (double x : e.indices)
-    idx.push_back(num(x));
-  return {{"qep", num(e.qep)}, {"reached", e.reached}, {"indices", idx}};
-}
-
-DesignEvaluation evaluation(const json& j) {
-  DesignEvaluation e;
-  e.qep = num(j.at("qep"));
-  e.reached = j.at("reached").get<int>();
-  for (std::size_t k = 0; k < 6; ++k)
-    e.indices[k] = num(j.at("indices").at(k));
-  return e;
-}
-
-json namedEvaluation(const DesignEvaluation& e) {
   json idx = json::object();
   for (std::size_t k = 0; k < 6; ++k)
     idx[std::string(indexName(kAllIndices[k]))] = num(e.indices[k]);
   return {{"qep", num(e.qep)}, {"reached", e.reached}, {"indices", idx}};
 }
 
-DesignEvaluation namedEvaluation(const json& j) {
+/// Reads evaluation()'s object; the indices may also be an array in kAllIndices order, as
+/// checkpoints written before were.
+DesignEvaluation evaluation(const json& j) {
   DesignEvaluation e;
   e.qep = num(j.at("qep"));
   e.reached = j.at("reached").get<int>();
+  const json& idx = j.at("indices");
   for (std::size_t k = 0; k < 6; ++k)
-    e.indices[k] = num(j.at("indices").at(std::string(indexName(kAllIndices[k]))));
+    e.indices[k] = num(idx.is_array() ? idx.at(k) : idx.at(std::string(indexName(kAllIndices[k]))));
   return e;
 }
 
 json reportJson(const GenerationReport& r) {
   return {{"generation", r.generation},         {"generations", r.generations},
-          {"best_fitness", num(r.bestFitness)}, {"best", namedEvaluation(r.best)},
+          {"best_fitness", num(r.bestFitness)}, {"best", evaluation(r.best)},
           {"mean_fitness", num(r.meanFitness)}, {"spread", num(r.spread)},
           {"evaluations", r.evaluations},       {"seconds", r.seconds},
           {"best_design", vec(r.bestDesign)}};
@@ -87,7 +74,7 @@ GenerationReport reportFrom(const json& r) {
   g.generation = r.at("generation").get<int>();
   g.generations = r.value("generations", 0);
   g.bestFitness = num(r.at("best_fitness"));
-  g.best = namedEvaluation(r.at("best"));
+  g.best = evaluation(r.at("best"));
   g.meanFitness = num(r.at("mean_fitness"));
   g.spread = num(r.at("spread"));
   g.evaluations = r.at("evaluations").get<long>();
@@ -102,7 +89,11 @@ const char* fitnessName(FitnessForm f) {
 
 } // namespace
 
-std::string checkpointToJson(const DesignCheckpoint& c) {
+namespace {
+
+/// The checkpoint as JSON; `withHistory` false leaves out the reports, which a design run
+/// stores once beside it.
+json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
   json pop = json::array();
   for (const Eigen::VectorXd& x : c.evonorm.population)
     pop.push_back(vec(x));
@@ -110,74 +101,74 @@ std::string checkpointToJson(const DesignCheckpoint& c) {
   for (const EvoNormGeneration& g : c.evonorm.history)
     evoHistory.push_back(
         {g.generation, num(g.bestValue), num(g.generationBest), num(g.generationMean)});
-  json history = json::array();
-  for (const GenerationReport& r : c.history)
-    history.push_back({{"generation", r.generation},
-                       {"generations", r.generations},
-                       {"best_fitness", num(r.bestFitness)},
-                       {"best", evaluation(r.best)},
-                       {"best_design", vec(r.bestDesign)},
-                       {"mean_fitness", num(r.meanFitness)},
-                       {"spread", num(r.spread)},
-                       {"evaluations", r.evaluations},
-                       {"seconds", r.seconds}});
   json best = json::array();
   for (double x : c.bestSoFar)
     best.push_back(num(x));
-  const json doc = {{"evonorm",
-                     {{"population", pop},
-                      {"generation", c.evonorm.generation},
-                      {"rng", c.evonorm.rng},
-                      {"best", vec(c.evonorm.best)},
-                      {"best_value", num(c.evonorm.bestValue)},
-                      {"history", evoHistory}}},
-                    {"best_so_far", best},
-                    {"have_best_so_far", c.haveBestSoFar},
-                    {"history", history},
-                    {"best_design", vec(c.bestDesign)},
-                    {"best_fitness", num(c.bestFitness)},
-                    {"best", evaluation(c.best)},
-                    {"evaluations", c.evaluations}};
-  return doc.dump(-1, ' ', false, json::error_handler_t::strict);
+  json doc = {{"evonorm",
+               {{"population", pop},
+                {"generation", c.evonorm.generation},
+                {"rng", c.evonorm.rng},
+                {"best", vec(c.evonorm.best)},
+                {"best_value", num(c.evonorm.bestValue)},
+                {"history", evoHistory}}},
+              {"best_so_far", best},
+              {"have_best_so_far", c.haveBestSoFar},
+              {"best_design", vec(c.bestDesign)},
+              {"best_fitness", num(c.bestFitness)},
+              {"best", evaluation(c.best)},
+              {"evaluations", c.evaluations}};
+  if (withHistory) {
+    json history = json::array();
+    for (const GenerationReport& r : c.history)
+      history.push_back(reportJson(r));
+    doc["history"] = history;
+  }
+  return doc;
+}
+
+/// Reads checkpointJson(); without a "history" key the reports are `history` (a run's own).
+DesignCheckpoint checkpointFrom(const json& j, const std::vector<GenerationReport>& history) {
+  DesignCheckpoint c;
+  const json& e = j.at("evonorm");
+  for (const json& x : e.at("population"))
+    c.evonorm.population.push_back(vec(x));
+  c.evonorm.generation = e.at("generation").get<int>();
+  c.evonorm.rng = e.at("rng").get<std::string>();
+  c.evonorm.best = vec(e.at("best"));
+  c.evonorm.bestValue = num(e.at("best_value"));
+  for (const json& g : e.at("history"))
+    c.evonorm.history.push_back({g.at(0).get<int>(), num(g.at(1)), num(g.at(2)), num(g.at(3))});
+  for (std::size_t k = 0; k < 6; ++k)
+    c.bestSoFar[k] = num(j.at("best_so_far").at(k));
+  c.haveBestSoFar = j.at("have_best_so_far").get<bool>();
+  if (j.contains("history"))
+    for (const json& r : j.at("history"))
+      c.history.push_back(reportFrom(r));
+  else
+    c.history = history;
+  c.bestDesign = vec(j.at("best_design"));
+  c.bestFitness = num(j.at("best_fitness"));
+  c.best = evaluation(j.at("best"));
+  c.evaluations = j.at("evaluations").get<long>();
+  return c;
+}
+
+} // namespace
+
+std::string checkpointToJson(const DesignCheckpoint& c) {
+  return checkpointJson(c, true).dump(-1, ' ', false, json::error_handler_t::strict);
 }
 
 DesignCheckpoint checkpointFromJson(const std::string& text) {
   try {
-    const json j = json::parse(text);
-    DesignCheckpoint c;
-    const json& e = j.at("evonorm");
-    for (const json& x : e.at("population"))
-      c.evonorm.population.push_back(vec(x));
-    c.evonorm.generation = e.at("generation").get<int>();
-    c.evonorm.rng = e.at("rng").get<std::string>();
-    c.evonorm.best = vec(e.at("best"));
-    c.evonorm.bestValue = num(e.at("best_value"));
-    for (const json& g : e.at("history"))
-      c.evonorm.history.push_back({g.at(0).get<int>(), num(g.at(1)), num(g.at(2)), num(g.at(3))});
-    for (std::size_t k = 0; k < 6; ++k)
-      c.bestSoFar[k] = num(j.at("best_so_far").at(k));
-    c.haveBestSoFar = j.at("have_best_so_far").get<bool>();
-    for (const json& r : j.at("history")) {
-      GenerationReport g;
-      g.generation = r.at("generation").get<int>();
-      g.generations = r.at("generations").get<int>();
-      g.bestFitness = num(r.at("best_fitness"));
-      g.best = evaluation(r.at("best"));
-      g.bestDesign = vec(r.at("best_design"));
-      g.meanFitness = num(r.at("mean_fitness"));
-      g.spread = num(r.at("spread"));
-      g.evaluations = r.at("evaluations").get<long>();
-      g.seconds = r.at("seconds").get<double>();
-      c.history.push_back(std::move(g));
-    }
-    c.bestDesign = vec(j.at("best_design"));
-    c.bestFitness = num(j.at("best_fitness"));
-    c.best = evaluation(j.at("best"));
-    c.evaluations = j.at("evaluations").get<long>();
-    return c;
+    return checkpointFrom(json::parse(text), {});
   } catch (const json::exception& e) {
     throw std::invalid_argument(std::string("checkpoint: ") + e.what());
   }
+}
+
+std::string reportToJson(const GenerationReport& report) {
+  return reportJson(report).dump(-1, ' ', false, json::error_handler_t::strict);
 }
 
 DesignSpace DesignSettings::space(const Robot& robot) const {
@@ -254,7 +245,7 @@ std::string designRunToJson(const DesignRun& r) {
       objectives.push_back(num(f));
     pareto.push_back({{"design", vec(p.design)},
                       {"objectives", objectives},
-                      {"evaluation", namedEvaluation(p.evaluation)}});
+                      {"evaluation", evaluation(p.evaluation)}});
   }
   json doc = {{"algorithm", s.algorithm},
               {"template", s.templateRobot},
@@ -268,11 +259,12 @@ std::string designRunToJson(const DesignRun& r) {
               {"result", r.resultRobot},
               {"stopped", r.stopped},
               {"best_fitness", num(r.bestFitness)},
-              {"best", namedEvaluation(r.best)},
+              {"best", evaluation(r.best)},
               {"best_design", vec(r.bestDesign)},
               {"history", history},
               {"pareto_front", pareto}};
-  if (r.checkpoint) doc["checkpoint"] = json::parse(checkpointToJson(*r.checkpoint));
+  // The checkpoint's reports are the run's history: stored once.
+  if (r.checkpoint) doc["checkpoint"] = checkpointJson(*r.checkpoint, false);
   return doc.dump(-1, ' ', false, json::error_handler_t::strict);
 }
 
@@ -334,7 +326,7 @@ DesignRun designRunFromJson(const std::string& text) {
     r.stopped = j.value("stopped", false);
     where = "design.best";
     if (j.contains("best_fitness")) r.bestFitness = num(j.at("best_fitness"));
-    if (j.contains("best")) r.best = namedEvaluation(j.at("best"));
+    if (j.contains("best")) r.best = evaluation(j.at("best"));
     if (j.contains("best_design")) r.bestDesign = vec(j.at("best_design"));
     if (j.contains("history"))
       for (std::size_t i = 0; i < j.at("history").size(); ++i) {
@@ -349,11 +341,11 @@ DesignRun designRunFromJson(const std::string& text) {
         point.design = vec(p.at("design"));
         for (const json& f : p.at("objectives"))
           point.objectives.push_back(num(f));
-        point.evaluation = namedEvaluation(p.at("evaluation"));
+        point.evaluation = evaluation(p.at("evaluation"));
         r.pareto.push_back(std::move(point));
       }
     where = "design.checkpoint";
-    if (j.contains("checkpoint")) r.checkpoint = checkpointFromJson(j.at("checkpoint").dump());
+    if (j.contains("checkpoint")) r.checkpoint = checkpointFrom(j.at("checkpoint"), r.history);
     return r;
   } catch (const json::exception& e) {
     throw std::invalid_argument(where + ": " + e.what());

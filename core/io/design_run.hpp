@@ -61,6 +61,9 @@ std::string designRunToJson(const DesignRun& run);
 /// key that is wrong.
 DesignRun designRunFromJson(const std::string& text);
 
+/// One generation's report as a line of JSON (as the history entries of a run are written).
+std::string reportToJson(const GenerationReport& report);
+
 /// The checkpoint as JSON text. Doubles are written with full precision, so a continued run
 /// repeats exactly.
 std::string checkpointToJson(const DesignCheckpoint& checkpoint);

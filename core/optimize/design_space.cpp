@@ -98,26 +98,68 @@ std::vector<std::string> DesignSpace::problems() const {
   return out;
 }
 
+std::vector<DesignParameter> DesignSpace::freeableQuantities(const Robot& r) {
+  std::vector<DesignParameter> out;
+  for (int i = 0; i < r.dof(); ++i) {
+    out.push_back({i, r.joints[i].isRevolute() ? DesignQuantity::D : DesignQuantity::Theta});
+    for (DesignQuantity q : {DesignQuantity::A, DesignQuantity::Alpha, DesignQuantity::Offset})
+      out.push_back({i, q});
+  }
+  for (int i = 0; i < r.dof(); ++i)
+    for (DesignQuantity q :
+         {DesignQuantity::Mass, DesignQuantity::ComX, DesignQuantity::ComY, DesignQuantity::ComZ})
+      out.push_back({i, q});
+  return out;
+}
+
+bool DesignSpace::isLength(const Robot& r, const DesignParameter& p) {
+  switch (p.quantity) {
+  case DesignQuantity::D:
+  case DesignQuantity::A:
+  case DesignQuantity::ComX:
+  case DesignQuantity::ComY:
+  case DesignQuantity::ComZ: return true;
+  case DesignQuantity::Offset: return !r.joints.at(p.joint).isRevolute();
+  default: return false;
+  }
+}
+
+double DesignSpace::valueOf(const Robot& r, const DesignParameter& p) {
+  Robot copy = r;
+  return slot(copy, p);
+}
+
+DesignParameter DesignSpace::withDefaultBounds(const Robot& r, int joint, DesignQuantity quantity) {
+  DesignParameter p{joint, quantity};
+  double total = 0.0;
+  for (const Joint& j : r.joints)
+    total += std::abs(j.a) + std::abs(j.d);
+  const double span = std::max(0.25 * total, 1e-3);
+  const double v = valueOf(r, p);
+  if (quantity == DesignQuantity::Mass) {
+    p.lower = v > 0 ? v / 4 : 0.0;
+    p.upper = v > 0 ? 4 * v : 1.0;
+  } else if (isLength(r, p)) {
+    const double w = std::max(std::abs(v), span);
+    p.lower = v - w;
+    p.upper = v + w;
+  } else {
+    p.lower = v - M_PI / 2;
+    p.upper = v + M_PI / 2;
+  }
+  return p;
+}
+
 DesignSpace DesignSpace::thesisDefault(const Robot& robot) {
   DesignSpace s;
   s.robot = robot;
-  double total = 0.0;
-  for (const Joint& j : robot.joints)
-    total += std::abs(j.a) + std::abs(j.d);
-  const double span = std::max(0.25 * total, 1e-3);
-  auto length = [&](int i, DesignQuantity q, double v) {
-    const double w = std::max(std::abs(v), span);
-    s.parameters.push_back({i, q, v - w, v + w});
-  };
   for (int i = 0; i < robot.dof(); ++i) {
-    const Joint& j = robot.joints[i];
-    if (j.isRevolute()) length(i, DesignQuantity::D, j.d);
-    length(i, DesignQuantity::A, j.a);
+    if (robot.joints[i].isRevolute())
+      s.parameters.push_back(withDefaultBounds(robot, i, DesignQuantity::D));
+    s.parameters.push_back(withDefaultBounds(robot, i, DesignQuantity::A));
   }
-  for (int i = 0; i < robot.dof(); ++i) {
-    const double m = robot.links[i].mass;
-    s.parameters.push_back({i, DesignQuantity::Mass, m > 0 ? m / 4 : 0.0, m > 0 ? 4 * m : 1.0});
-  }
+  for (int i = 0; i < robot.dof(); ++i)
+    s.parameters.push_back(withDefaultBounds(robot, i, DesignQuantity::Mass));
   return s;
 }
 

@@ -37,10 +37,21 @@ struct DesignSpace {
   /// Every problem of the space (invalid template, bounds, a quantity that is a joint variable).
   std::vector<std::string> problems() const;
 
+  /// Every quantity of `robot` a design can free, in DH-table order: per joint d (revolute) or
+  /// theta (prismatic), a, alpha and offset, then per link the mass and the centre of mass.
+  static std::vector<DesignParameter> freeableQuantities(const Robot& robot);
+  /// A quantity with its default bounds around the robot's value v: lengths (d, a, a
+  /// prismatic offset, centre of mass) within [v - s, v + s], s = max(|v|, span), span a quarter
+  /// of the robot's summed lengths; masses within [m / 4, 4 m] ([0, 1] kg for a massless link);
+  /// angles within [v - pi/2, v + pi/2].
+  static DesignParameter withDefaultBounds(const Robot& robot, int joint, DesignQuantity quantity);
+  /// True for the quantities measured in metres.
+  static bool isLength(const Robot& robot, const DesignParameter& p);
+  /// The robot's value of one quantity.
+  static double valueOf(const Robot& robot, const DesignParameter& p);
+
   /// The thesis' choice: every constant length of the DH table (d of revolute joints, a of all)
-  /// and every link mass free; lengths within [v - s, v + s] with s = max(|v|, span) (span
-  /// defaults to a quarter of the robot's summed lengths), masses within [m / 4, 4 m] (or
-  /// [0, 1] kg for a massless link).
+  /// and every link mass free, with withDefaultBounds().
   static DesignSpace thesisDefault(const Robot& robot);
 };
 

@@ -49,13 +49,13 @@ struct Shared {
   DesignOptions options;
   double L = 1.0;
   bool multiObjective = false;
-  IkSolver solver;
-  IndexData data;
   struct Worker {
     IkSolver solver;
     IndexData data;
   };
-  std::vector<Worker> workers; ///< one per thread of batch evaluations
+  /// One per thread of batch evaluations; the first also serves single evaluations (all
+  /// evaluations hold the mutex, so they never overlap on it).
+  std::vector<Worker> workers;
   std::array<double, 6> bestSoFar{};
   bool haveBestSoFar = false;
   std::vector<std::pair<pagmo::vector_double, DesignEvaluation>> generationLog;
@@ -73,7 +73,7 @@ struct Shared {
     return evaluateDesign(robot, task, ik, d, L);
   }
   DesignEvaluation evaluate(const pagmo::vector_double& x) {
-    return evaluate(x.data(), x.size(), solver, data);
+    return evaluate(x.data(), x.size(), workers.front().solver, workers.front().data);
   }
 };
 
@@ -154,7 +154,6 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
   shared->L = o.characteristicLength > 0 ? o.characteristicLength : 1.0;
   shared->multiObjective = multiObjective;
   shared->bestSoFar.fill(kNaN); // none yet: anything beats NaN
-  shared->solver.setOptions(o.ik);
   const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   for (int t = 0; t < threads; ++t)
     shared->workers.push_back({IkSolver(o.ik), IndexData{}});

@@ -36,6 +36,35 @@ TEST(DesignSpace, MapsBothWaysAndChecksItself) {
   EXPECT_NE(problems[2].find("negative"), std::string::npos);
 }
 
+TEST(DesignSpace, EveryFreeableQuantityWithDefaultBoundsIsAValidSpace) {
+  const Project p = loadProject(resource("robots/thesis-b-scara.json")); // has a prismatic
+  const Robot& r = p.robots.at(0);
+  DesignSpace s;
+  s.robot = r;
+  s.parameters.clear();
+  for (const DesignParameter& q : DesignSpace::freeableQuantities(r))
+    s.parameters.push_back(DesignSpace::withDefaultBounds(r, q.joint, q.quantity));
+  EXPECT_EQ(s.size(), 8 * r.dof()); // four DH quantities and four of the link each
+  EXPECT_TRUE(s.problems().empty()) << s.problems().front();
+  const Eigen::VectorXd x = s.vectorOf(r);
+  EXPECT_TRUE((s.lower().array() <= x.array()).all() && (x.array() <= s.upper().array()).all());
+  for (const DesignParameter& q : s.parameters) {
+    const double v = DesignSpace::valueOf(r, q);
+    if (q.quantity == DesignQuantity::Alpha || q.quantity == DesignQuantity::Theta) {
+      EXPECT_NEAR(q.upper - v, M_PI / 2, 1e-15) << q.name();
+    }
+    if (q.quantity == DesignQuantity::Offset) {
+      EXPECT_EQ(DesignSpace::isLength(r, q), !r.joints[q.joint].isRevolute()) << q.name();
+    }
+  }
+  // The thesis' default is the lengths and masses of that same rule.
+  for (const DesignParameter& q : DesignSpace::thesisDefault(r).parameters) {
+    const DesignParameter d = DesignSpace::withDefaultBounds(r, q.joint, q.quantity);
+    EXPECT_EQ(q.lower, d.lower) << q.name();
+    EXPECT_EQ(q.upper, d.upper) << q.name();
+  }
+}
+
 TEST(ThesisFitness, MetDiscAndEquation332OnKnownValues) {
   // MetDisc penalises unless strictly better in the index's direction.
   EXPECT_EQ(metDisc(1.0, Index::CN, 2.0, 1.5), 0.0); // lower CN is better
@@ -218,6 +247,8 @@ TEST(Pagmo, CmaesImprovesTheThesisFitnessAndStops) {
 
 #include "io/design_run.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace ms::test {
 namespace {
 
@@ -363,6 +394,12 @@ TEST(DesignRun, BundledDesignResultsAreTheirRunsBestDesigns) {
     EXPECT_EQ(run.history.back().bestFitness, run.bestFitness);
     ASSERT_TRUE(run.checkpoint.has_value());
     EXPECT_EQ(run.checkpoint->history.size(), run.history.size());
+    // A run stores its reports once: the checkpoint's are the run's, and survive a round trip.
+    const std::string text = designRunToJson(run);
+    EXPECT_EQ(nlohmann::json::parse(text).at("checkpoint").count("history"), 0u);
+    const DesignRun again = designRunFromJson(text);
+    ASSERT_EQ(again.checkpoint->history.size(), run.history.size());
+    EXPECT_EQ(again.checkpoint->history.back().bestDesign, run.history.back().bestDesign);
   }
 }
 

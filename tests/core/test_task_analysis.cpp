@@ -1,5 +1,6 @@
 // Task analysis and the comparison table.
 
+#include "fake_analysis.hpp"
 #include "indices/task_analysis.hpp"
 #include "io/table_export.hpp"
 #include "model/validation.hpp"
@@ -86,23 +87,7 @@ TEST(TaskAnalysis, InvalidInputIsRefused) {
 
 /// A hand-built analysis: one waypoint, given index values.
 TaskAnalysis fake(const std::string& name, IkStatus status, double cn, double km, double dm) {
-  TaskAnalysis a;
-  a.robot = name;
-  WaypointAnalysis w;
-  w.status = status;
-  w.indices.cn = cn;
-  w.indices.km = km;
-  w.indices.fm = 1.0 / km;
-  w.indices.msv = km / 2;
-  w.indices.dm = dm;
-  w.indices.di = cn - 1.0;
-  a.waypoints = {w};
-  for (std::size_t k = 0; k < 6; ++k) {
-    const double v = w.indices.value(kAllIndices[k]);
-    a.summary[k] =
-        status == IkStatus::Converged && !std::isnan(v) ? IndexSummary{v, v, v, 1} : IndexSummary{};
-  }
-  return a;
+  return fakeAnalysis(name, status, cn, km, dm);
 }
 
 TEST(Comparison, MarksTheKnownBestCells) {

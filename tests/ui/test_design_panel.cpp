@@ -3,6 +3,7 @@
 // responsive during a run, the comparison table marks the known best cells, and a run saved
 // mid-way continues after reopening with its history intact.
 
+#include "../core/fake_analysis.hpp"
 #include "ui/comparison_view.hpp"
 #include "ui/design_panel.hpp"
 #include "ui/main_window.hpp"
@@ -50,23 +51,7 @@ void prepareRun(DesignPanel* panel, int population, int generations, int threads
 }
 
 TaskAnalysis fake(const std::string& name, IkStatus status, double cn, double km) {
-  TaskAnalysis a;
-  a.robot = name;
-  WaypointAnalysis w;
-  w.status = status;
-  w.indices.cn = cn;
-  w.indices.km = km;
-  w.indices.fm = 1.0 / km;
-  w.indices.msv = km / 2;
-  w.indices.dm = km / 10;
-  w.indices.di = cn - 1.0;
-  a.waypoints = {w};
-  a.reachedCount = status == IkStatus::Converged ? 1 : 0;
-  for (std::size_t k = 0; k < 6; ++k) {
-    const double v = w.indices.value(kAllIndices[k]);
-    a.summary[k] = a.reachedCount ? IndexSummary{v, v, v, 1} : IndexSummary{};
-  }
-  return a;
+  return ms::test::fakeAnalysis(name, status, cn, km, km / 10);
 }
 
 } // namespace
