@@ -21,13 +21,14 @@
 
 #include "dynamics/dynamics.hpp"
 #include "indices/indices.hpp"
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 #include "io/design_run.hpp"
+#include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "io/table_export.hpp"
 #include "kinematics/jacobian.hpp"
 #include "model/validation.hpp"
-#include "optimize/design_optimizer.hpp"
+#include "design/design_optimizer.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,6 @@
 #include "cli_symbolic.hpp"
 
+#include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "symbolic/export.hpp"
 #include "symbolic/symbolic_model.hpp"

@@ -7,13 +7,14 @@ add_library(ms_core STATIC
   kinematics/jacobian.cpp
   dynamics/dynamics.cpp
   indices/indices.cpp
-  indices/task_analysis.cpp
+  analysis/task_analysis.cpp
   ik/ik_solver.cpp
   ik/evonorm_ik.cpp
-  optimize/evonorm.cpp
-  optimize/design_space.cpp
-  optimize/design_optimizer.cpp
-  optimize/pagmo_algorithms.cpp
+  search/evonorm.cpp
+  design/design_space.cpp
+  design/design_optimizer.cpp
+  design/pagmo_algorithms.cpp
+  io/atomic_file.cpp
   io/project_file.cpp
   io/table_export.cpp
   io/design_run.cpp

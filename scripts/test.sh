@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
+
+echo "== the folders of core/ form the documented dependency graph"
+scripts/check-layers.sh
 jobs=$(nproc)
 
 echo "== release build and all tests (the desktop application's under a virtual X server)"

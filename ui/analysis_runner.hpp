@@ -3,7 +3,7 @@
 // thread never waits: each run works on copies, and a result that is no longer the latest
 // request is dropped (latest edit wins).
 
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -1,5 +1,6 @@
 #include "ui/comparison_view.hpp"
 
+#include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "ui/analysis_model.hpp"
 #include "ui/project_document.hpp"

@@ -3,7 +3,7 @@
 // (waypoint, index) and a mean row per index, a column per robot; the best cell of each row
 // highlighted and each index's direction shown. The analyses run in the background.
 
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 #include "io/table_export.hpp"
 
 #include <QAbstractTableModel>

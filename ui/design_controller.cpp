@@ -1,6 +1,6 @@
 #include "ui/design_controller.hpp"
 
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 
 #include <QThread>
 

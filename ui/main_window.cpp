@@ -14,6 +14,7 @@
 #include "ui/table_models.hpp"
 
 #include "ik/ik_solver.hpp"
+#include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 

@@ -5,7 +5,7 @@
 /// compared with IkSolver; offered to reproduce and compare with the thesis.
 
 #include "ik/ik_solver.hpp"
-#include "optimize/evonorm.hpp"
+#include "search/evonorm.hpp"
 
 namespace ms {
 

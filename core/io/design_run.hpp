@@ -8,7 +8,7 @@
 /// A "design" section may hold only settings (as a user or the GUI writes it before a run);
 /// every key is optional on reading except where a key that is present is malformed.
 
-#include "optimize/design_optimizer.hpp"
+#include "design/design_optimizer.hpp"
 
 #include <optional>
 #include <string>

@@ -1,5 +1,7 @@
 #include "io/project_file.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include "model/validation.hpp"
 
 #include <nlohmann/json.hpp>
@@ -414,44 +416,6 @@ std::string serializeProject(const Project& project) {
   for (const auto& [key, value] : project.extra)
     doc[key] = json::parse(value);
   return doc.dump(2) + "\n";
-}
-
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
-  std::string pattern = (dir / ("." + file.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(pattern.data());
-  if (fd < 0)
-    throw std::runtime_error(file.string() + ": cannot create a temporary file in " + dir.string() +
-                             ": " + std::strerror(errno));
-  auto failWith = [&](const char* step) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(pattern.c_str());
-    throw std::runtime_error(file.string() + ": " + step + " failed: " + std::strerror(err) +
-                             "; the previous file is unchanged");
-  };
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t k = ::write(fd, text.data() + written, text.size() - written);
-    if (k < 0) {
-      if (errno == EINTR) continue;
-      failWith("writing");
-    }
-    written += static_cast<std::size_t>(k);
-  }
-  if (::fchmod(fd, 0644) != 0) failWith("setting permissions");
-  if (::fsync(fd) != 0) failWith("flushing to disk");
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(pattern.c_str());
-    throw std::runtime_error(file.string() + ": closing failed: " + std::strerror(err));
-  }
-  if (std::rename(pattern.c_str(), file.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(pattern.c_str());
-    throw std::runtime_error(file.string() + ": renaming the temporary file failed: " +
-                             std::strerror(err) + "; the previous file is unchanged");
-  }
 }
 
 void saveProject(const Project& project, const std::filesystem::path& file) {

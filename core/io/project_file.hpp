@@ -68,7 +68,4 @@ std::string serializeProject(const Project& project);
 /// thrown.
 void saveProject(const Project& project, const std::filesystem::path& file);
 
-/// Writes text to `file` atomically (as saveProject does); throws std::runtime_error.
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
-
 } // namespace ms

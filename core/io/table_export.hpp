@@ -8,7 +8,7 @@
 /// and LaTeX. The direction of each index is in its own column. A robot that does not reach a
 /// waypoint shows "unreached" there (in CSV: empty); an undefined index shows "undefined".
 
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 
 #include <string>
 

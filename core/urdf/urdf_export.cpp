@@ -3,7 +3,7 @@
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_model.hpp"
 
-#include "io/project_file.hpp"
+#include "io/atomic_file.hpp"
 #include "model/validation.hpp"
 
 #include <algorithm>

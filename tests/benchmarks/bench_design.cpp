@@ -6,7 +6,7 @@
 
 #include "io/project_file.hpp"
 #include "model/validation.hpp"
-#include "optimize/design_optimizer.hpp"
+#include "design/design_optimizer.hpp"
 
 #include <benchmark/benchmark.h>
 

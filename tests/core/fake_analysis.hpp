@@ -1,7 +1,7 @@
 #pragma once
 // A hand-built one-waypoint task analysis, for tests of the comparison (core and GUI).
 
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 
 #include <cmath>
 #include <string>

@@ -1,7 +1,7 @@
 // The design optimiser: design space mapping, MetDisc and Eq. 3.3.2 on hand-built values,
 // determinism across thread counts, seeding, and stopping.
 
-#include "optimize/design_optimizer.hpp"
+#include "design/design_optimizer.hpp"
 #include "test_support.hpp"
 
 #include <chrono>

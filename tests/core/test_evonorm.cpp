@@ -1,6 +1,6 @@
 // EvoNorm as a minimiser: convergence on smooth functions, bounds, seeding, reproducibility.
 
-#include "optimize/evonorm.hpp"
+#include "search/evonorm.hpp"
 
 #include <gtest/gtest.h>
 

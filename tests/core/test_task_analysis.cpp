@@ -1,7 +1,7 @@
 // Task analysis and the comparison table.
 
 #include "fake_analysis.hpp"
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 #include "io/table_export.hpp"
 #include "model/validation.hpp"
 #include "test_support.hpp"

@@ -1,4 +1,4 @@
-#include "optimize/design_space.hpp"
+#include "design/design_space.hpp"
 
 #include "model/validation.hpp"
 

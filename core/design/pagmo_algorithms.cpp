@@ -1,7 +1,7 @@
 // NSGA-II and CMA-ES from pagmo2 on the same design space and evaluation as EvoNorm. pagmo's
 // headers stay in this file (they are slow to compile).
 
-#include "optimize/design_optimizer.hpp"
+#include "design/design_optimizer.hpp"
 
 #include "model/validation.hpp"
 

@@ -24,8 +24,8 @@
 
 #include "ik/ik_solver.hpp"
 #include "indices/indices.hpp"
-#include "optimize/design_space.hpp"
-#include "optimize/evonorm.hpp"
+#include "design/design_space.hpp"
+#include "search/evonorm.hpp"
 
 #include <array>
 #include <atomic>

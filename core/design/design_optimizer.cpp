@@ -1,4 +1,4 @@
-#include "optimize/design_optimizer.hpp"
+#include "design/design_optimizer.hpp"
 
 #include "model/validation.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "ik/ik_solver.hpp"
 #include "indices/indices.hpp"
-#include "optimize/evonorm.hpp"
+#include "search/evonorm.hpp"
 
 #include <array>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "optimize/evonorm.hpp"
+#include "search/evonorm.hpp"
 
 #include <algorithm>
 #include <cmath>

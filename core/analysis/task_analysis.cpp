@@ -1,4 +1,4 @@
-#include "indices/task_analysis.hpp"
+#include "analysis/task_analysis.hpp"
 
 #include "ik/evonorm_ik.hpp"
 #include "model/validation.hpp"

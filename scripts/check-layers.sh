@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Checks that the folders of core/ form the dependency graph the README draws: every
+# `#include "folder/..."` in core/<folder>/ names the folder itself or one it may use, and core
+# includes no Qt, VTK, ui/ or app/ header. Prints every upward edge and exits 1 if there is one.
+#
+#     scripts/check-layers.sh          # the check (CI runs it)
+#     scripts/check-layers.sh --graph  # the folder graph actually found, one edge a line
+set -euo pipefail
+cd "$(dirname "$0")/../core"
+
+# What each folder may include besides itself. Lower layers first; keep in step with the README.
+declare -A allowed=(
+  [model]=""
+  [search]=""
+  [kinematics]="model"
+  [dynamics]="model kinematics"
+  [indices]="model kinematics dynamics"
+  [ik]="model kinematics search"
+  [analysis]="model kinematics dynamics indices search ik"
+  [design]="model kinematics dynamics indices search ik analysis"
+  [io]="model kinematics dynamics indices search ik analysis design"
+  [urdf]="model kinematics dynamics io"
+  [symbolic]="model kinematics io"
+)
+
+graph=0
+[ "${1:-}" = "--graph" ] && graph=1
+bad=0
+declare -A edges=()
+for dir in */; do
+  folder=${dir%/}
+  if [ -z "${allowed[$folder]+set}" ]; then
+    echo "core/$folder: a folder the layer table of scripts/check-layers.sh does not know" >&2
+    bad=1
+    continue
+  fi
+  while IFS= read -r hit; do
+    file=${hit%%:*}
+    rest=${hit#*:}
+    line=${rest%%:*}
+    target=$(sed -E 's/^[0-9]+:[[:space:]]*#[[:space:]]*include[[:space:]]+"([^/"]+)\/.*/\1/' <<<"$rest")
+    [ "$target" = "$folder" ] && continue
+    edges["$folder -> $target"]=1
+    case " ${allowed[$folder]} " in
+    *" $target "*) ;;
+    *)
+      echo "core/$file:$line: $folder/ includes $target/, which it may not use" >&2
+      bad=1
+      ;;
+    esac
+  done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]+"[^/"]+/' "$folder" || true)
+done
+
+# No Qt, VTK or front-end header anywhere in core.
+if grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](Q[A-Za-z]+|qt[a-z]*/|vtk|ui/|app/)' . >&2; then
+  echo "core/ includes a Qt, VTK, ui/ or app/ header (above)" >&2
+  bad=1
+fi
+
+if [ "$graph" = 1 ]; then
+  for e in "${!edges[@]}"; do echo "$e"; done | sort
+fi
+if [ "$bad" = 0 ]; then
+  echo "check-layers: the folders of core/ form the documented graph (no upward include)"
+fi
+exit "$bad"
