@@ -1,5 +1,7 @@
 #include "cli_symbolic.hpp"
 
+#include "cli_common.hpp"
+
 #include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "symbolic/export.hpp"
@@ -33,20 +35,7 @@ void runSymbolic(const SymbolicOptions& o) {
   if (!o.out.empty() && std::filesystem::exists(o.out) && !o.overwrite)
     throw std::invalid_argument(o.out + " exists; pass --force to replace it");
   const Project project = loadProject(o.project);
-  if (project.robots.empty())
-    throw std::invalid_argument(o.project + ": the project has no robots");
-  const Robot* robot = &project.robots.front();
-  if (o.robot.empty()) {
-    if (project.robots.size() > 1) {
-      std::string names;
-      for (const Robot& r : project.robots)
-        names += (names.empty() ? "" : ", ") + r.name;
-      throw std::invalid_argument("the project has " + std::to_string(project.robots.size()) +
-                                  " robots (" + names + "); choose one with --robot NAME or INDEX");
-    }
-  } else {
-    robot = &project.robot(o.robot);
-  }
+  const Robot* robot = &chooseRobot(project, o.robot, o.project);
   symbolic::Options options;
   options.symbolicConstants = o.symbolicConstants;
   const symbolic::Model model = symbolic::generate(*robot, what, options);
@@ -80,15 +69,7 @@ void addSymbolicCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "write to this file (atomically) instead of stdout");
   cmd->add_flag("--force", o->overwrite, "replace the --out file if it exists");
   cmd->add_flag("--time", o->timing, "print the generation time and size on stderr");
-  cmd->callback([o]() {
-    try {
-      runSymbolic(*o);
-    } catch (const std::exception& e) {
-      std::cerr << "manipulator-cli: error: " << e.what() << '\n';
-      throw CLI::RuntimeError(1);
-    }
-    throw CLI::Success();
-  });
+  cmd->callback(verb([o] { runSymbolic(*o); }));
 }
 
 } // namespace ms::cli

@@ -2,6 +2,8 @@
 
 #include "cli_urdf.hpp"
 
+#include "cli_common.hpp"
+
 #include "io/project_file.hpp"
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_import.hpp"
@@ -60,20 +62,6 @@ void importUrdf(const UrdfOptions& o) {
             << " joints (" << jointTypes(robot) << "), standard DH\n";
 }
 
-/// Runs a verb inside CLI11's parse (see cli_urdf.hpp for why it ends in an exception).
-std::function<void()> guarded(std::function<void(const UrdfOptions&)> verb,
-                              std::shared_ptr<UrdfOptions> options) {
-  return [verb = std::move(verb), options = std::move(options)] {
-    try {
-      verb(*options);
-    } catch (const std::exception& e) {
-      std::cerr << "manipulator-cli: error: " << e.what() << '\n';
-      throw CLI::RuntimeError(1);
-    }
-    throw CLI::Success();
-  };
-}
-
 } // namespace
 
 void addUrdfCommands(CLI::App& app) {
@@ -85,7 +73,7 @@ void addUrdfCommands(CLI::App& app) {
                         "robot name or 0-based index (needed when the project has several)");
   exportCmd->add_option("-o,--out", ex->out, "URDF file to write (atomically)")->required();
   exportCmd->add_flag("--force", ex->overwrite, "replace the --out file if it exists");
-  exportCmd->callback(guarded(exportUrdf, ex));
+  exportCmd->callback(verb([ex] { exportUrdf(*ex); }));
 
   auto im = std::make_shared<UrdfOptions>();
   CLI::App* importCmd = app.add_subcommand(
@@ -93,7 +81,7 @@ void addUrdfCommands(CLI::App& app) {
   importCmd->add_option("urdf", im->input, "URDF file")->required();
   importCmd->add_option("-o,--out", im->out, "project file to write (atomically)")->required();
   importCmd->add_flag("--force", im->overwrite, "replace the --out file if it exists");
-  importCmd->callback(guarded(importUrdf, im));
+  importCmd->callback(verb([im] { importUrdf(*im); }));
 }
 
 } // namespace ms::cli

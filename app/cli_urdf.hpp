@@ -8,11 +8,8 @@
 
 namespace ms::cli {
 
-/// Adds the subcommands `export-urdf` and `import-urdf` to `app`. Their callbacks run while
-/// app.parse() runs: a verb's error (std::exception, as the other verbs throw) is printed as
-/// "manipulator-cli: error: ..." and leaves app.parse() as CLI::RuntimeError (exit status 1);
-/// success leaves it as CLI::Success (exit status 0), so main's `catch (CLI::ParseError&)` with
-/// app.exit() ends the program either way.
+/// Adds the subcommands `export-urdf` and `import-urdf` to `app` (run as every verb is: see
+/// verb() in cli_common.hpp).
 void addUrdfCommands(CLI::App& app);
 
 } // namespace ms::cli

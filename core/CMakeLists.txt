@@ -3,21 +3,27 @@ add_library(ms_core STATIC
   model/robot.cpp
   model/task.cpp
   model/validation.cpp
+  search/evonorm.cpp
+  search/statistics.cpp
+  search/worker_pool.cpp
   kinematics/forward_kinematics.cpp
   kinematics/jacobian.cpp
+  kinematics/pose_error.cpp
   dynamics/dynamics.cpp
   indices/indices.cpp
-  analysis/task_analysis.cpp
   ik/ik_solver.cpp
   ik/evonorm_ik.cpp
-  search/evonorm.cpp
+  analysis/task_analysis.cpp
   design/design_space.cpp
+  design/evaluation.cpp
+  design/fitness.cpp
   design/design_optimizer.cpp
   design/pagmo_algorithms.cpp
+  design/design_service.cpp
   io/atomic_file.cpp
   io/project_file.cpp
+  io/design_json.cpp
   io/table_export.cpp
-  io/design_run.cpp
 )
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -1,6 +1,6 @@
 #include "ui/design_controller.hpp"
 
-#include "analysis/task_analysis.hpp"
+#include "ui/problem_text.hpp"
 
 #include <QThread>
 
@@ -28,8 +28,7 @@ DesignController::DesignController(QObject* parent) : QObject(parent) {
 
 DesignController::~DesignController() {
   if (m_thread) {
-    m_control->stop = true;
-    m_control->pause = false;
+    m_service->stop();
     m_thread->wait();
     delete m_thread;
   }
@@ -42,39 +41,36 @@ bool DesignController::start(const DesignSettings& settings, const Robot& templ,
     m_error = tr("A design run is already active.");
     return false;
   }
-  const DesignSpace space = settings.space(templ);
+  DesignJob job;
+  job.settings = settings;
+  job.templ = templ;
+  job.task = task;
+  job.threads = threads;
+  job.resume = resume;
+  std::shared_ptr<DesignService> service;
   try {
-    requireAlgorithmName(settings.algorithm);
-    requireRunnable(space, task);
-    if (resume && settings.algorithm != "evonorm")
-      throw std::invalid_argument("only EvoNorm runs can be continued");
-    if (resume && static_cast<int>(resume->history.size()) >= settings.generations)
-      throw std::invalid_argument("the run already has " + std::to_string(resume->history.size()) +
-                                  " generations; raise Generations to continue it");
+    service = std::make_shared<DesignService>(std::move(job));
+  } catch (const ValidationError& e) {
+    m_error = firstProblemText(e.problems());
+    return false;
   } catch (const std::exception& e) {
     m_error = QString::fromStdString(e.what());
     return false;
   }
+  m_service = service;
   m_settings = settings;
   m_template = templ;
   m_task = task;
   m_history = resume ? resume->history : std::vector<GenerationReport>{};
-  m_resumedFrom = resume;
   m_result.reset();
   m_workerError.clear();
   m_pending.clear();
   m_rate = 0.0;
   m_rateEvaluations = m_history.empty() ? 0 : m_history.back().evaluations;
   m_rateClock.start();
-  m_control = std::make_unique<RunControl>();
-  m_control->keepCheckpoint = settings.algorithm == "evonorm";
 
-  DesignOptions options = settings.options();
-  options.threads = threads;
-  RunControl* control = m_control.get();
   m_sinceBatch.start();
-  m_thread = QThread::create([this, space, task, options, control, resume,
-                              algorithm = settings.algorithm]() mutable {
+  m_thread = QThread::create([this, service]() {
     auto onGeneration = [this](const GenerationReport& r) {
       bool ready = false;
       {
@@ -93,20 +89,9 @@ bool DesignController::start(const DesignSettings& settings, const Robot& templ,
     setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
 #endif
     try {
-      // Mixed translation and rotation rows need a characteristic length: the template's
-      // (the one the analysis uses), as the command line does.
-      for (const Waypoint& w : task.waypoints)
-        if (needsCharacteristicLength(w.constrained)) {
-          options.characteristicLength = analyzeTask(space.robot, task).characteristicLength;
-          break;
-        }
-      DesignResult result =
-          algorithm == "nsga2"   ? optimizeDesignNsga2(space, task, options, onGeneration, control)
-          : algorithm == "cmaes" ? optimizeDesignCmaes(space, task, options, onGeneration, control)
-                                 : optimizeDesign(space, task, options, onGeneration, control,
-                                                  resume ? &*resume : nullptr);
+      DesignRun run = service->run(onGeneration);
       std::lock_guard<std::mutex> lock(m_mutex);
-      m_result = std::move(result);
+      m_result = std::move(run);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(m_mutex);
       m_workerError = QString::fromStdString(e.what());
@@ -121,21 +106,19 @@ bool DesignController::start(const DesignSettings& settings, const Robot& templ,
 }
 
 void DesignController::pause() {
-  if (m_control) m_control->pause = true;
+  if (m_thread && m_service) m_service->pause();
 }
 
 void DesignController::resume() {
-  if (m_control) m_control->pause = false;
+  if (m_service) m_service->resume();
 }
 
 bool DesignController::paused() const {
-  return m_thread && m_control && m_control->pause.load();
+  return m_thread && m_service && m_service->paused();
 }
 
 void DesignController::stop() {
-  if (!m_control) return;
-  m_control->stop = true;
-  m_control->pause = false;
+  if (m_service) m_service->stop();
 }
 
 bool DesignController::wait(int ms) {
@@ -191,8 +174,7 @@ Eigen::VectorXd DesignController::bestDesign() const {
 void DesignController::reset() {
   if (m_thread) return;
   m_history.clear();
-  m_resumedFrom.reset();
-  m_control.reset();
+  m_service.reset();
   m_template = Robot{};
   m_task = Task{};
   m_settings = DesignSettings{};
@@ -202,42 +184,12 @@ void DesignController::reset() {
 }
 
 DesignRun DesignController::snapshot() const {
-  DesignRun run;
-  run.settings = m_settings;
-  run.settings.parameters = m_settings.space(m_template).parameters;
-  run.history = m_history;
-  std::lock_guard<std::mutex> lock(m_mutex);
-  if (m_result) {
-    run.stopped = m_result->stopped;
-    run.bestFitness = m_result->bestFitness;
-    run.best = m_result->best;
-    run.bestDesign = m_result->bestDesign;
-    run.history = m_result->history;
-    run.pareto = m_result->pareto;
-    if (m_settings.algorithm == "evonorm") run.checkpoint = m_result->checkpoint;
-  } else {
-    run.stopped = true; // not finished (yet)
-    if (!m_history.empty()) {
-      run.bestFitness = m_history.back().bestFitness;
-      run.best = m_history.back().best;
-      run.bestDesign = m_history.back().bestDesign;
-      run.pareto = m_history.back().pareto;
-    }
-    if (m_control && m_control->keepCheckpoint) {
-      // The checkpoint may be a generation or two ahead of the reports received: the run is
-      // written as the checkpoint has it, so that it continues exactly.
-      std::optional<DesignCheckpoint> latest = m_control->latestCheckpoint();
-      if (!latest) latest = m_resumedFrom;
-      if (latest) {
-        run.history = latest->history;
-        run.bestFitness = latest->bestFitness;
-        run.best = latest->best;
-        run.bestDesign = latest->bestDesign;
-        run.checkpoint = std::move(latest);
-      }
-    }
+  if (!m_service) {
+    DesignRun run;
+    run.settings = m_settings;
+    return run;
   }
-  return run;
+  return m_service->snapshot();
 }
 
 } // namespace ui

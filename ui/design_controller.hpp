@@ -1,10 +1,11 @@
 #pragma once
-// Runs a design optimisation on a worker QThread and reports to the UI thread. The core calls
-// back once per generation on the worker; the controller forwards the reports in batches as
-// queued signals, at most every 50 ms, so the UI thread never does more than draw them.
-// Pause and Stop act within one individual's evaluation; the best design is never lost.
+// Runs the core's design service (design/design_service.hpp) on a worker QThread and reports to
+// the UI thread. The core calls back once per generation on the worker; the controller forwards
+// the reports in batches as queued signals, at most every 50 ms, so the UI thread never does
+// more than draw them. Pause and Stop act within one evaluation for every algorithm; the best
+// design is never lost.
 
-#include "io/design_run.hpp"
+#include "design/design_service.hpp"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -79,17 +80,16 @@ private:
   Task m_task;
   QThread* m_thread = nullptr;
   quint64 m_serial = 0; // of the current run
-  std::unique_ptr<RunControl> m_control;
+  std::shared_ptr<DesignService> m_service; // of the current (or last) run
   QString m_error;
 
   mutable std::mutex m_mutex; // guards m_pending, m_result, m_workerError
   QVector<GenerationReport> m_pending;
-  std::optional<DesignResult> m_result;
+  std::optional<DesignRun> m_result;
   QString m_workerError;
   QElapsedTimer m_sinceBatch; // worker side: time since the last batchReady
 
   std::vector<GenerationReport> m_history; // UI side: every report received
-  std::optional<DesignCheckpoint> m_resumedFrom;
   double m_rate = 0.0;
   long m_rateEvaluations = 0;
   QElapsedTimer m_rateClock;

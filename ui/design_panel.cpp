@@ -235,9 +235,9 @@ void DesignPanel::buildUi() {
   m_template->setObjectName("designTemplate");
   m_algorithm = new QComboBox(this);
   m_algorithm->setObjectName("designAlgorithm");
-  m_algorithm->addItem(tr("EvoNorm (the thesis)"), "evonorm");
-  m_algorithm->addItem(tr("NSGA-II (Pareto front)"), "nsga2");
-  m_algorithm->addItem(tr("CMA-ES"), "cmaes");
+  m_algorithm->addItem(tr("EvoNorm (the thesis)"), static_cast<int>(Algorithm::EvoNorm));
+  m_algorithm->addItem(tr("NSGA-II (Pareto front)"), static_cast<int>(Algorithm::Nsga2));
+  m_algorithm->addItem(tr("CMA-ES"), static_cast<int>(Algorithm::Cmaes));
   m_fitness = new QComboBox(this);
   m_fitness->setObjectName("designFitness");
   m_fitness->addItem(tr("Thesis, Eq. 3.3.2"), "thesis");
@@ -300,8 +300,8 @@ void DesignPanel::buildUi() {
     m_indices->setItem(k, UseColumn, use);
     m_indices->setItem(k, WeightColumn, new QTableWidgetItem("1"));
     auto* better = new QComboBox(m_indices);
-    better->addItem(tr("lower ↓"), "lower");
-    better->addItem(tr("higher ↑"), "higher");
+    better->addItem(tr("lower ↓"), static_cast<int>(Better::Lower));
+    better->addItem(tr("higher ↑"), static_cast<int>(Better::Higher));
     better->setCurrentIndex(
         indexDirection(kAllIndices[static_cast<std::size_t>(k)]) == Better::Lower ? 0 : 1);
     m_indices->setCellWidget(k, BetterColumn, better);
@@ -514,7 +514,7 @@ void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParamete
 
 DesignSettings DesignPanel::settings() const {
   DesignSettings s;
-  s.algorithm = m_algorithm->currentData().toString().toStdString();
+  s.algorithm = static_cast<Algorithm>(m_algorithm->currentData().toInt());
   s.templateRobot = m_template->currentText().toStdString();
   s.fitness = m_fitness->currentData().toString() == "weighted" ? FitnessForm::Weighted
                                                                 : FitnessForm::Thesis;
@@ -546,7 +546,7 @@ DesignSettings DesignPanel::settings() const {
       throw std::invalid_argument(
           tr("indices, %1: the weight must be a number >= 0").arg(indexLabel(i)).toStdString());
     const auto* better = static_cast<QComboBox*>(m_indices->cellWidget(k, BetterColumn));
-    s.directions[i] = better->currentData().toString() == "lower" ? Better::Lower : Better::Higher;
+    s.directions[i] = static_cast<Better>(better->currentData().toInt());
   }
   return s;
 }
@@ -556,7 +556,7 @@ void DesignPanel::setSettings(const DesignSettings& s) {
     QSignalBlocker block(m_template);
     m_template->setCurrentIndex(m_template->findText(QString::fromStdString(s.templateRobot)));
   }
-  m_algorithm->setCurrentIndex(m_algorithm->findData(QString::fromStdString(s.algorithm)));
+  m_algorithm->setCurrentIndex(m_algorithm->findData(static_cast<int>(s.algorithm)));
   m_fitness->setCurrentIndex(s.fitness == FitnessForm::Weighted ? 1 : 0);
   m_population->setValue(s.population);
   m_generations->setValue(s.generations);
@@ -582,9 +582,9 @@ void DesignPanel::loadFromProject() {
   m_selectedPareto = -1;
   m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
-  if (const auto text = m_doc->extra("design")) {
+  if (m_doc->design()) {
     try {
-      m_stored = designRunFromJson(*text);
+      m_stored = m_doc->design();
       if (!m_stored->settings.templateRobot.empty() &&
           m_template->findText(QString::fromStdString(m_stored->settings.templateRobot)) >= 0)
         setSettings(m_stored->settings);
@@ -879,7 +879,7 @@ void DesignPanel::recordRun() {
   DesignRun run = m_controller.snapshot();
   if (run.history.empty()) return;
   if (m_stored && !m_stored->resultRobot.empty()) run.resultRobot = m_stored->resultRobot;
-  m_doc->setExtra("design", designRunToJson(run), tr("Record Design Run"));
+  m_doc->setDesign(run, tr("Record Design Run"));
   if (!m_controller.running()) {
     m_stored = run;
     m_recorded = true;
@@ -892,25 +892,18 @@ bool DesignPanel::addBestDesign() {
     m_status->setText(tr("There is no design to add yet."));
     return false;
   }
-  Robot r = *best;
-  const std::string base = r.name + "-designed";
-  std::string name = base;
-  const auto taken = [&](const std::string& n) {
-    return std::any_of(m_doc->project().robots.begin(), m_doc->project().robots.end(),
-                       [&](const Robot& x) { return x.name == n; });
-  };
-  for (int k = 2; taken(name); ++k)
-    name = base + "-" + std::to_string(k);
-  r.name = name;
   DesignRun run = m_controller.snapshot();
   if (run.history.empty() && m_stored) run = *m_stored;
-  r.description = "Designed by " + run.settings.algorithm + " from '" + best->name + "' (seed " +
-                  std::to_string(run.settings.seed) + ")";
+  Robot r = *best;
+  const std::string name = uniqueRobotName(best->name + "-designed", m_doc->project().robots);
+  r.name = name;
+  r.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
+                  " from '" + best->name + "' (seed " + std::to_string(run.settings.seed) + ")";
   if (m_selectedPareto < 0) run.resultRobot = name;
   if (run.history.empty())
     m_doc->addRobot(r, tr("Add Designed Robot"));
   else
-    m_doc->addRobotAndExtra(r, "design", designRunToJson(run), tr("Add Designed Robot"));
+    m_doc->addRobotAndDesign(r, run, tr("Add Designed Robot"));
   if (!m_controller.running() && !run.history.empty()) m_stored = run;
   emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(name)));
   return true;

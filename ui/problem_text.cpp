@@ -81,6 +81,35 @@ QString problemText(const Problem& p) {
   case ProblemCode::NotPositive:
     why = QCoreApplication::translate("Problem", "must be positive");
     break;
+  case ProblemCode::NoFreeQuantity:
+    why = QCoreApplication::translate("Problem", "no quantity is free");
+    break;
+  case ProblemCode::NoSuchJoint:
+    why = QCoreApplication::translate("Problem", "there is no joint %1").arg(v(0));
+    break;
+  case ProblemCode::BoundsOrder:
+    why = QCoreApplication::translate("Problem",
+                                      "the bounds %1 and %2 must be finite with lower <= upper")
+              .arg(v(0), v(1));
+    break;
+  case ProblemCode::TooSmall:
+    why = QCoreApplication::translate("Problem", "is %1; it must be at least %2").arg(v(0), v(1));
+    break;
+  case ProblemCode::NegativeWeight:
+    why = QCoreApplication::translate("Problem", "the weight %1 must be finite and not negative")
+              .arg(v(0));
+    break;
+  case ProblemCode::NoWaypoints:
+    why = QCoreApplication::translate("Problem", "the task has no waypoints");
+    break;
+  case ProblemCode::CannotContinue:
+    why = QCoreApplication::translate("Problem", "only EvoNorm runs can be continued");
+    break;
+  case ProblemCode::NothingToContinue:
+    why = QCoreApplication::translate(
+              "Problem", "%1 generations are not more than the %2 already run; raise Generations")
+              .arg(v(0), v(1));
+    break;
   }
   return p.path.empty() ? why : QString::fromStdString(p.path) + QStringLiteral(": ") + why;
 }

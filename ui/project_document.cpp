@@ -47,19 +47,17 @@ private:
   int m_currentBefore, m_currentAfter;
 };
 
-class ExtraCommand : public QUndoCommand {
+class DesignCommand : public QUndoCommand {
 public:
-  ExtraCommand(ProjectDocument* doc, std::string key, std::optional<std::string> before,
-               std::optional<std::string> after, const QString& text)
-      : QUndoCommand(text), m_doc(doc), m_key(std::move(key)), m_before(std::move(before)),
-        m_after(std::move(after)) {}
-  void undo() override { m_doc->setExtraDirect(m_key, m_before); }
-  void redo() override { m_doc->setExtraDirect(m_key, m_after); }
+  DesignCommand(ProjectDocument* doc, std::optional<DesignRun> before,
+                std::optional<DesignRun> after, const QString& text)
+      : QUndoCommand(text), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)) {}
+  void undo() override { m_doc->setDesignDirect(m_before); }
+  void redo() override { m_doc->setDesignDirect(m_after); }
 
 private:
   ProjectDocument* m_doc;
-  std::string m_key;
-  std::optional<std::string> m_before, m_after;
+  std::optional<DesignRun> m_before, m_after;
 };
 
 } // namespace
@@ -133,34 +131,21 @@ void ProjectDocument::removeRobot(int index, const QString& text) {
       new RobotListCommand(this, m_project.robots, m_current, std::move(after), current, text));
 }
 
-std::optional<std::string> ProjectDocument::extra(const std::string& key) const {
-  const auto found = m_project.extra.find(key);
-  if (found == m_project.extra.end()) return std::nullopt;
-  return found->second;
+void ProjectDocument::setDesign(const std::optional<DesignRun>& run, const QString& text) {
+  m_undo.push(new DesignCommand(this, m_project.design, run, text));
 }
 
-void ProjectDocument::setExtra(const std::string& key, const std::optional<std::string>& json,
-                               const QString& text) {
-  const std::optional<std::string> before = extra(key);
-  if (before == json) return;
-  m_undo.push(new ExtraCommand(this, key, before, json, text));
-}
-
-void ProjectDocument::addRobotAndExtra(const Robot& robot, const std::string& key,
-                                       const std::string& json, const QString& text) {
+void ProjectDocument::addRobotAndDesign(const Robot& robot, const DesignRun& run,
+                                        const QString& text) {
   m_undo.beginMacro(text);
   addRobot(robot, text);
-  setExtra(key, json, text);
+  setDesign(run, text);
   m_undo.endMacro();
 }
 
-void ProjectDocument::setExtraDirect(const std::string& key,
-                                     const std::optional<std::string>& json) {
-  if (json)
-    m_project.extra[key] = *json;
-  else
-    m_project.extra.erase(key);
-  emit extraChanged(QString::fromStdString(key));
+void ProjectDocument::setDesignDirect(const std::optional<DesignRun>& run) {
+  m_project.design = run;
+  emit designChanged();
 }
 
 void ProjectDocument::setRobotDirect(int index, const Robot& robot) {

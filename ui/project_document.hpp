@@ -42,26 +42,24 @@ public:
   void editTask(const Task& after, const QString& text);
   void addRobot(const Robot& robot, const QString& text);
   void removeRobot(int index, const QString& text);
-  /// A top-level section the core does not interpret (JSON text, e.g. "design"), or nullopt.
-  std::optional<std::string> extra(const std::string& key) const;
-  /// Sets (or, with nullopt, removes) such a section, undoably.
-  void setExtra(const std::string& key, const std::optional<std::string>& json,
-                const QString& text);
-  /// Adds a robot and sets a section in one undo step.
-  void addRobotAndExtra(const Robot& robot, const std::string& key, const std::string& json,
-                        const QString& text);
+  /// The project's design run (its "design" section), or nullopt.
+  const std::optional<DesignRun>& design() const { return m_project.design; }
+  /// Sets (or, with nullopt, removes) the design run, undoably.
+  void setDesign(const std::optional<DesignRun>& run, const QString& text);
+  /// Adds a robot and sets the design run in one undo step.
+  void addRobotAndDesign(const Robot& robot, const DesignRun& run, const QString& text);
 
   // Used by the undo commands only.
   void setRobotDirect(int index, const Robot& robot);
   void setTaskDirect(const Task& task);
   void setRobotsDirect(const std::vector<Robot>& robots, int current);
-  void setExtraDirect(const std::string& key, const std::optional<std::string>& json);
+  void setDesignDirect(const std::optional<DesignRun>& run);
 
 signals:
   void robotChanged(int index); ///< one robot's parameters changed
   void robotsChanged();         ///< robots added, removed or renamed; current may have moved
   void taskChanged();
-  void extraChanged(const QString& key); ///< a section such as "design" changed
+  void designChanged(); ///< the design run changed
   void currentRobotChanged(int index);
   void projectReset();
   void filePathChanged(const QString& path);

@@ -10,20 +10,6 @@
 namespace ms {
 namespace {
 
-/// Equal up to rounding (1e-9 relative); an infinite value ties only with itself.
-bool ties(double a, double b) {
-  return a == b || (std::isfinite(a) && std::isfinite(b) &&
-                    std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)));
-}
-
-/// a is strictly better than b on `index` (NaN is never better; tied values are not better).
-bool better(Index index, double a, double b) {
-  if (std::isnan(a)) return false;
-  if (std::isnan(b)) return true;
-  if (ties(a, b)) return false;
-  return indexDirection(index) == Better::Lower ? a < b : a > b;
-}
-
 double jointDistance(const Robot& robot, const JointVector& a, const Eigen::VectorXd& b) {
   double d = 0.0;
   for (int i = 0; i < robot.dof(); ++i) {
@@ -50,7 +36,7 @@ std::size_t choose(const Robot& robot, const std::vector<IkSolution>& solutions,
   }
   if (o.choice == SolutionChoice::BestIndex) {
     for (std::size_t i = 1; i < count; ++i)
-      if (better(o.preferredIndex, values[i].value(o.preferredIndex),
+      if (isBetter(o.preferredIndex, values[i].value(o.preferredIndex),
                  values[chosen].value(o.preferredIndex)))
         chosen = i;
     return chosen;
@@ -60,9 +46,9 @@ std::size_t choose(const Robot& robot, const std::vector<IkSolution>& solutions,
   for (Index k : kAllIndices) {
     std::size_t top = 0;
     for (std::size_t i = 1; i < count; ++i)
-      if (better(k, values[i].value(k), values[top].value(k))) top = i;
+      if (isBetter(k, values[i].value(k), values[top].value(k))) top = i;
     for (std::size_t i = 0; i < count; ++i)
-      if (!std::isnan(values[i].value(k)) && ties(values[i].value(k), values[top].value(k)))
+      if (!std::isnan(values[i].value(k)) && tiesWith(values[i].value(k), values[top].value(k)))
         ++score[i];
   }
   for (std::size_t i = 1; i < count; ++i) {
@@ -70,9 +56,9 @@ std::size_t choose(const Robot& robot, const std::vector<IkSolution>& solutions,
       if (score[i] > score[chosen]) chosen = i;
       continue;
     }
-    if (better(Index::CN, values[i].cn, values[chosen].cn))
+    if (isBetter(Index::CN, values[i].cn, values[chosen].cn))
       chosen = i;
-    else if (ties(values[i].cn, values[chosen].cn) && distance(i) < distance(chosen))
+    else if (tiesWith(values[i].cn, values[chosen].cn) && distance(i) < distance(chosen))
       chosen = i;
   }
   return chosen;
@@ -202,13 +188,13 @@ Comparison compareAnalyses(std::span<const TaskAnalysis> analyses) {
     int top = -1;
     for (std::size_t r = 0; r < R; ++r) {
       if (!eligible(r) || std::isnan(value(r))) continue;
-      if (top < 0 || better(index, value(r), value(static_cast<std::size_t>(top))))
+      if (top < 0 || isBetter(index, value(r), value(static_cast<std::size_t>(top))))
         top = static_cast<int>(r);
     }
     if (top < 0) return;
     for (std::size_t r = 0; r < R; ++r)
       out[r] = eligible(r) && !std::isnan(value(r)) &&
-               ties(value(r), value(static_cast<std::size_t>(top)));
+               tiesWith(value(r), value(static_cast<std::size_t>(top)));
   };
   c.best.resize(static_cast<std::size_t>(c.waypoints));
   for (int w = 0; w < c.waypoints; ++w)

@@ -74,26 +74,33 @@ Eigen::VectorXd DesignSpace::upper() const {
   return v;
 }
 
-std::vector<std::string> DesignSpace::problems() const {
-  std::vector<std::string> out;
-  for (const Problem& p : validate(robot))
-    out.push_back("template: " + p.toString());
-  if (parameters.empty()) out.push_back("no quantity is free");
+std::vector<Problem> DesignSpace::problems() const {
+  std::vector<Problem> out;
+  for (Problem p : validate(robot)) {
+    p.path = "template" + (p.path.empty() ? "" : "." + p.path);
+    out.push_back(std::move(p));
+  }
+  if (parameters.empty())
+    out.push_back({"", "no quantity is free", ProblemCode::NoFreeQuantity, {}});
   for (const DesignParameter& p : parameters) {
     const std::string n = p.name();
     if (p.joint < 0 || p.joint >= robot.dof()) {
-      out.push_back(n + ": there is no joint " + std::to_string(p.joint + 1));
+      out.push_back({n, "there is no joint " + std::to_string(p.joint + 1),
+                     ProblemCode::NoSuchJoint, {static_cast<double>(p.joint + 1)}});
       continue;
     }
     if (!(p.lower <= p.upper) || !std::isfinite(p.lower) || !std::isfinite(p.upper))
-      out.push_back(n + ": the bounds must be finite with lower <= upper");
+      out.push_back({n, "the bounds must be finite with lower <= upper", ProblemCode::BoundsOrder,
+                     {p.lower, p.upper}});
     const Joint& j = robot.joints[p.joint];
     if (p.quantity == DesignQuantity::Theta && j.isRevolute())
-      out.push_back(n + ": theta is the variable of a revolute joint; free its offset instead");
+      out.push_back({n, "theta is the variable of a revolute joint; free its offset instead",
+                     ProblemCode::RevoluteTheta, {}});
     if (p.quantity == DesignQuantity::D && !j.isRevolute())
-      out.push_back(n + ": d is the variable of a prismatic joint; free its offset instead");
+      out.push_back({n, "d is the variable of a prismatic joint; free its offset instead",
+                     ProblemCode::PrismaticD, {}});
     if (p.quantity == DesignQuantity::Mass && p.lower < 0.0)
-      out.push_back(n + ": a mass cannot be negative");
+      out.push_back({n, "a mass cannot be negative", ProblemCode::NegativeMass, {p.lower}});
   }
   return out;
 }

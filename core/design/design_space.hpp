@@ -4,6 +4,7 @@
 /// quantities are free, with bounds. A design vector maps to a robot and back.
 
 #include "model/robot.hpp"
+#include "model/validation.hpp"
 
 #include <string>
 #include <vector>
@@ -34,8 +35,9 @@ struct DesignSpace {
   Eigen::VectorXd lower() const;
   Eigen::VectorXd upper() const;
 
-  /// Every problem of the space (invalid template, bounds, a quantity that is a joint variable).
-  std::vector<std::string> problems() const;
+  /// Every problem of the space (invalid template, bounds, a quantity that is a joint variable),
+  /// with paths "template.joints[1].a" or the quantity's name ("a2").
+  std::vector<Problem> problems() const;
 
   /// Every quantity of `robot` a design can free, in DH-table order: per joint d (revolute) or
   /// theta (prismatic), a, alpha and offset, then per link the mass and the centre of mass.

@@ -4,6 +4,8 @@
 #include "design/design_optimizer.hpp"
 
 #include "model/validation.hpp"
+#include "search/statistics.hpp"
+#include "search/worker_pool.hpp"
 
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
@@ -56,6 +58,9 @@ struct Shared {
   /// One per thread of batch evaluations; the first also serves single evaluations (all
   /// evaluations hold the mutex, so they never overlap on it).
   std::vector<Worker> workers;
+  std::unique_ptr<WorkerPool> pool; ///< batch evaluations, one worker per pool thread
+  const StopPause* control = nullptr;
+  bool stopped = false; ///< an evaluation was skipped because of a stop: discard the generation
   std::array<double, 6> bestSoFar{};
   bool haveBestSoFar = false;
   std::vector<std::pair<pagmo::vector_double, DesignEvaluation>> generationLog;
@@ -67,8 +72,7 @@ struct Shared {
   DesignEvaluation evaluate(const double* x, std::size_t size, IkSolver& ik, IndexData& d) const {
     const Eigen::Map<const Eigen::VectorXd> v(x, static_cast<Eigen::Index>(size));
     const Robot robot = space.robotAt(v);
-    if (!validate(robot).empty())
-      return DesignEvaluation{kInf, 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+    if (!validate(robot).empty()) return invalidDesignEvaluation();
     ik.reseed(hashOf(pagmo::vector_double(x, x + size), options.evonorm.seed));
     return evaluateDesign(robot, task, ik, d, L);
   }
@@ -82,6 +86,10 @@ struct DesignProblem {
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     std::lock_guard<std::mutex> lock(s->mutex);
+    if (s->control && !s->control->waitWhilePaused()) {
+      s->stopped = true;
+      return record(x, invalidDesignEvaluation());
+    }
     return record(x, s->evaluate(x));
   }
 
@@ -91,21 +99,13 @@ struct DesignProblem {
     std::lock_guard<std::mutex> lock(s->mutex);
     const std::size_t dim = static_cast<std::size_t>(s->space.size());
     const std::size_t n = dim ? dvs.size() / dim : 0;
-    std::vector<DesignEvaluation> evals(n);
-    std::atomic<std::size_t> next{0};
-    auto work = [&](Shared::Worker& w) {
-      for (std::size_t i = next++; i < n; i = next++)
-        evals[i] = s->evaluate(dvs.data() + i * dim, dim, w.solver, w.data);
+    std::vector<DesignEvaluation> evals(n, invalidDesignEvaluation());
+    const std::function<void(int, int)> evaluate = [&](int t, int i) {
+      Shared::Worker& w = s->workers[static_cast<std::size_t>(t)];
+      evals[static_cast<std::size_t>(i)] =
+          s->evaluate(dvs.data() + static_cast<std::size_t>(i) * dim, dim, w.solver, w.data);
     };
-    if (s->workers.size() <= 1 || n <= 1) {
-      work(s->workers.front());
-    } else {
-      std::vector<std::thread> pool;
-      for (Shared::Worker& w : s->workers)
-        pool.emplace_back(work, std::ref(w));
-      for (std::thread& t : pool)
-        t.join();
-    }
+    if (!s->pool->run(static_cast<int>(n), evaluate, s->control)) s->stopped = true;
     pagmo::vector_double out;
     for (std::size_t i = 0; i < n; ++i) {
       const pagmo::vector_double f =
@@ -154,8 +154,9 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
   shared->L = o.characteristicLength > 0 ? o.characteristicLength : 1.0;
   shared->multiObjective = multiObjective;
   shared->bestSoFar.fill(kNaN); // none yet: anything beats NaN
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  for (int t = 0; t < threads; ++t)
+  shared->pool = std::make_unique<WorkerPool>(o.threads);
+  shared->control = control;
+  for (int t = 0; t < shared->pool->size(); ++t)
     shared->workers.push_back({IkSolver(o.ik), IndexData{}});
   pagmo::problem prob{DesignProblem{shared}};
   // The initial population (and NSGA-II's offspring) are evaluated as batches on all threads.
@@ -173,19 +174,15 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
     GenerationReport r;
     r.generation = g;
     r.generations = o.evonorm.generations;
-    double sum = 0, sumSq = 0;
-    int finite = 0;
     std::lock_guard<std::mutex> lock(shared->mutex);
+    std::vector<double> values;
+    values.reserve(shared->generationLog.size());
     for (const auto& [x, e] : shared->generationLog) {
       const double f =
           multiObjective
               ? e.qep
               : thesisFitness(e, shared->haveBestSoFar ? &shared->bestSoFar : nullptr, o);
-      if (std::isfinite(f)) {
-        sum += f;
-        sumSq += f * f;
-        ++finite;
-      }
+      values.push_back(f);
       if (f < result.bestFitness) {
         result.bestFitness = f;
         result.bestDesign =
@@ -193,6 +190,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
         result.best = e;
       }
     }
+    const FitnessStatistics stats = fitnessStatistics(values);
     for (const auto& entry : shared->generationLog)
       updateBestSoFar(shared->bestSoFar, entry.second, shared->options);
     shared->haveBestSoFar = true;
@@ -201,9 +199,8 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
     r.bestFitness = result.bestFitness;
     r.best = result.best;
     r.bestDesign = result.bestDesign;
-    r.meanFitness = finite ? sum / finite : kNaN;
-    r.spread =
-        finite ? std::sqrt(std::max(0.0, sumSq / finite - r.meanFitness * r.meanFitness)) : kNaN;
+    r.meanFitness = stats.mean;
+    r.spread = stats.spread;
     if (multiObjective) {
       const auto fronts = std::get<0>(pagmo::fast_non_dominated_sorting(pop.get_f()));
       for (auto i : fronts.front()) {
@@ -219,32 +216,34 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
-  result.history.push_back(logToResult(0)); // the initial population is generation 0
-  if (onGeneration) onGeneration(result.history.back());
-  for (int g = 1; g < o.evonorm.generations; ++g) {
-    if (control && control->stop.load()) {
-      result.stopped = true;
-      break;
-    }
+  auto stopRequested = [&] {
+    if (!control) return false;
+    if (!control->waitWhilePaused()) return true;
+    std::lock_guard<std::mutex> lock(shared->mutex);
+    return shared->stopped;
+  };
+  // A generation cut short by a stop is not reported: the run keeps its finished generations.
+  if (!shared->stopped) {
+    result.history.push_back(logToResult(0)); // the initial population is generation 0
+    if (onGeneration) onGeneration(result.history.back());
+  }
+  for (int g = 1; g < o.evonorm.generations && !shared->stopped; ++g) {
+    if (stopRequested()) break;
     pop = algorithm.evolve(pop);
+    if (shared->stopped) break;
     result.history.push_back(logToResult(g));
     if (onGeneration) onGeneration(result.history.back());
   }
+  result.stopped = shared->stopped || (control && control->stop.load() &&
+                                       static_cast<int>(result.history.size()) <
+                                           o.evonorm.generations);
+  if (result.history.empty()) return result;
   result.pareto = result.history.back().pareto;
   if (result.bestDesign.size() == space.size()) result.bestRobot = space.robotAt(result.bestDesign);
   return result;
 }
 
 } // namespace
-
-std::vector<double> paretoObjectives(const DesignEvaluation& e, const DesignOptions& o) {
-  std::vector<double> f{std::isfinite(e.qep) ? e.qep : 1e300};
-  for (std::size_t k = 0; k < 6; ++k) {
-    if (!o.useIndex[k]) continue;
-    f.push_back(indexScore(o.directions[k], e.indices[k]));
-  }
-  return f;
-}
 
 DesignResult optimizeDesignNsga2(const DesignSpace& space, const Task& task, const DesignOptions& o,
                                  const std::function<void(const GenerationReport&)>& onGeneration,

@@ -1,5 +1,7 @@
 #include "ik/ik_solver.hpp"
 
+#include "kinematics/pose_error.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
@@ -30,37 +32,6 @@ std::string_view ikStatusName(IkStatus status) {
   case IkStatus::Singular: return "singular";
   }
   return "?";
-}
-
-PoseError poseError(const Eigen::Isometry3d& tool, const Waypoint& target) {
-  PoseError e;
-  const Eigen::Vector3d dp = target.position - tool.translation();
-  double p2 = 0.0;
-  for (int c = 0; c < 3; ++c)
-    if (target.constrained.has(static_cast<ComponentMask::Component>(c))) p2 += dp(c) * dp(c);
-  e.position = std::sqrt(p2);
-  const double w = target.tolerance / target.orientationTolerance;
-  double a2 = 0.0;
-  if (target.constrained.anyOrientation() && target.rpy) {
-    bool all = true;
-    for (int c = 3; c < 6; ++c)
-      all = all && target.constrained.has(static_cast<ComponentMask::Component>(c));
-    if (all) {
-      const Eigen::AngleAxisd aa(rotationFromRpy(*target.rpy) * tool.linear().transpose());
-      e.orientation = std::abs(aa.angle());
-      a2 = aa.angle() * aa.angle();
-    } else {
-      const Eigen::Vector3d rpy = rpyFromRotation(tool.linear());
-      for (int c = 3; c < 6; ++c)
-        if (target.constrained.has(static_cast<ComponentMask::Component>(c))) {
-          const double d = wrapAngle((*target.rpy)(c - 3) - rpy(c - 3));
-          e.orientation = std::max(e.orientation, std::abs(d));
-          a2 += d * d;
-        }
-    }
-  }
-  e.weightedSquared = p2 + w * w * a2;
-  return e;
 }
 
 struct IkSolver::Rows {
@@ -110,35 +81,13 @@ IkSolver::Rows IkSolver::rowsFor(const Waypoint& target) const {
   return rows;
 }
 
-double IkSolver::residual(const Robot&, const Waypoint& target, const Rows& rows,
+double IkSolver::residual(const Robot&, const Waypoint& target, const Rows&,
                           const KinematicsData& kin, Residual& e, int& m, double& posErr,
                           double& oriErr) const {
-  m = 0;
-  e.resize(rows.count());
-  const Eigen::Vector3d dp = target.position - kin.tool.translation();
-  double p2 = 0.0;
-  for (int k = 0; k < rows.position; ++k) {
-    const double v = dp(rows.positionIndex[k]);
-    e(m++) = v;
-    p2 += v * v;
-  }
-  posErr = std::sqrt(p2);
-  oriErr = 0.0;
-  if (rows.orientation == Rows::Full) {
-    const Eigen::AngleAxisd aa(rotationFromRpy(*target.rpy) * kin.tool.linear().transpose());
-    const Eigen::Vector3d v = aa.angle() * aa.axis();
-    for (int k = 0; k < 3; ++k)
-      e(m++) = rows.weight * v(k);
-    oriErr = std::abs(aa.angle());
-  } else if (rows.orientation == Rows::Partial) {
-    const Eigen::Vector3d rpy = rpyFromRotation(kin.tool.linear());
-    for (int k = 0; k < rows.angles; ++k) {
-      const int a = rows.angleIndex[k];
-      const double d = wrapAngle((*target.rpy)(a)-rpy(a));
-      e(m++) = rows.weight * d;
-      oriErr = std::max(oriErr, std::abs(d));
-    }
-  }
+  const PoseError pe = poseResidual(kin.tool, target, e);
+  m = static_cast<int>(e.size());
+  posErr = pe.position;
+  oriErr = pe.orientation;
   return e.squaredNorm();
 }
 
@@ -155,12 +104,7 @@ void IkSolver::taskJacobianRows(const Robot& robot, const Waypoint&, const Rows&
       Jt.row(m++) = rows.weight * m_J.row(3 + k);
   } else if (rows.orientation == Rows::Partial) {
     // Rows of the roll-pitch-yaw Jacobian: E^-1 omega, with cos(pitch) kept away from zero.
-    const Eigen::Vector3d rpy = rpyFromRotation(kin.tool.linear());
-    double cb = std::cos(rpy.y());
-    if (std::abs(cb) < 1e-6) cb = std::copysign(1e-6, cb);
-    const double sb = std::sin(rpy.y()), cg = std::cos(rpy.z()), sg = std::sin(rpy.z());
-    Eigen::Matrix3d Einv;
-    Einv << cg / cb, sg / cb, 0.0, -sg, cg, 0.0, cg * sb / cb, sg * sb / cb, 1.0;
+    const Eigen::Matrix3d Einv = rpyRateMatrixInverse(rpyFromRotation(kin.tool.linear()), 1e-6);
     for (int k = 0; k < rows.angles; ++k)
       Jt.row(m++) = rows.weight * (Einv.row(rows.angleIndex[k]) * m_J.bottomRows<3>());
   }

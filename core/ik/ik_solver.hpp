@@ -20,6 +20,7 @@
 /// - Singular: the solver stalled at a rank-deficient Jacobian away from a stationary point.
 
 #include "kinematics/jacobian.hpp"
+#include "kinematics/pose_error.hpp"
 #include "model/task.hpp"
 
 #include <cstdint>
@@ -33,16 +34,6 @@ namespace ms {
 enum class IkStatus { Converged, Unreachable, JointLimit, Singular };
 std::string_view ikStatusName(IkStatus status);
 
-/// How far a tool pose is from a waypoint, on the components it constrains.
-struct PoseError {
-  double position = 0.0;        ///< norm of the constrained position differences [m]
-  double orientation = 0.0;     ///< rotation angle, or largest constrained angle difference [rad]
-  double weightedSquared = 0.0; ///< position^2 + (tolerance / orientation_tolerance)^2 * angles^2
-  bool within(const Waypoint& w) const {
-    return position <= w.tolerance && orientation <= w.orientationTolerance;
-  }
-};
-PoseError poseError(const Eigen::Isometry3d& tool, const Waypoint& target);
 
 struct IkOptions {
   int maxIterations = 100;         ///< per start

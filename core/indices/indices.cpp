@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -81,6 +82,38 @@ std::string_view indexLongName(Index index) {
 
 Better indexDirection(Index index) {
   return (index == Index::CN || index == Index::DI) ? Better::Lower : Better::Higher;
+}
+
+std::optional<Index> indexFromName(std::string_view name) {
+  for (Index i : kAllIndices)
+    if (indexName(i) == name) return i;
+  return std::nullopt;
+}
+
+std::string_view betterName(Better better) {
+  return better == Better::Lower ? "lower" : "higher";
+}
+
+std::optional<Better> betterFromName(std::string_view name) {
+  if (name == "lower") return Better::Lower;
+  if (name == "higher") return Better::Higher;
+  return std::nullopt;
+}
+
+bool tiesWith(double a, double b) {
+  return a == b || (std::isfinite(a) && std::isfinite(b) &&
+                    std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)));
+}
+
+bool isBetter(Better better, double a, double b) {
+  if (std::isnan(a)) return false;
+  if (std::isnan(b)) return true;
+  if (tiesWith(a, b)) return false;
+  return better == Better::Lower ? a < b : a > b;
+}
+
+bool isBetter(Index index, double a, double b) {
+  return isBetter(indexDirection(index), a, b);
 }
 
 double IndexValues::value(Index index) const {

@@ -26,6 +26,7 @@
 #include "model/task.hpp"
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -40,6 +41,22 @@ enum class Better { Lower, Higher };
 std::string_view indexName(Index index);
 std::string_view indexLongName(Index index);
 Better indexDirection(Index index);
+/// The index called `name` ("CN", "KM", ...), if any.
+std::optional<Index> indexFromName(std::string_view name);
+
+/// "lower", "higher": the spelling of a direction in files and on the command line.
+std::string_view betterName(Better better);
+std::optional<Better> betterFromName(std::string_view name);
+
+/// The program's one "better than" rule, for the comparison tables, the solution choice of the
+/// task analysis and MetDisc: equal values up to rounding (1e-9 relative) tie, and a tied value
+/// is not better; an infinite value ties only with itself; NaN (undefined) is never better and
+/// anything defined beats it.
+bool tiesWith(double a, double b);
+/// True when a is better than b in direction `better` under the rule above.
+bool isBetter(Better better, double a, double b);
+/// isBetter() in the index's own direction.
+bool isBetter(Index index, double a, double b);
 
 /// Options of an index evaluation.
 struct IndexOptions {

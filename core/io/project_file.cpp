@@ -1,6 +1,8 @@
 #include "io/project_file.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/design_json_detail.hpp"
+#include "io/json_reader.hpp"
 
 #include "model/validation.hpp"
 
@@ -20,85 +22,7 @@ namespace ms {
 namespace {
 
 using json = nlohmann::json;
-
-const char* typeName(const json& v) {
-  switch (v.type()) {
-  case json::value_t::null: return "null";
-  case json::value_t::boolean: return "a boolean";
-  case json::value_t::string: return "a string";
-  case json::value_t::array: return "an array";
-  case json::value_t::object: return "an object";
-  case json::value_t::discarded: return "nothing";
-  default: return "a number";
-  }
-}
-
-/// A JSON value with the path that leads to it, for error messages.
-class Node {
-public:
-  Node(const json& value, std::string path, const std::string& where)
-      : m_value(value), m_path(std::move(path)), m_where(where) {}
-
-  [[noreturn]] void fail(const std::string& message) const {
-    throw ProjectError(m_where, m_path, message);
-  }
-  const json& raw() const { return m_value; }
-  const std::string& path() const { return m_path; }
-
-  Node key(const std::string& k) const {
-    return Node(m_value.at(k), m_path.empty() ? k : m_path + "." + k, m_where);
-  }
-  Node at(std::size_t i) const {
-    return Node(m_value.at(i), m_path + "[" + std::to_string(i) + "]", m_where);
-  }
-  bool has(const std::string& k) const { return m_value.contains(k); }
-
-  const Node& requireObject(std::initializer_list<const char*> allowed) const {
-    if (!m_value.is_object()) fail(std::string("expected an object, got ") + typeName(m_value));
-    for (auto it = m_value.begin(); it != m_value.end(); ++it) {
-      bool known = false;
-      for (const char* a : allowed)
-        known = known || it.key() == a;
-      if (!known) {
-        std::string list;
-        for (const char* a : allowed)
-          list += (list.empty() ? "" : ", ") + std::string(a);
-        Node(it.value(), m_path.empty() ? it.key() : m_path + "." + it.key(), m_where)
-            .fail("unknown key '" + it.key() + "' (expected one of: " + list + ")");
-      }
-    }
-    return *this;
-  }
-  std::size_t arraySize() const {
-    if (!m_value.is_array()) fail(std::string("expected an array, got ") + typeName(m_value));
-    return m_value.size();
-  }
-  double number() const {
-    if (!m_value.is_number()) fail(std::string("expected a number, got ") + typeName(m_value));
-    const double v = m_value.get<double>();
-    if (!std::isfinite(v)) fail("is not finite");
-    return v;
-  }
-  std::string string() const {
-    if (!m_value.is_string()) fail(std::string("expected a string, got ") + typeName(m_value));
-    return m_value.get<std::string>();
-  }
-  Eigen::Vector3d vector3() const {
-    if (arraySize() != 3) fail("expected 3 numbers, got " + std::to_string(m_value.size()));
-    return {at(0).number(), at(1).number(), at(2).number()};
-  }
-  double numberOr(const std::string& k, double fallback) const {
-    return has(k) ? key(k).number() : fallback;
-  }
-  std::string stringOr(const std::string& k, const std::string& fallback) const {
-    return has(k) ? key(k).string() : fallback;
-  }
-
-private:
-  const json& m_value;
-  std::string m_path;
-  const std::string& m_where;
-};
+using io::Node;
 
 Eigen::Isometry3d readTransform(const Node& node) {
   node.requireObject({"xyz", "rpy"});
@@ -383,9 +307,10 @@ Project parseProject(const std::string& text, const std::string& sourceName) {
       }
     }
     if (root.has("task")) project.task = readTask(root.key("task"));
+    if (root.has("design")) project.design = io::readDesignRun(root.key("design"));
     for (auto it = doc.begin(); it != doc.end(); ++it)
       if (it.key() != "format" && it.key() != "schema_version" && it.key() != "robots" &&
-          it.key() != "task")
+          it.key() != "task" && it.key() != "design")
         project.extra[it.key()] = it.value().dump();
     return project;
   } catch (const ProjectError& e) {
@@ -413,8 +338,9 @@ std::string serializeProject(const Project& project) {
   doc["robots"] = std::move(robots);
   if (!project.task.name.empty() || !project.task.waypoints.empty())
     doc["task"] = taskJson(project.task);
+  if (project.design) doc["design"] = io::designRunJson(*project.design);
   for (const auto& [key, value] : project.extra)
-    doc[key] = json::parse(value);
+    if (key != "design") doc[key] = json::parse(value);
   return doc.dump(2) + "\n";
 }
 

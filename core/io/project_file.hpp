@@ -16,14 +16,19 @@
 ///                 "constrain": ["x", "y", "z", ...], "tolerance": m,
 ///                 "orientation_tolerance": rad } ] } }
 ///
-/// Unknown keys inside robots, joints, links, the task and waypoints are errors (a typo must not
-/// be ignored); unknown top-level keys are kept and written back, so newer sections survive.
+///       "design": { ... } }   (the design run: io/design_json.hpp, docs/project-file.md)
+///
+/// Unknown keys inside robots, joints, links, the task, waypoints and the design section are
+/// errors (a typo must not be ignored); unknown top-level keys are kept and written back, so
+/// newer sections survive.
 
+#include "design/design_service.hpp"
 #include "model/robot.hpp"
 #include "model/task.hpp"
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,6 +40,9 @@ inline constexpr int kProjectSchemaVersion = 1;
 struct Project {
   std::vector<Robot> robots;
   Task task;
+  /// The design run (its settings, and its result once it has run): the "design" section,
+  /// read as strictly as the rest (io/design_json.hpp).
+  std::optional<DesignRun> design;
   /// Top-level keys this version does not know, as JSON text, written back on save.
   std::map<std::string, std::string> extra;
 

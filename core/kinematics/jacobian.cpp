@@ -39,17 +39,24 @@ Eigen::Matrix3d rpyRateMatrix(const Eigen::Vector3d& rpy) {
   return E;
 }
 
-void analyticJacobianRpy(const Jacobian& J, const Eigen::Vector3d& rpy, Jacobian& Ja) {
-  const double cb = std::cos(rpy.y());
-  if (std::abs(cb) < 1e-9)
-    throw std::domain_error("roll-pitch-yaw rates are undefined at pitch = +-90 deg "
-                            "(representation singularity); use the geometric Jacobian");
+Eigen::Matrix3d rpyRateMatrixInverse(const Eigen::Vector3d& rpy, double minCosPitch) {
+  double cb = std::cos(rpy.y());
+  if (std::abs(cb) < minCosPitch) cb = std::copysign(minCosPitch, cb);
   const double sb = std::sin(rpy.y());
   const double cg = std::cos(rpy.z()), sg = std::sin(rpy.z());
   Eigen::Matrix3d Einv;
   Einv << cg / cb, sg / cb, 0.0, //
       -sg, cg, 0.0,              //
       cg * sb / cb, sg * sb / cb, 1.0;
+  return Einv;
+}
+
+void analyticJacobianRpy(const Jacobian& J, const Eigen::Vector3d& rpy, Jacobian& Ja) {
+  const double cb = std::cos(rpy.y());
+  if (std::abs(cb) < 1e-9)
+    throw std::domain_error("roll-pitch-yaw rates are undefined at pitch = +-90 deg "
+                            "(representation singularity); use the geometric Jacobian");
+  const Eigen::Matrix3d Einv = rpyRateMatrixInverse(rpy);
   Ja.resize(6, J.cols());
   Ja.topRows<3>() = J.topRows<3>();
   Ja.bottomRows<3>() = Einv * J.bottomRows<3>();

@@ -25,5 +25,9 @@ void analyticJacobianRpy(const Jacobian& J, const Eigen::Vector3d& rpy, Jacobian
 
 /// E(rpy): omega = E * (roll, pitch, yaw) rates.
 Eigen::Matrix3d rpyRateMatrix(const Eigen::Vector3d& rpy);
+/// E(rpy)^-1: roll-pitch-yaw rates = E^-1 omega. |cos(pitch)| is raised to at least
+/// `minCosPitch` (the IK's regularisation near pitch = +-90 deg); with the default 0 the caller
+/// makes sure it is not zero.
+Eigen::Matrix3d rpyRateMatrixInverse(const Eigen::Vector3d& rpy, double minCosPitch = 0.0);
 
 } // namespace ms

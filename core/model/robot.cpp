@@ -35,4 +35,21 @@ Eigen::Isometry3d transformFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::V
   return X;
 }
 
+std::string uniqueName(const std::string& wanted,
+                       const std::function<bool(const std::string&)>& taken,
+                       const std::string& separator) {
+  std::string name = wanted;
+  for (int k = 2; taken(name); ++k)
+    name = wanted + separator + std::to_string(k);
+  return name;
+}
+
+std::string uniqueRobotName(const std::string& wanted, const std::vector<Robot>& robots) {
+  return uniqueName(wanted, [&](const std::string& n) {
+    for (const Robot& r : robots)
+      if (r.name == n) return true;
+    return false;
+  });
+}
+
 } // namespace ms

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -87,6 +88,13 @@ inline double dhVariable(const Joint& joint, double q) {
 /// The robot's summed constant lengths: sum of |a| + |d| + |offset| over the joints plus the
 /// tool's distance [m]. A size for sampling ranges and scans, not the exact reach.
 double lengthScale(const Robot& robot);
+
+/// A name that `taken` refuses: `wanted` itself, else wanted + separator + 2, 3, ...
+std::string uniqueName(const std::string& wanted, const std::function<bool(const std::string&)>& taken,
+                       const std::string& separator = "-");
+/// uniqueName() among the names of `robots` (the rule for every robot the program adds: an
+/// imported, preset, duplicated or designed one).
+std::string uniqueRobotName(const std::string& wanted, const std::vector<Robot>& robots);
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll), with rpy = (roll mu, pitch beta, yaw gamma) as in the thesis.
 Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy);

@@ -33,6 +33,15 @@ enum class ProblemCode {
   NoComponent,
   OrientationWithoutRpy,
   NotPositive,
+  // Design runs (design/design_service.hpp) and design spaces:
+  NoFreeQuantity,
+  NoSuchJoint,      ///< values: the 1-based joint number
+  BoundsOrder,      ///< values: lower, upper (not finite or lower > upper)
+  TooSmall,         ///< values: the value, the smallest allowed
+  NegativeWeight,   ///< values: the weight
+  NoWaypoints,
+  CannotContinue,   ///< the algorithm keeps no checkpoint (only EvoNorm runs continue)
+  NothingToContinue, ///< values: generations asked, generations already run
 };
 
 /// One thing wrong with a model: where (a path such as "joints[2].alpha"), why (an English

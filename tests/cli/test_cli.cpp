@@ -3,6 +3,7 @@
 
 #include "dynamics/dynamics.hpp"
 #include "indices/indices.hpp"
+#include "io/design_json.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
@@ -210,7 +211,7 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
   const ms::Project p = ms::loadProject(file);
   ASSERT_EQ(p.robots.size(), 4u);
   EXPECT_EQ(p.robots.back().name, "angular-3dof-designed");
-  const auto design = nlohmann::json::parse(p.extra.at("design"));
+  const auto design = nlohmann::json::parse(ms::designRunToJson(p.design.value()));
   EXPECT_EQ(design["history"].size(), 3u);
   EXPECT_EQ(design["template"], "angular-3dof");
   EXPECT_EQ(design["best_design"].size(), 9u);
@@ -227,8 +228,8 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
               "'",
           true);
   ASSERT_EQ(r.status, 0) << r.out;
-  const auto resumed = nlohmann::json::parse(ms::loadProject(more).extra.at("design"));
-  const auto straight = nlohmann::json::parse(ms::loadProject(once).extra.at("design"));
+  const auto resumed = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(more).design.value()));
+  const auto straight = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(once).design.value()));
   ASSERT_EQ(resumed["history"].size(), 5u);
   for (std::size_t g = 0; g < 5; ++g)
     EXPECT_EQ(resumed["history"][g]["best_fitness"], straight["history"][g]["best_fitness"]) << g;
@@ -256,7 +257,7 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
                  true);
   ASSERT_EQ(r.status, 0) << r.out;
   const ms::Project p = ms::loadProject(file);
-  const auto design = nlohmann::json::parse(p.extra.at("design"));
+  const auto design = nlohmann::json::parse(ms::designRunToJson(p.design.value()));
   ASSERT_EQ(design["parameters"].size(), 3u);
   EXPECT_EQ(design["parameters"][0]["name"], "a2");
   EXPECT_EQ(design["parameters"][1]["name"], "a3");
@@ -281,7 +282,7 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
   r = run("design '" + file + "' --robot angular-3dof --generations 1 --force -o '" + again + "'",
           true);
   ASSERT_EQ(r.status, 0) << r.out;
-  const auto next = nlohmann::json::parse(ms::loadProject(again).extra.at("design"));
+  const auto next = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(again).design.value()));
   EXPECT_EQ(next["parameters"], design["parameters"]);
   EXPECT_EQ(next["population"], 8);
   EXPECT_EQ(next["generations"], 1);

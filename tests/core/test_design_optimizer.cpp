@@ -31,9 +31,12 @@ TEST(DesignSpace, MapsBothWaysAndChecksItself) {
   bad.parameters.push_back({1, DesignQuantity::Mass, -1, 1});
   const auto problems = bad.problems();
   ASSERT_EQ(problems.size(), 3u);
-  EXPECT_NE(problems[0].find("theta is the variable"), std::string::npos);
-  EXPECT_NE(problems[1].find("no joint 8"), std::string::npos);
-  EXPECT_NE(problems[2].find("negative"), std::string::npos);
+  EXPECT_EQ(problems[0].code, ProblemCode::RevoluteTheta);
+  EXPECT_NE(problems[0].toString().find("theta is the variable"), std::string::npos);
+  EXPECT_EQ(problems[1].code, ProblemCode::NoSuchJoint);
+  EXPECT_NE(problems[1].toString().find("no joint 8"), std::string::npos);
+  EXPECT_EQ(problems[2].code, ProblemCode::NegativeMass);
+  EXPECT_EQ(problems[2].path, "mass2");
 }
 
 TEST(DesignSpace, EveryFreeableQuantityWithDefaultBoundsIsAValidSpace) {
@@ -45,7 +48,7 @@ TEST(DesignSpace, EveryFreeableQuantityWithDefaultBoundsIsAValidSpace) {
   for (const DesignParameter& q : DesignSpace::freeableQuantities(r))
     s.parameters.push_back(DesignSpace::withDefaultBounds(r, q.joint, q.quantity));
   EXPECT_EQ(s.size(), 8 * r.dof()); // four DH quantities and four of the link each
-  EXPECT_TRUE(s.problems().empty()) << s.problems().front();
+  EXPECT_TRUE(s.problems().empty()) << s.problems().front().toString();
   const Eigen::VectorXd x = s.vectorOf(r);
   EXPECT_TRUE((s.lower().array() <= x.array()).all() && (x.array() <= s.upper().array()).all());
   for (const DesignParameter& q : s.parameters) {
@@ -239,13 +242,14 @@ TEST(Pagmo, CmaesImprovesTheThesisFitnessAndStops) {
   control.stop = true;
   const DesignResult stopped = optimizeDesignCmaes(s, p.task, o, {}, &control);
   EXPECT_TRUE(stopped.stopped);
-  EXPECT_EQ(stopped.history.size(), 1u);
+  // As for EvoNorm: a stop before the first generation finishes leaves no generation.
+  EXPECT_EQ(stopped.history.size(), 0u);
 }
 
 } // namespace
 } // namespace ms::test
 
-#include "io/design_run.hpp"
+#include "io/design_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -303,7 +307,7 @@ namespace {
 TEST(DesignRun, SettingsAndResultSurviveTheProjectSection) {
   const Project p = plate();
   DesignRun run;
-  run.settings.algorithm = "cmaes";
+  run.settings.algorithm = Algorithm::Cmaes;
   run.settings.templateRobot = "angular-3dof";
   run.settings.fitness = FitnessForm::Weighted;
   run.settings.population = 12;
@@ -325,7 +329,7 @@ TEST(DesignRun, SettingsAndResultSurviveTheProjectSection) {
   run.bestDesign = result.bestDesign;
   run.history = result.history;
   const DesignRun back = designRunFromJson(designRunToJson(run));
-  EXPECT_EQ(back.settings.algorithm, "cmaes");
+  EXPECT_EQ(back.settings.algorithm, Algorithm::Cmaes);
   EXPECT_EQ(back.settings.fitness, FitnessForm::Weighted);
   EXPECT_EQ(back.settings.seed, 9u);
   ASSERT_EQ(back.settings.parameters.size(), 2u);
@@ -341,7 +345,7 @@ TEST(DesignRun, SettingsAndResultSurviveTheProjectSection) {
   EXPECT_FALSE(back.checkpoint.has_value());
   // Settings alone are a valid section; defaults fill the rest.
   const DesignRun settingsOnly = designRunFromJson(R"({"template": "scara"})");
-  EXPECT_EQ(settingsOnly.settings.algorithm, "evonorm");
+  EXPECT_EQ(settingsOnly.settings.algorithm, Algorithm::EvoNorm);
   EXPECT_TRUE(settingsOnly.settings.parameters.empty());
 }
 
@@ -383,7 +387,7 @@ TEST(DesignRun, BundledDesignResultsAreTheirRunsBestDesigns) {
                            "examples/designs/thesis-tube-designed.json"}) {
     SCOPED_TRACE(file);
     const Project p = loadProject(resource(file));
-    const DesignRun run = designRunFromJson(p.extra.at("design"));
+    const DesignRun run = p.design.value();
     const Robot& templ = p.robot(run.settings.templateRobot);
     const DesignSpace space = run.settings.space(templ);
     ASSERT_TRUE(space.problems().empty());

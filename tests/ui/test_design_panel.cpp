@@ -42,7 +42,7 @@ namespace {
 void prepareRun(DesignPanel* panel, int population, int generations, int threads) {
   DesignSettings s = panel->settings();
   s.templateRobot = "angular-3dof";
-  s.algorithm = "evonorm";
+  s.algorithm = Algorithm::EvoNorm;
   s.population = population;
   s.generations = generations;
   s.seed = 3;
@@ -97,8 +97,8 @@ private slots:
     QCOMPARE(finished.at(0).at(0).toBool(), true);
     QVERIFY(!panel->controller()->running());
     // The stopped run is in the project, and its best design can join it as a robot.
-    QVERIFY(w.document()->extra("design").has_value());
-    const DesignRun recorded = designRunFromJson(*w.document()->extra("design"));
+    QVERIFY(w.document()->design().has_value());
+    const DesignRun recorded = *w.document()->design();
     QVERIFY(recorded.checkpoint.has_value());
     QCOMPARE(static_cast<int>(recorded.history.size()), panel->plottedGenerations());
     QVERIFY(panel->addBestDesign());
@@ -165,7 +165,7 @@ private slots:
     DesignPanel* panel = w.designPanel();
     DesignSettings s = panel->settings();
     s.templateRobot = "angular-3dof";
-    s.algorithm = "nsga2";
+    s.algorithm = Algorithm::Nsga2;
     s.population = 16;
     s.generations = 6;
     panel->setSettings(s);
@@ -173,7 +173,7 @@ private slots:
     QVERIFY(panel->startRun());
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
     QCOMPARE(panel->plottedGenerations(), 6);
-    const DesignRun run = designRunFromJson(*w.document()->extra("design"));
+    const DesignRun run = *w.document()->design();
     QVERIFY(!run.pareto.empty());
     QCOMPARE(panel->paretoPoints(), static_cast<int>(run.pareto.size()));
     // Clicking a point shows that design; adding adds exactly it.
@@ -318,7 +318,7 @@ private slots:
       QVERIFY(panel->startRun());
       QTRY_VERIFY_WITH_TIMEOUT(panel->plottedGenerations() >= 20, 20000);
       QVERIFY(w.saveTo(file)); // during the run
-      const DesignRun run = designRunFromJson(loadProject(file.toStdString()).extra.at("design"));
+      const DesignRun run = loadProject(file.toStdString()).design.value();
       QVERIFY(run.checkpoint.has_value());
       saved = static_cast<int>(run.history.size());
       QCOMPARE(static_cast<int>(run.checkpoint->history.size()), saved);

@@ -32,7 +32,7 @@ QString resource(const char* relative) {
 }
 
 bool sameRobot(const Robot& a, const Robot& b) {
-  return serializeProject(Project{{a}, {}, {}}) == serializeProject(Project{{b}, {}, {}});
+  return serializeProject(Project{{a}, {}, {}, {}}) == serializeProject(Project{{b}, {}, {}, {}});
 }
 
 } // namespace

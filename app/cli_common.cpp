@@ -1,0 +1,120 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace ms::cli {
+
+std::function<void()> verb(std::function<void()> run) {
+  return [run = std::move(run)] {
+    try {
+      run();
+    } catch (const std::exception& e) {
+      std::cerr << "manipulator-cli: error: " << e.what() << '\n';
+      throw CLI::RuntimeError(1);
+    }
+    throw CLI::Success();
+  };
+}
+
+std::vector<double> parseList(const std::string& text, const char* option) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    item = first == std::string::npos ? "" : item.substr(first, last - first + 1);
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || !std::isfinite(v))
+      throw std::invalid_argument(std::string(option) + ": '" + item +
+                                  "' is not a finite number (value " +
+                                  std::to_string(values.size() + 1) + " of '" + text + "')");
+    values.push_back(v);
+  }
+  return values;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+/// A joint-space vector from the command line: one value per joint, revolute values in degrees
+/// when --deg; zeros when not given.
+Eigen::VectorXd jointValues(const Robot& robot, const std::string& text, const char* option,
+                            bool degrees) {
+  const int n = robot.dof();
+  if (text.empty()) return Eigen::VectorXd::Zero(n);
+  const std::vector<double> values = parseList(text, option);
+  if (static_cast<int>(values.size()) != n)
+    throw std::invalid_argument(std::string(option) + " has " + std::to_string(values.size()) +
+                                " values; robot '" + robot.name + "' has " + std::to_string(n) +
+                                " joints");
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i)
+    q(i) = values[i] * (degrees && robot.joints[i].isRevolute() ? kDeg : 1.0);
+  return q;
+}
+
+const Robot& chooseRobot(const Project& project, const std::string& nameOrIndex,
+                         const std::string& file) {
+  if (project.robots.empty()) throw std::invalid_argument(file + ": the project has no robots");
+  if (!nameOrIndex.empty()) return project.robot(nameOrIndex);
+  if (project.robots.size() > 1) {
+    std::string names;
+    for (const Robot& r : project.robots)
+      names += (names.empty() ? "" : ", ") + r.name;
+    throw std::invalid_argument("the project has " + std::to_string(project.robots.size()) +
+                                " robots (" + names + "); choose one with --robot NAME or INDEX");
+  }
+  return project.robots.front();
+}
+
+Loaded load(const Options& o) {
+  Loaded l;
+  l.project = loadProject(o.project);
+  l.robot = &chooseRobot(l.project, o.robot, o.project);
+  return l;
+}
+
+void requireTask(const Loaded& l, const Options& o) {
+  if (l.project.task.waypoints.empty())
+    throw std::invalid_argument(o.project + ": the project has no task waypoints to analyse");
+}
+
+std::string describe(const Robot& r) {
+  std::string types;
+  for (const Joint& j : r.joints)
+    types += j.isRevolute() ? 'R' : 'P';
+  return "robot '" + r.name + "': " + std::to_string(r.dof()) + " joints (" + types + "), " +
+         (r.convention == DhConvention::Standard ? "standard" : "modified") + " DH";
+}
+
+void addCommonOptions(CLI::App* cmd, Options& o) {
+  cmd->add_option("project", o.project, "project file (JSON)")->required();
+  cmd->add_option("--robot", o.robot,
+                  "robot name or 0-based index (needed when the project has several)");
+  cmd->add_option("--q", o.q,
+                  "joint values, comma separated (rad or m; deg with --deg); default 0");
+  cmd->add_flag("--deg", o.degrees, "revolute joint values in degrees (prismatic stay in metres)");
+  cmd->add_flag("--json", o.asJson, "print a JSON document instead of tables");
+}
+
+nlohmann::json header(const Robot& r, const char* verb) {
+  return nlohmann::json{{"verb", verb}, {"robot", r.name}, {"dof", r.dof()}};
+}
+
+} // namespace ms::cli

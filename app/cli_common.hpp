@@ -1,0 +1,92 @@
+#pragma once
+// What the verbs of manipulator-cli share: their options, how a verb runs inside CLI11's parse,
+// number lists on the command line, and loading the project and its robot.
+
+#include "io/project_file.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ms::cli {
+
+inline constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// The options of the model, analysis and design verbs (each verb reads its own).
+struct Options {
+  std::string project;
+  std::string robot;
+  std::string q, qd, qdd, wrench;
+  std::string rows;
+  std::string length = "auto";
+  std::string robots;          // compare: comma-separated names or indices
+  std::string format = "text"; // analyze, compare
+  std::string choose = "best"; // analyze, compare
+  std::string method = "lm";   // analyze, compare
+  std::string out;             // compare: output file
+  int restarts = 24;
+  std::uint64_t seed = 1;
+  // design
+  std::string algorithm = "evonorm";
+  std::string fitness = "thesis";
+  int population = 100;
+  int generations = 100;
+  int threads = 0;
+  bool seeded = false;
+  bool jsonLines = false;
+  bool degrees = false;
+  bool asJson = false;
+  bool overwrite = false;
+  bool resume = false;
+  std::string free, bounds, indices; // design: design space and index set
+  const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
+};
+
+/// The one way a verb runs: as its subcommand's callback, inside app.parse(). A verb's error
+/// (any std::exception) is printed as "manipulator-cli: error: ..." and leaves app.parse() as
+/// CLI::RuntimeError (exit status 1); success leaves it as CLI::Success (exit status 0), so that
+/// main's `catch (const CLI::ParseError&)` with app.exit() ends the program either way.
+std::function<void()> verb(std::function<void()> run);
+
+/// Comma-separated finite numbers; `option` names the option in errors.
+std::vector<double> parseList(const std::string& text, const char* option);
+/// Comma-separated words, empty ones dropped.
+std::vector<std::string> splitList(const std::string& text);
+/// A joint-space vector from the command line: one value per joint, revolute values in degrees
+/// when `degrees`; zeros when `text` is empty.
+Eigen::VectorXd jointValues(const Robot& robot, const std::string& text, const char* option,
+                            bool degrees);
+
+/// The robot `nameOrIndex` of the project read from `file`, or its only robot when empty.
+const Robot& chooseRobot(const Project& project, const std::string& nameOrIndex,
+                         const std::string& file);
+
+struct Loaded {
+  Project project;
+  const Robot* robot = nullptr;
+};
+/// The project of o.project and the robot of o.robot (chooseRobot()).
+Loaded load(const Options& o);
+/// Throws unless the project has task waypoints.
+void requireTask(const Loaded& l, const Options& o);
+
+/// The first keys of every verb's JSON document: verb, robot, dof.
+nlohmann::json header(const Robot& r, const char* verb);
+
+/// PROJECT, --robot, --q, --deg and --json: the options of every verb on one robot.
+void addCommonOptions(CLI::App* cmd, Options& o);
+
+/// "robot 'name': 3 joints (RRR), standard DH".
+std::string describe(const Robot& r);
+
+/// The subcommands of each verb group, added to `app` with `o` as their options.
+void addModelCommands(CLI::App& app, Options& o);    // fk, jacobian, dynamics, indices
+void addAnalysisCommands(CLI::App& app, Options& o); // analyze, compare
+void addDesignCommand(CLI::App& app, Options& o);    // design
+
+} // namespace ms::cli

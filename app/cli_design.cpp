@@ -1,0 +1,235 @@
+// manipulator-cli's design verb: a design run of the core's design service on a project.
+
+#include "cli_common.hpp"
+#include "cli_output.hpp"
+
+#include "design/design_service.hpp"
+#include "io/design_json.hpp"
+#include "model/validation.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <unistd.h>
+
+namespace ms::cli {
+namespace {
+
+DesignService* g_service = nullptr;
+
+extern "C" void onInterrupt(int) {
+  if (g_service) g_service->stop(); // atomic stores: safe in a signal handler
+}
+
+/// The design settings: those stored in the project's "design" section (when they are for this
+/// template), then the command line's.
+DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& stored,
+                              const Robot& robot) {
+  DesignSettings s;
+  if (stored &&
+      (stored->settings.templateRobot.empty() || stored->settings.templateRobot == robot.name))
+    s = stored->settings;
+  s.templateRobot = robot.name;
+  const CLI::App& cmd = *o.designCommand;
+  const auto given = [&](const char* option) { return cmd.count(option) > 0; };
+  if (given("--algorithm")) {
+    const auto algorithm = algorithmFromName(o.algorithm);
+    if (!algorithm)
+      throw std::invalid_argument("--algorithm must be evonorm, nsga2 or cmaes, not '" +
+                                  o.algorithm + "'");
+    s.algorithm = *algorithm;
+  }
+  if (given("--fitness")) {
+    const auto fitness = fitnessFromName(o.fitness);
+    if (!fitness) throw std::invalid_argument("--fitness must be thesis or weighted");
+    s.fitness = *fitness;
+  }
+  if (given("--population")) s.population = o.population;
+  if (given("--generations")) s.generations = o.generations;
+  if (given("--seed")) s.seed = o.seed;
+  if (given("--seeded")) s.seeded = o.seeded;
+
+  if (given("--free")) {
+    const DesignSpace defaults = DesignSpace::thesisDefault(robot);
+    std::vector<DesignParameter> chosen;
+    for (const std::string& name : splitList(o.free)) {
+      const DesignParameter p = parseDesignParameter(name, 0.0, 0.0);
+      const auto found = std::find_if(
+          defaults.parameters.begin(), defaults.parameters.end(),
+          [&](const DesignParameter& d) { return d.joint == p.joint && d.quantity == p.quantity; });
+      if (found != defaults.parameters.end())
+        chosen.push_back(*found);
+      else if (o.bounds.find(name + "=") == std::string::npos)
+        throw std::invalid_argument("--free " + name +
+                                    ": not in the default design space; give its bounds with "
+                                    "--bounds " +
+                                    name + "=LOWER:UPPER");
+    }
+    s.parameters = chosen;
+  }
+  if (given("--bounds")) {
+    if (s.parameters.empty()) s.parameters = DesignSpace::thesisDefault(robot).parameters;
+    for (const std::string& item : splitList(o.bounds)) {
+      const auto eq = item.find('='), colon = item.find(':');
+      if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+        throw std::invalid_argument("--bounds " + item +
+                                    ": expected NAME=LOWER:UPPER, e.g. a2=0.1:0.9");
+      const std::vector<double> lo = parseList(item.substr(eq + 1, colon - eq - 1), "--bounds");
+      const std::vector<double> hi = parseList(item.substr(colon + 1), "--bounds");
+      if (lo.size() != 1 || hi.size() != 1)
+        throw std::invalid_argument("--bounds " + item + ": expected NAME=LOWER:UPPER");
+      const DesignParameter p = parseDesignParameter(item.substr(0, eq), lo[0], hi[0]);
+      const auto found =
+          std::find_if(s.parameters.begin(), s.parameters.end(), [&](const DesignParameter& d) {
+            return d.joint == p.joint && d.quantity == p.quantity;
+          });
+      if (found != s.parameters.end())
+        *found = p;
+      else
+        s.parameters.push_back(p);
+    }
+  }
+  if (given("--indices")) {
+    s.useIndex.fill(false);
+    for (const std::string& item : splitList(o.indices)) {
+      const auto colon = item.find(':');
+      const std::string name = item.substr(0, colon);
+      const auto index = indexFromName(name);
+      if (!index)
+        throw std::invalid_argument("--indices: '" + name +
+                                    "' is not an index (CN, KM, FM, MSV, DM, DI)");
+      const auto k = static_cast<std::size_t>(*index);
+      s.useIndex[k] = true;
+      if (colon != std::string::npos) {
+        const auto better = betterFromName(item.substr(colon + 1));
+        if (!better)
+          throw std::invalid_argument("--indices " + item +
+                                      ": the direction must be lower or higher");
+        s.directions[k] = *better;
+      }
+    }
+  }
+  return s;
+}
+
+void runDesign(const Options& o) {
+  std::optional<DesignRun> stored = loadProject(o.project).design;
+  Options chosen = o;
+  if (o.resume) {
+    if (!stored)
+      throw std::invalid_argument(o.project +
+                                  ": there is no design run to resume (no \"design\" section)");
+    if (!stored->checkpoint)
+      throw std::invalid_argument(
+          o.project + ": the design run has no checkpoint (only EvoNorm runs can be resumed)");
+    if (o.designCommand->count("--generations") == 0)
+      throw std::invalid_argument("--resume needs --generations, the number of generations in all");
+    for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
+                               "--free", "--bounds", "--indices"})
+      if (o.designCommand->count(option) > 0)
+        throw std::invalid_argument(std::string(option) +
+                                    " cannot change a resumed run: it keeps its settings");
+    // Continue the run stored in the project: its template, settings and state.
+    chosen.robot = stored->settings.templateRobot;
+  }
+  Loaded l = load(chosen);
+  requireTask(l, chosen);
+  if (o.out.empty()) throw std::invalid_argument("design needs --out RESULT.json");
+  if (std::filesystem::exists(o.out) && !o.overwrite)
+    throw std::invalid_argument(o.out + " exists; pass --force to replace it");
+  const Robot robot = *l.robot;
+
+  DesignJob job;
+  job.templ = robot;
+  job.task = l.project.task;
+  job.threads = o.threads;
+  if (o.resume) {
+    job.settings = stored->settings;
+    job.settings.generations = o.generations;
+    job.resume = stored->checkpoint;
+  } else {
+    job.settings = designSettings(o, stored, robot);
+  }
+  DesignService service(std::move(job)); // throws ValidationError naming every problem
+
+  g_service = &service;
+  std::signal(SIGINT, onInterrupt);
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  auto progress = [&](const GenerationReport& r) {
+    if (o.jsonLines) std::cout << reportToJson(r) << std::endl; // as the history stores it
+    if (!tty) return;
+    const int done = r.generation + 1;
+    const double eta = r.seconds / done * (r.generations - done);
+    const int width = 30, filled = width * done / r.generations;
+    std::fprintf(stderr, "\r[%s%s] %d/%d  best %.4g  QEP %.3g  reached %d  ETA %.1f s   ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done,
+                 r.generations, r.bestFitness, r.best.qep, r.best.reached, eta);
+  };
+  DesignRun run = service.run(progress);
+  g_service = nullptr;
+  std::signal(SIGINT, SIG_DFL);
+  if (tty) std::fprintf(stderr, "\n");
+
+  Project out = l.project;
+  // A resumed run replaces its earlier result robot, never the template it starts from.
+  if (o.resume && stored->resultRobot != robot.name)
+    std::erase_if(out.robots, [&](const Robot& r) { return r.name == stored->resultRobot; });
+  std::string added;
+  if (run.bestDesign.size() > 0) {
+    const Robot designed = designedRobot(run, robot, out.robots);
+    out.robots.push_back(designed);
+    run.resultRobot = designed.name;
+    added = " with robot '" + designed.name + "'";
+  } else {
+    added = " with the run's settings only (stopped before its first generation finished)";
+  }
+  out.design = run;
+  saveProject(out, o.out);
+  std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
+            << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
+            << l.project.task.waypoints.size() << " waypoints reached) after "
+            << run.history.size() << " generations; wrote " << o.out << added << "\n";
+}
+
+} // namespace
+
+void addDesignCommand(CLI::App& app, Options& o) {
+  CLI::App* des = app.add_subcommand(
+      "design", "optimise the robot's DH parameters and masses for the task (EvoNorm, NSGA-II or CMA-ES)");
+  des->add_option("project", o.project, "project file (JSON)")->required();
+  des->add_option("--robot", o.robot, "template robot, name or 0-based index");
+  des->add_option(
+      "--algorithm", o.algorithm,
+      "evonorm (default), nsga2 (Pareto front over QEP and the indices) or cmaes (thesis fitness)");
+  des->add_option("--population", o.population, "individuals per generation (default 100)");
+  des->add_option("--generations", o.generations, "generations (default 100)");
+  des->add_option("--seed", o.seed,
+                  "random seed (default 1); the result is the same at any thread count");
+  des->add_option("--threads", o.threads, "threads (default: all cores)");
+  des->add_option("--fitness", o.fitness, "thesis (Eq. 3.3.2, default) or weighted");
+  des->add_flag("--seeded", o.seeded, "put the template robot into the first generation");
+  des->add_flag("--jsonl", o.jsonLines, "print one JSON line per generation on stdout");
+  des->add_option("--free", o.free,
+                  "free quantities, comma separated, e.g. a2,a3,d1,mass2 (default: every DH "
+                  "length and mass, as the thesis)");
+  des->add_option("--bounds", o.bounds,
+                  "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2 (adds them if not free)");
+  des->add_option("--indices", o.indices,
+                  "indices in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction "
+                  "(default: all six, in the thesis' directions)");
+  o.designCommand = des;
+  des->add_option("-o,--out", o.out,
+                  "result project: the input plus the designed robot and the run")
+      ->required();
+  des->add_flag("--force", o.overwrite, "replace the --out file if it exists");
+  des->add_flag(
+      "--resume", o.resume,
+      "continue the EvoNorm run stored in PROJECT (a design result) up to --generations in all");
+  des->callback(verb([&o] { runDesign(o); }));
+}
+
+} // namespace ms::cli

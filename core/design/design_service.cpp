@@ -1,0 +1,234 @@
+#include "design/design_service.hpp"
+
+#include "analysis/task_analysis.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string_view>
+
+namespace ms {
+
+std::string_view algorithmName(Algorithm a) {
+  switch (a) {
+  case Algorithm::EvoNorm: return "evonorm";
+  case Algorithm::Nsga2: return "nsga2";
+  case Algorithm::Cmaes: return "cmaes";
+  }
+  return "evonorm";
+}
+
+std::optional<Algorithm> algorithmFromName(std::string_view name) {
+  for (Algorithm a : kAllAlgorithms)
+    if (algorithmName(a) == name) return a;
+  return std::nullopt;
+}
+
+std::string_view algorithmTitle(Algorithm a) {
+  switch (a) {
+  case Algorithm::EvoNorm: return "EvoNorm";
+  case Algorithm::Nsga2: return "NSGA-II";
+  case Algorithm::Cmaes: return "CMA-ES";
+  }
+  return "EvoNorm";
+}
+
+bool canContinue(Algorithm a) {
+  return a == Algorithm::EvoNorm;
+}
+
+DesignSpace DesignSettings::space(const Robot& robot) const {
+  if (parameters.empty()) return DesignSpace::thesisDefault(robot);
+  DesignSpace s;
+  s.robot = robot;
+  s.parameters = parameters;
+  return s;
+}
+
+DesignOptions DesignSettings::options() const {
+  DesignOptions o;
+  o.evonorm.population = population;
+  o.evonorm.generations = generations;
+  o.evonorm.seed = seed;
+  o.fitness = fitness;
+  o.seedWithTemplate = seeded;
+  o.useIndex = useIndex;
+  o.weights = weights;
+  o.directions = directions;
+  return o;
+}
+
+std::vector<Problem> validate(const DesignSettings& s) {
+  std::vector<Problem> out;
+  if (s.population < 2)
+    out.push_back({"population", "is " + std::to_string(s.population) + "; it must be at least 2",
+                   ProblemCode::TooSmall, {static_cast<double>(s.population), 2.0}});
+  if (s.generations < 1)
+    out.push_back({"generations",
+                   "is " + std::to_string(s.generations) + "; it must be at least 1",
+                   ProblemCode::TooSmall, {static_cast<double>(s.generations), 1.0}});
+  for (std::size_t k = 0; k < 6; ++k)
+    if (!std::isfinite(s.weights[k]) || s.weights[k] < 0.0)
+      out.push_back({"indices[" + std::to_string(k) + "].weight",
+                     "the weight must be finite and not negative", ProblemCode::NegativeWeight,
+                     {s.weights[k]}});
+  return out;
+}
+
+DesignParameter parseDesignParameter(const std::string& name, double lower, double upper) {
+  static constexpr DesignQuantity kAll[] = {
+      DesignQuantity::Theta, DesignQuantity::D,      DesignQuantity::A,
+      DesignQuantity::Alpha, DesignQuantity::Offset, DesignQuantity::Mass,
+      DesignQuantity::ComX,  DesignQuantity::ComY,   DesignQuantity::ComZ};
+  // Longest quantity name first, so that "alpha2" is not read as "a" + "lpha2".
+  std::size_t bestLength = 0;
+  DesignQuantity quantity = DesignQuantity::A;
+  for (DesignQuantity q : kAll) {
+    const std::string_view n = designQuantityName(q);
+    if (name.size() > n.size() && name.compare(0, n.size(), n) == 0 && n.size() > bestLength) {
+      bestLength = n.size();
+      quantity = q;
+    }
+  }
+  const std::string digits = bestLength ? name.substr(bestLength) : "";
+  if (bestLength == 0 || digits.empty() ||
+      digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 3)
+    throw std::invalid_argument(
+        "'" + name +
+        "' is not a design quantity: expected theta, d, a, alpha, offset, mass, com_x, com_y or "
+        "com_z followed by the 1-based joint number, e.g. a2");
+  const int joint = std::stoi(digits) - 1;
+  if (joint < 0) throw std::invalid_argument("'" + name + "': joints are numbered from 1");
+  return {joint, quantity, lower, upper};
+}
+
+std::vector<Problem> validate(const DesignJob& job) {
+  std::vector<Problem> out = validate(job.settings);
+  for (Problem& p : job.settings.space(job.templ).problems())
+    out.push_back(std::move(p));
+  for (Problem p : validate(job.task)) {
+    p.path = "task" + (p.path.empty() ? "" : "." + p.path);
+    out.push_back(std::move(p));
+  }
+  if (job.task.waypoints.empty())
+    out.push_back({"task", "the task has no waypoints", ProblemCode::NoWaypoints, {}});
+  if (job.resume) {
+    if (!canContinue(job.settings.algorithm))
+      out.push_back({"algorithm",
+                     "only EvoNorm runs can be continued, not " +
+                         std::string(algorithmTitle(job.settings.algorithm)) + " runs",
+                     ProblemCode::CannotContinue, {}});
+    const int done = static_cast<int>(job.resume->history.size());
+    if (job.settings.generations <= done)
+      out.push_back({"generations",
+                     std::to_string(job.settings.generations) + " generations are not more than the " +
+                         std::to_string(done) + " already run",
+                     ProblemCode::NothingToContinue,
+                     {static_cast<double>(job.settings.generations), static_cast<double>(done)}});
+  }
+  return out;
+}
+
+double designCharacteristicLength(const Robot& templ, const Task& task) {
+  for (const Waypoint& w : task.waypoints)
+    if (needsCharacteristicLength(w.constrained))
+      return analyzeTask(templ, task).characteristicLength;
+  return 0.0;
+}
+
+DesignService::DesignService(DesignJob job) : m_job(std::move(job)) {
+  std::vector<Problem> problems = validate(m_job);
+  if (!problems.empty()) throw ValidationError(std::move(problems));
+  m_space = m_job.settings.space(m_job.templ);
+  m_control.keepCheckpoint = canContinue(m_job.settings.algorithm);
+}
+
+DesignRun DesignService::run(const std::function<void(const GenerationReport&)>& onGeneration) {
+  DesignOptions options = m_job.settings.options();
+  options.threads = m_job.threads;
+  options.characteristicLength = designCharacteristicLength(m_job.templ, m_job.task);
+  auto report = [&](const GenerationReport& r) {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_reports.push_back(r);
+    }
+    if (onGeneration) onGeneration(r);
+  };
+  const Task& task = m_job.task;
+  DesignResult result;
+  switch (m_job.settings.algorithm) {
+  case Algorithm::Nsga2:
+    result = optimizeDesignNsga2(m_space, task, options, report, &m_control);
+    break;
+  case Algorithm::Cmaes:
+    result = optimizeDesignCmaes(m_space, task, options, report, &m_control);
+    break;
+  case Algorithm::EvoNorm:
+    result = optimizeDesign(m_space, task, options, report, &m_control,
+                            m_job.resume ? &*m_job.resume : nullptr);
+    break;
+  }
+  DesignRun run;
+  run.settings = m_job.settings;
+  run.settings.parameters = m_space.parameters; // the space actually used, written out in full
+  run.stopped = result.stopped;
+  run.bestFitness = result.bestFitness;
+  run.best = result.best;
+  run.bestDesign = result.bestDesign;
+  run.history = result.history;
+  run.pareto = result.pareto;
+  if (canContinue(m_job.settings.algorithm)) run.checkpoint = result.checkpoint;
+  std::lock_guard<std::mutex> lock(m_mutex);
+  m_result = run;
+  return run;
+}
+
+DesignRun DesignService::snapshot() const {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_result) return *m_result;
+  }
+  DesignRun run;
+  run.settings = m_job.settings;
+  run.settings.parameters = m_space.parameters;
+  run.stopped = true; // not finished (yet)
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    run.history = m_job.resume ? m_job.resume->history : std::vector<GenerationReport>{};
+    run.history.insert(run.history.end(), m_reports.begin(), m_reports.end());
+  }
+  if (!run.history.empty()) {
+    const GenerationReport& last = run.history.back();
+    run.bestFitness = last.bestFitness;
+    run.best = last.best;
+    run.bestDesign = last.bestDesign;
+    run.pareto = last.pareto;
+  }
+  if (m_control.keepCheckpoint) {
+    // The checkpoint may be a generation ahead of the reports: the run is written as the
+    // checkpoint has it, so that it continues exactly.
+    std::optional<DesignCheckpoint> latest = m_control.latestCheckpoint();
+    if (!latest) latest = m_job.resume;
+    if (latest) {
+      run.history = latest->history;
+      run.bestFitness = latest->bestFitness;
+      run.best = latest->best;
+      run.bestDesign = latest->bestDesign;
+      run.checkpoint = std::move(latest);
+    }
+  }
+  return run;
+}
+
+Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<Robot>& existing) {
+  const DesignSpace space = run.settings.space(templ);
+  if (run.bestDesign.size() != space.size() || space.size() == 0)
+    throw std::invalid_argument("the design run has no best design yet");
+  Robot designed = space.robotAt(run.bestDesign);
+  designed.name = uniqueRobotName(templ.name + "-designed", existing);
+  designed.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
+                         " from '" + templ.name + "' (seed " + std::to_string(run.settings.seed) +
+                         ")";
+  return designed;
+}
+
+} // namespace ms

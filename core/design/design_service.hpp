@@ -1,0 +1,146 @@
+#pragma once
+/// \file
+/// The one design-run service that every front end calls (the CLI's `design` verb, the GUI's
+/// design controller): typed settings and their validation, the characteristic length, the
+/// dispatch to EvoNorm / NSGA-II / CMA-ES, checkpoints and resume, pause and stop, a snapshot
+/// of a running run, and the designed robot's unique name and description.
+///
+///     DesignService service(job);             // throws ValidationError naming every problem
+///     DesignRun run = service.run(onReport);  // on a worker thread; pause(), stop() from others
+///     Robot designed = designedRobot(run, job.templ, project.robots);
+
+#include "design/design_optimizer.hpp"
+#include "model/validation.hpp"
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ms {
+
+enum class Algorithm { EvoNorm, Nsga2, Cmaes };
+inline constexpr std::array<Algorithm, 3> kAllAlgorithms = {Algorithm::EvoNorm, Algorithm::Nsga2,
+                                                            Algorithm::Cmaes};
+
+/// "evonorm", "nsga2", "cmaes": the spelling in files and on the command line.
+std::string_view algorithmName(Algorithm algorithm);
+std::optional<Algorithm> algorithmFromName(std::string_view name);
+/// "EvoNorm", "NSGA-II", "CMA-ES": the spelling in text for people.
+std::string_view algorithmTitle(Algorithm algorithm);
+/// Only EvoNorm keeps a checkpoint from which a stopped or finished run continues exactly.
+bool canContinue(Algorithm algorithm);
+
+/// The settings of a run: what the user chose. Threads are not part of it (the result does not
+/// depend on them).
+struct DesignSettings {
+  Algorithm algorithm = Algorithm::EvoNorm;
+  std::string templateRobot; ///< name of the robot the design starts from
+  FitnessForm fitness = FitnessForm::Thesis;
+  int population = 100;
+  int generations = 100;
+  std::uint64_t seed = 1;
+  bool seeded = false;                     ///< template robot in the first generation
+  std::vector<DesignParameter> parameters; ///< empty: DesignSpace::thesisDefault(template)
+  std::array<bool, 6> useIndex = FitnessSettings{}.useIndex;
+  std::array<double, 6> weights = FitnessSettings{}.weights;
+  std::array<Better, 6> directions = FitnessSettings{}.directions;
+
+  /// The design space over `templateRobot` (which the caller looks up).
+  DesignSpace space(const Robot& templateRobot) const;
+  /// DesignOptions with these settings (threads and the characteristic length left default).
+  DesignOptions options() const;
+};
+
+/// Problems of the settings alone: population below 2, generations below 1, a negative or
+/// non-finite weight; paths "population", "indices[2].weight".
+std::vector<Problem> validate(const DesignSettings& settings);
+
+/// Parses a parameter name of DesignParameter::name(), e.g. "a2", "mass3", "com_x1"; throws
+/// std::invalid_argument saying what is wrong.
+DesignParameter parseDesignParameter(const std::string& name, double lower, double upper);
+
+/// A design run as it is stored in the project's "design" section: settings, result and, for
+/// EvoNorm, the checkpoint from which it continues.
+struct DesignRun {
+  DesignSettings settings;
+  std::string resultRobot; ///< name of the designed robot in the project ("" before a run)
+  bool stopped = false;
+  double bestFitness = 0.0;
+  DesignEvaluation best;
+  Eigen::VectorXd bestDesign;
+  std::vector<GenerationReport> history;
+  std::vector<ParetoPoint> pareto;
+  std::optional<DesignCheckpoint> checkpoint; ///< EvoNorm only
+};
+
+/// What a run needs: the settings, the template robot they name, the task, the threads and,
+/// to continue an EvoNorm run, its checkpoint (settings.generations is then the new total).
+struct DesignJob {
+  DesignSettings settings;
+  Robot templ;
+  Task task;
+  int threads = 0; ///< 0: every hardware thread
+  std::optional<DesignCheckpoint> resume;
+};
+
+/// Every problem that keeps the job from running: the settings, the design space over the
+/// template ("template.joints[0].a", "a2"), the task ("task.waypoints[1]..."), and a resume that
+/// the algorithm cannot do or that adds no generation.
+std::vector<Problem> validate(const DesignJob& job);
+
+/// The characteristic length of a run: where a waypoint mixes translation and rotation rows,
+/// the template's (the one its task analysis uses, so both agree); 0 (none needed) otherwise.
+double designCharacteristicLength(const Robot& templ, const Task& task);
+
+/// Runs one job. Thread-safe where it says so: run() on one thread, pause(), resume(), stop()
+/// and snapshot() from any other, while it runs or after.
+class DesignService {
+public:
+  /// Throws ValidationError listing every problem of validate(job).
+  explicit DesignService(DesignJob job);
+  DesignService(const DesignService&) = delete;
+  DesignService& operator=(const DesignService&) = delete;
+
+  /// Runs the job to its end or to a stop (once). `onGeneration` is called on this thread after
+  /// each generation. The run's settings carry the design space in full.
+  DesignRun run(const std::function<void(const GenerationReport&)>& onGeneration = {});
+
+  /// Pause holds every algorithm between two evaluations; stop ends it within one evaluation,
+  /// keeping the finished generations.
+  void pause() { m_control.pause = true; }
+  void resume() { m_control.pause = false; }
+  void stop() {
+    m_control.stop = true;
+    m_control.pause = false;
+  }
+  bool paused() const { return m_control.pause.load(); }
+  bool stopRequested() const { return m_control.stop.load(); }
+
+  /// The run so far, as it would be saved now: after run() its result; during it, the reports
+  /// so far and (EvoNorm) the checkpoint of the last finished generation, so that a project
+  /// saved mid-run continues exactly; marked stopped while unfinished.
+  DesignRun snapshot() const;
+
+  const DesignJob& job() const { return m_job; }
+  const DesignSpace& space() const { return m_space; }
+
+private:
+  DesignJob m_job;
+  DesignSpace m_space;
+  RunControl m_control;
+  mutable std::mutex m_mutex; // guards m_reports, m_result
+  std::vector<GenerationReport> m_reports;
+  std::optional<DesignRun> m_result;
+};
+
+/// The designed robot of a run: the template with the run's best design, named
+/// "<template>-designed" made unique among `existing` (uniqueRobotName()), with a description
+/// of where it comes from. Throws std::invalid_argument when the run has no best design.
+Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<Robot>& existing);
+
+} // namespace ms

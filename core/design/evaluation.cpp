@@ -1,0 +1,47 @@
+#include "design/evaluation.hpp"
+
+#include "kinematics/pose_error.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace ms {
+
+DesignEvaluation invalidDesignEvaluation() {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  return {std::numeric_limits<double>::infinity(), 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+}
+
+DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
+                                IndexData& data, double L) {
+  DesignEvaluation e;
+  std::array<double, 6> sum{};
+  std::array<int, 6> count{};
+  JointVector previous;
+  bool havePrevious = false;
+  for (const Waypoint& w : task.waypoints) {
+    const IkResult& r = havePrevious
+                            ? solver.solve(robot, w, std::span<const JointVector>(&previous, 1))
+                            : solver.solve(robot, w, {});
+    const PoseError pe = poseError(r.reached, w);
+    e.qep += pe.weightedSquared;
+    if (r.best.q.size() == robot.dof()) {
+      previous = r.best.q;
+      havePrevious = true;
+    }
+    if (r.status != IkStatus::Converged) continue;
+    ++e.reached;
+    const IndexValues v = evaluateIndices(robot, data, r.best.q, {w.constrained, L});
+    for (std::size_t k = 0; k < 6; ++k) {
+      const double x = v.value(kAllIndices[k]);
+      if (std::isnan(x)) continue;
+      sum[k] += x;
+      ++count[k];
+    }
+  }
+  for (std::size_t k = 0; k < 6; ++k)
+    e.indices[k] = count[k] ? sum[k] / count[k] : std::numeric_limits<double>::quiet_NaN();
+  return e;
+}
+
+} // namespace ms

@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// One candidate robot on a task, as every design run scores it: IK at every waypoint, warm
+/// started from the previous waypoint's solution, QEP (the squared, weighted end-effector error
+/// summed over the waypoints) and the mean of each index over the reached waypoints.
+
+#include "ik/ik_solver.hpp"
+#include "indices/indices.hpp"
+
+#include <array>
+
+namespace ms {
+
+struct DesignEvaluation {
+  double qep = 0.0;                ///< sum over waypoints of the squared (weighted) residual [m^2]
+  int reached = 0;                 ///< waypoints within their tolerances
+  std::array<double, 6> indices{}; ///< mean of each index over the reached waypoints (NaN: none)
+};
+
+/// The evaluation of a design that is not a valid robot: QEP infinite, no index defined.
+DesignEvaluation invalidDesignEvaluation();
+
+/// Evaluates one robot on a task (IK with warm starts from waypoint to waypoint); the indices
+/// use the characteristic length L for waypoints that mix translation and rotation rows.
+DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
+                                IndexData& data, double characteristicLength);
+
+} // namespace ms

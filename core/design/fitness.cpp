@@ -1,0 +1,68 @@
+#include "design/fitness.hpp"
+
+#include <cmath>
+
+namespace ms {
+
+std::string_view fitnessName(FitnessForm form) {
+  return form == FitnessForm::Weighted ? "weighted" : "thesis";
+}
+
+std::optional<FitnessForm> fitnessFromName(std::string_view name) {
+  if (name == "thesis") return FitnessForm::Thesis;
+  if (name == "weighted") return FitnessForm::Weighted;
+  return std::nullopt;
+}
+
+double metDisc(double penalty, Better better, double bestSoFar, double current) {
+  return isBetter(better, current, bestSoFar) ? 0.0 : penalty;
+}
+
+double metDisc(double penalty, Index index, double bestSoFar, double current) {
+  return metDisc(penalty, indexDirection(index), bestSoFar, current);
+}
+
+double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,
+                     const FitnessSettings& s) {
+  double fe = e.qep;
+  if (!bestSoFar) return fe;
+  for (std::size_t k = 0; k < 6; ++k)
+    if (s.useIndex[k])
+      fe += s.weights[k] * metDisc(e.qep / 6.0, s.directions[k], (*bestSoFar)[k], e.indices[k]);
+  return fe;
+}
+
+double weightedFitness(const DesignEvaluation& e, const Task& task, const FitnessSettings& s) {
+  double tol2 = 0.0;
+  for (const Waypoint& w : task.waypoints)
+    tol2 += 2.0 * w.tolerance * w.tolerance; // position + weighted orientation
+  if (e.qep > tol2) return 1e6 + e.qep;
+  double score = 0.0;
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (!s.useIndex[k]) continue;
+    score += s.weights[k] * indexScore(s.directions[k], e.indices[k]);
+  }
+  return score;
+}
+
+double indexScore(Better better, double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) return 50.0;
+  return better == Better::Lower ? std::log(v) : -std::log(v);
+}
+
+std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& s) {
+  std::vector<double> f{std::isfinite(e.qep) ? e.qep : 1e300};
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (!s.useIndex[k]) continue;
+    f.push_back(indexScore(s.directions[k], e.indices[k]));
+  }
+  return f;
+}
+
+void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e,
+                     const FitnessSettings& s) {
+  for (std::size_t k = 0; k < 6; ++k)
+    if (isBetter(s.directions[k], e.indices[k], bestSoFar[k])) bestSoFar[k] = e.indices[k];
+}
+
+} // namespace ms

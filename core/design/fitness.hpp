@@ -1,0 +1,76 @@
+#pragma once
+/// \file
+/// The fitness of a design (to minimise), from its evaluation.
+///
+/// - FitnessForm::Thesis, Eq. 3.3.2: fe = QEP + sum over the chosen indices k of
+///   w_k MetDisc(QEP / 6, BV_k, AV_k), where MetDisc (Eq. 3.3.1) adds QEP / 6 when the
+///   individual's index value AV_k is not better than BV_k in that index's direction
+///   (isBetter(), the program's one "better than" rule). Readings chosen where the thesis is
+///   ambiguous: BV_k is, per index, the best value any individual has shown since generation 0,
+///   updated after each generation (so the order of evaluation inside a generation cannot
+///   matter); in generation 0 there is no BV and no penalty; an undefined index value (NaN) is
+///   never better. Known blind spot: a design that reaches every waypoint exactly has fe = 0
+///   whatever its indices.
+/// - FitnessForm::Weighted keeps rewarding the indices: reachability as a constraint (a design
+///   with QEP above the task's squared tolerances scores 1e6 + QEP) plus
+///   sum_k w_k s_k, s_k = log(v_k) for "lower is better" and -log(v_k) for "higher is better"
+///   (scale-free; an undefined or non-positive value scores +50).
+/// - NSGA-II's objectives (paretoObjectives): QEP, then s_k of each chosen index.
+
+#include "design/evaluation.hpp"
+#include "model/task.hpp"
+
+#include <array>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace ms {
+
+enum class FitnessForm { Thesis, Weighted };
+
+/// "thesis", "weighted".
+std::string_view fitnessName(FitnessForm form);
+std::optional<FitnessForm> fitnessFromName(std::string_view name);
+
+/// Which indices a fitness uses, their weights and directions (kAllIndices order); the
+/// defaults are the thesis' (all six, weight 1, indexDirection()).
+struct FitnessSettings {
+  FitnessForm fitness = FitnessForm::Thesis;
+  std::array<bool, 6> useIndex{true, true, true, true, true, true};
+  std::array<double, 6> weights{1, 1, 1, 1, 1, 1};
+  std::array<Better, 6> directions = [] {
+    std::array<Better, 6> d{};
+    for (std::size_t k = 0; k < 6; ++k)
+      d[k] = indexDirection(kAllIndices[k]);
+    return d;
+  }();
+};
+
+/// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
+/// `bestSoFar` in direction `better`.
+double metDisc(double penalty, Better better, double bestSoFar, double current);
+/// metDisc() in the index's own direction.
+double metDisc(double penalty, Index index, double bestSoFar, double current);
+
+/// Eq. 3.3.2 for one evaluation, given the best-so-far values (bestSoFar null: generation 0).
+double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,
+                     const FitnessSettings& settings);
+/// The weighted fitness for one evaluation on `task` (its tolerances set the constraint).
+double weightedFitness(const DesignEvaluation& e, const Task& task,
+                       const FitnessSettings& settings);
+
+/// s_k of the weighted fitness and of NSGA-II's objectives: log(v) when lower is better,
+/// -log(v) when higher is; an undefined or non-positive value gives +50.
+double indexScore(Better better, double value);
+
+/// Objectives of NSGA-II, all minimised: QEP (1e300 when infinite), then indexScore() of each
+/// chosen index.
+std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& settings);
+
+/// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better
+/// in the settings' directions.
+void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e,
+                     const FitnessSettings& settings);
+
+} // namespace ms

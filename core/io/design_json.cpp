@@ -1,0 +1,350 @@
+#include "io/design_json_detail.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+namespace ms {
+namespace io {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+json vec(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    a.push_back(jsonNumber(v(i)));
+  return a;
+}
+
+/// A design vector: finite numbers.
+Eigen::VectorXd readVector(const Node& node) {
+  const std::size_t n = node.arraySize();
+  Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    v(static_cast<Eigen::Index>(i)) = node.at(i).number();
+  return v;
+}
+
+json evaluationJson(const DesignEvaluation& e) {
+  json idx = json::object();
+  for (std::size_t k = 0; k < 6; ++k)
+    idx[std::string(indexName(kAllIndices[k]))] = jsonNumber(e.indices[k]);
+  return {{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
+}
+
+/// Reads evaluationJson()'s object; the indices may also be an array in kAllIndices order, as
+/// checkpoints written before were.
+DesignEvaluation readEvaluation(const Node& node) {
+  node.requireObject({"qep", "reached", "indices"});
+  DesignEvaluation e;
+  e.qep = node.need("qep").numberOrNull(kInf);
+  e.reached = static_cast<int>(node.need("reached").integer(0, 1 << 30));
+  const Node idx = node.need("indices");
+  if (idx.raw().is_array()) {
+    if (idx.arraySize() != 6) idx.fail("expected 6 index values");
+    for (std::size_t k = 0; k < 6; ++k)
+      e.indices[k] = idx.at(k).numberOrNull(kNaN);
+  } else {
+    idx.requireObject({"CN", "KM", "FM", "MSV", "DM", "DI"});
+    for (std::size_t k = 0; k < 6; ++k)
+      e.indices[k] = idx.need(std::string(indexName(kAllIndices[k]))).numberOrNull(kNaN);
+  }
+  return e;
+}
+
+json reportJson(const GenerationReport& r) {
+  return {{"generation", r.generation},
+          {"generations", r.generations},
+          {"best_fitness", jsonNumber(r.bestFitness)},
+          {"best", evaluationJson(r.best)},
+          {"mean_fitness", jsonNumber(r.meanFitness)},
+          {"spread", jsonNumber(r.spread)},
+          {"evaluations", r.evaluations},
+          {"seconds", jsonNumber(r.seconds)},
+          {"best_design", vec(r.bestDesign)}};
+}
+
+GenerationReport readReport(const Node& node) {
+  node.requireObject({"generation", "generations", "best_fitness", "best", "mean_fitness",
+                      "spread", "evaluations", "seconds", "best_design"});
+  GenerationReport g;
+  g.generation = static_cast<int>(node.need("generation").integer(0, 1 << 30));
+  if (node.has("generations"))
+    g.generations = static_cast<int>(node.key("generations").integer(0, 1 << 30));
+  g.bestFitness = node.need("best_fitness").numberOrNull(kInf);
+  g.best = readEvaluation(node.need("best"));
+  g.meanFitness = node.need("mean_fitness").numberOrNull(kNaN);
+  g.spread = node.need("spread").numberOrNull(kNaN);
+  g.evaluations = static_cast<long>(node.need("evaluations").integer(0, 1LL << 62));
+  g.seconds = node.need("seconds").numberOrNull(0.0);
+  g.bestDesign = readVector(node.need("best_design"));
+  return g;
+}
+
+/// The checkpoint as JSON; `withHistory` false leaves out the reports, which a design run
+/// stores once beside it.
+json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
+  json pop = json::array();
+  for (const Eigen::VectorXd& x : c.evonorm.population)
+    pop.push_back(vec(x));
+  json evoHistory = json::array();
+  for (const EvoNormGeneration& g : c.evonorm.history)
+    evoHistory.push_back({g.generation, jsonNumber(g.bestValue), jsonNumber(g.generationBest),
+                          jsonNumber(g.generationMean)});
+  json best = json::array();
+  for (double x : c.bestSoFar)
+    best.push_back(jsonNumber(x));
+  json doc = {{"evonorm",
+               {{"population", pop},
+                {"generation", c.evonorm.generation},
+                {"rng", c.evonorm.rng},
+                {"best", vec(c.evonorm.best)},
+                {"best_value", jsonNumber(c.evonorm.bestValue)},
+                {"history", evoHistory}}},
+              {"best_so_far", best},
+              {"have_best_so_far", c.haveBestSoFar},
+              {"best_design", vec(c.bestDesign)},
+              {"best_fitness", jsonNumber(c.bestFitness)},
+              {"best", evaluationJson(c.best)},
+              {"evaluations", c.evaluations}};
+  if (withHistory) {
+    json history = json::array();
+    for (const GenerationReport& r : c.history)
+      history.push_back(reportJson(r));
+    doc["history"] = history;
+  }
+  return doc;
+}
+
+/// Reads checkpointJson(); without a "history" key the reports are `history` (a run's own).
+DesignCheckpoint readCheckpoint(const Node& node, const std::vector<GenerationReport>& history) {
+  node.requireObject({"evonorm", "best_so_far", "have_best_so_far", "best_design", "best_fitness",
+                      "best", "evaluations", "history"});
+  DesignCheckpoint c;
+  const Node e = node.need("evonorm");
+  e.requireObject({"population", "generation", "rng", "best", "best_value", "history"});
+  const Node pop = e.need("population");
+  for (std::size_t i = 0, n = pop.arraySize(); i < n; ++i)
+    c.evonorm.population.push_back(readVector(pop.at(i)));
+  c.evonorm.generation = static_cast<int>(e.need("generation").integer(0, 1 << 30));
+  c.evonorm.rng = e.need("rng").string();
+  c.evonorm.best = readVector(e.need("best"));
+  c.evonorm.bestValue = e.need("best_value").numberOrNull(kInf);
+  const Node h = e.need("history");
+  for (std::size_t i = 0, n = h.arraySize(); i < n; ++i) {
+    const Node g = h.at(i);
+    if (g.arraySize() != 4) g.fail("expected [generation, best, generation best, mean]");
+    c.evonorm.history.push_back({static_cast<int>(g.at(0).integer(0, 1 << 30)),
+                                 g.at(1).numberOrNull(kInf), g.at(2).numberOrNull(kInf),
+                                 g.at(3).numberOrNull(kNaN)});
+  }
+  const Node best = node.need("best_so_far");
+  if (best.arraySize() != 6) best.fail("expected 6 index values");
+  for (std::size_t k = 0; k < 6; ++k)
+    c.bestSoFar[k] = best.at(k).numberOrNull(kNaN);
+  c.haveBestSoFar = node.need("have_best_so_far").boolean();
+  if (node.has("history")) {
+    const Node reports = node.key("history");
+    for (std::size_t i = 0, n = reports.arraySize(); i < n; ++i)
+      c.history.push_back(readReport(reports.at(i)));
+  } else {
+    c.history = history;
+  }
+  c.bestDesign = readVector(node.need("best_design"));
+  c.bestFitness = node.need("best_fitness").numberOrNull(kInf);
+  c.best = readEvaluation(node.need("best"));
+  c.evaluations = static_cast<long>(node.need("evaluations").integer(0, 1LL << 62));
+  return c;
+}
+
+std::string dump(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::strict);
+}
+
+/// Runs `read` on the parsed text with the path `root`, turning every error into
+/// std::invalid_argument "root.path: message".
+template <typename Read>
+auto parseWith(const std::string& text, const std::string& root, Read read) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(root + ": invalid JSON (" + e.what() + ")");
+  }
+  try {
+    const std::string where;
+    return read(Node(doc, root, where));
+  } catch (const ProjectError& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+} // namespace
+
+json designRunJson(const DesignRun& r) {
+  const DesignSettings& s = r.settings;
+  json parameters = json::array();
+  for (const DesignParameter& p : s.parameters)
+    parameters.push_back(
+        {{"name", p.name()}, {"lower", jsonNumber(p.lower)}, {"upper", jsonNumber(p.upper)}});
+  json indices = json::array();
+  for (std::size_t k = 0; k < 6; ++k)
+    indices.push_back({{"index", std::string(indexName(kAllIndices[k]))},
+                       {"use", s.useIndex[k]},
+                       {"weight", jsonNumber(s.weights[k])},
+                       {"better", std::string(betterName(s.directions[k]))}});
+  json history = json::array();
+  for (const GenerationReport& g : r.history)
+    history.push_back(reportJson(g));
+  json pareto = json::array();
+  for (const ParetoPoint& p : r.pareto) {
+    json objectives = json::array();
+    for (double f : p.objectives)
+      objectives.push_back(jsonNumber(f));
+    pareto.push_back({{"design", vec(p.design)},
+                      {"objectives", objectives},
+                      {"evaluation", evaluationJson(p.evaluation)}});
+  }
+  json doc = {{"algorithm", std::string(algorithmName(s.algorithm))},
+              {"template", s.templateRobot},
+              {"fitness", std::string(fitnessName(s.fitness))},
+              {"population", s.population},
+              {"generations", s.generations},
+              {"seed", s.seed},
+              {"seeded", s.seeded},
+              {"parameters", parameters},
+              {"indices", indices},
+              {"result", r.resultRobot},
+              {"stopped", r.stopped},
+              {"best_fitness", jsonNumber(r.bestFitness)},
+              {"best", evaluationJson(r.best)},
+              {"best_design", vec(r.bestDesign)},
+              {"history", history},
+              {"pareto_front", pareto}};
+  // The checkpoint's reports are the run's history: stored once.
+  if (r.checkpoint) doc["checkpoint"] = checkpointJson(*r.checkpoint, false);
+  return doc;
+}
+
+DesignRun readDesignRun(const Node& node) {
+  node.requireObject({"algorithm", "template", "fitness", "population", "generations", "seed",
+                      "seeded", "parameters", "indices", "result", "stopped", "best_fitness",
+                      "best", "best_design", "history", "pareto_front", "checkpoint"});
+  DesignRun r;
+  DesignSettings& s = r.settings;
+  if (node.has("algorithm")) {
+    const Node a = node.key("algorithm");
+    const std::string name = a.string();
+    const auto algorithm = algorithmFromName(name);
+    if (!algorithm) a.fail("must be evonorm, nsga2 or cmaes, not '" + name + "'");
+    s.algorithm = *algorithm;
+  }
+  s.templateRobot = node.stringOr("template", "");
+  if (node.has("fitness")) {
+    const Node f = node.key("fitness");
+    const std::string name = f.string();
+    const auto fitness = fitnessFromName(name);
+    if (!fitness) f.fail("must be thesis or weighted, not '" + name + "'");
+    s.fitness = *fitness;
+  }
+  if (node.has("population"))
+    s.population = static_cast<int>(node.key("population").integer(2, 1 << 24));
+  if (node.has("generations"))
+    s.generations = static_cast<int>(node.key("generations").integer(1, 1 << 24));
+  if (node.has("seed")) s.seed = node.key("seed").unsignedInteger();
+  if (node.has("seeded")) s.seeded = node.key("seeded").boolean();
+  if (node.has("parameters")) {
+    const Node ps = node.key("parameters");
+    for (std::size_t i = 0, n = ps.arraySize(); i < n; ++i) {
+      const Node p = ps.at(i);
+      p.requireObject({"name", "lower", "upper"});
+      try {
+        s.parameters.push_back(parseDesignParameter(p.need("name").string(),
+                                                    p.need("lower").number(),
+                                                    p.need("upper").number()));
+      } catch (const std::invalid_argument& e) {
+        p.fail(e.what());
+      }
+    }
+  }
+  if (node.has("indices")) {
+    const Node list = node.key("indices");
+    for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
+      const Node x = list.at(i);
+      x.requireObject({"index", "use", "weight", "better"});
+      const Node indexNode = x.need("index");
+      const std::string name = indexNode.string();
+      const auto index = indexFromName(name);
+      if (!index) indexNode.fail("'" + name + "' is not an index (CN, KM, FM, MSV, DM, DI)");
+      const auto k = static_cast<std::size_t>(*index);
+      s.useIndex[k] = x.has("use") ? x.key("use").boolean() : true;
+      s.weights[k] = x.numberOr("weight", 1.0);
+      if (s.weights[k] < 0.0) x.key("weight").fail("the weight must not be negative");
+      if (x.has("better")) {
+        const Node b = x.key("better");
+        const std::string better = b.string();
+        const auto direction = betterFromName(better);
+        if (!direction) b.fail("must be lower or higher, not '" + better + "'");
+        s.directions[k] = *direction;
+      }
+    }
+  }
+  r.resultRobot = node.stringOr("result", "");
+  if (node.has("stopped")) r.stopped = node.key("stopped").boolean();
+  if (node.has("best_fitness")) r.bestFitness = node.key("best_fitness").numberOrNull(kInf);
+  if (node.has("best")) r.best = readEvaluation(node.key("best"));
+  if (node.has("best_design")) r.bestDesign = readVector(node.key("best_design"));
+  if (node.has("history")) {
+    const Node h = node.key("history");
+    for (std::size_t i = 0, n = h.arraySize(); i < n; ++i)
+      r.history.push_back(readReport(h.at(i)));
+  }
+  if (node.has("pareto_front")) {
+    const Node front = node.key("pareto_front");
+    for (std::size_t i = 0, n = front.arraySize(); i < n; ++i) {
+      const Node p = front.at(i);
+      p.requireObject({"design", "objectives", "evaluation"});
+      ParetoPoint point;
+      point.design = readVector(p.need("design"));
+      const Node f = p.need("objectives");
+      for (std::size_t j = 0, m = f.arraySize(); j < m; ++j)
+        point.objectives.push_back(f.at(j).numberOrNull(kInf));
+      point.evaluation = readEvaluation(p.need("evaluation"));
+      r.pareto.push_back(std::move(point));
+    }
+  }
+  if (node.has("checkpoint")) {
+    if (!canContinue(s.algorithm))
+      node.key("checkpoint")
+          .fail("only EvoNorm runs have a checkpoint, not " +
+                std::string(algorithmTitle(s.algorithm)) + " runs");
+    r.checkpoint = readCheckpoint(node.key("checkpoint"), r.history);
+  }
+  return r;
+}
+
+} // namespace io
+
+std::string designRunToJson(const DesignRun& run) {
+  return io::dump(io::designRunJson(run));
+}
+
+DesignRun designRunFromJson(const std::string& text) {
+  return io::parseWith(text, "design", [](const io::Node& n) { return io::readDesignRun(n); });
+}
+
+std::string reportToJson(const GenerationReport& report) {
+  return io::dump(io::reportJson(report));
+}
+
+std::string checkpointToJson(const DesignCheckpoint& c) {
+  return io::dump(io::checkpointJson(c, true));
+}
+
+DesignCheckpoint checkpointFromJson(const std::string& text) {
+  return io::parseWith(text, "checkpoint",
+                       [](const io::Node& n) { return io::readCheckpoint(n, {}); });
+}
+
+} // namespace ms

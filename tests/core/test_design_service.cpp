@@ -1,0 +1,411 @@
+// The design-run service and the rules it rests on: validation with problem codes, pause and
+// stop for every algorithm (a paused run does not move, and a run paused and resumed equals one
+// never paused), the mid-run snapshot, the designed robot's unique name, the worker pool, the
+// generation statistics, the one "better than" rule, and non-finite numbers as JSON null.
+
+#include "design/design_service.hpp"
+#include "io/design_json.hpp"
+#include "kinematics/jacobian.hpp"
+#include "search/statistics.hpp"
+#include "search/worker_pool.hpp"
+#include "test_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace ms::test {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string readText(const std::string& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Project plate() {
+  return loadProject(resource("examples/thesis-plate.json"));
+}
+
+DesignJob smallJob(Algorithm algorithm, int threads = 2) {
+  const Project p = plate();
+  DesignJob job;
+  job.templ = p.robot("angular-3dof");
+  job.task = p.task;
+  job.threads = threads;
+  job.settings.algorithm = algorithm;
+  job.settings.templateRobot = job.templ.name;
+  job.settings.population = 12;
+  job.settings.generations = 4;
+  job.settings.seed = 3;
+  return job;
+}
+
+std::vector<ProblemCode> codes(const std::vector<Problem>& problems) {
+  std::vector<ProblemCode> out;
+  for (const Problem& p : problems)
+    out.push_back(p.code);
+  return out;
+}
+
+TEST(DesignService, ValidatesTheJobWithCodesAndPaths) {
+  DesignJob job = smallJob(Algorithm::EvoNorm);
+  EXPECT_TRUE(validate(job).empty());
+
+  job.settings.population = 1;
+  job.settings.weights[2] = -1.0;
+  auto problems = validate(job);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].code, ProblemCode::TooSmall);
+  EXPECT_EQ(problems[0].path, "population");
+  EXPECT_EQ(problems[0].values, (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(problems[1].code, ProblemCode::NegativeWeight);
+  EXPECT_EQ(problems[1].path, "indices[2].weight");
+  EXPECT_THROW(DesignService{job}, ValidationError);
+
+  // Population 2 is the smallest allowed: the edge passes.
+  job = smallJob(Algorithm::EvoNorm);
+  job.settings.population = 2;
+  EXPECT_TRUE(validate(job).empty());
+
+  job = smallJob(Algorithm::Nsga2);
+  job.resume = DesignCheckpoint{};
+  EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::CannotContinue}));
+
+  // Continuing needs more generations than the checkpoint has: 4 after 4 is refused, 5 is not.
+  job = smallJob(Algorithm::EvoNorm);
+  job.resume = DesignCheckpoint{};
+  job.resume->history.resize(4);
+  EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::NothingToContinue}));
+  job.settings.generations = 5;
+  EXPECT_TRUE(validate(job).empty());
+
+  job = smallJob(Algorithm::Cmaes);
+  job.task.waypoints.clear();
+  EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::NoWaypoints}));
+
+  job = smallJob(Algorithm::Cmaes);
+  job.settings.parameters = {{5, DesignQuantity::A, 0.0, 1.0}, {0, DesignQuantity::A, 1.0, 0.0}};
+  problems = validate(job);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].code, ProblemCode::NoSuchJoint);
+  EXPECT_EQ(problems[0].path, "a6");
+  EXPECT_EQ(problems[1].code, ProblemCode::BoundsOrder);
+}
+
+TEST(DesignService, AlgorithmAndDirectionNamesRoundTrip) {
+  for (Algorithm a : kAllAlgorithms)
+    EXPECT_EQ(algorithmFromName(algorithmName(a)), a);
+  EXPECT_FALSE(algorithmFromName("EvoNorm").has_value()); // files spell it "evonorm"
+  EXPECT_TRUE(canContinue(Algorithm::EvoNorm));
+  EXPECT_FALSE(canContinue(Algorithm::Nsga2));
+  EXPECT_FALSE(canContinue(Algorithm::Cmaes));
+  for (Better b : {Better::Lower, Better::Higher})
+    EXPECT_EQ(betterFromName(betterName(b)), b);
+  EXPECT_FALSE(betterFromName("up").has_value());
+  for (FitnessForm f : {FitnessForm::Thesis, FitnessForm::Weighted})
+    EXPECT_EQ(fitnessFromName(fitnessName(f)), f);
+  for (Index i : kAllIndices)
+    EXPECT_EQ(indexFromName(indexName(i)), i);
+}
+
+/// Runs the job, pausing it from its own report of generation 1 and resuming it from another
+/// thread after a while; while paused, no further report may arrive.
+DesignRun runPausedOnce(const DesignJob& job, int& reportsWhilePaused) {
+  DesignService service(job);
+  std::atomic<int> reports{0};
+  std::thread resumer;
+  std::atomic<bool> pausedSeen{false};
+  const DesignRun run = service.run([&](const GenerationReport& r) {
+    ++reports;
+    if (r.generation == 1) {
+      service.pause();
+      resumer = std::thread([&] {
+        const int before = reports.load();
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        reportsWhilePaused = reports.load() - before;
+        pausedSeen = service.paused();
+        service.resume();
+      });
+    }
+  });
+  resumer.join();
+  EXPECT_TRUE(pausedSeen.load());
+  return run;
+}
+
+TEST(DesignService, PauseHoldsEveryAlgorithmAndChangesNothing) {
+  for (Algorithm a : kAllAlgorithms) {
+    SCOPED_TRACE(std::string(algorithmName(a)));
+    const DesignJob job = smallJob(a);
+    int whilePaused = -1;
+    const DesignRun paused = runPausedOnce(job, whilePaused);
+    EXPECT_EQ(whilePaused, 0) << "a paused run went on";
+    DesignService straight(job);
+    const DesignRun once = straight.run();
+    ASSERT_EQ(paused.history.size(), 4u);
+    ASSERT_EQ(once.history.size(), 4u);
+    EXPECT_FALSE(paused.stopped);
+    EXPECT_EQ(paused.bestFitness, once.bestFitness);
+    EXPECT_EQ(paused.bestDesign, once.bestDesign);
+    EXPECT_EQ(paused.checkpoint.has_value(), canContinue(a));
+  }
+}
+
+TEST(DesignService, StopEndsEveryAlgorithmKeepingItsFinishedGenerations) {
+  for (Algorithm a : kAllAlgorithms) {
+    SCOPED_TRACE(std::string(algorithmName(a)));
+    DesignJob job = smallJob(a);
+    job.settings.generations = 50;
+    DesignService service(job);
+    const auto start = std::chrono::steady_clock::now();
+    const DesignRun run = service.run([&](const GenerationReport& r) {
+      if (r.generation == 1) service.stop();
+    });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(run.stopped);
+    EXPECT_EQ(run.history.size(), 2u); // generations 0 and 1; the one after the stop is dropped
+    EXPECT_EQ(run.bestDesign.size(), service.space().size());
+    // Generous: 50 generations would take far longer than this on any machine.
+    EXPECT_LT(seconds, 30.0);
+    std::printf("%s: stopped after 2 of 50 generations in %.3f s\n",
+                std::string(algorithmName(a)).c_str(), seconds);
+  }
+}
+
+TEST(DesignService, SnapshotOfARunningEvoNormRunContinuesExactly) {
+  DesignJob job = smallJob(Algorithm::EvoNorm);
+  job.settings.generations = 6;
+  DesignService service(job);
+  std::optional<DesignRun> midway;
+  const DesignRun full = service.run([&](const GenerationReport& r) {
+    if (r.generation == 2) midway = service.snapshot();
+  });
+  ASSERT_TRUE(midway.has_value());
+  EXPECT_TRUE(midway->stopped); // not finished when it was taken
+  ASSERT_TRUE(midway->checkpoint.has_value());
+  EXPECT_EQ(midway->history.size(), 3u);
+  EXPECT_EQ(midway->settings.parameters.size(), static_cast<std::size_t>(service.space().size()));
+
+  // Saved and read back, the snapshot continues to the same end as the uninterrupted run.
+  const DesignRun stored = designRunFromJson(designRunToJson(*midway));
+  DesignJob rest = job;
+  rest.settings = stored.settings;
+  rest.resume = stored.checkpoint;
+  DesignService continued(rest);
+  const DesignRun after = continued.run();
+  ASSERT_EQ(after.history.size(), full.history.size());
+  EXPECT_EQ(after.bestFitness, full.bestFitness);
+  EXPECT_EQ(after.bestDesign, full.bestDesign);
+  EXPECT_EQ(service.snapshot().bestDesign, full.bestDesign); // after the run: its result
+}
+
+TEST(DesignService, TheDesignedRobotHasAUniqueNameAndSaysWhereItComesFrom) {
+  DesignJob job = smallJob(Algorithm::Cmaes);
+  job.settings.generations = 2;
+  DesignService service(job);
+  const DesignRun run = service.run();
+  std::vector<Robot> robots{job.templ};
+  Robot first = designedRobot(run, job.templ, robots);
+  EXPECT_EQ(first.name, "angular-3dof-designed");
+  EXPECT_NE(first.description.find("CMA-ES"), std::string::npos);
+  EXPECT_NE(first.description.find("seed 3"), std::string::npos);
+  robots.push_back(first);
+  EXPECT_EQ(designedRobot(run, job.templ, robots).name, "angular-3dof-designed-2");
+  robots.push_back(designedRobot(run, job.templ, robots));
+  EXPECT_EQ(designedRobot(run, job.templ, robots).name, "angular-3dof-designed-3");
+  EXPECT_TRUE(compareMatrices(job.settings.space(job.templ).vectorOf(first), run.bestDesign, 0.0));
+  EXPECT_THROW(designedRobot(DesignRun{}, job.templ, robots), std::invalid_argument);
+}
+
+TEST(UniqueName, CountsFromTwoWithTheSeparator) {
+  std::vector<Robot> robots(2);
+  robots[0].name = "arm";
+  robots[1].name = "arm-2";
+  EXPECT_EQ(uniqueRobotName("arm", robots), "arm-3");
+  EXPECT_EQ(uniqueRobotName("leg", robots), "leg");
+  EXPECT_EQ(uniqueName("j", [](const std::string& n) { return n == "j"; }, "_"), "j_2");
+}
+
+TEST(WorkerPool, EveryItemOnceOnAnyThreadCountAndErrorsComeBack) {
+  for (int threads : {1, 2, 5}) {
+    WorkerPool pool(threads);
+    EXPECT_EQ(pool.size(), threads);
+    std::vector<int> hits(100, 0);
+    std::vector<int> worker(100, -1);
+    const std::function<void(int, int)> task = [&](int w, int i) {
+      ++hits[static_cast<std::size_t>(i)];
+      worker[static_cast<std::size_t>(i)] = w;
+    };
+    for (int round = 0; round < 3; ++round) // the same pool serves batch after batch
+      EXPECT_TRUE(pool.run(100, task));
+    for (int i = 0; i < 100; ++i) {
+      EXPECT_EQ(hits[static_cast<std::size_t>(i)], 3);
+      EXPECT_GE(worker[static_cast<std::size_t>(i)], 0);
+      EXPECT_LT(worker[static_cast<std::size_t>(i)], threads);
+    }
+    const std::function<void(int, int)> failing = [](int, int i) {
+      if (i == 17) throw std::runtime_error("item 17");
+    };
+    EXPECT_THROW(pool.run(40, failing), std::runtime_error);
+    EXPECT_TRUE(pool.run(100, task)); // and the pool still works
+  }
+}
+
+TEST(WorkerPool, AStopSkipsTheRestOfTheBatch) {
+  WorkerPool pool(2);
+  StopPause control;
+  std::atomic<int> done{0};
+  const std::function<void(int, int)> task = [&](int, int i) {
+    ++done;
+    if (i == 3) control.stop = true;
+  };
+  EXPECT_FALSE(pool.run(1000, task, &control));
+  EXPECT_LT(done.load(), 1000);
+  control.stop = false;
+  done = 0;
+  EXPECT_TRUE(pool.run(10, [&](int, int) { ++done; }, &control));
+  EXPECT_EQ(done.load(), 10);
+}
+
+TEST(FitnessStatistics, BestIsTheFirstLowestAndNaNIsWorst) {
+  const std::vector<double> f{kNaN, 3.0, 1.0, kInf, 1.0};
+  const FitnessStatistics s = fitnessStatistics(f);
+  EXPECT_EQ(s.best, 2);
+  EXPECT_EQ(s.finite, 3);
+  EXPECT_DOUBLE_EQ(s.mean, 5.0 / 3.0);
+  const double var = (9.0 + 1.0 + 1.0) / 3.0 - s.mean * s.mean;
+  EXPECT_DOUBLE_EQ(s.spread, std::sqrt(var));
+  const std::vector<double> none{kNaN, kInf};
+  const FitnessStatistics n = fitnessStatistics(none);
+  EXPECT_EQ(n.best, 1); // +inf beats NaN
+  EXPECT_TRUE(std::isnan(n.mean));
+  EXPECT_EQ(fitnessStatistics(std::vector<double>{}).best, -1);
+}
+
+TEST(BetterThan, OneRuleForTiesUndefinedAndDirections) {
+  EXPECT_TRUE(isBetter(Better::Lower, 1.0, 2.0));
+  EXPECT_FALSE(isBetter(Better::Higher, 1.0, 2.0));
+  // Equal up to 1e-9 relative: a tie, and a tie is not better (either way).
+  EXPECT_FALSE(isBetter(Better::Lower, 1.0, 1.0 + 5e-10));
+  EXPECT_FALSE(isBetter(Better::Higher, 1.0 + 5e-10, 1.0));
+  // Just beyond the tolerance it is better.
+  EXPECT_TRUE(isBetter(Better::Lower, 1.0, 1.0 + 2e-9));
+  EXPECT_TRUE(tiesWith(kInf, kInf));
+  EXPECT_FALSE(tiesWith(kInf, 1e308));
+  EXPECT_TRUE(isBetter(Better::Lower, 1e308, kInf));
+  EXPECT_FALSE(isBetter(Better::Lower, kNaN, 1.0));
+  EXPECT_TRUE(isBetter(Better::Lower, kInf, kNaN)); // anything defined beats NaN
+  EXPECT_TRUE(isBetter(Index::KM, 2.0, 1.0));
+  EXPECT_TRUE(isBetter(Index::CN, 1.0, 2.0));
+  // MetDisc follows the same rule: a tie with the best so far is penalised.
+  EXPECT_EQ(metDisc(0.5, Better::Lower, 1.0, 1.0 + 5e-10), 0.5);
+  EXPECT_EQ(metDisc(0.5, Better::Lower, 1.0 + 2e-9, 1.0), 0.0);
+}
+
+TEST(RpyRates, TheInverseInvertsAndIsRegularisedOnlyWhenAsked) {
+  for (double pitch : {-1.2, 0.0, 0.3, 1.5}) {
+    const Eigen::Vector3d rpy(0.4, pitch, -0.7);
+    EXPECT_TRUE(compareMatrices(rpyRateMatrix(rpy) * rpyRateMatrixInverse(rpy),
+                                Eigen::Matrix3d::Identity(), 1e-12));
+  }
+  const Eigen::Vector3d gimbal(0.0, M_PI / 2, 0.0);
+  const Eigen::Matrix3d regularised = rpyRateMatrixInverse(gimbal, 1e-6);
+  EXPECT_TRUE(regularised.allFinite());
+  EXPECT_NEAR(std::abs(regularised(0, 0)), 1e6, 1.0);
+}
+
+TEST(DesignJson, NonFiniteNumbersAreNullAndReadBack) {
+  DesignRun run;
+  run.settings.templateRobot = "arm";
+  run.bestFitness = kInf;
+  run.best.qep = kInf;
+  run.best.indices = {kInf, 0.5, kNaN, 0.1, kNaN, 0.2};
+  GenerationReport r;
+  r.bestFitness = kInf;
+  r.meanFitness = kNaN;
+  r.spread = kNaN;
+  r.best = run.best;
+  run.history.push_back(r);
+  const std::string text = designRunToJson(run);
+  EXPECT_EQ(text.find("\"inf\""), std::string::npos);
+  EXPECT_EQ(text.find("\"nan\""), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_TRUE(j.at("best_fitness").is_null());
+  EXPECT_TRUE(j.at("best").at("indices").at("FM").is_null());
+  const DesignRun back = designRunFromJson(text);
+  EXPECT_EQ(back.bestFitness, kInf); // a fitness: null is +inf
+  EXPECT_EQ(back.best.qep, kInf);
+  EXPECT_TRUE(std::isnan(back.best.indices[2])); // an index value: null is undefined
+  EXPECT_EQ(back.best.indices[1], 0.5);
+  EXPECT_TRUE(std::isnan(back.history.at(0).meanFitness));
+  // Older files wrote strings; they still read.
+  const DesignRun old = designRunFromJson(
+      R"({"best_fitness": "inf", "best": {"qep": "inf", "reached": 0, "indices": )"
+      R"(["nan", "nan", "nan", "nan", "nan", "-inf"]}})");
+  EXPECT_EQ(old.bestFitness, kInf);
+  EXPECT_EQ(old.best.indices[5], -kInf);
+}
+
+TEST(DesignJson, TheSectionIsReadStrictlyWithItsPath) {
+  auto message = [](const std::string& text) {
+    try {
+      designRunFromJson(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(R"({"populaton": 20})").rfind("design.populaton: unknown key 'populaton'", 0), 0u)
+      << message(R"({"populaton": 20})");
+  EXPECT_EQ(message(R"({"population": 1})").rfind("design.population:", 0), 0u);
+  EXPECT_EQ(message(R"({"population": 2.5})").rfind("design.population:", 0), 0u);
+  EXPECT_EQ(message(R"({"seed": -1})").rfind("design.seed:", 0), 0u);
+  EXPECT_EQ(message(R"({"indices": [{"index": "KM", "better": "up"}]})")
+                .rfind("design.indices[0].better:", 0),
+            0u);
+  EXPECT_EQ(message(R"({"indices": [{"index": "KM", "wieght": 2}]})")
+                .rfind("design.indices[0].wieght: unknown key", 0),
+            0u);
+  EXPECT_EQ(message(R"({"parameters": [{"name": "b2", "lower": 0, "upper": 1}]})")
+                .rfind("design.parameters[0]: 'b2' is not a design quantity", 0),
+            0u);
+  EXPECT_EQ(message(R"({"algorithm": "nsga2", "checkpoint": {}})")
+                .rfind("design.checkpoint: only EvoNorm runs have a checkpoint", 0),
+            0u);
+  EXPECT_EQ(message(R"({"template": "arm"})"), "no error");
+}
+
+TEST(DesignJson, AProjectWithABadDesignSectionIsRefusedWithTheFileAndPath) {
+  std::string text = readText(resource("examples/thesis-plate.json"));
+  const auto close = text.rfind('}');
+  text = text.substr(0, close) + R"(, "design": {"template": "angular-3dof", "generations": 0}})";
+  try {
+    parseProject(text, "plate.json");
+    FAIL() << "the bad design section was accepted";
+  } catch (const ProjectError& e) {
+    EXPECT_EQ(e.where(), "plate.json");
+    EXPECT_EQ(e.path(), "design.generations");
+  }
+  // A good one is typed in the project and written back.
+  text = readText(resource("examples/thesis-plate.json"));
+  text = text.substr(0, text.rfind('}')) + R"(, "design": {"template": "angular-3dof"}})";
+  const Project p = parseProject(text, "plate.json");
+  ASSERT_TRUE(p.design.has_value());
+  EXPECT_EQ(p.design->settings.templateRobot, "angular-3dof");
+  EXPECT_TRUE(p.extra.empty());
+  EXPECT_TRUE(parseProject(serializeProject(p)).design.has_value());
+}
+
+} // namespace
+} // namespace ms::test
