@@ -24,6 +24,7 @@ add_library(ms_core STATIC
   io/project_file.cpp
   io/design_json.cpp
   io/table_export.cpp
+  io/waypoint_csv.cpp
 )
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

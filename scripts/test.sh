@@ -20,3 +20,7 @@ echo "== core tests under ASan + UBSan"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
+
+echo "== core and CLI without the URDF and symbolic libraries: the fallback branches compile"
+cmake --preset minimal >/dev/null
+cmake --build --preset minimal -j "$jobs"

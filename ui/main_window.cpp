@@ -16,6 +16,7 @@
 #include "ik/ik_solver.hpp"
 #include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
+#include "io/waypoint_csv.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
 #include <QAction>
@@ -268,7 +269,7 @@ void MainWindow::buildActions() {
   connect(a->duplicateRobot, &QAction::triggered, this, [this] {
     if (!m_doc.robot()) return;
     Robot copy = *m_doc.robot();
-    copy.name += " copy";
+    copy.name = uniqueRobotName(copy.name + "-copy", m_doc.project().robots);
     m_doc.addRobot(copy, tr("Duplicate robot %1").arg(QString::fromStdString(m_doc.robot()->name)));
   });
 
@@ -572,14 +573,8 @@ bool MainWindow::importUrdf(const QString& path) {
     log(tr("URDF import failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
-  const std::string base = robot.name.empty() ? "imported" : robot.name;
-  std::string name = base;
-  const auto taken = [&](const std::string& n) {
-    return std::any_of(m_doc.project().robots.begin(), m_doc.project().robots.end(),
-                       [&](const Robot& r) { return r.name == n; });
-  };
-  for (int k = 2; taken(name); ++k)
-    name = base + "-" + std::to_string(k);
+  const std::string name =
+      uniqueRobotName(robot.name.empty() ? "imported" : robot.name, m_doc.project().robots);
   robot.name = name;
   m_doc.addRobot(robot, tr("Import URDF"));
   log(tr("Imported %1 as the robot '%2' (%3 joints)")
@@ -861,8 +856,9 @@ void MainWindow::importWaypoints() {
     return;
   }
   std::vector<Waypoint> wps;
-  if (const auto err = WaypointTableModel::fromCsv(QString::fromUtf8(f.readAll()), wps)) {
-    QMessageBox::warning(this, tr("Import"), tr("%1: %2").arg(path, *err));
+  if (const auto err = waypointsFromCsv(f.readAll().toStdString(), wps)) {
+    QMessageBox::warning(this, tr("Import"),
+                         tr("%1: %2").arg(path, QString::fromStdString(err->toString())));
     return;
   }
   Task t = m_doc.project().task;
@@ -876,7 +872,7 @@ void MainWindow::exportWaypoints() {
   if (path.isEmpty()) return;
   try {
     writeFileAtomically(path.toStdString(),
-                        WaypointTableModel::toCsv(m_doc.project().task).toStdString());
+                        waypointsToCsv(m_doc.project().task));
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Export"), QString::fromStdString(e.what()));
   }
@@ -888,12 +884,7 @@ void MainWindow::addPreset(const QString& resource) {
   try {
     Project p = parseProject(f.readAll().toStdString(), resource.toStdString());
     for (Robot& r : p.robots) {
-      std::string name = r.name;
-      for (int k = 2; std::any_of(m_doc.project().robots.begin(), m_doc.project().robots.end(),
-                                  [&](const Robot& o) { return o.name == name; });
-           ++k)
-        name = r.name + " " + std::to_string(k);
-      r.name = name;
+      r.name = uniqueRobotName(r.name, m_doc.project().robots);
       m_doc.addRobot(r, tr("Add preset %1").arg(QString::fromStdString(r.name)));
     }
   } catch (const std::exception& e) {

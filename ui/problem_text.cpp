@@ -105,6 +105,9 @@ QString problemText(const Problem& p) {
   case ProblemCode::CannotContinue:
     why = QCoreApplication::translate("Problem", "only EvoNorm runs can be continued");
     break;
+  case ProblemCode::CsvCells:
+    why = QCoreApplication::translate("Problem", "expected x,y,z or x,y,z,roll,pitch,yaw");
+    break;
   case ProblemCode::NothingToContinue:
     why = QCoreApplication::translate(
               "Problem", "%1 generations are not more than the %2 already run; raise Generations")

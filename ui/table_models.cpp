@@ -552,56 +552,5 @@ bool WaypointTableModel::moveRow(int from, int to) {
   return true;
 }
 
-QString WaypointTableModel::toCsv(const Task& task) {
-  QString out = QStringLiteral("x,y,z,roll,pitch,yaw\n");
-  for (const Waypoint& w : task.waypoints) {
-    QStringList cells;
-    for (int i = 0; i < 3; ++i)
-      cells << QString::number(w.position(i), 'g', 17);
-    for (int i = 0; i < 3; ++i)
-      cells << (w.rpy ? QString::number((*w.rpy)(i), 'g', 17) : QString());
-    out += cells.join(',') + '\n';
-  }
-  return out;
-}
-
-std::optional<QString> WaypointTableModel::fromCsv(const QString& text,
-                                                   std::vector<Waypoint>& out) {
-  out.clear();
-  const QStringList lines = text.split('\n');
-  for (int n = 0; n < lines.size(); ++n) {
-    const QString line = lines[n].trimmed();
-    if (line.isEmpty() || line.startsWith('#') || (n == 0 && line.startsWith('x'))) continue;
-    const QStringList cells = line.split(',');
-    if (cells.size() != 3 && cells.size() != 6)
-      return QCoreApplication::translate("WaypointTableModel",
-                                         "line %1: expected x,y,z or x,y,z,roll,pitch,yaw")
-          .arg(n + 1);
-    double v[6] = {};
-    bool orientation = cells.size() == 6 && !cells[3].trimmed().isEmpty();
-    for (int i = 0; i < cells.size(); ++i) {
-      if (i >= 3 && !orientation) break;
-      bool ok = false;
-      v[i] = cells[i].trimmed().toDouble(&ok);
-      if (!ok || !std::isfinite(v[i]))
-        return QCoreApplication::translate("WaypointTableModel",
-                                           "line %1, column %2: \"%3\" is not a number")
-            .arg(n + 1)
-            .arg(i + 1)
-            .arg(cells[i].trimmed());
-    }
-    Waypoint w;
-    w.position = Eigen::Vector3d(v[0], v[1], v[2]);
-    if (orientation) {
-      w.rpy = Eigen::Vector3d(v[3], v[4], v[5]);
-      w.constrained = ComponentMask::fullPose();
-    }
-    out.push_back(w);
-  }
-  if (out.empty())
-    return QCoreApplication::translate("WaypointTableModel", "no waypoints in the file");
-  return std::nullopt;
-}
-
 } // namespace ui
 } // namespace ms

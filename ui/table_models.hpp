@@ -139,10 +139,6 @@ public:
   bool deleteRow(int row) override;
   bool moveRow(int from, int to) override;
 
-  /// CSV import/export of waypoints: x,y,z[,roll,pitch,yaw] in metres and radians, one per line.
-  static QString toCsv(const Task& task);
-  /// Parses CSV; returns the reason of the first bad line when it fails.
-  static std::optional<QString> fromCsv(const QString& text, std::vector<Waypoint>& out);
 
 protected:
   const std::vector<EditableTableModel::Column>& columns() const override;

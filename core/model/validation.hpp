@@ -42,6 +42,7 @@ enum class ProblemCode {
   NoWaypoints,
   CannotContinue,   ///< the algorithm keeps no checkpoint (only EvoNorm runs continue)
   NothingToContinue, ///< values: generations asked, generations already run
+  CsvCells,          ///< values: the line (a waypoint line needs 3 or 6 cells)
 };
 
 /// One thing wrong with a model: where (a path such as "joints[2].alpha"), why (an English

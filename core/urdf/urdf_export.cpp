@@ -67,9 +67,8 @@ public:
 
   /// A joint name that no other joint has: `wanted`, else `wanted_2`, `wanted_3`, ...
   std::string reserve(const std::string& wanted) {
-    std::string name = wanted;
-    for (int k = 2; m_jointNames.count(name); ++k)
-      name = wanted + "_" + std::to_string(k);
+    const std::string name =
+        uniqueName(wanted, [&](const std::string& n) { return m_jointNames.count(n) > 0; }, "_");
     m_jointNames.insert(name);
     return name;
   }

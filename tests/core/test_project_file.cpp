@@ -245,3 +245,41 @@ TEST(ProjectFile, SaveIsAtomicAndNeverDamagesThePreviousFile) {
 
 } // namespace
 } // namespace ms::test
+
+#include "io/waypoint_csv.hpp"
+
+namespace ms::test {
+namespace {
+
+TEST(WaypointCsv, RoundTripsExactlyAndNamesTheBadLineAndColumn) {
+  const Project p = loadProject(resource("examples/thesis-tube.json"));
+  std::vector<Waypoint> back;
+  ASSERT_FALSE(waypointsFromCsv(waypointsToCsv(p.task), back).has_value());
+  ASSERT_EQ(back.size(), p.task.waypoints.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].position, p.task.waypoints[i].position);
+    ASSERT_TRUE(back[i].rpy.has_value());
+    EXPECT_EQ(*back[i].rpy, *p.task.waypoints[i].rpy);
+    EXPECT_EQ(back[i].constrained, ComponentMask::fullPose());
+  }
+  auto error = waypointsFromCsv("x,y,z\n1,2,3\n4,five,6\n", back);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "line 3, column 2");
+  EXPECT_EQ(error->code, ProblemCode::NotANumber);
+  EXPECT_NE(error->message.find("five"), std::string::npos);
+  error = waypointsFromCsv("1,2\n", back);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->code, ProblemCode::CsvCells);
+  EXPECT_EQ(waypointsFromCsv("", back)->code, ProblemCode::NoWaypoints);
+  EXPECT_TRUE(waypointsFromCsv("1,2,3e999\n", back).has_value()); // not finite
+  EXPECT_TRUE(waypointsFromCsv("1,2,3x\n", back).has_value());    // trailing garbage
+  // Position-only lines, a comment, and six cells with an empty orientation.
+  ASSERT_FALSE(waypointsFromCsv("# plate\n0.5,-0.25,1e-3\n1,2,3,,,\n", back).has_value());
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_FALSE(back[0].rpy.has_value());
+  EXPECT_EQ(back[0].position, Eigen::Vector3d(0.5, -0.25, 1e-3));
+  EXPECT_FALSE(back[1].rpy.has_value());
+}
+
+} // namespace
+} // namespace ms::test

@@ -12,6 +12,7 @@
 
 #include "io/project_file.hpp"
 
+#include <QStandardPaths>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -355,6 +356,8 @@ private slots:
 int main(int argc, char** argv) {
   ms::ui::RobotView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  // Settings, autosaves and recent files go to a test folder, never the user's own.
+  QStandardPaths::setTestModeEnabled(true);
   DesignPanelTest test;
   return QTest::qExec(&test, argc, argv);
 }

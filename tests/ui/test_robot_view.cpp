@@ -5,6 +5,7 @@
 #include "io/project_file.hpp"
 #include "ui/robot_view.hpp"
 
+#include <QStandardPaths>
 #include <QApplication>
 #include <QFile>
 #include <QSignalSpy>
@@ -94,6 +95,7 @@ public:
     setenv("QT_QPA_PLATFORM", "xcb", 0);
     setenv("QT_XCB_GL_INTEGRATION", "xcb_glx", 0);
     ms::ui::RobotView::setDefaultSurfaceFormat();
+    QStandardPaths::setTestModeEnabled(true); // never the user's settings
   }
 
 private slots:

@@ -11,6 +11,7 @@
 
 #include "kinematics/forward_kinematics.hpp"
 
+#include <QStandardPaths>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
@@ -132,6 +133,8 @@ private slots:
 int main(int argc, char** argv) {
   ms::ui::RobotView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  // Settings, autosaves and recent files go to a test folder, never the user's own.
+  QStandardPaths::setTestModeEnabled(true);
   ToolsTest test;
   return QTest::qExec(&test, argc, argv);
 }

@@ -12,6 +12,7 @@
 
 #include "io/project_file.hpp"
 
+#include <QStandardPaths>
 #include <QAbstractItemModelTester>
 #include <QFile>
 #include <QMenuBar>
@@ -166,23 +167,6 @@ private slots:
     QCOMPARE(f.readAll(), saved);
   }
 
-  void waypointsRoundTripThroughCsvAndBadLinesAreNamed() {
-    const Project p = loadProject(resource("examples/thesis-tube.json").toStdString());
-    std::vector<Waypoint> back;
-    QVERIFY(!WaypointTableModel::fromCsv(WaypointTableModel::toCsv(p.task), back));
-    QCOMPARE(back.size(), p.task.waypoints.size());
-    for (std::size_t i = 0; i < back.size(); ++i) {
-      QCOMPARE(back[i].position, p.task.waypoints[i].position);
-      QVERIFY(back[i].rpy.has_value());
-      QCOMPARE(*back[i].rpy, *p.task.waypoints[i].rpy);
-    }
-    const auto error = WaypointTableModel::fromCsv("x,y,z\n1,2,3\n4,five,6\n", back);
-    QVERIFY(error.has_value());
-    QVERIFY2(error->contains("line 3") && error->contains("five"), qPrintable(*error));
-    QVERIFY(WaypointTableModel::fromCsv("1,2\n", back).has_value());
-    QVERIFY(WaypointTableModel::fromCsv("", back).has_value());
-  }
-
   void analysisRunsInTheBackgroundAndDropsStaleResults() {
     const Project p = loadProject((resource("examples/thesis-plate.json")).toStdString());
     AnalysisRunner runner;
@@ -267,6 +251,8 @@ private slots:
 int main(int argc, char** argv) {
   ms::ui::RobotView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  // Settings, autosaves and recent files go to a test folder, never the user's own.
+  QStandardPaths::setTestModeEnabled(true);
   qRegisterMetaType<std::shared_ptr<const ms::ui::AnalysisResult>>();
   UiTest test;
   return QTest::qExec(&test, argc, argv);
