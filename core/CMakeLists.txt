@@ -9,6 +9,7 @@ add_library(ms_core STATIC
   kinematics/forward_kinematics.cpp
   kinematics/jacobian.cpp
   kinematics/pose_error.cpp
+  kinematics/arm_geometry.cpp
   dynamics/dynamics.cpp
   indices/indices.cpp
   ik/ik_solver.cpp

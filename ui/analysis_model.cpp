@@ -1,5 +1,7 @@
 #include "ui/analysis_model.hpp"
 
+#include "ui/units.hpp"
+
 #include <QBrush>
 #include <QColor>
 #include <QLocale>
@@ -87,9 +89,7 @@ QVariant AnalysisModel::data(const QModelIndex& index, int role) const {
   if (role != Qt::DisplayRole && role != Qt::UserRole) return {};
   auto num = [&](double v) -> QVariant {
     if (role == Qt::UserRole) return v;
-    if (std::isnan(v)) return tr("undefined");
-    if (std::isinf(v)) return v > 0 ? QStringLiteral("∞") : QStringLiteral("-∞");
-    return QLocale().toString(v, 'g', 6);
+    return displayNumber(v);
   };
   if (c == Status) return statusText(w.status);
   if (c == PositionError) return num(w.positionError * m_units.lengthFactor());

@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "ui/analysis_model.hpp"
+#include "ui/units.hpp"
 #include "ui/project_document.hpp"
 
 #include <QBrush>
@@ -104,11 +105,11 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
   case Qt::DisplayRole: {
     if (mean) {
       const IndexSummary& s = a.summary[static_cast<std::size_t>(row % 6)];
-      return s.count ? QString::fromStdString(formatNumber(s.mean)) : tr("none");
+      return s.count ? displayNumber(s.mean) : tr("none");
     }
     const WaypointAnalysis& w = a.waypoints[static_cast<std::size_t>(row / 6)];
     if (w.status != IkStatus::Converged) return AnalysisModel::statusText(w.status);
-    return QString::fromStdString(formatNumber(w.indices.value(k)));
+    return displayNumber(w.indices.value(k));
   }
   case Qt::FontRole: {
     if (!best) return {};

@@ -4,6 +4,7 @@
 #include "model/validation.hpp"
 #include "ui/analysis_model.hpp"
 #include "ui/project_document.hpp"
+#include "ui/units.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -56,7 +57,7 @@ QString unitOf(const Robot& r, const DesignParameter& p) {
 
 /// Numbers in the tables follow the user's locale (1,5 in Spanish); a dot is read as well.
 QString showNumber(double v) {
-  return QLocale().toString(v, 'g', 10);
+  return displayNumber(v, kEditDigits);
 }
 
 double readNumber(const QString& text, bool* ok) {

@@ -1,5 +1,7 @@
 #include "ui/problem_text.hpp"
 
+#include "ui/units.hpp"
+
 #include <QCoreApplication>
 #include <QLocale>
 
@@ -8,7 +10,7 @@ namespace ui {
 
 QString problemText(const Problem& p) {
   auto v = [&](std::size_t i) {
-    return i < p.values.size() ? QLocale().toString(p.values[i], 'g', 6) : QString();
+    return i < p.values.size() ? displayNumber(p.values[i]) : QString();
   };
   QString why;
   switch (p.code) {

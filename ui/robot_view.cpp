@@ -1,5 +1,7 @@
 #include "ui/robot_view.hpp"
 
+#include "kinematics/arm_geometry.hpp"
+
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/jacobian.hpp"
 
@@ -201,53 +203,38 @@ const char* keySym(int key) {
   }
 }
 
-/// Cylinders along the DH segments of `robot` at q (kinematics already computed) and a glyph per
-/// joint, sized by the scene extent L.
-void placeArm(const Robot& robot, const Eigen::VectorXd& q, const KinematicsData& kinematics,
-              double L, ActorPool& links, ActorPool& revoluteJoints, ActorPool& prismaticJoints) {
-  const double minLength = 1e-6 * L;
-  const int n = robot.dof();
-  const auto& frames = kinematics.frames;
-  auto addSegment = [&](const Vec3& from, const Vec3& to) {
-    const Vec3 delta = to - from;
-    const double length = delta.norm();
-    if (length < minLength) return;
-    const double r = kLinkRadius * L;
-    setPlacement(links.next(), frameAlongY(delta / length), Vec3(r, length, r), 0.5 * (from + to));
-  };
+/// The scene's length scale: the robot's size (1 m for a robot of no size).
+double extentOf(const Robot& r) {
+  const double size = lengthScale(r);
+  return size > 1e-6 ? size : 1.0;
+}
 
+/// Cylinders along the arm's segments (core's armGeometry()) of `robot` at q (kinematics
+/// already computed) and a glyph per joint, sized by the scene extent L.
+void placeArm(const Robot& robot, const Eigen::VectorXd& q, const KinematicsData& kinematics,
+              double L, ArmGeometry& arm, ActorPool& links, ActorPool& revoluteJoints,
+              ActorPool& prismaticJoints) {
+  armGeometry(robot, kinematics, q, 1e-6 * L, arm);
   links.begin();
   revoluteJoints.begin();
   prismaticJoints.begin();
-  const bool standard = robot.convention == DhConvention::Standard;
-  for (int i = 0; i < n; ++i) {
-    const Joint& joint = robot.joints[i];
-    const Eigen::Isometry3d& previous = frames[i];
-    const Vec3 from = previous.translation();
-    // Standard DH reaches frame i by d along z_{i-1}, then a along x_i; modified DH first goes
-    // a_{i-1} along x_{i-1}, then d along z_i.
-    Vec3 corner;
-    if (standard) {
-      const double d = joint.isRevolute() ? joint.d : dhVariable(joint, q(i));
-      corner = from + d * previous.linear().col(2);
-    } else {
-      corner = from + joint.a * previous.linear().col(0);
-    }
-    addSegment(from, corner);
-    addSegment(corner, frames[i + 1].translation());
-
-    const Vec3& axis = kinematics.jointAxis[i];
-    const Vec3& origin = kinematics.jointOrigin[i];
-    if (joint.isRevolute()) {
+  for (const ArmSegment& s : arm.segments) {
+    const Vec3 delta = s.to - s.from;
+    const double length = delta.norm();
+    const double r = kLinkRadius * L;
+    setPlacement(links.next(), frameAlongY(delta / length), Vec3(r, length, r),
+                 0.5 * (s.from + s.to));
+  }
+  for (const JointBody& j : arm.joints) {
+    if (j.revolute) {
       const double r = kJointRadius * L;
-      setPlacement(revoluteJoints.next(), frameAlongY(axis), Vec3(r, kJointLength * L, r), origin);
+      setPlacement(revoluteJoints.next(), frameAlongY(j.axis), Vec3(r, kJointLength * L, r),
+                   j.origin);
     } else {
-      const Mat3& carrier = (standard ? previous : frames[i + 1]).linear();
       const double w = kPrismaticWidth * L;
-      setPlacement(prismaticJoints.next(), carrier, Vec3(w, w, kPrismaticLength * L), origin);
+      setPlacement(prismaticJoints.next(), j.frame, Vec3(w, w, kPrismaticLength * L), j.origin);
     }
   }
-  addSegment(frames[n].translation(), kinematics.tool.translation());
   links.end();
   revoluteJoints.end();
   prismaticJoints.end();
@@ -270,7 +257,6 @@ struct RobotView::Impl {
   void requestRender();
   void fitCamera();
 
-  double extentOf(const Robot& robot) const;
   void layoutRobot();
   void layoutEllipsoid();
   void layoutTask();
@@ -329,6 +315,7 @@ struct RobotView::Impl {
   KinematicsData ghostKinematics;
   bool hasGhost = false;
   double extent = 1.0;
+  ArmGeometry arm; // scratch of placeArm()
   Task task;
   bool framesVisible = true;
   bool ellipsoidVisible = false;
@@ -501,21 +488,6 @@ void RobotView::Impl::fitCamera() {
   cameraFitted = true;
 }
 
-double RobotView::Impl::extentOf(const Robot& r) const {
-  double sum = r.tool.translation().norm();
-  for (const Joint& joint : r.joints) {
-    double d = std::abs(joint.d);
-    if (!joint.isRevolute()) {
-      const bool bounded = std::isfinite(joint.lower) && std::isfinite(joint.upper);
-      d = bounded ? std::max(std::abs(dhVariable(joint, joint.lower)),
-                             std::abs(dhVariable(joint, joint.upper)))
-                  : std::abs(joint.offset);
-    }
-    sum += std::abs(joint.a) + d;
-  }
-  return sum > 1e-6 ? sum : 1.0;
-}
-
 void RobotView::Impl::layoutRobot() {
   forwardKinematics(robot, q, kinematics);
   const double L = extent;
@@ -523,7 +495,7 @@ void RobotView::Impl::layoutRobot() {
   const int n = robot.dof();
   const auto& frames = kinematics.frames;
 
-  placeArm(robot, q, kinematics, L, links, revoluteJoints, prismaticJoints);
+  placeArm(robot, q, kinematics, L, arm, links, revoluteJoints, prismaticJoints);
 
   bases.begin();
   const Vec3 baseUp = frames[0].linear().col(2);
@@ -579,7 +551,7 @@ void RobotView::Impl::layoutGhost() {
   }
   forwardKinematics(ghost, ghostQ, ghostKinematics);
   const double L = extent;
-  placeArm(ghost, ghostQ, ghostKinematics, L, ghostLinks, ghostRevolute, ghostPrismatic);
+  placeArm(ghost, ghostQ, ghostKinematics, L, arm, ghostLinks, ghostRevolute, ghostPrismatic);
   ghostTool.begin();
   setPlacement(ghostTool.next(), Mat3::Identity(), Vec3::Constant(kToolRadius * L),
                ghostKinematics.tool.translation());
@@ -715,7 +687,7 @@ void RobotView::setRobot(const ms::Robot& robot, const Eigen::VectorXd& q) {
   d->robot = robot;
   d->q = q;
   d->hasRobot = true;
-  d->extent = d->extentOf(robot);
+  d->extent = extentOf(robot);
   d->layoutRobot();
   if (d->extent != oldExtent) d->layoutTask();
   if (fit) resetCamera();

@@ -18,8 +18,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 QString number(double v) {
-  if (std::isinf(v)) return QString();
-  return QLocale().toString(v, 'g', 8);
+  if (std::isinf(v)) return QString(); // an unbounded limit: an empty cell
+  return displayNumber(v, 8);
 }
 
 } // namespace

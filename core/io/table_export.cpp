@@ -1,6 +1,7 @@
 #include "io/table_export.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -155,9 +156,11 @@ Cell directionCell(Index index, TableFormat format) {
 std::string formatNumber(double v, int digits) {
   if (std::isnan(v)) return "undefined";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  // to_chars: printf's %g, but always in the C locale (a GUI has called setlocale()).
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return std::string(buf) == "-0" ? "0" : buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
+  const std::string out(buf, r.ptr);
+  return out == "-0" ? "0" : out;
 }
 
 TableFormat tableFormatFromName(const std::string& name) {

@@ -1,14 +1,25 @@
 #include "model/robot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ms {
 
 double lengthScale(const Robot& robot) {
-  double r = robot.tool.translation().norm();
-  for (const Joint& j : robot.joints)
-    r += std::abs(j.a) + std::abs(j.d) + std::abs(j.offset);
-  return r;
+  double sum = robot.tool.translation().norm();
+  for (const Joint& joint : robot.joints) {
+    double d = std::abs(joint.d);
+    if (!joint.isRevolute()) {
+      // A prismatic joint's d is its variable: its largest value within the limits, else the
+      // constant part.
+      const bool bounded = std::isfinite(joint.lower) && std::isfinite(joint.upper);
+      d = bounded ? std::max(std::abs(dhVariable(joint, joint.lower)),
+                             std::abs(dhVariable(joint, joint.upper)))
+                  : std::abs(joint.offset);
+    }
+    sum += std::abs(joint.a) + d;
+  }
+  return sum;
 }
 
 Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {

@@ -85,8 +85,11 @@ inline double dhVariable(const Joint& joint, double q) {
   return joint.sign * q + joint.offset;
 }
 
-/// The robot's summed constant lengths: sum of |a| + |d| + |offset| over the joints plus the
-/// tool's distance [m]. A size for sampling ranges and scans, not the exact reach.
+/// How big the robot is, the one definition every size in the program starts from (IK sampling
+/// ranges, the characteristic-length scan, default design bounds, the 3D view's glyphs, URDF
+/// visuals): the sum over the joints of |a| and of |d| (for a prismatic joint, the largest
+/// |d| within its limits, or |offset| without limits), plus the tool's distance [m]. Angles do
+/// not count. A size for ranges and scales, not the exact reach.
 double lengthScale(const Robot& robot);
 
 /// A name that `taken` refuses: `wanted` itself, else wanted + separator + 2, 3, ...

@@ -4,6 +4,7 @@
 #include "urdf/urdf_model.hpp"
 
 #include "io/atomic_file.hpp"
+#include "kinematics/arm_geometry.hpp"
 #include "model/validation.hpp"
 
 #include <algorithm>
@@ -149,6 +150,10 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
   urdf::LinkSharedPtr world = b.link("base_link");
   urdf::LinkSharedPtr previous = b.link("link0");
   b.joint(b.reserve("base_joint"), urdf::Joint::FIXED, world, previous, robot.base);
+  // The URDF link that carries each link of the arm's geometry, and its pose at q = 0.
+  std::vector<urdf::LinkSharedPtr> carrier{previous};
+  std::vector<Isometry3d> carrierPose{robot.base};
+  Isometry3d pose = robot.base; // of `previous`
   const bool standard = robot.convention == DhConvention::Standard;
   for (int i = 0; i < n; ++i) {
     const Joint& j = robot.joints[i];
@@ -162,31 +167,40 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
                          ? (std::isinf(j.lower) && std::isinf(j.upper) ? urdf::Joint::CONTINUOUS
                                                                        : urdf::Joint::REVOLUTE)
                          : urdf::Joint::PRISMATIC;
-    urdf::JointSharedPtr joint =
-        b.joint(jointNames[i], type, previous, moved, standard ? slide : twist * slide);
+    const Isometry3d origin = standard ? slide : twist * slide;
+    urdf::JointSharedPtr joint = b.joint(jointNames[i], type, previous, moved, origin);
     joint->axis = urdf::Vector3(0.0, 0.0, j.sign);
     joint->limits = std::make_shared<urdf::JointLimits>();
     if (type != urdf::Joint::CONTINUOUS) {
       joint->limits->lower = bound(j.lower);
       joint->limits->upper = bound(j.upper);
     }
-    const double d = j.isRevolute() ? j.d : 0.0; // a prismatic joint's travel is not drawn
+    pose = pose * origin;
+    carrier.push_back(moved);
+    carrierPose.push_back(pose);
     if (standard) {
       urdf::LinkSharedPtr frame = b.link("link" + index);
       b.joint(b.reserve("link" + index + "_dh"), urdf::Joint::FIXED, moved, frame, twist);
-      b.segment(*moved, Vector3d(0, 0, -d), Vector3d::Zero());
-      b.segment(*moved, Vector3d::Zero(), Vector3d(j.a, 0, 0));
       moved = frame;
-    } else {
-      b.segment(*previous, Vector3d::Zero(), Vector3d(j.a, 0, 0));
-      b.segment(*moved, Vector3d(0, 0, -d), Vector3d::Zero());
+      pose = pose * twist;
     }
     setInertial(*moved, robot.links[i]);
     previous = moved;
   }
   urdf::LinkSharedPtr tool = b.link("tool");
   b.joint(b.reserve("tool_joint"), urdf::Joint::FIXED, previous, tool, robot.tool);
-  b.segment(*previous, Vector3d::Zero(), robot.tool.translation());
+
+  // Visuals: the arm's geometry (the one the 3D view draws) at q = 0, in the frame of the link
+  // that carries each segment. A prismatic joint's stroke changes with q and is not drawn.
+  KinematicsData kin;
+  forwardKinematics(robot, Eigen::VectorXd::Zero(n), kin);
+  ArmGeometry arm;
+  armGeometry(robot, kin, Eigen::VectorXd::Zero(n), 1e-12, arm);
+  for (const ArmSegment& s : arm.segments) {
+    if (s.travel) continue;
+    const Isometry3d toLink = carrierPose[static_cast<std::size_t>(s.link)].inverse();
+    b.segment(*carrier[static_cast<std::size_t>(s.link)], toLink * s.from, toLink * s.to);
+  }
   return b.model();
 }
 

@@ -3,6 +3,7 @@
 
 #include "dynamics/dynamics.hpp"
 #include "kdl_oracle.hpp"
+#include "kinematics/arm_geometry.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "test_support.hpp"
 #include "urdf/urdf_export.hpp"
@@ -18,6 +19,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sys/wait.h>
@@ -229,6 +232,87 @@ TEST(UrdfExport, EveryPresetParsesAndPassesCheckUrdf) {
     EXPECT_EQ(status, 0) << out;
     EXPECT_NE(out.find("Successfully Parsed XML"), std::string::npos) << out;
     std::filesystem::remove(path);
+  }
+}
+
+/// World pose of every link of a serial URDF model at q (its movable joints in chain order),
+/// from the joints' origins, axes and types alone.
+std::map<std::string, Eigen::Isometry3d> linkPoses(const urdf::ModelInterface& model,
+                                                   const Eigen::VectorXd& q) {
+  int next = 0;
+  std::map<std::string, Eigen::Isometry3d> poses;
+  auto toIso = [](const urdf::Pose& p) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+    X.linear() =
+        Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+    return X;
+  };
+  std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&)> walk =
+      [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& X) {
+        poses[link->name] = X;
+        for (const urdf::JointSharedPtr& j : link->child_joints) {
+          Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+          const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+          if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
+            motion.linear() = Eigen::AngleAxisd(q(next++), axis).toRotationMatrix();
+          else if (j->type == urdf::Joint::PRISMATIC)
+            motion.translation() = q(next++) * axis;
+          walk(model.getLink(j->child_link_name),
+               X * toIso(j->parent_to_joint_origin_transform) * motion);
+        }
+      };
+  walk(model.getRoot(), Eigen::Isometry3d::Identity());
+  return poses;
+}
+
+TEST(UrdfExport, VisualsAreTheArmTheViewDraws) {
+  // Every cylinder, placed by the URDF's own joints at a random q, is a segment of the core's
+  // arm geometry there (which the 3D view draws), and every fixed segment has its cylinder: the
+  // visuals ride with the right links.
+  std::mt19937_64 rng(5);
+  std::vector<Robot> robots;
+  for (const std::string& f : presetFiles())
+    robots.push_back(loadProject(resource("robots/" + f)).robots.at(0));
+  for (int r = 0; r < 40; ++r)
+    robots.push_back(randomRobot(rng));
+  for (const Robot& robot : robots) {
+    SCOPED_TRACE(robot.name + (robot.convention == DhConvention::Standard ? " standard" : " modified"));
+    const urdf::ModelInterfaceSharedPtr model = robotToUrdfModel(robot);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.dof());
+    std::uniform_real_distribution<double> angle(-2.0, 2.0);
+    for (int i = 0; i < robot.dof(); ++i)
+      if (robot.joints[i].isRevolute()) q(i) = angle(rng); // a stroke is not drawn: keep d(0)
+    const auto poses = linkPoses(*model, q);
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> cylinders;
+    for (const auto& [name, link] : model->links_)
+      for (const urdf::VisualSharedPtr& v : link->visual_array) {
+        const auto& c = static_cast<const urdf::Cylinder&>(*v->geometry);
+        Eigen::Isometry3d X = poses.at(name);
+        const urdf::Pose& o = v->origin;
+        Eigen::Isometry3d V = Eigen::Isometry3d::Identity();
+        V.translation() = Eigen::Vector3d(o.position.x, o.position.y, o.position.z);
+        V.linear() = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z)
+                         .toRotationMatrix();
+        X = X * V;
+        const Eigen::Vector3d half = 0.5 * c.length * X.linear().col(2);
+        cylinders.emplace_back(X.translation() - half, X.translation() + half);
+      }
+    KinematicsData kin;
+    forwardKinematics(robot, q, kin);
+    ArmGeometry arm;
+    armGeometry(robot, kin, q, 1e-12, arm);
+    std::size_t fixed = 0;
+    for (const ArmSegment& s : arm.segments) {
+      if (s.travel) continue;
+      ++fixed;
+      const bool found = std::any_of(cylinders.begin(), cylinders.end(), [&](const auto& c) {
+        return ((c.first - s.from).norm() < 1e-9 && (c.second - s.to).norm() < 1e-9) ||
+               ((c.first - s.to).norm() < 1e-9 && (c.second - s.from).norm() < 1e-9);
+      });
+      EXPECT_TRUE(found) << "no cylinder from " << s.from.transpose() << " to " << s.to.transpose();
+    }
+    EXPECT_EQ(cylinders.size(), fixed);
   }
 }
 
