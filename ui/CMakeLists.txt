@@ -7,9 +7,12 @@ add_library(ms_ui STATIC
   analysis_runner.cpp
   analysis_model.cpp
   main_window.cpp
+  vtk_host_widget.cpp
   robot_view.cpp
   design_controller.cpp
   design_panel.cpp
+  design_tables.cpp
+  live_plot.cpp
   comparison_view.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.

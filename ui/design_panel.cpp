@@ -3,6 +3,8 @@
 #include "ik/ik_solver.hpp"
 #include "model/validation.hpp"
 #include "ui/analysis_model.hpp"
+#include "ui/design_tables.hpp"
+#include "ui/live_plot.hpp"
 #include "ui/project_document.hpp"
 #include "ui/units.hpp"
 
@@ -24,7 +26,7 @@
 #include <QSplitter>
 #include <QSvgGenerator>
 #include <QTabWidget>
-#include <QTableWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -43,26 +45,8 @@ namespace {
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
 
-enum SpaceColumn { QuantityColumn, ValueColumn, FreeColumn, LowerColumn, UpperColumn };
-enum IndexColumn { IndexNameColumn, UseColumn, WeightColumn, BetterColumn };
-
 QString latin1(std::string_view s) {
   return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
-}
-
-QString unitOf(const Robot& r, const DesignParameter& p) {
-  if (p.quantity == DesignQuantity::Mass) return QStringLiteral("kg");
-  return DesignSpace::isLength(r, p) ? QStringLiteral("m") : QStringLiteral("rad");
-}
-
-/// Numbers in the tables follow the user's locale (1,5 in Spanish); a dot is read as well.
-QString showNumber(double v) {
-  return displayNumber(v, kEditDigits);
-}
-
-double readNumber(const QString& text, bool* ok) {
-  const double v = QLocale().toDouble(text.trimmed(), ok);
-  return *ok ? v : QLocale::c().toDouble(text.trimmed(), ok);
 }
 
 QString indexLabel(std::size_t k) {
@@ -70,134 +54,6 @@ QString indexLabel(std::size_t k) {
 }
 
 } // namespace
-
-/// A chart that follows a run: the points are kept in full, and the series show every
-/// `stride`-th generation (at most about kMaxShown points), appended incrementally when the
-/// chart is visible. Axes are made once; only their ranges change.
-class LivePlot {
-public:
-  static constexpr int kMaxShown = 800;
-
-  LivePlot(const QString& title, const QStringList& names, bool withLog, QWidget* parent)
-      : view(new QChartView(new QChart, parent)) {
-    QChart* chart = view->chart();
-    chart->setTitle(title);
-    chart->setMargins(QMargins(4, 4, 4, 4));
-    chart->legend()->setAlignment(Qt::AlignBottom);
-    chart->legend()->setVisible(names.size() > 1);
-    // No antialiasing: these redraw many times a second, and software rasterisers pay for it.
-    view->setRenderHint(QPainter::Antialiasing, false);
-    view->setMinimumSize(220, 160);
-    x = new QValueAxis;
-    x->setLabelFormat("%d");
-    x->setTitleText(QObject::tr("generation"));
-    chart->addAxis(x, Qt::AlignBottom);
-    linear = new QValueAxis;
-    linear->setLabelFormat("%.3g");
-    chart->addAxis(linear, Qt::AlignLeft);
-    if (withLog) {
-      logAxis = new QLogValueAxis;
-      logAxis->setLabelFormat("%.0e");
-    }
-    for (const QString& name : names) {
-      auto* s = new QLineSeries;
-      s->setName(name);
-      chart->addSeries(s);
-      s->attachAxis(x);
-      s->attachAxis(linear);
-      series.push_back(s);
-    }
-    data.resize(series.size());
-    consumed.assign(series.size(), 0);
-    reset(1);
-  }
-
-  void reset(int generations) {
-    for (auto& d : data)
-      d.clear();
-    consumed.assign(series.size(), 0);
-    for (QLineSeries* s : series)
-      s->clear();
-    stride = std::max(1, (generations + kMaxShown - 1) / kMaxShown);
-    lo = std::numeric_limits<double>::infinity();
-    hi = -lo;
-    x->setRange(0, std::max(1, generations));
-  }
-
-  void setGenerations(int generations) { x->setRange(0, std::max(1, generations)); }
-
-  void add(std::size_t s, double generation, double value) {
-    data[s].append(QPointF(generation, value));
-  }
-
-  bool shows(const QPointF& p) const {
-    return std::isfinite(p.y()) && (!log || p.y() > 0) && static_cast<long>(p.x()) % stride == 0;
-  }
-
-  /// Appends the points received since the last sync.
-  void sync() {
-    bool widened = false;
-    for (std::size_t s = 0; s < series.size(); ++s) {
-      QList<QPointF> tail;
-      for (qsizetype i = consumed[s]; i < data[s].size(); ++i) {
-        const QPointF& p = data[s][i];
-        if (!shows(p)) continue;
-        tail.append(p);
-        if (p.y() < lo) lo = p.y(), widened = true;
-        if (p.y() > hi) hi = p.y(), widened = true;
-      }
-      consumed[s] = data[s].size();
-      if (!tail.isEmpty()) series[s]->append(tail);
-    }
-    if (widened) fitY();
-  }
-
-  /// Switches the y axis between linear and logarithmic (only positive values show).
-  void setLog(bool on) {
-    if (!logAxis || on == log) return;
-    QChart* chart = view->chart();
-    QAbstractAxis* from = log ? static_cast<QAbstractAxis*>(logAxis) : linear;
-    QAbstractAxis* to = on ? static_cast<QAbstractAxis*>(logAxis) : linear;
-    for (QLineSeries* s : series)
-      s->detachAxis(from);
-    chart->removeAxis(from); // the chart gives the axis back; it is kept for later
-    chart->addAxis(to, Qt::AlignLeft);
-    for (QLineSeries* s : series)
-      s->attachAxis(to);
-    log = on;
-    // Rebuild the shown points under the new rule.
-    lo = std::numeric_limits<double>::infinity();
-    hi = -lo;
-    consumed.assign(series.size(), 0);
-    for (QLineSeries* s : series)
-      s->clear();
-    sync();
-  }
-
-  int size() const { return data.empty() ? 0 : static_cast<int>(data.front().size()); }
-
-  QChartView* view;
-  QValueAxis* x = nullptr;
-  QValueAxis* linear = nullptr;
-  QLogValueAxis* logAxis = nullptr;
-  std::vector<QLineSeries*> series;
-  std::vector<QList<QPointF>> data;
-  std::vector<qsizetype> consumed;
-  bool log = false;
-  int stride = 1;
-  double lo = 0, hi = 0;
-
-private:
-  void fitY() {
-    if (!std::isfinite(lo)) return;
-    if (log) {
-      logAxis->setRange(lo / 2, hi * 2);
-    } else {
-      const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(hi) * 0.05 + 1e-12;
-      linear->setRange(lo - pad, hi + pad);
-    }
-  }
-};
 
 DesignPanel::DesignPanel(ProjectDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
   setObjectName("designPanel");
@@ -279,34 +135,22 @@ void DesignPanel::buildUi() {
   form->setColumnStretch(1, 1);
   form->setColumnStretch(3, 1);
 
-  m_space = new QTableWidget(0, 5, this);
+  m_spaceModel = new DesignSpaceModel(this);
+  m_space = new QTableView(this);
   m_space->setObjectName("designSpace");
-  m_space->setHorizontalHeaderLabels(
-      {tr("Quantity"), tr("Value"), tr("Free"), tr("Lower"), tr("Upper")});
+  m_space->setModel(m_spaceModel);
   m_space->verticalHeader()->hide();
   m_space->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_indices = new QTableWidget(6, 4, this);
+  m_indexModel = new IndexWeightsModel(this);
+  m_indices = new QTableView(this);
   m_indices->setObjectName("designIndices");
-  m_indices->setHorizontalHeaderLabels({tr("Index"), tr("Use"), tr("Weight"), tr("Better")});
+  m_indices->setModel(m_indexModel);
+  m_indices->setItemDelegateForColumn(IndexWeightsModel::Direction, new DirectionDelegate(m_indices));
   m_indices->verticalHeader()->hide();
   m_indices->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  for (int k = 0; k < 6; ++k) {
-    auto* name = new QTableWidgetItem(indexLabel(static_cast<std::size_t>(k)));
-    name->setFlags(Qt::ItemIsEnabled);
-    name->setToolTip(AnalysisModel::indexText(kAllIndices[static_cast<std::size_t>(k)]));
-    m_indices->setItem(k, IndexNameColumn, name);
-    auto* use = new QTableWidgetItem;
-    use->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
-    use->setCheckState(Qt::Checked);
-    m_indices->setItem(k, UseColumn, use);
-    m_indices->setItem(k, WeightColumn, new QTableWidgetItem("1"));
-    auto* better = new QComboBox(m_indices);
-    better->addItem(tr("lower ↓"), static_cast<int>(Better::Lower));
-    better->addItem(tr("higher ↑"), static_cast<int>(Better::Higher));
-    better->setCurrentIndex(
-        indexDirection(kAllIndices[static_cast<std::size_t>(k)]) == Better::Lower ? 0 : 1);
-    m_indices->setCellWidget(k, BetterColumn, better);
-  }
+  for (auto* model : {static_cast<QAbstractItemModel*>(m_spaceModel),
+                      static_cast<QAbstractItemModel*>(m_indexModel)})
+    connect(model, SIGNAL(rejected(QString)), this, SLOT(showRejected(QString)));
   auto* tables = new QTabWidget(this);
   tables->addTab(m_space, tr("Design space"));
   tables->addTab(m_indices, tr("Indices"));
@@ -483,34 +327,12 @@ void DesignPanel::fillTemplates() {
 }
 
 void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen) {
-  const std::vector<DesignParameter> free =
-      chosen.empty() ? DesignSpace::thesisDefault(templ).parameters : chosen;
-  const std::vector<DesignParameter> all = DesignSpace::freeableQuantities(templ);
-  m_space->setRowCount(static_cast<int>(all.size()));
-  for (int row = 0; row < static_cast<int>(all.size()); ++row) {
-    const DesignParameter& q = all[static_cast<std::size_t>(row)];
-    const auto found = std::find_if(free.begin(), free.end(), [&](const DesignParameter& f) {
-      return f.joint == q.joint && f.quantity == q.quantity;
-    });
-    // A free quantity keeps its bounds; the others offer the default ones.
-    const DesignParameter p =
-        found != free.end() ? *found : DesignSpace::withDefaultBounds(templ, q.joint, q.quantity);
-    auto* name = new QTableWidgetItem(
-        QStringLiteral("%1 [%2]").arg(QString::fromStdString(p.name()), unitOf(templ, p)));
-    name->setFlags(Qt::ItemIsEnabled);
-    name->setData(Qt::UserRole, p.joint);
-    name->setData(Qt::UserRole + 1, static_cast<int>(p.quantity));
-    m_space->setItem(row, QuantityColumn, name);
-    auto* value = new QTableWidgetItem(showNumber(DesignSpace::valueOf(templ, p)));
-    value->setFlags(Qt::ItemIsEnabled);
-    m_space->setItem(row, ValueColumn, value);
-    auto* isFree = new QTableWidgetItem;
-    isFree->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
-    isFree->setCheckState(found != free.end() ? Qt::Checked : Qt::Unchecked);
-    m_space->setItem(row, FreeColumn, isFree);
-    m_space->setItem(row, LowerColumn, new QTableWidgetItem(showNumber(p.lower)));
-    m_space->setItem(row, UpperColumn, new QTableWidgetItem(showNumber(p.upper)));
-  }
+  m_spaceModel->setTemplate(templ, chosen);
+}
+
+void DesignPanel::showRejected(const QString& reason) {
+  m_status->setText(reason);
+  emit message(reason);
 }
 
 DesignSettings DesignPanel::settings() const {
@@ -523,32 +345,10 @@ DesignSettings DesignPanel::settings() const {
   s.generations = m_generations->value();
   s.seed = static_cast<std::uint64_t>(m_seed->value());
   s.seeded = m_seeded->isChecked();
-  for (int row = 0; row < m_space->rowCount(); ++row) {
-    if (m_space->item(row, FreeColumn)->checkState() != Qt::Checked) continue;
-    const QTableWidgetItem* name = m_space->item(row, QuantityColumn);
-    DesignParameter p{name->data(Qt::UserRole).toInt(),
-                      static_cast<DesignQuantity>(name->data(Qt::UserRole + 1).toInt()), 0, 0};
-    bool okLower = false, okUpper = false;
-    p.lower = readNumber(m_space->item(row, LowerColumn)->text(), &okLower);
-    p.upper = readNumber(m_space->item(row, UpperColumn)->text(), &okUpper);
-    if (!okLower || !okUpper)
-      throw std::invalid_argument(
-          tr("design space, %1: the bounds must be numbers").arg(name->text()).toStdString());
-    s.parameters.push_back(p);
-  }
+  s.parameters = m_spaceModel->freeParameters();
   if (s.parameters.empty())
     throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
-  for (int k = 0; k < 6; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    s.useIndex[i] = m_indices->item(k, UseColumn)->checkState() == Qt::Checked;
-    bool ok = false;
-    s.weights[i] = readNumber(m_indices->item(k, WeightColumn)->text(), &ok);
-    if (!ok || !(s.weights[i] >= 0) || !std::isfinite(s.weights[i]))
-      throw std::invalid_argument(
-          tr("indices, %1: the weight must be a number >= 0").arg(indexLabel(i)).toStdString());
-    const auto* better = static_cast<QComboBox*>(m_indices->cellWidget(k, BetterColumn));
-    s.directions[i] = static_cast<Better>(better->currentData().toInt());
-  }
+  m_indexModel->apply(s);
   return s;
 }
 
@@ -565,13 +365,7 @@ void DesignPanel::setSettings(const DesignSettings& s) {
       static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
   m_seeded->setChecked(s.seeded);
   if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters);
-  for (int k = 0; k < 6; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    m_indices->item(k, UseColumn)->setCheckState(s.useIndex[i] ? Qt::Checked : Qt::Unchecked);
-    m_indices->item(k, WeightColumn)->setText(showNumber(s.weights[i]));
-    static_cast<QComboBox*>(m_indices->cellWidget(k, BetterColumn))
-        ->setCurrentIndex(s.directions[i] == Better::Lower ? 0 : 1);
-  }
+  m_indexModel->setSettings(s);
 }
 
 void DesignPanel::loadFromProject() {

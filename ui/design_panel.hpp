@@ -20,7 +20,7 @@ class QLabel;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
-class QTableWidget;
+class QTableView;
 class QTabWidget;
 QT_BEGIN_NAMESPACE
 class QChartView;
@@ -33,6 +33,8 @@ namespace ui {
 
 class ProjectDocument;
 class LivePlot;
+class DesignSpaceModel;
+class IndexWeightsModel;
 
 class DesignPanel : public QWidget {
   Q_OBJECT
@@ -42,7 +44,7 @@ public:
 
   DesignController* controller() { return &m_controller; }
 
-  /// The settings the widgets show; throws std::invalid_argument naming a bad cell.
+  /// The settings the widgets show; throws std::invalid_argument when no quantity is free.
   DesignSettings settings() const;
   /// Shows these settings (the template must be a robot of the project).
   void setSettings(const DesignSettings& settings);
@@ -70,6 +72,8 @@ public:
   int paretoPoints() const;
   /// Selects Pareto point i as if clicked (shows it in 3D; "Add" then adds it).
   void selectParetoPoint(int i);
+  DesignSpaceModel* designSpaceModel() const { return m_spaceModel; }
+  IndexWeightsModel* indexWeightsModel() const { return m_indexModel; }
   /// Writes the visible plot as PNG or SVG (by the suffix).
   bool exportPlot(const QString& path, QString* error = nullptr) const;
 
@@ -78,6 +82,9 @@ signals:
   void designToShow(const ms::Robot& robot);
   void runningChanged(bool running);
   void message(const QString& text); ///< for the log
+
+private slots:
+  void showRejected(const QString& reason);
 
 private:
   void buildUi();
@@ -112,8 +119,10 @@ private:
   QSpinBox* m_seed = nullptr;
   QSpinBox* m_threads = nullptr;
   QCheckBox* m_seeded = nullptr;
-  QTableWidget* m_space = nullptr;
-  QTableWidget* m_indices = nullptr;
+  DesignSpaceModel* m_spaceModel = nullptr;
+  IndexWeightsModel* m_indexModel = nullptr;
+  QTableView* m_space = nullptr;
+  QTableView* m_indices = nullptr;
   // run
   QPushButton* m_start = nullptr;
   QPushButton* m_pause = nullptr;

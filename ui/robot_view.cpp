@@ -176,33 +176,6 @@ vtkSmartPointer<vtkPolyDataMapper> mapperFor(vtkPolyDataAlgorithm* source) {
   return mapper;
 }
 
-// X keysym names VTK's interactor styles expect for the non-printable keys.
-const char* keySym(int key) {
-  switch (key) {
-  case Qt::Key_Left: return "Left";
-  case Qt::Key_Right: return "Right";
-  case Qt::Key_Up: return "Up";
-  case Qt::Key_Down: return "Down";
-  case Qt::Key_Return: return "Return";
-  case Qt::Key_Enter: return "KP_Enter";
-  case Qt::Key_Escape: return "Escape";
-  case Qt::Key_Tab: return "Tab";
-  case Qt::Key_Backspace: return "BackSpace";
-  case Qt::Key_Delete: return "Delete";
-  case Qt::Key_Home: return "Home";
-  case Qt::Key_End: return "End";
-  case Qt::Key_PageUp: return "Prior";
-  case Qt::Key_PageDown: return "Next";
-  case Qt::Key_Space: return "space";
-  case Qt::Key_Plus: return "plus";
-  case Qt::Key_Minus: return "minus";
-  case Qt::Key_Shift: return "Shift_L";
-  case Qt::Key_Control: return "Control_L";
-  case Qt::Key_Alt: return "Alt_L";
-  default: return nullptr;
-  }
-}
-
 /// The scene's length scale: the robot's size (1 m for a robot of no size).
 double extentOf(const Robot& r) {
   const double size = lengthScale(r);
@@ -244,17 +217,8 @@ void placeArm(const Robot& robot, const Eigen::VectorXd& q, const KinematicsData
 
 struct RobotView::Impl {
   explicit Impl(RobotView* view);
-  ~Impl();
 
-  void onMakeCurrent(vtkObject*, unsigned long, void*);
-  void onIsCurrent(vtkObject*, unsigned long, void* callData);
-  void onFrame(vtkObject*, unsigned long, void*);
-  void onStartInteraction(vtkObject*, unsigned long, void*) { cameraFitted = false; }
-
-  void initializeGL();
-  void cleanupGL();
-  void updateSize();
-  void requestRender();
+  void requestRender() { view->requestRender(); }
   void fitCamera();
 
   void layoutRobot();
@@ -262,22 +226,9 @@ struct RobotView::Impl {
   void layoutTask();
   void layoutGhost();
 
-  void setEventPosition(const QInputEvent* event, const QPointF& position, int repeat = 0);
-  void forwardKey(QKeyEvent* event, unsigned long vtkEvent);
-
   RobotView* view;
-  vtkNew<vtkGenericOpenGLRenderWindow> window;
-  vtkNew<vtkGenericRenderWindowInteractor> interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
   vtkNew<vtkRenderer> renderer; // robot, task and ellipsoid
   vtkNew<vtkRenderer> overlay;  // frame triads, drawn over the robot so joints do not hide them
-  std::vector<unsigned long> observers;
-  unsigned long styleObserver = 0;
-  QMetaObject::Connection contextConnection;
-  bool glReady = false;
-  bool inPaint = false;
-  bool renderPending = true;
-  int wheelDelta = 0;
 
   vtkNew<vtkCylinderSource> cylinderSource;
   vtkNew<vtkSphereSource> sphereSource;
@@ -325,10 +276,7 @@ struct RobotView::Impl {
 };
 
 RobotView::Impl::Impl(RobotView* v) : view(v) {
-  // Until initializeGL() there is no context: an early render would initialise GLEW without one.
-  window->SetReadyForRendering(false);
-  window->SetFrameBlitModeToNoBlit();
-  window->SetMultiSamples(4);
+  vtkGenericOpenGLRenderWindow* window = view->renderWindow();
   window->SetNumberOfLayers(2);
   window->AddRenderer(renderer);
   window->AddRenderer(overlay);
@@ -341,19 +289,6 @@ RobotView::Impl::Impl(RobotView* v) : view(v) {
   renderer->SetBackground2(kBackgroundTop.r, kBackgroundTop.g, kBackgroundTop.b);
   // The triads poke out of the robot's bounds, which alone set the clipping range.
   renderer->SetClippingRangeExpansion(0.2);
-
-  interactor->SetRenderWindow(window);
-  interactor->SetInteractorStyle(style);
-  style->SetDefaultRenderer(renderer);
-  interactor->Initialize();
-
-  observers.push_back(
-      window->AddObserver(vtkCommand::WindowMakeCurrentEvent, this, &Impl::onMakeCurrent));
-  observers.push_back(
-      window->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &Impl::onIsCurrent));
-  observers.push_back(window->AddObserver(vtkCommand::WindowFrameEvent, this, &Impl::onFrame));
-  styleObserver =
-      style->AddObserver(vtkCommand::StartInteractionEvent, this, &Impl::onStartInteraction);
 
   cylinderSource->SetRadius(1.0);
   cylinderSource->SetHeight(1.0);
@@ -376,63 +311,6 @@ RobotView::Impl::Impl(RobotView* v) : view(v) {
   renderer->AddActor(pathActor);
 
   ellipsoids.setVisible(false);
-}
-
-RobotView::Impl::~Impl() {
-  for (unsigned long tag : observers)
-    window->RemoveObserver(tag);
-  style->RemoveObserver(styleObserver);
-}
-
-void RobotView::Impl::onMakeCurrent(vtkObject*, unsigned long, void*) {
-  // Not QOpenGLWidget::makeCurrent(): that rebinds Qt's framebuffer behind VTK's cached state.
-  if (QOpenGLContext* context = view->context()) context->makeCurrent(context->surface());
-}
-
-void RobotView::Impl::onIsCurrent(vtkObject*, unsigned long, void* callData) {
-  QOpenGLContext* context = view->context();
-  *static_cast<bool*>(callData) = context && QOpenGLContext::currentContext() == context;
-}
-
-void RobotView::Impl::onFrame(vtkObject*, unsigned long, void*) {
-  if (!inPaint) view->update();
-}
-
-void RobotView::Impl::initializeGL() {
-  vtkOpenGLState* state = window->GetState();
-  state->Reset();
-  state->Push();
-  state->vtkglDepthFunc(GL_LEQUAL); // Qt leaves GL_LESS
-  window->SetForceMaximumHardwareLineWidth(1);
-  window->SetReadyForRendering(true);
-  window->SetOwnContext(false);
-  window->InitializeFromCurrentContext();
-  state->Pop();
-  glReady = true;
-  renderPending = true;
-  updateSize();
-}
-
-void RobotView::Impl::cleanupGL() {
-  if (!glReady) return;
-  view->makeCurrent();
-  window->Finalize();
-  window->SetReadyForRendering(false);
-  view->doneCurrent();
-  glReady = false;
-}
-
-void RobotView::Impl::updateSize() {
-  const double ratio = view->devicePixelRatioF();
-  interactor->UpdateSize(static_cast<int>(std::lround(view->width() * ratio)),
-                         static_cast<int>(std::lround(view->height() * ratio)));
-  if (cameraFitted) fitCamera();
-  requestRender();
-}
-
-void RobotView::Impl::requestRender() {
-  renderPending = true;
-  view->update();
 }
 
 void RobotView::Impl::fitCamera() {
@@ -621,64 +499,16 @@ void RobotView::Impl::layoutTask() {
   pathActor->VisibilityOn();
 }
 
-void RobotView::Impl::setEventPosition(const QInputEvent* event, const QPointF& position,
-                                       int repeat) {
-  const double ratio = view->devicePixelRatioF();
-  const Qt::KeyboardModifiers modifiers = event->modifiers();
-  interactor->SetEventInformationFlipY(static_cast<int>(std::lround(position.x() * ratio)),
-                                       static_cast<int>(std::lround(position.y() * ratio)),
-                                       modifiers.testFlag(Qt::ControlModifier) ? 1 : 0,
-                                       modifiers.testFlag(Qt::ShiftModifier) ? 1 : 0, 0, repeat);
-  interactor->SetAltKey(modifiers.testFlag(Qt::AltModifier) ? 1 : 0);
-}
-
-void RobotView::Impl::forwardKey(QKeyEvent* event, unsigned long vtkEvent) {
-  const Qt::KeyboardModifiers modifiers = event->modifiers();
-  const QString text = event->text();
-  char code = 0;
-  QByteArray printable;
-  if (text.size() == 1 && text[0].unicode() >= 0x20 && text[0].unicode() < 0x7f) {
-    code = static_cast<char>(text[0].unicode());
-    if (text[0].isLetterOrNumber()) printable = text.toLatin1();
-  }
-  const char* sym = keySym(event->key());
-  if (!sym && !printable.isEmpty()) sym = printable.constData();
-  interactor->SetKeyEventInformation(modifiers.testFlag(Qt::ControlModifier) ? 1 : 0,
-                                     modifiers.testFlag(Qt::ShiftModifier) ? 1 : 0, code,
-                                     event->isAutoRepeat() ? 1 : 0, sym);
-  interactor->SetAltKey(modifiers.testFlag(Qt::AltModifier) ? 1 : 0);
-  interactor->InvokeEvent(vtkEvent, nullptr);
-  if (vtkEvent == vtkCommand::KeyPressEvent && code != 0)
-    interactor->InvokeEvent(vtkCommand::CharEvent, nullptr);
-}
-
-RobotView::RobotView(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>(this)) {
-  setFocusPolicy(Qt::StrongFocus);
-  setMouseTracking(true);
-  setUpdateBehavior(QOpenGLWidget::NoPartialUpdate);
-  setMinimumSize(64, 64);
-  connect(this, &QOpenGLWidget::resized, this, [this] { d->updateSize(); });
+RobotView::RobotView(QWidget* parent) : VtkHostWidget(parent), d(std::make_unique<Impl>(this)) {
+  finishSetup(d->renderer);
 }
 
 RobotView::~RobotView() {
-  disconnect(d->contextConnection);
-  d->cleanupGL();
+  releaseGraphics(); // while the scene's VTK objects still exist
 }
 
 void RobotView::setDefaultSurfaceFormat() {
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
-  format.setRedBufferSize(8);
-  format.setGreenBufferSize(8);
-  format.setBlueBufferSize(8);
-  format.setAlphaBufferSize(8);
-  format.setDepthBufferSize(8);
-  format.setStencilBufferSize(0);
-  format.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(format);
+  VtkHostWidget::setDefaultSurfaceFormat();
 }
 
 void RobotView::setRobot(const ms::Robot& robot, const Eigen::VectorXd& q) {
@@ -745,98 +575,16 @@ void RobotView::resetCamera() {
   d->requestRender();
 }
 
-QImage RobotView::renderImage() {
-  return grabFramebuffer();
+void RobotView::beforeRender() {
+  d->renderer->ResetCameraClippingRange();
 }
 
-void RobotView::initializeGL() {
-  disconnect(d->contextConnection);
-  d->contextConnection = connect(
-      context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { d->cleanupGL(); },
-      Qt::DirectConnection);
-  d->initializeGL();
+void RobotView::sizeChanged() {
+  if (d->cameraFitted) d->fitCamera();
 }
 
-void RobotView::paintGL() {
-  if (!d->glReady) return;
-  vtkGenericOpenGLRenderWindow* window = d->window;
-  vtkOpenGLState* state = window->GetState();
-  state->Reset();
-  state->Push();
-  state->vtkglDepthFunc(GL_LEQUAL);
-  if (d->renderPending) {
-    d->renderPending = false;
-    d->inPaint = true;
-    d->renderer->ResetCameraClippingRange();
-    window->Render();
-    d->inPaint = false;
-  }
-
-  const double ratio = devicePixelRatioF();
-  const int width = static_cast<int>(std::lround(this->width() * ratio));
-  const int height = static_cast<int>(std::lround(this->height() * ratio));
-  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  unsigned int drawBuffer = GL_COLOR_ATTACHMENT0;
-  state->vtkglDrawBuffers(1, &drawBuffer);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  int* source = window->GetRenderFramebuffer()->GetLastSize();
-  window->BlitDisplayFramebuffer(0, 0, 0, source[0], source[1], 0, 0, width, height,
-                                 GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  // Mesa shows the widget translucent where VTK left the alpha channel at 0.
-  state->vtkglViewport(0, 0, width, height);
-  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  state->vtkglClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  state->vtkglClear(GL_COLOR_BUFFER_BIT);
-  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  state->Pop();
-  QMetaObject::invokeMethod(this, &RobotView::rendered, Qt::QueuedConnection);
-}
-
-void RobotView::mousePressEvent(QMouseEvent* event) {
-  d->setEventPosition(event, event->position());
-  switch (event->button()) {
-  case Qt::LeftButton: d->interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
-  case Qt::MiddleButton: d->interactor->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
-  case Qt::RightButton: d->interactor->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
-  default: break;
-  }
-}
-
-void RobotView::mouseDoubleClickEvent(QMouseEvent* event) {
-  d->setEventPosition(event, event->position(), 1);
-  switch (event->button()) {
-  case Qt::LeftButton: d->interactor->InvokeEvent(vtkCommand::LeftButtonDoubleClickEvent); break;
-  case Qt::MiddleButton:
-    d->interactor->InvokeEvent(vtkCommand::MiddleButtonDoubleClickEvent);
-    break;
-  case Qt::RightButton: d->interactor->InvokeEvent(vtkCommand::RightButtonDoubleClickEvent); break;
-  default: break;
-  }
-}
-
-void RobotView::mouseReleaseEvent(QMouseEvent* event) {
-  d->setEventPosition(event, event->position());
-  switch (event->button()) {
-  case Qt::LeftButton: d->interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent); break;
-  case Qt::MiddleButton: d->interactor->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
-  case Qt::RightButton: d->interactor->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
-  default: break;
-  }
-}
-
-void RobotView::mouseMoveEvent(QMouseEvent* event) {
-  d->setEventPosition(event, event->position());
-  d->interactor->InvokeEvent(vtkCommand::MouseMoveEvent);
-}
-
-void RobotView::wheelEvent(QWheelEvent* event) {
-  d->setEventPosition(event, event->position());
-  d->wheelDelta += event->angleDelta().y();
-  for (; d->wheelDelta >= 120; d->wheelDelta -= 120)
-    d->interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent);
-  for (; d->wheelDelta <= -120; d->wheelDelta += 120)
-    d->interactor->InvokeEvent(vtkCommand::MouseWheelBackwardEvent);
-  event->accept();
+void RobotView::interactionStarted() {
+  d->cameraFitted = false;
 }
 
 void RobotView::keyPressEvent(QKeyEvent* event) {
@@ -846,21 +594,7 @@ void RobotView::keyPressEvent(QKeyEvent* event) {
     event->accept();
     return;
   }
-  d->forwardKey(event, vtkCommand::KeyPressEvent);
-}
-
-void RobotView::keyReleaseEvent(QKeyEvent* event) {
-  d->forwardKey(event, vtkCommand::KeyReleaseEvent);
-}
-
-void RobotView::enterEvent(QEnterEvent* event) {
-  d->setEventPosition(event, event->position());
-  d->interactor->InvokeEvent(vtkCommand::EnterEvent);
-}
-
-void RobotView::leaveEvent(QEvent* event) {
-  Q_UNUSED(event);
-  d->interactor->InvokeEvent(vtkCommand::LeaveEvent);
+  VtkHostWidget::keyPressEvent(event);
 }
 
 } // namespace ui

@@ -1,10 +1,8 @@
 #pragma once
 /// \file
-/// The 3D view of a robot: VTK rendering hosted in a Qt 6 QOpenGLWidget.
-///
-/// VTK draws into its own framebuffer (vtkGenericOpenGLRenderWindow on the widget's context);
-/// paintGL() copies that image into the widget. See /work/shared/design/vtk-in-qt6.md. No VTK
-/// header is included here, so users of the widget need not see VTK.
+/// The 3D view of a robot: the robot scene on a VtkHostWidget (the Qt 6 host of VTK rendering,
+/// ui/vtk_host_widget.hpp). No VTK header is included here, so users of the widget need not see
+/// VTK.
 ///
 /// Before the QApplication is constructed, call RobotView::setDefaultSurfaceFormat() (or set an
 /// equivalent QSurfaceFormat yourself): VTK needs an OpenGL 3.2 core profile context.
@@ -14,8 +12,7 @@
 
 #include <Eigen/Core>
 
-#include <QImage>
-#include <QOpenGLWidget>
+#include "ui/vtk_host_widget.hpp"
 
 #include <memory>
 
@@ -26,15 +23,14 @@ namespace ui {
 /// triads, the task's waypoints and path, and optionally the velocity manipulability ellipsoid.
 /// The mouse orbits (left), pans (middle or shift+left) and zooms (right or wheel); the key R
 /// resets the camera.
-class RobotView : public QOpenGLWidget {
+class RobotView : public VtkHostWidget {
   Q_OBJECT
 
 public:
   explicit RobotView(QWidget* parent = nullptr);
   ~RobotView() override;
 
-  /// Sets the process-wide default QSurfaceFormat VTK needs (OpenGL 3.2 core, double buffered,
-  /// RGBA 8, depth 8, no stencil, no multisampling). Call before constructing QApplication.
+  /// VtkHostWidget::setDefaultSurfaceFormat(); call before constructing QApplication.
   static void setDefaultSurfaceFormat();
 
   /// Shows the robot at joint values q (size robot.dof(); the caller guarantees a valid robot).
@@ -55,25 +51,12 @@ public:
   bool ellipsoidVisible() const;
   /// Fits everything into the view, looking at the scene from the front right and above.
   void resetCamera();
-  /// Renders the current scene and returns the image (a grabFramebuffer() wrapper).
-  QImage renderImage();
-
-signals:
-  /// Emitted (queued) after a frame was drawn into the widget.
-  void rendered();
 
 protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseReleaseEvent(QMouseEvent* event) override;
-  void mouseDoubleClickEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
-  void wheelEvent(QWheelEvent* event) override;
+  void beforeRender() override;
+  void sizeChanged() override;
+  void interactionStarted() override;
   void keyPressEvent(QKeyEvent* event) override;
-  void keyReleaseEvent(QKeyEvent* event) override;
-  void enterEvent(QEnterEvent* event) override;
-  void leaveEvent(QEvent* event) override;
 
 private:
   struct Impl;

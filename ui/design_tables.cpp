@@ -1,0 +1,267 @@
+#include "ui/design_tables.hpp"
+
+#include "ui/analysis_model.hpp"
+#include "ui/units.hpp"
+
+#include <QComboBox>
+#include <QLocale>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+namespace ui {
+
+namespace {
+
+QString unitOf(const Robot& r, const DesignParameter& p) {
+  if (p.quantity == DesignQuantity::Mass) return QStringLiteral("kg");
+  return DesignSpace::isLength(r, p) ? QStringLiteral("m") : QStringLiteral("rad");
+}
+
+QString latin1(std::string_view s) {
+  return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
+}
+
+} // namespace
+
+bool readLocaleNumber(const QString& text, double& out) {
+  bool ok = false;
+  double v = QLocale().toDouble(text.trimmed(), &ok);
+  if (!ok) v = QLocale::c().toDouble(text.trimmed(), &ok);
+  if (!ok || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+// --- design space ---------------------------------------------------------------------------
+
+void DesignSpaceModel::setTemplate(const Robot& templ, const std::vector<DesignParameter>& chosen) {
+  const std::vector<DesignParameter> free =
+      chosen.empty() ? DesignSpace::thesisDefault(templ).parameters : chosen;
+  beginResetModel();
+  m_rows.clear();
+  for (const DesignParameter& q : DesignSpace::freeableQuantities(templ)) {
+    const auto found = std::find_if(free.begin(), free.end(), [&](const DesignParameter& f) {
+      return f.joint == q.joint && f.quantity == q.quantity;
+    });
+    // A free quantity keeps its bounds; the others offer the default ones.
+    Row row;
+    row.parameter =
+        found != free.end() ? *found : DesignSpace::withDefaultBounds(templ, q.joint, q.quantity);
+    row.value = DesignSpace::valueOf(templ, row.parameter);
+    row.free = found != free.end();
+    row.label = QStringLiteral("%1 [%2]").arg(QString::fromStdString(row.parameter.name()),
+                                             unitOf(templ, row.parameter));
+    m_rows.push_back(row);
+  }
+  endResetModel();
+}
+
+std::vector<DesignParameter> DesignSpaceModel::freeParameters() const {
+  std::vector<DesignParameter> out;
+  for (const Row& r : m_rows)
+    if (r.free) out.push_back(r.parameter);
+  return out;
+}
+
+int DesignSpaceModel::rowOf(const std::string& name) const {
+  for (std::size_t i = 0; i < m_rows.size(); ++i)
+    if (m_rows[i].parameter.name() == name) return static_cast<int>(i);
+  return -1;
+}
+
+int DesignSpaceModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(m_rows.size());
+}
+
+int DesignSpaceModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant DesignSpaceModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const Row& r = m_rows[static_cast<std::size_t>(index.row())];
+  const int c = index.column();
+  if (role == Qt::CheckStateRole && c == Free) return r.free ? Qt::Checked : Qt::Unchecked;
+  if (role == Qt::TextAlignmentRole && (c == Value || c == Lower || c == Upper))
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role != Qt::DisplayRole && role != Qt::EditRole) return {};
+  switch (c) {
+  case Quantity: return r.label;
+  case Value: return displayNumber(r.value, kEditDigits);
+  case Lower: return displayNumber(r.parameter.lower, kEditDigits);
+  case Upper: return displayNumber(r.parameter.upper, kEditDigits);
+  default: return {};
+  }
+}
+
+bool DesignSpaceModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (!index.isValid() || index.row() >= rowCount()) return false;
+  Row& r = m_rows[static_cast<std::size_t>(index.row())];
+  const int c = index.column();
+  if (c == Free && role == Qt::CheckStateRole) {
+    r.free = value.toInt() == Qt::Checked;
+    emit dataChanged(index, index, {Qt::CheckStateRole});
+    return true;
+  }
+  if ((c != Lower && c != Upper) || role != Qt::EditRole) return false;
+  double v = 0.0;
+  const QString what = r.label + QStringLiteral(", ") + (c == Lower ? tr("lower") : tr("upper"));
+  if (!readLocaleNumber(value.toString(), v)) {
+    emit rejected(tr("%1: '%2' is not a number").arg(what, value.toString()));
+    return false;
+  }
+  const double lower = c == Lower ? v : r.parameter.lower;
+  const double upper = c == Upper ? v : r.parameter.upper;
+  if (lower > upper) {
+    emit rejected(tr("%1: the lower bound %2 is above the upper bound %3")
+                      .arg(what, displayNumber(lower, kEditDigits), displayNumber(upper, kEditDigits)));
+    return false;
+  }
+  if (r.parameter.quantity == DesignQuantity::Mass && lower < 0.0) {
+    emit rejected(tr("%1: a mass cannot be negative").arg(what));
+    return false;
+  }
+  r.parameter.lower = lower;
+  r.parameter.upper = upper;
+  emit dataChanged(index, index, {Qt::DisplayRole, Qt::EditRole});
+  return true;
+}
+
+QVariant DesignSpaceModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (role != Qt::DisplayRole || orientation != Qt::Horizontal) return {};
+  switch (section) {
+  case Quantity: return tr("Quantity");
+  case Value: return tr("Value");
+  case Free: return tr("Free");
+  case Lower: return tr("Lower");
+  case Upper: return tr("Upper");
+  default: return {};
+  }
+}
+
+Qt::ItemFlags DesignSpaceModel::flags(const QModelIndex& index) const {
+  if (!index.isValid()) return Qt::NoItemFlags;
+  Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+  if (index.column() == Free) f |= Qt::ItemIsUserCheckable;
+  if (index.column() == Lower || index.column() == Upper) f |= Qt::ItemIsEditable;
+  return f;
+}
+
+// --- indices --------------------------------------------------------------------------------
+
+IndexWeightsModel::IndexWeightsModel(QObject* parent) : QAbstractTableModel(parent) {
+  const FitnessSettings defaults;
+  m_use = defaults.useIndex;
+  m_weights = defaults.weights;
+  m_directions = defaults.directions;
+}
+
+void IndexWeightsModel::setSettings(const DesignSettings& s) {
+  m_use = s.useIndex;
+  m_weights = s.weights;
+  m_directions = s.directions;
+  emit dataChanged(index(0, 0), index(5, ColumnCount - 1));
+}
+
+void IndexWeightsModel::apply(DesignSettings& s) const {
+  s.useIndex = m_use;
+  s.weights = m_weights;
+  s.directions = m_directions;
+}
+
+QString IndexWeightsModel::directionText(Better better) {
+  return better == Better::Lower ? tr("lower ↓") : tr("higher ↑");
+}
+
+int IndexWeightsModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : 6;
+}
+
+int IndexWeightsModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant IndexWeightsModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= 6) return {};
+  const auto k = static_cast<std::size_t>(index.row());
+  const int c = index.column();
+  if (role == Qt::CheckStateRole && c == Use) return m_use[k] ? Qt::Checked : Qt::Unchecked;
+  if (role == Qt::ToolTipRole && c == Name) return AnalysisModel::indexText(kAllIndices[k]);
+  if (role == Qt::EditRole && c == Direction) return static_cast<int>(m_directions[k]);
+  if (role != Qt::DisplayRole && role != Qt::EditRole) return {};
+  switch (c) {
+  case Name: return latin1(indexName(kAllIndices[k]));
+  case Weight: return displayNumber(m_weights[k], kEditDigits);
+  case Direction: return directionText(m_directions[k]);
+  default: return {};
+  }
+}
+
+bool IndexWeightsModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (!index.isValid() || index.row() >= 6) return false;
+  const auto k = static_cast<std::size_t>(index.row());
+  const int c = index.column();
+  if (c == Use && role == Qt::CheckStateRole) {
+    m_use[k] = value.toInt() == Qt::Checked;
+  } else if (c == Weight && role == Qt::EditRole) {
+    double v = 0.0;
+    if (!readLocaleNumber(value.toString(), v) || v < 0.0) {
+      emit rejected(tr("%1, weight: '%2' is not a number >= 0")
+                        .arg(latin1(indexName(kAllIndices[k])), value.toString()));
+      return false;
+    }
+    m_weights[k] = v;
+  } else if (c == Direction && role == Qt::EditRole) {
+    const int d = value.toInt();
+    if (d != static_cast<int>(Better::Lower) && d != static_cast<int>(Better::Higher)) return false;
+    m_directions[k] = static_cast<Better>(d);
+  } else {
+    return false;
+  }
+  emit dataChanged(index, index);
+  return true;
+}
+
+QVariant IndexWeightsModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (role != Qt::DisplayRole || orientation != Qt::Horizontal) return {};
+  switch (section) {
+  case Name: return tr("Index");
+  case Use: return tr("Use");
+  case Weight: return tr("Weight");
+  case Direction: return tr("Better");
+  default: return {};
+  }
+}
+
+Qt::ItemFlags IndexWeightsModel::flags(const QModelIndex& index) const {
+  if (!index.isValid()) return Qt::NoItemFlags;
+  Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+  if (index.column() == Use) f |= Qt::ItemIsUserCheckable;
+  if (index.column() == Weight || index.column() == Direction) f |= Qt::ItemIsEditable;
+  return f;
+}
+
+// --- direction editor -----------------------------------------------------------------------
+
+QWidget* DirectionDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem&,
+                                         const QModelIndex&) const {
+  auto* box = new QComboBox(parent);
+  box->addItem(IndexWeightsModel::directionText(Better::Lower), static_cast<int>(Better::Lower));
+  box->addItem(IndexWeightsModel::directionText(Better::Higher), static_cast<int>(Better::Higher));
+  return box;
+}
+
+void DirectionDelegate::setEditorData(QWidget* editor, const QModelIndex& index) const {
+  auto* box = static_cast<QComboBox*>(editor);
+  box->setCurrentIndex(box->findData(index.data(Qt::EditRole).toInt()));
+}
+
+void DirectionDelegate::setModelData(QWidget* editor, QAbstractItemModel* model,
+                                     const QModelIndex& index) const {
+  model->setData(index, static_cast<QComboBox*>(editor)->currentData(), Qt::EditRole);
+}
+
+} // namespace ui
+} // namespace ms

@@ -1,0 +1,124 @@
+#include "ui/live_plot.hpp"
+
+#include <QPainter>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QLogValueAxis>
+#include <QtCharts/QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ms {
+namespace ui {
+
+LivePlot::LivePlot(const QString& title, const QStringList& names, bool withLog, QWidget* parent)
+    : view(new QChartView(new QChart, parent)) {
+  QChart* chart = view->chart();
+  chart->setTitle(title);
+  chart->setMargins(QMargins(4, 4, 4, 4));
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  chart->legend()->setVisible(names.size() > 1);
+  // No antialiasing: these redraw many times a second, and software rasterisers pay for it.
+  view->setRenderHint(QPainter::Antialiasing, false);
+  view->setMinimumSize(220, 160);
+  x = new QValueAxis;
+  x->setLabelFormat("%d");
+  x->setTitleText(QObject::tr("generation"));
+  chart->addAxis(x, Qt::AlignBottom);
+  linear = new QValueAxis;
+  linear->setLabelFormat("%.3g");
+  chart->addAxis(linear, Qt::AlignLeft);
+  if (withLog) {
+    logAxis = new QLogValueAxis;
+    logAxis->setLabelFormat("%.0e");
+  }
+  for (const QString& name : names) {
+    auto* s = new QLineSeries;
+    s->setName(name);
+    chart->addSeries(s);
+    s->attachAxis(x);
+    s->attachAxis(linear);
+    series.push_back(s);
+  }
+  data.resize(series.size());
+  consumed.assign(series.size(), 0);
+  reset(1);
+}
+
+void LivePlot::reset(int generations) {
+  for (auto& d : data)
+    d.clear();
+  consumed.assign(series.size(), 0);
+  for (QLineSeries* s : series)
+    s->clear();
+  stride = std::max(1, (generations + kMaxShown - 1) / kMaxShown);
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  x->setRange(0, std::max(1, generations));
+}
+
+void LivePlot::setGenerations(int generations) {
+  x->setRange(0, std::max(1, generations));
+}
+
+void LivePlot::add(std::size_t s, double generation, double value) {
+  data[s].append(QPointF(generation, value));
+}
+
+bool LivePlot::shows(const QPointF& p) const {
+  return std::isfinite(p.y()) && (!log || p.y() > 0) && static_cast<long>(p.x()) % stride == 0;
+}
+
+void LivePlot::sync() {
+  bool widened = false;
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    QList<QPointF> tail;
+    for (qsizetype i = consumed[s]; i < data[s].size(); ++i) {
+      const QPointF& p = data[s][i];
+      if (!shows(p)) continue;
+      tail.append(p);
+      if (p.y() < lo) lo = p.y(), widened = true;
+      if (p.y() > hi) hi = p.y(), widened = true;
+    }
+    consumed[s] = data[s].size();
+    if (!tail.isEmpty()) series[s]->append(tail);
+  }
+  if (widened) fitY();
+}
+
+void LivePlot::setLog(bool on) {
+  if (!logAxis || on == log) return;
+  QChart* chart = view->chart();
+  QAbstractAxis* from = log ? static_cast<QAbstractAxis*>(logAxis) : linear;
+  QAbstractAxis* to = on ? static_cast<QAbstractAxis*>(logAxis) : linear;
+  for (QLineSeries* s : series)
+    s->detachAxis(from);
+  chart->removeAxis(from); // the chart gives the axis back; it is kept for later
+  chart->addAxis(to, Qt::AlignLeft);
+  for (QLineSeries* s : series)
+    s->attachAxis(to);
+  log = on;
+  // Rebuild the shown points under the new rule.
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  consumed.assign(series.size(), 0);
+  for (QLineSeries* s : series)
+    s->clear();
+  sync();
+}
+
+void LivePlot::fitY() {
+  if (!std::isfinite(lo)) return;
+  if (log) {
+    logAxis->setRange(lo / 2, hi * 2);
+  } else {
+    const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(hi) * 0.05 + 1e-12;
+    linear->setRange(lo - pad, hi + pad);
+  }
+}
+
+} // namespace ui
+} // namespace ms

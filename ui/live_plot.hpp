@@ -1,0 +1,59 @@
+#pragma once
+// A chart that follows a run: every point is kept, and the series show every `stride`-th
+// generation (at most about kMaxShown points), appended incrementally on sync(). Axes are made
+// once; only their ranges change, and the y range widens to every point shown, so no line
+// leaves the plot. Optionally logarithmic (then only positive values show).
+
+#include <QList>
+#include <QPointF>
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+class QChartView;
+class QLineSeries;
+class QLogValueAxis;
+class QValueAxis;
+class QWidget;
+
+namespace ms {
+namespace ui {
+
+class LivePlot {
+public:
+  static constexpr int kMaxShown = 800;
+
+  /// One series per name; `withLog` offers setLog().
+  LivePlot(const QString& title, const QStringList& names, bool withLog, QWidget* parent);
+
+  /// Forgets every point; the x axis spans `generations`.
+  void reset(int generations);
+  void setGenerations(int generations);
+  /// Records a point of series `s` (shown at the next sync()).
+  void add(std::size_t s, double generation, double value);
+  /// Appends the points recorded since the last sync.
+  void sync();
+  /// Switches the y axis between linear and logarithmic.
+  void setLog(bool on);
+  /// Points recorded in the first series.
+  int size() const { return data.empty() ? 0 : static_cast<int>(data.front().size()); }
+
+  QChartView* view;
+  QValueAxis* x = nullptr;
+  QValueAxis* linear = nullptr;
+  QLogValueAxis* logAxis = nullptr;
+  std::vector<QLineSeries*> series;
+  std::vector<QList<QPointF>> data;
+  std::vector<qsizetype> consumed;
+  bool log = false;
+  int stride = 1;
+  double lo = 0, hi = 0;
+
+private:
+  bool shows(const QPointF& p) const;
+  void fitY();
+};
+
+} // namespace ui
+} // namespace ms
