@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
 <context>
+    <name>Number</name>
+    <message>
+        <source>undefined</source>
+        <translation>indefinido</translation>
+    </message>
+</context>
+<context>
     <name>Problem</name>
     <message>
         <source>is not a number (NaN)</source>
@@ -70,6 +77,42 @@
     <message>
         <source>must be positive</source>
         <translation>debe ser positiva</translation>
+    </message>
+    <message>
+        <source>no quantity is free</source>
+        <translation>ninguna magnitud está libre</translation>
+    </message>
+    <message>
+        <source>there is no joint %1</source>
+        <translation>no existe la articulación %1</translation>
+    </message>
+    <message>
+        <source>the bounds %1 and %2 must be finite with lower &lt;= upper</source>
+        <translation>los límites %1 y %2 deben ser finitos con inferior &lt;= superior</translation>
+    </message>
+    <message>
+        <source>is %1; it must be at least %2</source>
+        <translation>es %1; debe ser al menos %2</translation>
+    </message>
+    <message>
+        <source>the weight %1 must be finite and not negative</source>
+        <translation>el peso %1 debe ser finito y no negativo</translation>
+    </message>
+    <message>
+        <source>the task has no waypoints</source>
+        <translation>la tarea no tiene puntos de paso</translation>
+    </message>
+    <message>
+        <source>only EvoNorm runs can be continued</source>
+        <translation>solo las ejecuciones de EvoNorm pueden continuarse</translation>
+    </message>
+    <message>
+        <source>expected x,y,z or x,y,z,roll,pitch,yaw</source>
+        <translation>se esperaba x,y,z o x,y,z,alabeo,cabeceo,guiñada</translation>
+    </message>
+    <message>
+        <source>%1 generations are not more than the %2 already run; raise Generations</source>
+        <translation>%1 generaciones no son más que las %2 ya ejecutadas; aumente Generaciones</translation>
     </message>
 </context>
 <context>
@@ -218,21 +261,6 @@
     </message>
 </context>
 <context>
-    <name>WaypointTableModel</name>
-    <message>
-        <source>line %1: expected x,y,z or x,y,z,roll,pitch,yaw</source>
-        <translation>línea %1: se esperaba x,y,z o x,y,z,roll,pitch,yaw</translation>
-    </message>
-    <message>
-        <source>line %1, column %2: &quot;%3&quot; is not a number</source>
-        <translation>línea %1, columna %2: «%3» no es un número</translation>
-    </message>
-    <message>
-        <source>no waypoints in the file</source>
-        <translation>no hay puntos de paso en el archivo</translation>
-    </message>
-</context>
-<context>
     <name>ms::ui::AnalysisModel</name>
     <message>
         <source>reached</source>
@@ -286,9 +314,56 @@
         <source>Orientation error [%1]</source>
         <translation>Error de orientación [%1]</translation>
     </message>
+</context>
+<context>
+    <name>ms::ui::AnalysisPanel</name>
     <message>
-        <source>undefined</source>
-        <translation>indefinido</translation>
+        <source>No analysis yet.</source>
+        <translation>Aún no hay análisis.</translation>
+    </message>
+    <message>
+        <source>Pose at waypoint:</source>
+        <translation>Postura en el punto:</translation>
+    </message>
+    <message>
+        <source>Plot:</source>
+        <translation>Gráfica:</translation>
+    </message>
+    <message>
+        <source>Analysing…</source>
+        <translation>Analizando…</translation>
+    </message>
+    <message>
+        <source>Analysis failed: %1</source>
+        <translation>El análisis falló: %1</translation>
+    </message>
+    <message>
+        <source>The task has no waypoints: add some in the Task dock.</source>
+        <translation>La tarea no tiene puntos de paso: añádalos en el panel Tarea.</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 waypoints reached.</source>
+        <translation>%1: %2 de %3 puntos de paso alcanzados.</translation>
+    </message>
+    <message>
+        <source>Characteristic length L = %1 m.</source>
+        <translation>Longitud característica L = %1 m.</translation>
+    </message>
+    <message>
+        <source>The task Jacobian is singular at %1 of the waypoints (CN infinite, KM zero).</source>
+        <translation>La jacobiana de la tarea es singular en %1 de los puntos de paso (CN infinito, KM cero).</translation>
+    </message>
+    <message>
+        <source>DM is undefined: M(q) is singular (a joint moves no inertia).</source>
+        <translation>DM está indefinida: M(q) es singular (una articulación no mueve inercia).</translation>
+    </message>
+    <message>
+        <source>Nothing to plot: %1 is infinite or undefined at every waypoint.</source>
+        <translation>Nada que graficar: %1 es infinito o indefinido en todos los puntos de paso.</translation>
+    </message>
+    <message>
+        <source>waypoint</source>
+        <translation>punto de paso</translation>
     </message>
 </context>
 <context>
@@ -456,50 +531,6 @@
         <translation>&amp;Hilos:</translation>
     </message>
     <message>
-        <source>Quantity</source>
-        <translation>Magnitud</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Valor</translation>
-    </message>
-    <message>
-        <source>Free</source>
-        <translation>Libre</translation>
-    </message>
-    <message>
-        <source>Lower</source>
-        <translation>Inferior</translation>
-    </message>
-    <message>
-        <source>Upper</source>
-        <translation>Superior</translation>
-    </message>
-    <message>
-        <source>Index</source>
-        <translation>Índice</translation>
-    </message>
-    <message>
-        <source>Use</source>
-        <translation>Usar</translation>
-    </message>
-    <message>
-        <source>Weight</source>
-        <translation>Peso</translation>
-    </message>
-    <message>
-        <source>Better</source>
-        <translation>Mejor</translation>
-    </message>
-    <message>
-        <source>lower ↓</source>
-        <translation>menor ↓</translation>
-    </message>
-    <message>
-        <source>higher ↑</source>
-        <translation>mayor ↑</translation>
-    </message>
-    <message>
         <source>Design space</source>
         <translation>Espacio de diseño</translation>
     </message>
@@ -620,16 +651,8 @@
         <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
     </message>
     <message>
-        <source>design space, %1: the bounds must be numbers</source>
-        <translation>espacio de diseño, %1: los límites deben ser números</translation>
-    </message>
-    <message>
         <source>design space: no quantity is free</source>
         <translation>espacio de diseño: ninguna magnitud es libre</translation>
-    </message>
-    <message>
-        <source>indices, %1: the weight must be a number &gt;= 0</source>
-        <translation>índices, %1: el peso debe ser un número &gt;= 0</translation>
     </message>
     <message>
         <source>Settings from the project.</source>
@@ -758,6 +781,49 @@
     </message>
 </context>
 <context>
+    <name>ms::ui::DesignSpaceModel</name>
+    <message>
+        <source>lower</source>
+        <translation>inferior</translation>
+    </message>
+    <message>
+        <source>upper</source>
+        <translation>superior</translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1: «%2» no es un número</translation>
+    </message>
+    <message>
+        <source>%1: the lower bound %2 is above the upper bound %3</source>
+        <translation>%1: el límite inferior %2 está por encima del superior %3</translation>
+    </message>
+    <message>
+        <source>%1: a mass cannot be negative</source>
+        <translation>%1: una masa no puede ser negativa</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Magnitud</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valor</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>Libre</translation>
+    </message>
+    <message>
+        <source>Lower</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <source>Upper</source>
+        <translation>Superior</translation>
+    </message>
+</context>
+<context>
     <name>ms::ui::EditableTableModel</name>
     <message>
         <source>The sign must be +1 or -1, not &quot;%1&quot;.</source>
@@ -766,6 +832,37 @@
     <message>
         <source>&quot;%1&quot; is not a number.</source>
         <translation>«%1» no es un número.</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::IndexWeightsModel</name>
+    <message>
+        <source>lower ↓</source>
+        <translation>menor ↓</translation>
+    </message>
+    <message>
+        <source>higher ↑</source>
+        <translation>mayor ↑</translation>
+    </message>
+    <message>
+        <source>%1, weight: &apos;%2&apos; is not a number &gt;= 0</source>
+        <translation>%1, peso: «%2» no es un número &gt;= 0</translation>
+    </message>
+    <message>
+        <source>Index</source>
+        <translation>Índice</translation>
+    </message>
+    <message>
+        <source>Use</source>
+        <translation>Usar</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Peso</translation>
+    </message>
+    <message>
+        <source>Better</source>
+        <translation>Mejor</translation>
     </message>
 </context>
 <context>
@@ -859,10 +956,6 @@
     <message>
         <source>Edit refused: %1</source>
         <translation>Edición rechazada: %1</translation>
-    </message>
-    <message>
-        <source>Analysing…</source>
-        <translation>Analizando…</translation>
     </message>
     <message>
         <source>&amp;New</source>
@@ -1033,18 +1126,6 @@
         <translation>Tarea (puntos de paso)</translation>
     </message>
     <message>
-        <source>No analysis yet.</source>
-        <translation>Aún no hay análisis.</translation>
-    </message>
-    <message>
-        <source>Pose at waypoint:</source>
-        <translation>Postura en el punto:</translation>
-    </message>
-    <message>
-        <source>Plot:</source>
-        <translation>Gráfica:</translation>
-    </message>
-    <message>
         <source>Analysis</source>
         <translation>Análisis</translation>
     </message>
@@ -1055,38 +1136,6 @@
     <message>
         <source>Untitled</source>
         <translation>Sin título</translation>
-    </message>
-    <message>
-        <source>Analysis failed: %1</source>
-        <translation>El análisis falló: %1</translation>
-    </message>
-    <message>
-        <source>The task has no waypoints: add some in the Task dock.</source>
-        <translation>La tarea no tiene puntos de paso: añádalos en el panel Tarea.</translation>
-    </message>
-    <message>
-        <source>%1: %2 of %3 waypoints reached.</source>
-        <translation>%1: %2 de %3 puntos de paso alcanzados.</translation>
-    </message>
-    <message>
-        <source>Characteristic length L = %1 m.</source>
-        <translation>Longitud característica L = %1 m.</translation>
-    </message>
-    <message>
-        <source>The task Jacobian is singular at %1 of the waypoints (CN infinite, KM zero).</source>
-        <translation>La jacobiana de la tarea es singular en %1 de los puntos de paso (CN infinito, KM cero).</translation>
-    </message>
-    <message>
-        <source>DM is undefined: M(q) is singular (a joint moves no inertia).</source>
-        <translation>DM está indefinida: M(q) es singular (una articulación no mueve inercia).</translation>
-    </message>
-    <message>
-        <source>Nothing to plot: %1 is infinite or undefined at every waypoint.</source>
-        <translation>Nada que graficar: %1 es infinito o indefinido en todos los puntos de paso.</translation>
-    </message>
-    <message>
-        <source>waypoint</source>
-        <translation>punto de paso</translation>
     </message>
     <message>
         <source>Language</source>

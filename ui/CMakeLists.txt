@@ -3,9 +3,12 @@ set(CMAKE_AUTOMOC ON)
 add_library(ms_ui STATIC
   project_document.cpp
   table_models.cpp
+  units.hpp
   problem_text.cpp
   analysis_runner.cpp
   analysis_model.cpp
+  analysis_panel.cpp
+  design_overlay.cpp
   main_window.cpp
   vtk_host_widget.cpp
   robot_view.cpp

@@ -714,7 +714,7 @@ bool DesignPanel::finishBeforeClosing(bool ask) {
     if (answer != QMessageBox::Yes) return false;
   }
   m_controller.stop();
-  m_controller.wait(10000);
+  m_controller.wait(-1); // stop acts within one evaluation; a run never outlives its project
   return true;
 }
 

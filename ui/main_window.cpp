@@ -1,6 +1,7 @@
 #include "ui/main_window.hpp"
 
 #include "ui/analysis_model.hpp"
+#include "ui/analysis_panel.hpp"
 #include "ui/comparison_view.hpp"
 #include "ui/design_panel.hpp"
 #ifdef MS_HAVE_SYMBOLIC
@@ -90,17 +91,6 @@ public:
   }
 };
 
-QTableView* makeTable(QAbstractItemModel* model, QWidget* parent) {
-  auto* t = new QTableView(parent);
-  t->setModel(model);
-  t->setSelectionBehavior(QAbstractItemView::SelectRows);
-  t->setSelectionMode(QAbstractItemView::SingleSelection);
-  t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  t->verticalHeader()->setDefaultSectionSize(22);
-  t->setAlternatingRowColors(true);
-  return t;
-}
-
 int selectedRow(QTableView* t) {
   const QModelIndexList rows = t->selectionModel()->selectedRows();
   return rows.isEmpty() ? -1 : rows.first().row();
@@ -141,7 +131,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
     if (const Robot* r = m_doc.robot()) m_runner.request(*r, m_doc.project().task);
   });
   connect(&m_runner, &AnalysisRunner::started, this,
-          [this] { m_analysisStatus->setText(tr("Analysing…")); });
+          [this] { m_analysisPanel->showBusy(); });
   connect(&m_runner, &AnalysisRunner::finished, this, &MainWindow::showAnalysis);
 
   connect(&m_doc, &ProjectDocument::robotChanged, this, [this](int i) {
@@ -174,8 +164,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
   m_autosaveTimer.start();
   m_animation.setInterval(600);
   connect(&m_animation, &QTimer::timeout, this, [this] {
-    const int n = m_waypointSlider->maximum() + 1;
-    if (n > 0) m_waypointSlider->setValue((m_waypointSlider->value() + 1) % n);
+    m_analysisPanel->stepWaypoint();
   });
 
   m_defaultState = saveState();
@@ -427,7 +416,7 @@ void MainWindow::buildDocks() {
   connect(m_robotSelector, &QComboBox::activated, this,
           [this](int i) { m_doc.setCurrentRobot(i); });
   rl->addWidget(m_robotSelector);
-  m_jointTable = makeTable(m_jointModel, robotPane);
+  m_jointTable = makeTableView(m_jointModel, robotPane);
   m_jointTable->setItemDelegateForColumn(JointTableModel::Type,
                                          new JointTypeDelegate(m_jointTable));
   rl->addWidget(m_jointTable);
@@ -436,12 +425,12 @@ void MainWindow::buildDocks() {
   rl->addLayout(jb);
   dock(tr("Robot (DH table)"), "dockRobot", robotPane, Qt::LeftDockWidgetArea);
 
-  m_linkTable = makeTable(m_linkModel, this);
+  m_linkTable = makeTableView(m_linkModel, this);
   dock(tr("Dynamics (links)"), "dockDynamics", m_linkTable, Qt::LeftDockWidgetArea);
 
   auto* taskPane = new QWidget;
   auto* tl = new QVBoxLayout(taskPane);
-  m_waypointTable = makeTable(m_waypointModel, taskPane);
+  m_waypointTable = makeTableView(m_waypointModel, taskPane);
   tl->addWidget(m_waypointTable);
   auto* tb = new QHBoxLayout;
   rowButtons(m_waypointModel, m_waypointTable, tb);
@@ -455,37 +444,9 @@ void MainWindow::buildDocks() {
   dock(tr("Task (waypoints)"), "dockTask", taskPane, Qt::RightDockWidgetArea);
 
   // Analysis: status, waypoint slider, per-waypoint table, plot of one index.
-  auto* anaPane = new QWidget;
-  auto* al = new QVBoxLayout(anaPane);
-  m_analysisStatus = new QLabel(tr("No analysis yet."));
-  m_analysisStatus->setWordWrap(true);
-  al->addWidget(m_analysisStatus);
-  auto* sl = new QHBoxLayout;
-  sl->addWidget(new QLabel(tr("Pose at waypoint:")));
-  m_waypointSlider = new QSlider(Qt::Horizontal);
-  m_waypointSlider->setRange(0, 0);
-  connect(m_waypointSlider, &QSlider::valueChanged, this, &MainWindow::showWaypoint);
-  sl->addWidget(m_waypointSlider);
-  al->addLayout(sl);
-  m_analysisTable = makeTable(m_analysisModel, anaPane);
-  connect(m_analysisTable->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-          [this](const QModelIndex& i) {
-            if (i.isValid()) m_waypointSlider->setValue(i.row());
-          });
-  al->addWidget(m_analysisTable);
-  auto* pl = new QHBoxLayout;
-  pl->addWidget(new QLabel(tr("Plot:")));
-  m_plotIndex = new QComboBox;
-  for (Index k : kAllIndices)
-    m_plotIndex->addItem(AnalysisModel::indexText(k));
-  pl->addWidget(m_plotIndex, 1);
-  al->addLayout(pl);
-  m_plot = new QChartView;
-  m_plot->setMinimumHeight(180);
-  m_plot->setRenderHint(QPainter::Antialiasing);
-  al->addWidget(m_plot);
-  connect(m_plotIndex, &QComboBox::currentIndexChanged, this, [this] { showAnalysis(nullptr); });
-  dock(tr("Analysis"), "dockAnalysis", anaPane, Qt::RightDockWidgetArea);
+  m_analysisPanel = new AnalysisPanel(m_analysisModel, this);
+  connect(m_analysisPanel, &AnalysisPanel::waypointChanged, this, &MainWindow::showWaypoint);
+  dock(tr("Analysis"), "dockAnalysis", m_analysisPanel, Qt::RightDockWidgetArea);
 
   m_log = new QPlainTextEdit;
   m_log->setReadOnly(true);
@@ -496,11 +457,11 @@ void MainWindow::buildDocks() {
   m_designPanel = new DesignPanel(&m_doc, this);
   connect(m_designPanel, &DesignPanel::message, this, &MainWindow::log);
   connect(m_designPanel, &DesignPanel::designToShow, this, [this](const Robot& r) {
-    m_ghost = r;
+    m_overlay.setDesign(r);
     updateGhost();
   });
   connect(m_designPanel, &DesignPanel::runningChanged, this, [this](bool running) {
-    if (running) m_ghost.reset();
+    if (running) m_overlay.setDesign(std::nullopt);
     statusBar()->showMessage(running ? tr("Design run in progress") : tr("Design run ended"), 4000);
   });
   auto* designDock =
@@ -508,59 +469,33 @@ void MainWindow::buildDocks() {
   m_comparison = new ComparisonView(&m_doc, this);
   auto* comparisonDock =
       dock(tr("Comparison"), "dockComparison", m_comparison, Qt::BottomDockWidgetArea);
-  connect(&m_ghostIk, &QFutureWatcherBase::finished, this, &MainWindow::showGhostPose);
+  connect(&m_overlay, &DesignOverlay::poseReady, this,
+          [this](const Robot& design, const Eigen::VectorXd& q) { m_view->setGhostRobot(design, q); });
+  connect(&m_overlay, &DesignOverlay::cleared, this, [this] { m_view->clearGhostRobot(); });
   tabifyDockWidget(logDock, designDock);
   tabifyDockWidget(designDock, comparisonDock);
   designDock->raise();
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
-    m_ghost.reset();
+    m_overlay.setDesign(std::nullopt);
     updateGhost();
   });
 }
 
 void MainWindow::updateGhost() {
+  // The design at the waypoint the robot shows, solved from the robot's pose there.
   const Robot* robot = m_doc.robot();
   const Task& task = m_doc.project().task;
-  if (!a->showDesign->isChecked() || !m_ghost || !robot || task.waypoints.empty()) {
-    m_view->clearGhostRobot();
+  if (!robot || task.waypoints.empty()) {
+    m_overlay.update(false, nullptr, nullptr);
     return;
   }
-  if (m_ghostIk.isRunning()) { // the latest request is solved when this one ends
-    m_ghostPending = true;
-    return;
-  }
-  m_ghostPending = false;
-  // The design at the waypoint the robot shows, solved in the background from the robot's pose
-  // there.
   const int w =
-      std::clamp(m_waypointSlider->value(), 0, static_cast<int>(task.waypoints.size()) - 1);
-  std::vector<JointVector> starts;
+      std::clamp(m_analysisPanel->waypoint(), 0, static_cast<int>(task.waypoints.size()) - 1);
   const AnalysisResult* r = m_analysisModel->result();
-  if (r && r->robot.dof() == m_ghost->dof() && w < static_cast<int>(r->analysis.waypoints.size()) &&
-      r->analysis.waypoints[static_cast<std::size_t>(w)].q.size() == m_ghost->dof())
-    starts.push_back(r->analysis.waypoints[static_cast<std::size_t>(w)].q);
-  const Robot design = *m_ghost;
-  const Waypoint waypoint = task.waypoints[static_cast<std::size_t>(w)];
-  m_ghostIk.setFuture(QtConcurrent::run([design, waypoint, starts] {
-    IkOptions o;
-    o.restarts = 8;
-    IkSolver solver(o);
-    const IkResult& ik = solver.solve(design, waypoint, starts);
-    return std::make_pair(design, Eigen::VectorXd(ik.best.q));
-  }));
-}
-
-void MainWindow::showGhostPose() {
-  if (m_ghostPending) {
-    updateGhost();
-    return;
-  }
-  const auto [design, q] = m_ghostIk.result();
-  if (!a->showDesign->isChecked() || !m_ghost || q.size() != design.dof()) {
-    m_view->clearGhostRobot();
-    return;
-  }
-  m_view->setGhostRobot(design, q);
+  const Eigen::VectorXd* start = nullptr;
+  if (r && w < static_cast<int>(r->analysis.waypoints.size()))
+    start = &r->analysis.waypoints[static_cast<std::size_t>(w)].q;
+  m_overlay.update(a->showDesign->isChecked(), &task.waypoints[static_cast<std::size_t>(w)], start);
 }
 
 bool MainWindow::importUrdf(const QString& path) {
@@ -649,74 +584,10 @@ void MainWindow::scheduleAnalysis() {
 }
 
 void MainWindow::showAnalysis(const std::shared_ptr<const AnalysisResult>& result) {
-  if (result) m_analysisModel->setResult(result);
-  const AnalysisResult* r = m_analysisModel->result();
-  if (!r) return;
-  if (!r->error.isEmpty()) {
-    m_analysisStatus->setText(tr("Analysis failed: %1").arg(r->error));
-    log(m_analysisStatus->text());
-  } else if (r->task.waypoints.empty()) {
-    m_analysisStatus->setText(tr("The task has no waypoints: add some in the Task dock."));
-  } else {
-    const TaskAnalysis& ta = r->analysis;
-    QString text = tr("%1: %2 of %3 waypoints reached.")
-                       .arg(QString::fromStdString(ta.robot))
-                       .arg(ta.reachedCount)
-                       .arg(ta.waypoints.size());
-    if (ta.lengthNeeded)
-      text += ' ' + tr("Characteristic length L = %1 m.").arg(ta.characteristicLength, 0, 'g', 4);
-    int singular = 0;
-    for (const WaypointAnalysis& w : ta.waypoints)
-      singular += w.indices.flags.jacobianSingular;
-    if (singular > 0)
-      text +=
-          ' ' + tr("The task Jacobian is singular at %1 of the waypoints (CN infinite, KM zero).")
-                    .arg(singular);
-    bool massSingular = false;
-    for (const WaypointAnalysis& w : ta.waypoints)
-      massSingular = massSingular || w.indices.flags.massMatrixSingular;
-    if (massSingular)
-      text += ' ' + tr("DM is undefined: M(q) is singular (a joint moves no inertia).");
-    m_analysisStatus->setText(text);
-    if (result) log(text);
-  }
-  // Plot of the chosen index along the waypoints.
-  auto* chart = new QChart;
-  chart->legend()->hide();
-  const Index k = kAllIndices[static_cast<std::size_t>(std::max(m_plotIndex->currentIndex(), 0))];
-  auto* series = new QLineSeries;
-  series->setPointsVisible(true);
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t w = 0; w < r->analysis.waypoints.size(); ++w) {
-    const double v = r->analysis.waypoints[w].indices.value(k);
-    if (!std::isfinite(v)) continue;
-    series->append(static_cast<double>(w + 1), v);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  if (series->count() == 0)
-    chart->setTitle(
-        tr("Nothing to plot: %1 is infinite or undefined at every waypoint.")
-            .arg(QString::fromLatin1(indexName(k).data(), static_cast<int>(indexName(k).size()))));
-  chart->addSeries(series);
-  auto* ax = new QValueAxis;
-  ax->setTitleText(tr("waypoint"));
-  ax->setLabelFormat("%d");
-  ax->setRange(1, std::max<double>(2, static_cast<double>(r->analysis.waypoints.size())));
-  ax->setTickCount(std::clamp(static_cast<int>(r->analysis.waypoints.size()), 2, 11));
-  auto* ay = new QValueAxis;
-  ay->setTitleText(QString::fromLatin1(indexName(k).data(), static_cast<int>(indexName(k).size())));
-  if (std::isfinite(lo)) ay->setRange(lo - 0.05 * (hi - lo + 1e-12), hi + 0.05 * (hi - lo + 1e-12));
-  chart->addAxis(ax, Qt::AlignBottom);
-  chart->addAxis(ay, Qt::AlignLeft);
-  series->attachAxis(ax);
-  series->attachAxis(ay);
-  QChart* old = m_plot->chart();
-  m_plot->setChart(chart);
-  delete old;
-
-  m_waypointSlider->setRange(0, std::max(0, static_cast<int>(r->analysis.waypoints.size()) - 1));
-  showWaypoint(m_waypointSlider->value());
+  const QString text = m_analysisPanel->showResult(result);
+  if (!m_analysisModel->result()) return;
+  if (result) log(text);
+  showWaypoint(m_analysisPanel->waypoint());
   if (m_fitAfterAnalysis) { // frame the first pose of a newly opened project
     m_fitAfterAnalysis = false;
     m_view->resetCamera();
@@ -731,7 +602,7 @@ void MainWindow::showWaypoint(int index) {
       index >= static_cast<int>(r->analysis.waypoints.size()))
     return;
   m_view->setRobot(*robot, r->analysis.waypoints[index].q);
-  if (m_ghost) updateGhost();
+  if (m_overlay.design()) updateGhost();
 }
 
 void MainWindow::setUnits(const Units& units) {

@@ -3,6 +3,7 @@
 // task, the analysis and a log; File, Edit, Robot, View and Language menus.
 
 #include "ui/analysis_runner.hpp"
+#include "ui/design_overlay.hpp"
 #include "ui/project_document.hpp"
 #include "ui/units.hpp"
 
@@ -27,6 +28,7 @@ namespace ms {
 namespace ui {
 
 class AnalysisModel;
+class AnalysisPanel;
 class ComparisonView;
 class DesignPanel;
 class SymbolicDialog;
@@ -104,7 +106,6 @@ private:
   void updateRecentMenu();
   void autosave();
   void updateGhost();
-  void showGhostPose();
 
   ProjectDocument m_doc;
   AnalysisRunner m_runner;
@@ -117,19 +118,12 @@ private:
   QTableView* m_jointTable = nullptr;
   QTableView* m_linkTable = nullptr;
   QTableView* m_waypointTable = nullptr;
-  QTableView* m_analysisTable = nullptr;
   QComboBox* m_robotSelector = nullptr;
-  QComboBox* m_plotIndex = nullptr;
-  QChartView* m_plot = nullptr;
-  QSlider* m_waypointSlider = nullptr;
-  QLabel* m_analysisStatus = nullptr;
+  AnalysisPanel* m_analysisPanel = nullptr;
   QPlainTextEdit* m_log = nullptr;
   DesignPanel* m_designPanel = nullptr;
   ComparisonView* m_comparison = nullptr;
-  std::optional<Robot> m_ghost; ///< the design drawn over the robot
-  QFutureWatcher<std::pair<Robot, Eigen::VectorXd>>
-      m_ghostIk; ///< its pose, solved in the background
-  bool m_ghostPending = false;
+  DesignOverlay m_overlay; ///< the design drawn over the robot, posed in the background
   QMenu* m_recentMenu = nullptr;
   QMenu* m_presetMenu = nullptr;
   QTimer m_analysisDelay;

@@ -4,6 +4,8 @@
 #include "ui/problem_text.hpp"
 
 #include <QCoreApplication>
+#include <QHeaderView>
+#include <QTableView>
 #include <QLocale>
 #include <QSettings>
 #include <QStringList>
@@ -550,6 +552,17 @@ bool WaypointTableModel::moveRow(int from, int to) {
   std::swap(task.waypoints[from], task.waypoints[to]);
   m_doc->editTask(task, tr("Move waypoint %1").arg(from + 1));
   return true;
+}
+
+QTableView* makeTableView(QAbstractItemModel* model, QWidget* parent) {
+  auto* t = new QTableView(parent);
+  t->setModel(model);
+  t->setSelectionBehavior(QAbstractItemView::SelectRows);
+  t->setSelectionMode(QAbstractItemView::SingleSelection);
+  t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  t->verticalHeader()->setDefaultSectionSize(22);
+  t->setAlternatingRowColors(true);
+  return t;
 }
 
 } // namespace ui

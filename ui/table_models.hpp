@@ -13,6 +13,8 @@
 
 #include <optional>
 
+class QTableView;
+
 namespace ms {
 namespace ui {
 
@@ -146,6 +148,10 @@ protected:
   std::optional<QString> apply(int row, int column, const QVariant& si) override;
   bool editable(int row, int column) const override;
 };
+
+/// A table view as every table of the window has it: row selection, single selection, columns
+/// fitted to their contents, alternating row colours.
+QTableView* makeTableView(QAbstractItemModel* model, QWidget* parent);
 
 } // namespace ui
 } // namespace ms

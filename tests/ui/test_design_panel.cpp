@@ -250,6 +250,38 @@ private slots:
     QLocale::setDefault(QLocale::c());
   }
 
+  void aRunNeverOutlivesItsProject() {
+    // For every algorithm: a run in one project, then another project is opened. The run has
+    // ended by then, and nothing of it reaches the next project, even later.
+    for (Algorithm algorithm : kAllAlgorithms) {
+      const QByteArray name(algorithmName(algorithm).data(),
+                            static_cast<int>(algorithmName(algorithm).size()));
+      MainWindow w;
+      QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+      DesignPanel* panel = w.designPanel();
+      prepareRun(panel, 40, 100000, 2);
+      DesignSettings s = panel->settings();
+      s.algorithm = algorithm;
+      panel->setSettings(s);
+      QVERIFY2(panel->startRun(), name.constData());
+      QTRY_VERIFY_WITH_TIMEOUT(panel->controller()->hasRun(), 10000);
+      const QString next = resource("examples/thesis-tube.json");
+      const std::optional<DesignRun> before = loadProject(next.toStdString()).design;
+      {
+        QVERIFY(w.openFile(next));
+        QVERIFY(!panel->controller()->running());
+        QTest::qWait(300); // a late signal of the old run would arrive now
+        const std::optional<DesignRun>& after = w.document()->design();
+        QCOMPARE(after.has_value(), before.has_value());
+        if (after) {
+          QCOMPARE(after->settings.templateRobot, before->settings.templateRobot);
+          QCOMPARE(after->history.size(), before->history.size());
+        }
+        QVERIFY2(!w.document()->isModified(), name.constData());
+      }
+    }
+  }
+
   void designTablesAreModelsThatPassTheModelTester() {
     const Project p = loadProject(resource("robots/thesis-b-scara.json").toStdString());
     DesignSpaceModel space;
