@@ -118,7 +118,7 @@ int runAnalyze(const Options& o) {
     out.update(analysisJson(a, l.project.task));
     out["better"] = betterJson();
     std::cout << out.dump(2) << '\n';
-    return 0;
+    return a.reachedCount == static_cast<int>(a.waypoints.size()) ? 0 : 3;
   }
   const TableFormat format = tableFormatFromName(o.format);
   if (format == TableFormat::Text) {
@@ -228,8 +228,8 @@ void addAnalysisCommands(CLI::App& app, Options& o) {
   cmp->add_option("-o,--out", o.out, "write the table to this file (atomically) instead of stdout");
   cmp->add_flag("--force", o.overwrite, "replace the --out file if it exists");
   addAnalysis(cmp, o);
-  ana->callback(verb([&o] { runAnalyze(o); }));
-  cmp->callback(verb([&o] { runCompare(o); }));
+  ana->callback(verb([&o] { return runAnalyze(o); }));
+  cmp->callback(verb([&o] { return runCompare(o); }));
 }
 
 } // namespace ms::cli

@@ -7,14 +7,16 @@
 
 namespace ms::cli {
 
-std::function<void()> verb(std::function<void()> run) {
+std::function<void()> verb(std::function<int()> run) {
   return [run = std::move(run)] {
+    int status = 0;
     try {
-      run();
+      status = run();
     } catch (const std::exception& e) {
       std::cerr << "manipulator-cli: error: " << e.what() << '\n';
       throw CLI::RuntimeError(1);
     }
+    if (status != 0) throw CLI::RuntimeError(status);
     throw CLI::Success();
   };
 }

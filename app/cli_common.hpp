@@ -47,11 +47,13 @@ struct Options {
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
 };
 
-/// The one way a verb runs: as its subcommand's callback, inside app.parse(). A verb's error
-/// (any std::exception) is printed as "manipulator-cli: error: ..." and leaves app.parse() as
-/// CLI::RuntimeError (exit status 1); success leaves it as CLI::Success (exit status 0), so that
-/// main's `catch (const CLI::ParseError&)` with app.exit() ends the program either way.
-std::function<void()> verb(std::function<void()> run);
+/// The one way a verb runs: as its subcommand's callback, inside app.parse(). `run` returns the
+/// exit status (0, or 3 when analyze finds unreached waypoints). A verb's error (any
+/// std::exception) is printed as "manipulator-cli: error: ..." and leaves app.parse() as
+/// CLI::RuntimeError (exit status 1); a status other than 0 leaves it as CLI::RuntimeError with
+/// that status, and 0 as CLI::Success, so that main's `catch (const CLI::ParseError&)` with
+/// app.exit() ends the program either way.
+std::function<void()> verb(std::function<int()> run);
 
 /// Comma-separated finite numbers; `option` names the option in errors.
 std::vector<double> parseList(const std::string& text, const char* option);

@@ -115,7 +115,7 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
   return s;
 }
 
-void runDesign(const Options& o) {
+int runDesign(const Options& o) {
   std::optional<DesignRun> stored = loadProject(o.project).design;
   Options chosen = o;
   if (o.resume) {
@@ -193,6 +193,7 @@ void runDesign(const Options& o) {
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
             << l.project.task.waypoints.size() << " waypoints reached) after "
             << run.history.size() << " generations; wrote " << o.out << added << "\n";
+  return 0;
 }
 
 } // namespace
@@ -229,7 +230,7 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_flag(
       "--resume", o.resume,
       "continue the EvoNorm run stored in PROJECT (a design result) up to --generations in all");
-  des->callback(verb([&o] { runDesign(o); }));
+  des->callback(verb([&o] { return runDesign(o); }));
 }
 
 } // namespace ms::cli

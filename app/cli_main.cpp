@@ -42,7 +42,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e); // also how every verb ends (verb() in cli_common.hpp)
+    // How every verb ends (verb() in cli_common.hpp): success, or its exit status.
+    if (e.get_name() == "RuntimeError") return e.get_exit_code();
+    // Help and version exit 0; any other command-line error is reported and exits 2.
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
   }
   return 0;
 }

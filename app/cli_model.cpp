@@ -276,10 +276,10 @@ void addModelCommands(CLI::App& app, Options& o) {
                   "task rows: position, pose, or a list of x,y,z,roll,pitch,yaw (default: the "
                   "task's first waypoint, else position)");
   ind->add_option("--length", o.length, "characteristic length L in metres, or auto (default)");
-  fk->callback(verb([&o] { runFk(o); }));
-  jac->callback(verb([&o] { runJacobian(o); }));
-  dyn->callback(verb([&o] { runDynamics(o); }));
-  ind->callback(verb([&o] { runIndices(o); }));
+  fk->callback(verb([&o] { return runFk(o); }));
+  jac->callback(verb([&o] { return runJacobian(o); }));
+  dyn->callback(verb([&o] { return runDynamics(o); }));
+  ind->callback(verb([&o] { return runIndices(o); }));
 }
 
 } // namespace ms::cli

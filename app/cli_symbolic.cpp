@@ -69,7 +69,10 @@ void addSymbolicCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "write to this file (atomically) instead of stdout");
   cmd->add_flag("--force", o->overwrite, "replace the --out file if it exists");
   cmd->add_flag("--time", o->timing, "print the generation time and size on stderr");
-  cmd->callback(verb([o] { runSymbolic(*o); }));
+  cmd->callback(verb([o] {
+    runSymbolic(*o);
+    return 0;
+  }));
 }
 
 } // namespace ms::cli

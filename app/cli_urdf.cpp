@@ -73,7 +73,10 @@ void addUrdfCommands(CLI::App& app) {
                         "robot name or 0-based index (needed when the project has several)");
   exportCmd->add_option("-o,--out", ex->out, "URDF file to write (atomically)")->required();
   exportCmd->add_flag("--force", ex->overwrite, "replace the --out file if it exists");
-  exportCmd->callback(verb([ex] { exportUrdf(*ex); }));
+  exportCmd->callback(verb([ex] {
+    exportUrdf(*ex);
+    return 0;
+  }));
 
   auto im = std::make_shared<UrdfOptions>();
   CLI::App* importCmd = app.add_subcommand(
@@ -81,7 +84,10 @@ void addUrdfCommands(CLI::App& app) {
   importCmd->add_option("urdf", im->input, "URDF file")->required();
   importCmd->add_option("-o,--out", im->out, "project file to write (atomically)")->required();
   importCmd->add_flag("--force", im->overwrite, "replace the --out file if it exists");
-  importCmd->callback(verb([im] { importUrdf(*im); }));
+  importCmd->callback(verb([im] {
+    importUrdf(*im);
+    return 0;
+  }));
 }
 
 } // namespace ms::cli

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -300,6 +301,44 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
   r = run("design '" + file + "' --resume --generations 9 --seed 3 -o '" + again + "'", true);
   EXPECT_NE(r.out.find("cannot change a resumed run"), std::string::npos) << r.out;
   std::remove(file.c_str());
+}
+
+TEST(Cli, ExitStatusesAreTheDocumentedOnes) {
+  const std::string tube = std::string("'") + MS_RESOURCE_DIR + "/examples/thesis-tube.json'";
+  // The thesis' FANUC reaches every tube waypoint; tube-welder-star does not reach them all.
+  EXPECT_EQ(run("analyze " + tube + " --robot 0").status, 0);
+  EXPECT_EQ(run("analyze " + tube + " --robot 1").status, 3);
+  EXPECT_EQ(run("analyze " + tube + " --robot 1 --format csv").status, 3);
+  EXPECT_EQ(run("analyze " + tube + " --robot 1 --json").status, 3); // JSON as the text does
+  EXPECT_EQ(run("fk " + kPlate + " --robot 0").status, 0);
+  EXPECT_EQ(run("fk " + kPlate + " --robot nope").status, 1); // an error of the verb
+  EXPECT_EQ(run("fk " + kPlate + " --bogus").status, 2);      // a bad command line
+  EXPECT_EQ(run("fk").status, 2);                             // a missing argument
+  EXPECT_EQ(run("frobnicate " + kPlate).status, 2);           // no such verb
+  EXPECT_EQ(run("fk " + kPlate + " --robot 0 --restarts x").status, 2);
+  EXPECT_EQ(run("--help").status, 0);
+}
+
+TEST(Cli, ResumeNeverDeletesTheTemplate) {
+  const std::string dir = ::testing::TempDir() + "/ms-resume-template";
+  std::filesystem::create_directories(dir);
+  const std::string first = dir + "/first.json", edited = dir + "/edited.json",
+                    out = dir + "/out.json";
+  Result r = run("design " + kPlate + " --robot angular-3dof --population 8 --generations 2 " +
+                     "--threads 1 --force -o '" + first + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  // A design section whose result names the template (hand-edited, or a careless tool).
+  ms::Project p = ms::loadProject(first);
+  ASSERT_TRUE(p.design.has_value());
+  p.design->resultRobot = "angular-3dof";
+  ms::saveProject(p, edited);
+  r = run("design '" + edited + "' --resume --generations 3 --threads 1 --force -o '" + out + "'",
+          true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const ms::Project after = ms::loadProject(out);
+  EXPECT_NO_THROW(after.robot("angular-3dof"));
+  EXPECT_EQ(after.design->history.size(), 3u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, ErrorsGoToStderrWithNonZeroExit) {
