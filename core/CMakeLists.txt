@@ -22,6 +22,7 @@ add_library(ms_core STATIC
   design/pagmo_algorithms.cpp
   design/design_service.cpp
   io/atomic_file.cpp
+  io/json_reader.cpp
   io/project_file.cpp
   io/design_json.cpp
   io/table_export.cpp

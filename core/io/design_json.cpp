@@ -166,13 +166,8 @@ std::string dump(const json& j) {
 /// std::invalid_argument "root.path: message".
 template <typename Read>
 auto parseWith(const std::string& text, const std::string& root, Read read) {
-  json doc;
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument(root + ": invalid JSON (" + e.what() + ")");
-  }
-  try {
+    const json doc = parseJson(text, root);
     const std::string where;
     return read(Node(doc, root, where));
   } catch (const ProjectError& e) {

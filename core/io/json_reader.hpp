@@ -5,11 +5,13 @@
 /// parameters[0].lower: expected a number, got a string"), and objects that reject unknown
 /// keys. Non-finite numbers: see jsonNumber().
 
+#include "io/limits.hpp"
 #include "io/project_file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
 #include <limits>
 #include <string>
@@ -149,5 +151,14 @@ private:
   const std::string& m_where;
 };
 
+
+/// Parses JSON text strictly: at most kMaxFileBytes, nesting at most kMaxNestingDepth deep, no
+/// duplicate key in an object, numbers within the range of a double. Throws ProjectError with
+/// `sourceName` (and line:column where the text has one) and the JSON path of a duplicate key.
+json parseJson(const std::string& text, const std::string& sourceName);
+
+/// The bytes of `file`, refusing more than kMaxFileBytes (also from a pipe or device, which are
+/// read only up to the limit). Throws ProjectError naming the file.
+std::string readFileLimited(const std::filesystem::path& file);
 
 } // namespace ms::io

@@ -233,19 +233,6 @@ json taskJson(const Task& t) {
   return json{{"name", t.name}, {"waypoints", std::move(wps)}};
 }
 
-std::pair<int, int> lineColumn(const std::string& text, std::size_t byte) {
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return {line, col};
-}
-
 } // namespace
 
 ProjectError::ProjectError(std::string where, std::string path, const std::string& message)
@@ -268,17 +255,7 @@ const Robot& Project::robot(const std::string& nameOrIndex) const {
 }
 
 Project parseProject(const std::string& text, const std::string& sourceName) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const auto [line, col] = lineColumn(text, e.byte == 0 ? 0 : e.byte - 1);
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw ProjectError(sourceName + ":" + std::to_string(line) + ":" + std::to_string(col), "",
-                       "invalid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) +
-                           ")");
-  }
+  const json doc = io::parseJson(text, sourceName);
   try {
     const Node root(doc, "", sourceName);
     if (!doc.is_object()) root.fail("a project is a JSON object");
@@ -320,12 +297,7 @@ Project parseProject(const std::string& text, const std::string& sourceName) {
 }
 
 Project loadProject(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw ProjectError(file.string(), "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseProject(text.str(), file.string());
+  return parseProject(io::readFileLimited(file), file.string());
 }
 
 std::string serializeProject(const Project& project) {

@@ -4,6 +4,7 @@
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_model.hpp"
 
+#include "io/limits.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "model/validation.hpp"
 
@@ -338,10 +339,16 @@ Robot robotFromUrdf(const std::string& xml, const std::string& sourceName) {
 Robot loadUrdf(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw UrdfError(file.string() + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+      throw UrdfError(file.string() + ": the file is larger than " +
+                      std::to_string(kMaxFileBytes) + " bytes, the most a file may have");
+  }
   if (in.bad()) throw UrdfError(file.string() + ": cannot read the file");
-  return robotFromUrdf(text.str(), file.string());
+  return robotFromUrdf(text, file.string());
 }
 
 } // namespace ms

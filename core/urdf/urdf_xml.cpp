@@ -4,6 +4,7 @@
 #include "urdf/urdf_import.hpp"
 #include "urdf/urdf_model.hpp"
 
+#include "io/limits.hpp"
 #include "model/robot.hpp"
 
 #include <console_bridge/console.h>
@@ -11,6 +12,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <charconv>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -264,10 +266,62 @@ std::string writeUrdfXml(const urdf::ModelInterface& model) {
   return printer.Str();
 }
 
+namespace {
+
+/// Fails on elements nested deeper than kMaxNestingDepth, before TinyXML (which recurses per
+/// level) parses them. Comments, CDATA, declarations and quoted attribute values are skipped.
+void checkXmlNesting(const std::string& xml, const std::string& sourceName) {
+  int depth = 0, line = 1;
+  const std::size_t n = xml.size();
+  auto skipPast = [&](std::size_t from, const char* end) {
+    const std::size_t at = xml.find(end, from);
+    return at == std::string::npos ? n : at + std::strlen(end);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (xml[i] == '\n') ++line;
+    if (xml[i] != '<') continue;
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(i, "-->") - 1;
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(i, "]]>") - 1;
+    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
+      i = skipPast(i, ">") - 1;
+    } else if (i + 1 < n && xml[i + 1] == '/') {
+      --depth;
+      i = skipPast(i, ">") - 1;
+    } else {
+      // An opening tag: to its '>' outside quotes; "/>" closes it at once.
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < n; ++j) {
+        if (quote) {
+          if (xml[j] == quote) quote = 0;
+        } else if (xml[j] == '"' || xml[j] == '\'') {
+          quote = xml[j];
+        } else if (xml[j] == '>') {
+          break;
+        }
+      }
+      const bool selfClosing = j < n && xml[j - 1] == '/';
+      if (!selfClosing && ++depth > kMaxNestingDepth)
+        throw UrdfError(sourceName + ": elements are nested more than " +
+                        std::to_string(kMaxNestingDepth) + " deep (line " +
+                        std::to_string(line) + ")");
+      i = j;
+    }
+  }
+}
+
+} // namespace
+
 urdf::ModelInterfaceSharedPtr parseUrdfModel(const std::string& xml,
                                              const std::string& sourceName) {
   if (xml.find('\0') != std::string::npos)
     throw UrdfError(sourceName + ": malformed XML: the text contains a NUL character");
+  if (xml.size() > kMaxFileBytes)
+    throw UrdfError(sourceName + ": the text is " + std::to_string(xml.size()) +
+                    " bytes; at most " + std::to_string(kMaxFileBytes) + " are read");
+  checkXmlNesting(xml, sourceName);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())

@@ -1,5 +1,6 @@
 // Project file: round trips, error messages with JSON paths, atomic saves.
 
+#include "io/limits.hpp"
 #include "io/project_file.hpp"
 #include "test_support.hpp"
 
@@ -197,6 +198,59 @@ TEST(ProjectFile, SyntaxErrorsGiveLineAndColumn) {
     EXPECT_EQ(e.where(), "bad.json:3:15") << e.what();
     EXPECT_NE(std::string(e.what()).find("invalid JSON"), std::string::npos) << e.what();
   }
+}
+
+std::string nested(int depth) {
+  return R"({"schema_version": 1, "notes": )" + std::string(static_cast<std::size_t>(depth), '[') +
+         std::string(static_cast<std::size_t>(depth), ']') + "}";
+}
+
+TEST(ProjectFileLimits, NestingIsLimitedBeforeAnyParserRecurses) {
+  // The root object is one level: 99 arrays inside it reach the limit exactly, 100 pass it.
+  EXPECT_NO_THROW(parseProject(nested(kMaxNestingDepth - 1), "ok.json"));
+  try {
+    parseProject(nested(kMaxNestingDepth), "deep.json");
+    FAIL() << "nesting beyond the limit was accepted";
+  } catch (const ProjectError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested more than 100 deep"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.where().rfind("deep.json:1:", 0), 0u) << e.where();
+  }
+  // 70,000 levels under an unknown key used to crash every verb.
+  EXPECT_THROW(parseProject(nested(70000), "hostile.json"), ProjectError);
+  // Brackets inside strings are text, not nesting.
+  EXPECT_NO_THROW(parseProject(R"({"schema_version": 1, "notes": ")" +
+                                   std::string(500, '[') + R"(\"]"})",
+                               "strings.json"));
+}
+
+TEST(ProjectFileLimits, DuplicateKeysAreRefusedWithTheirPath) {
+  EXPECT_TRUE(failsAt(
+      withRobot(R"({"name": "r", "joints": [)" + kJoint + R"(], "links": [{"mass": 1, "mass": 2}]})"),
+      "robots[0].links[0].mass", "appears twice"));
+  EXPECT_TRUE(failsAt(R"({"schema_version": 1, "schema_version": 1})", "schema_version",
+                      "appears twice"));
+  // The same key in two objects is fine.
+  EXPECT_NO_THROW(parseProject(
+      withRobot(R"({"name": "r", "joints": [)" + kJoint + "," + kJoint + R"(]})"), "two.json"));
+}
+
+TEST(ProjectFileLimits, NumbersBeyondADoubleNameThePath) {
+  EXPECT_TRUE(failsAt(
+      withRobot(R"({"name": "r", "joints": [)" + kJoint + R"(], "links": [{"mass": 1e309}]})"),
+      "robots[0].links[0].mass", "beyond the range of a double"));
+}
+
+TEST(ProjectFileLimits, FilesAreReadOnlyUpToTheLimit) {
+  // A device that never ends is read up to the limit, then refused.
+  try {
+    loadProject("/dev/zero");
+    FAIL();
+  } catch (const ProjectError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+  const std::string big(kMaxFileBytes + 1, ' ');
+  EXPECT_THROW(parseProject(big, "big.json"), ProjectError);
 }
 
 TEST(ProjectFile, MissingFileSaysSo) {

@@ -655,6 +655,39 @@ TEST(UrdfErrors, TooManyJoints) {
   expectError(xml + "</robot>", {"13 moving joints; at most 12"});
 }
 
+TEST(UrdfErrors, NestingIsLimitedBeforeTinyXmlRecurses) {
+  auto nestedUrdf = [](int depth, const std::string& open) {
+    std::string xml = "<robot name=\"r\">";
+    for (int i = 0; i < depth; ++i)
+      xml += open;
+    for (int i = 0; i < depth; ++i)
+      xml += "</a>";
+    return xml + "<link name=\"l\"/></robot>";
+  };
+  // 40,000 nested elements used to crash import-urdf.
+  for (const std::string& open : {std::string("<a>"), std::string("<a x=\"/>\">")}) {
+    try {
+      robotFromUrdf(nestedUrdf(40000, open), "deep.urdf");
+      ADD_FAILURE() << "deep nesting was accepted";
+    } catch (const UrdfError& e) {
+      EXPECT_NE(std::string(e.what()).find("nested more than 100 deep"), std::string::npos)
+          << e.what();
+    }
+  }
+  // Within the limit the nesting is no reason to refuse (the file fails for what it is).
+  try {
+    robotFromUrdf(nestedUrdf(50, "<a>"), "ok.urdf");
+  } catch (const UrdfError& e) {
+    EXPECT_EQ(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
+  }
+  try {
+    loadUrdf("/dev/zero");
+    ADD_FAILURE();
+  } catch (const UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+}
+
 TEST(UrdfErrors, FilesThatCannotBeRead) {
   try {
     loadUrdf("/nonexistent/robot.urdf");
