@@ -191,9 +191,8 @@ int runCompare(const Options& o) {
   if (o.out.empty()) {
     std::cout << output;
   } else {
-    if (std::filesystem::exists(o.out) && !o.overwrite)
-      throw std::invalid_argument(o.out + " exists; pass --force to replace it");
-    writeFileAtomically(o.out, output);
+    requireOutput(o.out, o.overwrite);
+    writeFileAtomically(o.out, output, outputMode(o.overwrite));
     std::cerr << "wrote " << o.out << '\n';
   }
   return 0;

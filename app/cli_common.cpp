@@ -1,6 +1,7 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -69,6 +70,12 @@ Eigen::VectorXd jointValues(const Robot& robot, const std::string& text, const c
   for (int i = 0; i < n; ++i)
     q(i) = values[i] * (degrees && robot.joints[i].isRevolute() ? kDeg : 1.0);
   return q;
+}
+
+void requireOutput(const std::string& out, bool force) {
+  if (!force && std::filesystem::exists(out))
+    throw std::invalid_argument(out + " exists; pass --force to replace it");
+  requireWritableFolder(out);
 }
 
 const Robot& chooseRobot(const Project& project, const std::string& nameOrIndex,

@@ -2,6 +2,7 @@
 // What the verbs of manipulator-cli share: their options, how a verb runs inside CLI11's parse,
 // number lists on the command line, and loading the project and its robot.
 
+#include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -63,6 +64,15 @@ std::vector<std::string> splitList(const std::string& text);
 /// when `degrees`; zeros when `text` is empty.
 Eigen::VectorXd jointValues(const Robot& robot, const std::string& text, const char* option,
                             bool degrees);
+
+/// Before a verb does its work: -o OUT must be new unless `force`, and its folder must exist and
+/// be writable (so that a long run does not find out at its end).
+void requireOutput(const std::string& out, bool force);
+/// How a verb writes -o OUT: never over an existing file without --force, even when another
+/// process creates it meanwhile.
+inline WriteMode outputMode(bool force) {
+  return force ? WriteMode::Replace : WriteMode::NoReplace;
+}
 
 /// The robot `nameOrIndex` of the project read from `file`, or its only robot when empty.
 const Robot& chooseRobot(const Project& project, const std::string& nameOrIndex,

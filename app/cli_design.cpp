@@ -138,8 +138,7 @@ int runDesign(const Options& o) {
   Loaded l = load(chosen);
   requireTask(l, chosen);
   if (o.out.empty()) throw std::invalid_argument("design needs --out RESULT.json");
-  if (std::filesystem::exists(o.out) && !o.overwrite)
-    throw std::invalid_argument(o.out + " exists; pass --force to replace it");
+  requireOutput(o.out, o.overwrite);
   const Robot robot = *l.robot;
 
   DesignJob job;
@@ -155,8 +154,11 @@ int runDesign(const Options& o) {
   }
   DesignService service(std::move(job)); // throws ValidationError naming every problem
 
+  // SIGINT (Ctrl-C), SIGTERM (kill, a batch system's time limit) and SIGHUP (a closed terminal)
+  // stop the run; the finished generations are written as a stopped result.
   g_service = &service;
-  std::signal(SIGINT, onInterrupt);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(sig, onInterrupt);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   auto progress = [&](const GenerationReport& r) {
     if (o.jsonLines) std::cout << reportToJson(r) << std::endl; // as the history stores it
@@ -171,7 +173,8 @@ int runDesign(const Options& o) {
   };
   DesignRun run = service.run(progress);
   g_service = nullptr;
-  std::signal(SIGINT, SIG_DFL);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(sig, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
 
   Project out = l.project;
@@ -188,7 +191,7 @@ int runDesign(const Options& o) {
     added = " with the run's settings only (stopped before its first generation finished)";
   }
   out.design = run;
-  saveProject(out, o.out);
+  saveProject(out, o.out, outputMode(o.overwrite));
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
             << l.project.task.waypoints.size() << " waypoints reached) after "

@@ -32,8 +32,7 @@ void runSymbolic(const SymbolicOptions& o) {
   // Check the words before the (possibly long) generation.
   const symbolic::Quantity what = symbolic::quantityFromName(o.what);
   const symbolic::Format format = symbolic::formatFromName(o.format);
-  if (!o.out.empty() && std::filesystem::exists(o.out) && !o.overwrite)
-    throw std::invalid_argument(o.out + " exists; pass --force to replace it");
+  if (!o.out.empty()) requireOutput(o.out, o.overwrite);
   const Project project = loadProject(o.project);
   const Robot* robot = &chooseRobot(project, o.robot, o.project);
   symbolic::Options options;
@@ -46,7 +45,7 @@ void runSymbolic(const SymbolicOptions& o) {
   if (o.out.empty()) {
     std::cout << text;
   } else {
-    writeFileAtomically(o.out, text);
+    writeFileAtomically(o.out, text, outputMode(o.overwrite));
     std::cerr << "wrote " << o.out << '\n';
   }
 }

@@ -24,8 +24,7 @@ struct UrdfOptions {
 };
 
 void refuseToOverwrite(const UrdfOptions& o) {
-  if (std::filesystem::exists(o.out) && !o.overwrite)
-    throw std::invalid_argument(o.out + " exists; pass --force to replace it");
+  requireOutput(o.out, o.overwrite);
 }
 
 std::string jointTypes(const Robot& robot) {
@@ -47,7 +46,7 @@ void exportUrdf(const UrdfOptions& o) {
   }
   const Robot& robot = o.robot.empty() ? project.robots.front() : project.robot(o.robot);
   refuseToOverwrite(o);
-  saveUrdf(robot, o.out);
+  saveUrdf(robot, o.out, outputMode(o.overwrite));
   std::cerr << "wrote " << o.out << " (robot '" << robot.name << "', " << robot.dof()
             << " joints)\n";
 }
@@ -57,7 +56,7 @@ void importUrdf(const UrdfOptions& o) {
   Project project;
   project.robots.push_back(loadUrdf(o.input));
   const Robot& robot = project.robots.front();
-  saveProject(project, o.out);
+  saveProject(project, o.out, outputMode(o.overwrite));
   std::cerr << "wrote " << o.out << " with robot '" << robot.name << "': " << robot.dof()
             << " joints (" << jointTypes(robot) << "), standard DH\n";
 }

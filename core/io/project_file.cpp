@@ -316,7 +316,7 @@ std::string serializeProject(const Project& project) {
   return doc.dump(2) + "\n";
 }
 
-void saveProject(const Project& project, const std::filesystem::path& file) {
+void saveProject(const Project& project, const std::filesystem::path& file, WriteMode mode) {
   for (std::size_t i = 0; i < project.robots.size(); ++i) {
     const auto problems = validate(project.robots[i]);
     if (!problems.empty())
@@ -324,7 +324,9 @@ void saveProject(const Project& project, const std::filesystem::path& file) {
                          "not saved: " + problems.front().toString());
   }
   try {
-    writeFileAtomically(file, serializeProject(project));
+    writeFileAtomically(file, serializeProject(project), mode);
+  } catch (const FileExistsError&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw ProjectError(file.string(), "", e.what());
   }

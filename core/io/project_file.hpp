@@ -23,6 +23,7 @@
 /// newer sections survive.
 
 #include "design/design_service.hpp"
+#include "io/atomic_file.hpp"
 #include "model/robot.hpp"
 #include "model/task.hpp"
 
@@ -71,9 +72,11 @@ Project loadProject(const std::filesystem::path& file);
 
 /// The project as JSON text (2-space indented, keys in a stable order).
 std::string serializeProject(const Project& project);
-/// Writes the project atomically: a temporary file in the same folder, flushed to disk, then
-/// renamed over `file`. On any failure the previous file is left untouched and ProjectError is
-/// thrown.
-void saveProject(const Project& project, const std::filesystem::path& file);
+/// Writes the project atomically (io/atomic_file.hpp): a temporary file in the same folder,
+/// flushed to disk, then renamed over `file`. On any failure the previous file is left
+/// untouched and ProjectError is thrown; with WriteMode::NoReplace an existing file is never
+/// replaced (FileExistsError), even when another process creates it meanwhile.
+void saveProject(const Project& project, const std::filesystem::path& file,
+                 WriteMode mode = WriteMode::Replace);
 
 } // namespace ms

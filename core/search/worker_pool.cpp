@@ -5,8 +5,10 @@
 namespace ms {
 
 int threadCount(int threads) {
-  if (threads > 0) return threads;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 0) return cores;
+  // More evaluation threads than a few per core only cost memory (8 MiB of stack each).
+  return std::min(threads, kMaxThreadsPerCore * cores);
 }
 
 WorkerPool::WorkerPool(int threads)

@@ -17,8 +17,8 @@ namespace ms {
 
 class WorkerPool {
 public:
-  /// `threads` <= 0: every hardware thread. When the system refuses to start a thread, the
-  /// pool works with the threads it has (at least the calling one).
+  /// threadCount(threads) threads. When the system refuses to start a thread, the pool works
+  /// with the threads it has (at least the calling one).
   explicit WorkerPool(int threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
@@ -50,7 +50,11 @@ private:
   std::atomic<bool> m_failed{false};
 };
 
-/// Hardware threads, at least 1; `threads` > 0 is taken as it is.
+/// The most evaluation threads a pool starts per hardware thread.
+inline constexpr int kMaxThreadsPerCore = 4;
+
+/// `threads` <= 0: the hardware threads (at least 1); otherwise `threads`, but at most
+/// kMaxThreadsPerCore per hardware thread.
 int threadCount(int threads);
 
 } // namespace ms

@@ -208,8 +208,8 @@ std::string robotToUrdf(const Robot& robot) {
   return writeUrdfXml(*robotToUrdfModel(robot));
 }
 
-void saveUrdf(const Robot& robot, const std::filesystem::path& file) {
-  writeFileAtomically(file, robotToUrdf(robot));
+void saveUrdf(const Robot& robot, const std::filesystem::path& file, WriteMode mode) {
+  writeFileAtomically(file, robotToUrdf(robot), mode);
 }
 
 } // namespace ms

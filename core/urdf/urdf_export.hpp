@@ -24,6 +24,7 @@
 ///
 /// Numbers are written with the shortest decimal form that reads back to the same double.
 
+#include "io/atomic_file.hpp"
 #include "model/robot.hpp"
 
 #include <filesystem>
@@ -39,7 +40,9 @@ inline constexpr double kUrdfUnboundedLimit = 1e9;
 std::string robotToUrdf(const Robot& robot);
 
 /// Writes robotToUrdf(robot) to `file` atomically (see writeFileAtomically()).
-/// \throws ValidationError for an invalid robot, std::runtime_error if the file cannot be written.
-void saveUrdf(const Robot& robot, const std::filesystem::path& file);
+/// \throws ValidationError for an invalid robot, std::runtime_error if the file cannot be written
+/// (FileExistsError with WriteMode::NoReplace when it exists).
+void saveUrdf(const Robot& robot, const std::filesystem::path& file,
+              WriteMode mode = WriteMode::Replace);
 
 } // namespace ms

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -339,6 +340,98 @@ TEST(Cli, ResumeNeverDeletesTheTemplate) {
   EXPECT_NO_THROW(after.robot("angular-3dof"));
   EXPECT_EQ(after.design->history.size(), 3u);
   std::filesystem::remove_all(dir);
+}
+
+/// Runs a shell script (with $CLI set to the program) and returns its stdout and status.
+Result shell(const std::string& script) {
+  const std::string cmd = "CLI='" + std::string(MS_CLI) + "' sh -c '" + script + "' 2>&1";
+  Result r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe))
+    r.out.append(buf.data(), n);
+  const int st = ::pclose(pipe);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+TEST(CliFaults, SigtermAndSighupStopADesignRunAndWriteItsResult) {
+  const std::string dir = ::testing::TempDir() + "/ms-sigterm";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string plate = std::string(MS_RESOURCE_DIR) + "/examples/thesis-plate.json";
+  for (const char* signal : {"TERM", "HUP", "INT"}) {
+    SCOPED_TRACE(signal);
+    const std::string out = dir + "/" + signal + ".json", log = dir + "/" + signal + ".log";
+    // Waits for the first generation's report, then signals the run.
+    const Result r = shell("\"$CLI\" design " + plate + " --robot angular-3dof --population 8 " +
+                           "--generations 1000000 --threads 1 --jsonl -o " + out + " > " + log +
+                           " & pid=$!; while [ ! -s " + log + " ]; do sleep 0.02; done; kill -" +
+                           signal + " $pid; wait $pid; echo status=$?");
+    EXPECT_NE(r.out.find("status=0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("stopped;"), std::string::npos) << r.out;
+    const ms::Project p = ms::loadProject(out);
+    ASSERT_TRUE(p.design.has_value());
+    EXPECT_TRUE(p.design->stopped);
+    EXPECT_GE(p.design->history.size(), 1u);
+    EXPECT_NO_THROW(p.robot(p.design->resultRobot));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliFaults, TwoRunsToOneNewFileNeverReplaceEachOther) {
+  const std::string dir = ::testing::TempDir() + "/ms-two-runs";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string plate = std::string(MS_RESOURCE_DIR) + "/examples/thesis-plate.json";
+  const std::string out = dir + "/same.json";
+  const std::string run = "\"$CLI\" design " + plate +
+                          " --robot angular-3dof --population 8 --generations 30 --threads 1 -o " +
+                          out;
+  const Result r = shell(run + " --seed 1 & a=$!; " + run + " --seed 2 & b=$!; wait $a; " +
+                         "echo a=$?; wait $b; echo b=$?");
+  const bool aWon = r.out.find("a=0") != std::string::npos;
+  const bool bWon = r.out.find("b=0") != std::string::npos;
+  EXPECT_NE(aWon, bWon) << r.out; // exactly one wins
+  EXPECT_NE(r.out.find("exists"), std::string::npos) << r.out; // the other says why
+  const ms::Project p = ms::loadProject(out);
+  ASSERT_TRUE(p.design.has_value());
+  EXPECT_EQ(p.design->settings.seed, aWon ? 1u : 2u); // the winner's result is the file
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliFaults, ThreadsThatCannotBeCreatedShrinkThePool) {
+  if (std::system("command -v prlimit > /dev/null 2>&1") != 0) GTEST_SKIP() << "no prlimit";
+  const std::string dir = ::testing::TempDir() + "/ms-threads";
+  std::filesystem::create_directories(dir);
+  const std::string plate = std::string(MS_RESOURCE_DIR) + "/examples/thesis-plate.json";
+  // 1000 threads of 8 MiB stacks do not fit into 1 GiB of address space: most cannot start.
+  for (const char* algorithm : {"evonorm", "nsga2", "cmaes"}) {
+    const std::string out = dir + "/" + algorithm + ".json";
+    const Result r =
+        shell("prlimit --as=1073741824 \"$CLI\" design " + plate + " --robot angular-3dof " +
+              "--algorithm " + algorithm + " --population 8 --generations 3 --threads 1000 " +
+              "--force -o " + out + "; echo status=$?");
+    EXPECT_NE(r.out.find("status=0"), std::string::npos) << algorithm << ": " << r.out;
+    EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliFaults, AMissingOutputFolderIsFoundBeforeTheRun) {
+  const Result r = run("design " + kPlate +
+                           " --robot angular-3dof --population 8 --generations 1000000 -o "
+                           "/nonexistent-folder/out.json",
+                       true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("does not exist"), std::string::npos) << r.out;
+  for (const std::string& verb : {"compare " + kPlate, "export-urdf " + kPlate + " --robot 0",
+                                 "symbolic " + kPlate + " --robot 0 --what fk"}) {
+    const Result v = run(verb + " -o /nonexistent-folder/out", true);
+    EXPECT_EQ(v.status, 1) << verb;
+    EXPECT_NE(v.out.find("does not exist"), std::string::npos) << verb << ": " << v.out;
+  }
 }
 
 TEST(Cli, ErrorsGoToStderrWithNonZeroExit) {

@@ -240,7 +240,7 @@ TEST(UniqueName, CountsFromTwoWithTheSeparator) {
 TEST(WorkerPool, EveryItemOnceOnAnyThreadCountAndErrorsComeBack) {
   for (int threads : {1, 2, 5}) {
     WorkerPool pool(threads);
-    EXPECT_EQ(pool.size(), threads);
+    EXPECT_EQ(pool.size(), threadCount(threads));
     std::vector<int> hits(100, 0);
     std::vector<int> worker(100, -1);
     const std::function<void(int, int)> task = [&](int w, int i) {

@@ -337,3 +337,135 @@ TEST(WaypointCsv, RoundTripsExactlyAndNamesTheBadLineAndColumn) {
 
 } // namespace
 } // namespace ms::test
+
+#include "io/atomic_file.hpp"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace ms::test {
+namespace {
+
+std::string readAll(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::filesystem::path freshFolder(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(AtomicFile, NoReplaceLetsExactlyOneOfManyWritersWin) {
+  const auto dir = freshFolder("ms-atomic-race");
+  const auto file = dir / "result.json";
+  constexpr int kWriters = 8;
+  constexpr std::size_t kSize = 4 << 20; // long enough to write that all pass the first check
+  int gate[2];
+  ASSERT_EQ(::pipe(gate), 0);
+  std::vector<pid_t> children;
+  for (int i = 0; i < kWriters; ++i) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::close(gate[1]);
+      char go = 0;
+      if (::read(gate[0], &go, 1) < 0) ::_exit(5); // all start together
+      int status = 0;
+      try {
+        writeFileAtomically(file, "writer " + std::to_string(i) + "\n" + std::string(kSize, 'x'),
+                            WriteMode::NoReplace);
+      } catch (const FileExistsError&) {
+        status = 3;
+      } catch (...) {
+        status = 4;
+      }
+      ::_exit(status);
+    }
+    children.push_back(pid);
+  }
+  ::close(gate[0]);
+  ::close(gate[1]); // every child's read returns: go
+  int won = 0, refused = 0;
+  for (pid_t pid : children) {
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    ASSERT_TRUE(WIFEXITED(st));
+    won += WEXITSTATUS(st) == 0;
+    refused += WEXITSTATUS(st) == 3;
+  }
+  EXPECT_EQ(won, 1);
+  EXPECT_EQ(refused, kWriters - 1);
+  const std::string text = readAll(file);
+  EXPECT_EQ(text.rfind("writer ", 0), 0u);
+  EXPECT_EQ(text.size(), text.find('\n') + 1 + kSize); // one writer's complete text
+  // No temporary is left behind.
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir))
+    ++entries;
+  EXPECT_EQ(entries, 1);
+  EXPECT_THROW(writeFileAtomically(file, "late", WriteMode::NoReplace), FileExistsError);
+  EXPECT_NO_THROW(writeFileAtomically(file, "forced", WriteMode::Replace));
+  EXPECT_EQ(readAll(file), "forced");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, ReplacingKeepsThePermissionsAndNewFilesFollowTheUmask) {
+  const auto dir = freshFolder("ms-atomic-mode");
+  const auto secret = dir / "secret.json";
+  writeFileAtomically(secret, "1");
+  ASSERT_EQ(::chmod(secret.c_str(), 0600), 0);
+  writeFileAtomically(secret, "2");
+  struct stat st {};
+  ASSERT_EQ(::stat(secret.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u); // --force used to widen it to 0644
+  const mode_t old = ::umask(027);
+  writeFileAtomically(dir / "new.json", "3");
+  ::umask(old);
+  ASSERT_EQ(::stat((dir / "new.json").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, TemporariesOfDeadProcessesAreRemovedAndOthersKept) {
+  const auto dir = freshFolder("ms-atomic-stale");
+  const pid_t dead = ::fork();
+  ASSERT_GE(dead, 0);
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0); // reaped: that pid runs no more
+  const auto stale = dir / ("p.json.partial-" + std::to_string(dead) + "-abc123");
+  const auto live = dir / ("p.json.partial-" + std::to_string(::getpid()) + "-def456");
+  const auto other = dir / ("q.json.partial-" + std::to_string(dead) + "-ghi789");
+  for (const auto& f : {stale, live, other})
+    std::ofstream(f) << "partial";
+  writeFileAtomically(dir / "p.json", "done");
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(live));  // a running writer's (here: our own)
+  EXPECT_TRUE(std::filesystem::exists(other)); // another file's
+  EXPECT_EQ(readAll(dir / "p.json"), "done");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, TheFolderIsCheckedBeforeAnyWork) {
+  const auto dir = freshFolder("ms-atomic-folder");
+  EXPECT_NO_THROW(requireWritableFolder(dir / "out.json"));
+  try {
+    requireWritableFolder(dir / "missing" / "out.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "file") << "x";
+  EXPECT_THROW(requireWritableFolder(dir / "file" / "out.json"), std::runtime_error);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir))
+    ++entries;
+  EXPECT_EQ(entries, 1); // the probe left nothing
+  std::filesystem::remove_all(dir);
+}
+
+} // namespace
+} // namespace ms::test
