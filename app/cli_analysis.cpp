@@ -205,8 +205,10 @@ void addAnalysis(CLI::App* cmd, Options& o) {
                   "closest, or an index name");
   cmd->add_option("--method", o.method,
                   "IK method: lm (Levenberg-Marquardt, default) or evonorm (as the thesis)");
-  cmd->add_option("--restarts", o.restarts, "random IK restarts per waypoint (default 24)");
-  cmd->add_option("--seed", o.seed, "seed of the random restarts (default 1)");
+  cmd->add_option("--restarts", o.restarts, "random IK restarts per waypoint (default 24)")
+      ->check(CLI::Range(0, 10000));
+  cmd->add_option("--seed", o.seed, "seed of the random restarts (default 1)")
+      ->check(kNotNegative);
   cmd->add_option("--length", o.length, "characteristic length L in metres, or auto (default)");
 }
 

@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -30,17 +31,20 @@ std::vector<double> parseList(const std::string& text, const char* option) {
     const auto first = item.find_first_not_of(" \t");
     const auto last = item.find_last_not_of(" \t");
     item = first == std::string::npos ? "" : item.substr(first, last - first + 1);
-    std::size_t used = 0;
+    // A decimal number, as written in files: from_chars reads no hex, no locale, and keeps
+    // subnormals such as 1e-320.
+    const std::string digits = !item.empty() && item[0] == '+' ? item.substr(1) : item;
     double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !std::isfinite(v))
+    const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+    const std::string where =
+        " (value " + std::to_string(values.size() + 1) + " of '" + text + "')";
+    if (r.ec == std::errc::result_out_of_range)
       throw std::invalid_argument(std::string(option) + ": '" + item +
-                                  "' is not a finite number (value " +
-                                  std::to_string(values.size() + 1) + " of '" + text + "')");
+                                  "' is beyond the range of a double" + where);
+    if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size() ||
+        !std::isfinite(v))
+      throw std::invalid_argument(std::string(option) + ": '" + item +
+                                  "' is not a finite decimal number" + where);
     values.push_back(v);
   }
   return values;

@@ -56,6 +56,14 @@ struct Options {
 /// app.exit() ends the program either way.
 std::function<void()> verb(std::function<int()> run);
 
+/// A check for unsigned options (seeds): CLI11 would wrap "-1" round to 2^64 - 1.
+inline const CLI::Validator kNotNegative(
+    [](std::string& value) -> std::string {
+      return value.find('-') != std::string::npos ? "must not be negative, not " + value
+                                                  : std::string();
+    },
+    "NON-NEGATIVE");
+
 /// Comma-separated finite numbers; `option` names the option in errors.
 std::vector<double> parseList(const std::string& text, const char* option);
 /// Comma-separated words, empty ones dropped.

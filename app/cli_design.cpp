@@ -209,11 +209,16 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_option(
       "--algorithm", o.algorithm,
       "evonorm (default), nsga2 (Pareto front over QEP and the indices) or cmaes (thesis fitness)");
-  des->add_option("--population", o.population, "individuals per generation (default 100)");
-  des->add_option("--generations", o.generations, "generations (default 100)");
+  des->add_option("--population", o.population, "individuals per generation (default 100)")
+      ->check(CLI::Range(2, 1 << 24));
+  des->add_option("--generations", o.generations, "generations (default 100)")
+      ->check(CLI::Range(1, 1 << 24));
   des->add_option("--seed", o.seed,
-                  "random seed (default 1); the result is the same at any thread count");
-  des->add_option("--threads", o.threads, "threads (default: all cores)");
+                  "random seed (default 1); the result is the same at any thread count")
+      ->check(kNotNegative);
+  des->add_option("--threads", o.threads,
+                  "threads (default: all cores; at most 4 per core are started)")
+      ->check(CLI::Range(0, 1 << 16));
   des->add_option("--fitness", o.fitness, "thesis (Eq. 3.3.2, default) or weighted");
   des->add_flag("--seeded", o.seeded, "put the template robot into the first generation");
   des->add_flag("--jsonl", o.jsonLines, "print one JSON line per generation on stdout");

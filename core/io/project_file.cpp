@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -244,8 +245,9 @@ const Robot& Project::robot(const std::string& nameOrIndex) const {
   for (const Robot& r : robots)
     if (r.name == nameOrIndex) return r;
   if (!nameOrIndex.empty() && nameOrIndex.find_first_not_of("0123456789") == std::string::npos) {
-    const std::size_t i = std::stoul(nameOrIndex);
-    if (i < robots.size()) return robots[i];
+    std::size_t i = 0;
+    const auto r = std::from_chars(nameOrIndex.data(), nameOrIndex.data() + nameOrIndex.size(), i);
+    if (r.ec == std::errc() && i < robots.size()) return robots[i];
   }
   std::string names;
   for (std::size_t i = 0; i < robots.size(); ++i)

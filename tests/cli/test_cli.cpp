@@ -434,6 +434,28 @@ TEST(CliFaults, AMissingOutputFolderIsFoundBeforeTheRun) {
   }
 }
 
+TEST(Cli, NumbersOnTheCommandLineAreReadStrictly) {
+  const std::string fk = "fk " + kPlate + " --robot 0 --q ";
+  Result r = run(fk + "0x1p3,0,0", true); // a hex float is not a decimal number
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("'0x1p3' is not a finite decimal number"), std::string::npos) << r.out;
+  r = run(fk + "1,1,1e309", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("'1e309' is beyond the range of a double"), std::string::npos) << r.out;
+  r = run(fk + "1e-320,+1,0 --json"); // a subnormal and a plus sign are fine numbers
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["q"][0].get<double>(), 0.0);
+  EXPECT_EQ(j["q"][1].get<double>(), 1.0);
+  for (const std::string bad : {"--seed -1", "--population 1", "--generations 0", "--threads -3"}) {
+    r = run("design " + kPlate + " --robot 0 " + bad + " -o /tmp/never.json", true);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+  }
+  r = run("fk " + kPlate + " --robot 99999999999999999999999", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no robot \"99999999999999999999999\""), std::string::npos) << r.out;
+}
+
 TEST(Cli, ErrorsGoToStderrWithNonZeroExit) {
   Result r = run("fk " + kPlate + " --robot angular-3dof --q 1,2", true);
   EXPECT_NE(r.status, 0);
@@ -452,7 +474,7 @@ TEST(Cli, ErrorsGoToStderrWithNonZeroExit) {
 
   r = run("fk " + kPlate + " --robot 0 --q 1,x,3", true);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("'x' is not a finite number"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'x' is not a finite decimal number"), std::string::npos) << r.out;
 
   r = run("fk /nonexistent.json", true);
   EXPECT_NE(r.status, 0);
