@@ -114,6 +114,18 @@
         <source>%1 generations are not more than the %2 already run; raise Generations</source>
         <translation>%1 generaciones no son más que las %2 ya ejecutadas; aumente Generaciones</translation>
     </message>
+    <message>
+        <source>is %1; more than %2 is not a physical robot</source>
+        <translation>es %1; más de %2 no es un robot físico</translation>
+    </message>
+    <message>
+        <source>is %1 bytes long; at most %2 are allowed</source>
+        <translation>mide %1 bytes; se permiten como máximo %2</translation>
+    </message>
+    <message>
+        <source>the task has %1 waypoints; at most %2 are supported</source>
+        <translation>la tarea tiene %1 puntos de paso; se admiten como máximo %2</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

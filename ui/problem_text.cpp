@@ -107,6 +107,19 @@ QString problemText(const Problem& p) {
   case ProblemCode::CannotContinue:
     why = QCoreApplication::translate("Problem", "only EvoNorm runs can be continued");
     break;
+  case ProblemCode::TooLarge:
+    why = QCoreApplication::translate("Problem", "is %1; more than %2 is not a physical robot")
+              .arg(v(0), v(1));
+    break;
+  case ProblemCode::TooLong:
+    why = QCoreApplication::translate("Problem", "is %1 bytes long; at most %2 are allowed")
+              .arg(v(0), v(1));
+    break;
+  case ProblemCode::TooManyWaypoints:
+    why = QCoreApplication::translate("Problem",
+                                      "the task has %1 waypoints; at most %2 are supported")
+              .arg(v(0), v(1));
+    break;
   case ProblemCode::CsvCells:
     why = QCoreApplication::translate("Problem", "expected x,y,z or x,y,z,roll,pitch,yaw");
     break;

@@ -60,12 +60,42 @@ public:
     return true;
   }
 
+  /// A finite value within +-limit; `unit` for the message.
+  bool within(const std::string& path, double v, double limit, const char* unit) {
+    if (!finite(path, v)) return false;
+    if (std::abs(v) <= limit) return true;
+    add(path, ProblemCode::TooLarge,
+        "is " + fmt(v) + " " + unit + "; more than " + fmt(limit) + " " + unit +
+            " is not a physical robot",
+        {v, limit});
+    return false;
+  }
+  template <typename Derived>
+  bool within(const std::string& path, const Eigen::MatrixBase<Derived>& m, double limit,
+              const char* unit) {
+    if (!finite(path, m)) return false;
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index c = 0; c < m.cols(); ++c)
+        if (!within(path + "[" + std::to_string(m.cols() == 1 ? r : r * m.cols() + c) + "]",
+                    m(r, c), limit, unit))
+          return false;
+    return true;
+  }
+  void name(const std::string& path, const std::string& text, std::size_t limit) {
+    if (text.size() > limit)
+      add(path, ProblemCode::TooLong,
+          "is " + std::to_string(text.size()) + " bytes long; at most " + std::to_string(limit) +
+              " are allowed",
+          {static_cast<double>(text.size()), static_cast<double>(limit)});
+  }
+
 private:
   std::vector<Problem>& m_out;
 };
 
 void validateTransform(Checker& check, const Eigen::Isometry3d& X, const std::string& path) {
   if (!check.finite(path, X.matrix())) return;
+  if (!check.within(path + ".xyz", Eigen::Vector3d(X.translation()), kMaxLength, "m")) return;
   const Eigen::Matrix3d R = X.linear();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
       R.determinant() < 0.0)
@@ -90,6 +120,13 @@ std::vector<Problem> validateInertia(const Eigen::Matrix3d& I, const std::string
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d p = eig.eigenvalues(); // ascending
+  if (p(2) > kMaxInertia) {
+    check.add(path, ProblemCode::TooLarge,
+              "has a principal moment of " + fmt(p(2)) + " kg m^2; more than " +
+                  fmt(kMaxInertia) + " kg m^2 is not a physical robot",
+              {p(2), kMaxInertia});
+    return out;
+  }
   if (p(0) < -tol) {
     check.add(path, ProblemCode::NotPositiveSemiDefinite,
               "is not positive semi-definite (smallest principal moment " + fmt(p(0)) +
@@ -128,11 +165,13 @@ std::vector<Problem> validate(const Robot& robot) {
   for (std::size_t i = 0; i < robot.joints.size(); ++i) {
     const Joint& j = robot.joints[i];
     const std::string p = indexed("joints", i);
-    check.finite(p + ".theta", j.theta);
-    check.finite(p + ".d", j.d);
-    check.finite(p + ".a", j.a);
-    check.finite(p + ".alpha", j.alpha);
-    check.finite(p + ".offset", j.offset);
+    check.within(p + ".theta", j.theta, kMaxAngle, "rad");
+    check.within(p + ".d", j.d, kMaxLength, "m");
+    check.within(p + ".a", j.a, kMaxLength, "m");
+    check.within(p + ".alpha", j.alpha, kMaxAngle, "rad");
+    check.within(p + ".offset", j.offset, j.isRevolute() ? kMaxAngle : kMaxLength,
+                 j.isRevolute() ? "rad" : "m");
+    check.name(p + ".name", j.name, kMaxNameLength);
     if (j.sign != 1.0 && j.sign != -1.0)
       check.add(p + ".sign", ProblemCode::BadSign, "must be +1 or -1, not " + fmt(j.sign),
                 {j.sign});
@@ -154,33 +193,43 @@ std::vector<Problem> validate(const Robot& robot) {
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const Link& l = robot.links[i];
     const std::string p = indexed("links", i);
-    if (check.finite(p + ".mass", l.mass) && l.mass < 0.0)
+    if (check.within(p + ".mass", l.mass, kMaxMass, "kg") && l.mass < 0.0)
       check.add(p + ".mass", ProblemCode::NegativeMass, "is negative (" + fmt(l.mass) + " kg)",
                 {l.mass});
-    check.finite(p + ".com", l.com);
+    check.within(p + ".com", l.com, kMaxLength, "m");
     for (Problem& pr : validateInertia(l.inertia, p + ".inertia"))
       out.push_back(std::move(pr));
   }
   validateTransform(check, robot.base, "base");
   validateTransform(check, robot.tool, "tool");
-  check.finite("gravity", robot.gravity);
+  check.within("gravity", robot.gravity, kMaxGravity, "m/s^2");
+  check.name("name", robot.name, kMaxNameLength);
+  check.name("description", robot.description, 64 * kMaxNameLength);
   return out;
 }
 
 std::vector<Problem> validate(const Task& task) {
   std::vector<Problem> out;
   Checker check(out);
+  check.name("name", task.name, kMaxNameLength);
+  if (task.waypoints.size() > kMaxWaypoints) {
+    check.add("waypoints", ProblemCode::TooManyWaypoints,
+              "the task has " + std::to_string(task.waypoints.size()) +
+                  " waypoints; at most " + std::to_string(kMaxWaypoints) + " are supported",
+              {static_cast<double>(task.waypoints.size()), static_cast<double>(kMaxWaypoints)});
+    return out;
+  }
   for (std::size_t i = 0; i < task.waypoints.size(); ++i) {
     const Waypoint& w = task.waypoints[i];
     const std::string p = indexed("waypoints", i);
-    check.finite(p + ".position", w.position);
-    if (w.rpy) check.finite(p + ".rpy", *w.rpy);
+    check.within(p + ".position", w.position, kMaxLength, "m");
+    if (w.rpy) check.within(p + ".rpy", *w.rpy, kMaxAngle, "rad");
     if (w.constrained.empty())
       check.add(p + ".constrain", ProblemCode::NoComponent, "constrains no component");
     if (w.constrained.anyOrientation() && !w.rpy)
       check.add(p + ".constrain", ProblemCode::OrientationWithoutRpy,
                 "constrains orientation but the waypoint has no rpy");
-    if (check.finite(p + ".tolerance", w.tolerance) && w.tolerance <= 0.0)
+    if (check.within(p + ".tolerance", w.tolerance, kMaxLength, "m") && w.tolerance <= 0.0)
       check.add(p + ".tolerance", ProblemCode::NotPositive, "must be positive");
     if (check.finite(p + ".orientation_tolerance", w.orientationTolerance) &&
         w.orientationTolerance <= 0.0)

@@ -43,7 +43,24 @@ enum class ProblemCode {
   CannotContinue,   ///< the algorithm keeps no checkpoint (only EvoNorm runs continue)
   NothingToContinue, ///< values: generations asked, generations already run
   CsvCells,          ///< values: the line (a waypoint line needs 3 or 6 cells)
+  TooLarge,          ///< values: the value, the largest magnitude allowed
+  TooLong,           ///< values: the length, the longest allowed
+  TooManyWaypoints,  ///< values: waypoints, the most allowed
 };
+
+/// Magnitudes beyond which a model is refused as physically absurd (and beyond which double
+/// arithmetic in the kinematics and indices would no longer be right, e.g. a mass of 1e308
+/// overflowing M to infinity): lengths [m], angles [rad], masses [kg], inertias [kg m^2],
+/// gravity [m/s^2].
+inline constexpr double kMaxLength = 1e4;
+inline constexpr double kMaxAngle = 1e4;
+inline constexpr double kMaxMass = 1e6;
+inline constexpr double kMaxInertia = 1e9;
+inline constexpr double kMaxGravity = 1e3;
+/// Most waypoints of a task.
+inline constexpr std::size_t kMaxWaypoints = 100000;
+/// Longest name of a robot, joint or task [bytes]; a description may have 64 times as many.
+inline constexpr std::size_t kMaxNameLength = 256;
 
 /// One thing wrong with a model: where (a path such as "joints[2].alpha"), why (an English
 /// message), and the same as a code with its numbers.

@@ -3,6 +3,7 @@
 #include "model/validation.hpp"
 #include "test_support.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace ms::test {
@@ -128,6 +129,63 @@ TEST(Validation, BaseMustBeARotation) {
   Robot r = goodRobot();
   r.base.linear()(0, 0) = 2.0;
   EXPECT_TRUE(hasProblem(validate(r), "base", "rotation"));
+}
+
+TEST(Validation, AbsurdMagnitudesAreRefusedAtTheLimitNotBefore) {
+  const auto beyond = [](double limit) { return std::nextafter(limit, 2 * limit); };
+  Robot r = goodRobot();
+  r.joints[0].a = kMaxLength;
+  r.links[1].mass = kMaxMass;
+  EXPECT_TRUE(validate(r).empty()); // at the limit: fine
+  r.joints[0].a = beyond(kMaxLength);
+  EXPECT_TRUE(hasProblem(validate(r), "joints[0].a", "not a physical robot"));
+  EXPECT_EQ(validate(r).front().code, ProblemCode::TooLarge);
+  r = goodRobot();
+  r.joints[1].a = 1e200; // used to be called singular with KM = 0
+  EXPECT_TRUE(hasProblem(validate(r), "joints[1].a", "not a physical robot"));
+  r = goodRobot();
+  r.links[2].mass = 1e308; // used to be reported as massless
+  EXPECT_TRUE(hasProblem(validate(r), "links[2].mass", "not a physical robot"));
+  r = goodRobot();
+  r.links[0].inertia = Eigen::Matrix3d::Identity() * 2 * kMaxInertia;
+  EXPECT_TRUE(hasProblem(validate(r), "links[0].inertia", "not a physical robot"));
+  r = goodRobot();
+  r.links[0].com = Eigen::Vector3d(0, -beyond(kMaxLength), 0);
+  EXPECT_TRUE(hasProblem(validate(r), "links[0].com[1]", "not a physical robot"));
+  r = goodRobot();
+  r.joints[2].alpha = 1e9;
+  EXPECT_TRUE(hasProblem(validate(r), "joints[2].alpha", "not a physical robot"));
+  r = goodRobot();
+  r.tool.translation() = Eigen::Vector3d(2e4, 0, 0);
+  EXPECT_TRUE(hasProblem(validate(r), "tool.xyz[0]", "not a physical robot"));
+  r = goodRobot();
+  r.gravity = Eigen::Vector3d(0, 0, -1e5);
+  EXPECT_TRUE(hasProblem(validate(r), "gravity[2]", "not a physical robot"));
+  Task t;
+  Waypoint w;
+  w.position = Eigen::Vector3d(0, 1e5, 0);
+  t.waypoints.push_back(w);
+  EXPECT_TRUE(hasProblem(validate(t), "waypoints[0].position[1]", "not a physical robot"));
+}
+
+TEST(Validation, NamesAndTasksHaveLimits) {
+  Robot r = goodRobot();
+  r.name = std::string(kMaxNameLength, 'n');
+  r.joints[1].name = std::string(kMaxNameLength, 'j');
+  EXPECT_TRUE(validate(r).empty());
+  r.name += "n";
+  r.joints[1].name += "j";
+  const auto problems = validate(r);
+  EXPECT_TRUE(hasProblem(problems, "name", "at most 256"));
+  EXPECT_TRUE(hasProblem(problems, "joints[1].name", "at most 256"));
+  Task t;
+  t.name = std::string(10'000'000, 'x'); // a 10 MB name made compare print 388 MB
+  EXPECT_TRUE(hasProblem(validate(t), "name", "bytes long"));
+  t.name.clear();
+  t.waypoints.resize(kMaxWaypoints);
+  EXPECT_TRUE(validate(t).empty());
+  t.waypoints.emplace_back();
+  EXPECT_TRUE(hasProblem(validate(t), "waypoints", "at most"));
 }
 
 TEST(Validation, TaskRules) {
