@@ -208,7 +208,7 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_option("--robot", o.robot, "template robot, name or 0-based index");
   des->add_option(
       "--algorithm", o.algorithm,
-      "evonorm (default), nsga2 (Pareto front over QEP and the indices) or cmaes (thesis fitness)");
+      "evonorm (default), nsga2 (Pareto front over QEP and the indices) or cmaes (either fitness)");
   des->add_option("--population", o.population, "individuals per generation (default 100)")
       ->check(CLI::Range(2, 1 << 24));
   des->add_option("--generations", o.generations, "generations (default 100)")

@@ -109,8 +109,8 @@ optimizeDesignNsga2(const DesignSpace& space, const Task& task, const DesignOpti
                     const std::function<void(const GenerationReport&)>& onGeneration = {},
                     RunControl* control = nullptr);
 
-/// CMA-ES (pagmo2) on the thesis' scalar fitness, with the best-so-far index values updated
-/// after each generation as for EvoNorm.
+/// CMA-ES (pagmo2) on the options' scalar fitness: Eq. 3.3.2 with the best-so-far index values
+/// updated after each generation as for EvoNorm, or the weighted fitness.
 DesignResult
 optimizeDesignCmaes(const DesignSpace& space, const Task& task, const DesignOptions& options,
                     const std::function<void(const GenerationReport&)>& onGeneration = {},

@@ -76,6 +76,13 @@ struct Shared {
     ik.reseed(hashOf(pagmo::vector_double(x, x + size), options.evonorm.seed));
     return evaluateDesign(robot, task, ik, d, L);
   }
+  /// The scalar fitness the options choose (CMA-ES): Eq. 3.3.2 with the best-so-far values,
+  /// or the weighted one.
+  double scalarFitness(const DesignEvaluation& e) const {
+    return options.fitness == FitnessForm::Weighted
+               ? weightedFitness(e, task, options)
+               : thesisFitness(e, haveBestSoFar ? &bestSoFar : nullptr, options);
+  }
   DesignEvaluation evaluate(const pagmo::vector_double& x) {
     return evaluate(x.data(), x.size(), workers.front().solver, workers.front().data);
   }
@@ -123,7 +130,7 @@ struct DesignProblem {
     s->generationLog.emplace_back(x, e);
     s->evaluated[hashOf(x, 0)] = e;
     if (s->multiObjective) return paretoObjectives(e, s->options);
-    const double f = thesisFitness(e, s->haveBestSoFar ? &s->bestSoFar : nullptr, s->options);
+    const double f = s->scalarFitness(e);
     return {std::isfinite(f) ? f : 1e300};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
@@ -181,7 +188,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
       const double f =
           multiObjective
               ? e.qep
-              : thesisFitness(e, shared->haveBestSoFar ? &shared->bestSoFar : nullptr, o);
+              : shared->scalarFitness(e);
       values.push_back(f);
       if (f < result.bestFitness) {
         result.bestFitness = f;

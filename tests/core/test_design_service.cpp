@@ -409,3 +409,51 @@ TEST(DesignJson, AProjectWithABadDesignSectionIsRefusedWithTheFileAndPath) {
 
 } // namespace
 } // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+TEST(WeightedFitness, EveryScalarAlgorithmFindsTheIsotropicPlanar2R) {
+  // A planar 2R arm with l2 = 1 m on one waypoint at distance 1 m: reaching it fixes
+  // cos q2 = -l1 / 2, and CN = 1 exactly when l1 = sqrt(2) l2 (q2 = 135 deg). The weighted
+  // fitness on CN alone leads there; the thesis fitness cannot (every design reaches the
+  // waypoint, so its fe is 0 for all). CMA-ES used to run the thesis fitness whatever was asked.
+  DesignJob job;
+  for (double l : {1.0, 1.0}) {
+    Joint j;
+    j.a = l;
+    job.templ.joints.push_back(j);
+    Link link;
+    link.mass = 1.0;
+    link.com = Eigen::Vector3d(-l / 2, 0, 0);
+    link.inertia = Eigen::Vector3d(0, l * l / 12, l * l / 12).asDiagonal();
+    job.templ.links.push_back(link);
+  }
+  job.templ.name = "planar";
+  Waypoint w;
+  w.position = Eigen::Vector3d(std::sqrt(0.5), std::sqrt(0.5), 0.0);
+  w.constrained = ComponentMask();
+  w.constrained.set(ComponentMask::X);
+  w.constrained.set(ComponentMask::Y);
+  job.task.waypoints.push_back(w);
+  job.threads = 2;
+  job.settings.templateRobot = "planar";
+  job.settings.parameters = {{0, DesignQuantity::A, 0.2, 1.9}};
+  job.settings.fitness = FitnessForm::Weighted;
+  job.settings.useIndex = {true, false, false, false, false, false};
+  job.settings.seed = 5;
+  for (Algorithm a : {Algorithm::EvoNorm, Algorithm::Cmaes}) {
+    SCOPED_TRACE(std::string(algorithmName(a)));
+    job.settings.algorithm = a;
+    job.settings.population = 16;
+    job.settings.generations = 40;
+    DesignService service(job);
+    const DesignRun run = service.run();
+    ASSERT_EQ(run.bestDesign.size(), 1);
+    EXPECT_NEAR(run.bestDesign(0), std::sqrt(2.0), 1e-2);
+    EXPECT_NEAR(run.best.indices[0], 1.0, 1e-3); // CN of the best design
+  }
+}
+
+} // namespace
+} // namespace ms::test
