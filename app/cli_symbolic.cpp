@@ -32,6 +32,7 @@ void runSymbolic(const SymbolicOptions& o) {
   // Check the words before the (possibly long) generation.
   const symbolic::Quantity what = symbolic::quantityFromName(o.what);
   const symbolic::Format format = symbolic::formatFromName(o.format);
+  if (!o.function.empty()) symbolic::requireCIdentifier(o.function);
   if (!o.out.empty()) requireOutput(o.out, o.overwrite);
   const Project project = loadProject(o.project);
   const Robot* robot = &chooseRobot(project, o.robot, o.project);

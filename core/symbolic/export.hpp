@@ -29,7 +29,10 @@ std::string toLatex(const Model& model);
 /// which writes the outputs row by row into `out`; a comment above it documents every input and
 /// the layout of `out`. Shared subexpressions are computed once into `const double t<i>`
 /// temporaries. \param functionName empty for defaultFunctionName().
+/// \throws std::invalid_argument when functionName is not a C identifier (or is a keyword).
 std::string toC(const Model& model, const std::string& functionName = "");
+/// Throws std::invalid_argument unless `name` can name a C function.
+void requireCIdentifier(const std::string& name);
 
 /// One `NAME(i,j) = expression` line per entry (GiNaC's notation: q1, qd1, sin(q1), x^2), after
 /// `#` comment lines naming the robot, variables and constants.

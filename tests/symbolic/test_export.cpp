@@ -187,6 +187,34 @@ TEST(CExport, CompilesWithTheSystemCompilerAndMatchesTheCore) {
   }
 }
 
+TEST(CExport, NamesCannotInjectCode) {
+  Robot r = test::loadPreset("thesis-a-angular-3dof.json");
+  r.name = "x */ int injected = 1; /*\n\\end{align*} \\input{evil}";
+  const Model m = symbolic::generate(r, Quantity::ForwardKinematics);
+  const std::string c = symbolic::toC(m);
+  EXPECT_EQ(c.find("*/ int injected"), std::string::npos) << c.substr(0, 400);
+  for (const std::string& text : {symbolic::toLatex(m), symbolic::toText(m)}) {
+    // The name stays inside its one comment line.
+    const auto at = text.find("int injected");
+    ASSERT_NE(at, std::string::npos);
+    const auto lineStart = text.rfind('\n', at);
+    EXPECT_TRUE(text[lineStart + 1] == '%' || text[lineStart + 1] == '#') << text.substr(0, 300);
+    EXPECT_EQ(text.find("\n\\input{evil}"), std::string::npos);
+  }
+  // The default function name is an identifier whatever the robot is called.
+  EXPECT_NO_THROW(symbolic::requireCIdentifier(symbolic::defaultFunctionName(m)));
+  for (const char* bad : {"", "2fast", "my-func", "int", "a b", "x;y"})
+    EXPECT_THROW(symbolic::requireCIdentifier(bad), std::invalid_argument) << bad;
+  EXPECT_NO_THROW(symbolic::requireCIdentifier("_model_2"));
+  EXPECT_THROW(symbolic::toC(m, "evil(); int x"), std::invalid_argument);
+  if (!haveCompiler()) GTEST_SKIP() << "no C compiler 'cc' on PATH";
+  TempDir dir;
+  const CompiledC lib(dir, c, "named");
+  ASSERT_TRUE(lib.error().empty()) << lib.error();
+  EXPECT_EQ(lib.symbol("injected"), nullptr); // nothing but the model was defined
+  EXPECT_NE(lib.symbol(symbolic::defaultFunctionName(m)), nullptr);
+}
+
 TEST(CExport, DocumentsItsSignatureAndLayout) {
   const Model m = symbolic::generate(test::loadPreset("thesis-a-angular-3dof.json"),
                                      Quantity::ForwardKinematics);

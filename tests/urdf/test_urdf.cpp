@@ -316,6 +316,18 @@ TEST(UrdfExport, VisualsAreTheArmTheViewDraws) {
   }
 }
 
+TEST(UrdfExport, NamesWithXmlSpecialsStayNames) {
+  Robot robot = loadProject(resource("robots/thesis-a-angular-3dof.json")).robots.at(0);
+  robot.name = R"(arm"><link name="evil"/><x a=")";
+  robot.joints[0].name = "j<1>&'\"";
+  const std::string xml = robotToUrdf(robot);
+  const urdf::ModelInterfaceSharedPtr back = urdf::parseURDF(xml);
+  ASSERT_TRUE(back) << xml.substr(0, 500);
+  EXPECT_EQ(back->getName(), robot.name);
+  EXPECT_TRUE(back->getJoint(robot.joints[0].name)) << xml.substr(0, 800);
+  EXPECT_FALSE(back->getLink("evil")); // no element came out of the name
+}
+
 TEST(UrdfExport, CheckUrdfRejectsABrokenFile) { // the check above can fail
   const std::string path = ::testing::TempDir() + "/ms-broken.urdf";
   std::ofstream(path) << "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\">"
