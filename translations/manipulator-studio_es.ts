@@ -126,6 +126,10 @@
         <source>the task has %1 waypoints; at most %2 are supported</source>
         <translation>la tarea tiene %1 puntos de paso; se admiten como máximo %2</translation>
     </message>
+    <message>
+        <source>the checkpoint does not belong to this run (it was edited or mixed up)</source>
+        <translation>el punto de control no pertenece a esta ejecución (fue editado o confundido)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -120,6 +120,10 @@ QString problemText(const Problem& p) {
                                       "the task has %1 waypoints; at most %2 are supported")
               .arg(v(0), v(1));
     break;
+  case ProblemCode::BadCheckpoint:
+    why = QCoreApplication::translate(
+        "Problem", "the checkpoint does not belong to this run (it was edited or mixed up)");
+    break;
   case ProblemCode::CsvCells:
     why = QCoreApplication::translate("Problem", "expected x,y,z or x,y,z,roll,pitch,yaw");
     break;

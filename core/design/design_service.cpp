@@ -101,6 +101,51 @@ DesignParameter parseDesignParameter(const std::string& name, double lower, doub
   return {joint, quantity, lower, upper};
 }
 
+namespace {
+
+/// A checkpoint must be the state of a run of these settings over this space: its population
+/// the settings' size, each individual the space's size and within its bounds, its generation
+/// the number of reports it holds. A file edited or mixed up otherwise would run on nonsense.
+std::vector<Problem> checkpointProblems(const DesignCheckpoint& c, const DesignSettings& s,
+                                        const DesignSpace& space) {
+  std::vector<Problem> out;
+  auto bad = [&](const std::string& path, const std::string& why) {
+    out.push_back({"checkpoint." + path, why, ProblemCode::BadCheckpoint, {}});
+  };
+  const auto& pop = c.evonorm.population;
+  if (static_cast<int>(pop.size()) != s.population)
+    bad("evonorm.population", "has " + std::to_string(pop.size()) +
+                                  " individuals; the run's population is " +
+                                  std::to_string(s.population));
+  const Eigen::VectorXd lower = space.lower(), upper = space.upper();
+  for (std::size_t i = 0; i < pop.size() && out.empty(); ++i) {
+    const Eigen::VectorXd& x = pop[i];
+    const std::string path = "evonorm.population[" + std::to_string(i) + "]";
+    if (x.size() != space.size()) {
+      bad(path, "has " + std::to_string(x.size()) + " values; the design space has " +
+                    std::to_string(space.size()));
+      break;
+    }
+    for (Eigen::Index k = 0; k < x.size(); ++k)
+      if (!(x(k) >= lower(k) && x(k) <= upper(k))) {
+        bad(path + "[" + std::to_string(k) + "]",
+            "is outside the bounds of " + space.parameters[static_cast<std::size_t>(k)].name());
+        break;
+      }
+  }
+  if (c.evonorm.generation != static_cast<int>(c.history.size()))
+    bad("evonorm.generation", "is " + std::to_string(c.evonorm.generation) + " but " +
+                                  std::to_string(c.history.size()) +
+                                  " generations are recorded");
+  if (c.bestDesign.size() != 0 && c.bestDesign.size() != space.size())
+    bad("best_design", "has " + std::to_string(c.bestDesign.size()) +
+                           " values; the design space has " + std::to_string(space.size()));
+  if (c.evonorm.rng.empty()) bad("evonorm.rng", "is empty");
+  return out;
+}
+
+} // namespace
+
 std::vector<Problem> validate(const DesignJob& job) {
   std::vector<Problem> out = validate(job.settings);
   for (Problem& p : job.settings.space(job.templ).problems())
@@ -117,6 +162,8 @@ std::vector<Problem> validate(const DesignJob& job) {
                      "only EvoNorm runs can be continued, not " +
                          std::string(algorithmTitle(job.settings.algorithm)) + " runs",
                      ProblemCode::CannotContinue, {}});
+    for (Problem& p : checkpointProblems(*job.resume, job.settings, job.settings.space(job.templ)))
+      out.push_back(std::move(p));
     const int done = static_cast<int>(job.resume->history.size());
     if (job.settings.generations <= done)
       out.push_back({"generations",

@@ -46,6 +46,7 @@ enum class ProblemCode {
   TooLarge,          ///< values: the value, the largest magnitude allowed
   TooLong,           ///< values: the length, the longest allowed
   TooManyWaypoints,  ///< values: waypoints, the most allowed
+  BadCheckpoint,     ///< a checkpoint that does not belong to the run it would continue
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

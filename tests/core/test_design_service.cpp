@@ -77,17 +77,38 @@ TEST(DesignService, ValidatesTheJobWithCodesAndPaths) {
   job.settings.population = 2;
   EXPECT_TRUE(validate(job).empty());
 
+  // A real checkpoint: the state after 4 generations of the small EvoNorm run.
+  const DesignCheckpoint checkpoint = [] {
+    DesignService first(smallJob(Algorithm::EvoNorm));
+    return *first.run().checkpoint;
+  }();
   job = smallJob(Algorithm::Nsga2);
-  job.resume = DesignCheckpoint{};
+  job.resume = checkpoint;
+  job.settings.generations = 5;
   EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::CannotContinue}));
 
   // Continuing needs more generations than the checkpoint has: 4 after 4 is refused, 5 is not.
   job = smallJob(Algorithm::EvoNorm);
-  job.resume = DesignCheckpoint{};
-  job.resume->history.resize(4);
+  job.resume = checkpoint;
   EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::NothingToContinue}));
   job.settings.generations = 5;
   EXPECT_TRUE(validate(job).empty());
+
+  // A checkpoint that does not belong to the run is refused, with the path of what is wrong.
+  job.resume->evonorm.population[3](0) = job.settings.space(job.templ).upper()(0) + 1.0;
+  problems = validate(job);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].code, ProblemCode::BadCheckpoint);
+  EXPECT_EQ(problems[0].path, "checkpoint.evonorm.population[3][0]");
+  job.resume = checkpoint;
+  job.resume->evonorm.generation = 2147483647;
+  EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::BadCheckpoint}));
+  job.resume = checkpoint;
+  job.resume->evonorm.population.pop_back();
+  EXPECT_EQ(codes(validate(job)), (std::vector<ProblemCode>{ProblemCode::BadCheckpoint}));
+  job.resume = checkpoint;
+  job.settings.parameters = {{0, DesignQuantity::A, 0.0, 1.0}}; // another space
+  EXPECT_FALSE(validate(job).empty());
 
   job = smallJob(Algorithm::Cmaes);
   job.task.waypoints.clear();
