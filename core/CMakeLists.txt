@@ -34,6 +34,15 @@ find_package(Pagmo 2.18 REQUIRED)
 target_link_libraries(ms_core PUBLIC Eigen3::Eigen Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json Pagmo::pagmo ms_warnings)
 
+# A libFuzzer target for the project-file reader, built only by scripts/fuzz.sh (clang, with
+# -fsanitize=fuzzer-no-link,address,undefined on everything), never in the normal build.
+option(MS_PROJECT_FUZZER "Build the project reader's libFuzzer target (clang only)" OFF)
+if(MS_PROJECT_FUZZER)
+  add_executable(ms_project_fuzzer ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_project_file.cpp)
+  target_link_libraries(ms_project_fuzzer PRIVATE ms_core ms_warnings)
+  target_link_options(ms_project_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()
+
 # URDF export and import (urdfdom): a library of its own, so the core stays free of it.
 if(MS_BUILD_URDF AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/urdf/CMakeLists.txt)
   add_subdirectory(urdf)

@@ -13,6 +13,8 @@ packages=(
   # tests, oracles and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev liborocos-kdl-dev
   libkdl-parser-dev liburdfdom-tools
+  # fuzzing the file readers (libFuzzer)
+  clang-14 libclang-rt-14-dev
   # desktop application: Qt 6, VTK 9 (without its Qt 5 module)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
   qt6-translations-l10n qt6-svg-dev libvtk9-dev

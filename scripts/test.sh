@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds Manipulator Studio and runs every test: the release build (GUI tests under Xvfb), then
-# the core tests again under AddressSanitizer + UndefinedBehaviorSanitizer. Installs the Debian
+# Builds Manipulator Studio and runs every test: the layer check, the release build (GUI tests
+# under Xvfb), the core tests again under AddressSanitizer + UndefinedBehaviorSanitizer, a build
+# without the optional libraries, and 30 s of fuzzing for each file reader. Installs the Debian
 # packages it needs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,3 +25,6 @@ ctest --preset asan -j "$jobs"
 echo "== core and CLI without the URDF and symbolic libraries: the fallback branches compile"
 cmake --preset minimal >/dev/null
 cmake --build --preset minimal -j "$jobs"
+
+echo "== fuzzing the project and URDF readers, 30 s each"
+scripts/fuzz.sh 30

@@ -9,7 +9,7 @@ target_link_libraries(ms_urdf PUBLIC ms_core urdfdom::urdfdom_model PRIVATE ms_w
 # urdfdom's headers are not ours to warn about.
 target_include_directories(ms_urdf SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 
-# A libFuzzer target for the importer, built only by scripts/fuzz-urdf.sh (clang, with
+# A libFuzzer target for the importer, built only by scripts/fuzz.sh (clang, with
 # -fsanitize=fuzzer-no-link,address,undefined on everything), never in the normal build.
 option(MS_URDF_FUZZER "Build the URDF importer's libFuzzer target (clang only)" OFF)
 if(MS_URDF_FUZZER)

@@ -1,5 +1,5 @@
 // libFuzzer target for the URDF importer: any input must give a robot or a UrdfError, never a
-// crash, a hang or another exception. Built and run by scripts/fuzz-urdf.sh, not by CI.
+// crash, a hang or another exception. Built and run by scripts/fuzz.sh (CI runs it for a short fixed time).
 
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_import.hpp"
