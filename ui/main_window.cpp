@@ -31,6 +31,8 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -794,7 +796,11 @@ void MainWindow::autosave() {
   if (!m_doc.isModified()) return;
   try {
     Project p = m_doc.project();
-    p.extra["autosave_of"] = '"' + m_doc.filePath().toStdString() + '"';
+    // The project's file as a JSON string (a path may hold quotes or backslashes), absolute.
+    const QString of = m_doc.filePath().isEmpty() ? QString()
+                                                  : QFileInfo(m_doc.filePath()).absoluteFilePath();
+    const QByteArray quoted = QJsonDocument(QJsonArray{of}).toJson(QJsonDocument::Compact);
+    p.extra["autosave_of"] = quoted.mid(1, quoted.size() - 2).toStdString();
     writeFileAtomically(autosavePath().toStdString(), serializeProject(p));
   } catch (const std::exception& e) {
     log(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));

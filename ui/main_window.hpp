@@ -71,6 +71,8 @@ public:
   static QString autosavePath();
   /// Offers to recover an autosave left by a session that did not end cleanly.
   void offerRecovery();
+  /// Writes the autosave now if the project has unsaved changes (the timer calls it each minute).
+  void autosave();
 
 signals:
   void analysisShown(); ///< the analysis dock shows the latest result
@@ -104,7 +106,6 @@ private:
   void setLanguage(const QString& code);
   void addRecent(const QString& path);
   void updateRecentMenu();
-  void autosave();
   void updateGhost();
 
   ProjectDocument m_doc;

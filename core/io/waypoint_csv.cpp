@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace ms {
@@ -24,18 +25,26 @@ std::string number(double v) {
 } // namespace
 
 std::string waypointsToCsv(const Task& task) {
-  std::string out = "x,y,z,roll,pitch,yaw\n";
+  std::string out = "x,y,z,roll,pitch,yaw,constrain,tolerance,orientation_tolerance\n";
   for (const Waypoint& w : task.waypoints) {
     for (int i = 0; i < 3; ++i)
       out += number(w.position(i)) + ',';
     for (int i = 0; i < 3; ++i)
-      out += (w.rpy ? number((*w.rpy)(i)) : std::string()) + (i < 2 ? "," : "\n");
+      out += (w.rpy ? number((*w.rpy)(i)) : std::string()) + ',';
+    std::string constrain;
+    for (int c = 0; c < 6; ++c) {
+      const auto component = static_cast<ComponentMask::Component>(c);
+      if (w.constrained.has(component))
+        constrain += (constrain.empty() ? "" : " ") + std::string(componentName(component));
+    }
+    out += constrain + ',' + number(w.tolerance) + ',' + number(w.orientationTolerance) + '\n';
   }
   return out;
 }
 
 std::optional<Problem> waypointsFromCsv(const std::string& text, std::vector<Waypoint>& out) {
   out.clear();
+  std::vector<int> lines; // of each waypoint
   std::istringstream in(text);
   std::string raw;
   for (int n = 1; std::getline(in, raw); ++n) {
@@ -47,28 +56,69 @@ std::optional<Problem> waypointsFromCsv(const std::string& text, std::vector<Way
       cells.push_back(trimmed(cell));
     if (!line.empty() && line.back() == ',') cells.emplace_back();
     const std::string where = "line " + std::to_string(n);
-    if (cells.size() != 3 && cells.size() != 6)
-      return Problem{where, "expected x,y,z or x,y,z,roll,pitch,yaw", ProblemCode::CsvCells,
+    if (cells.size() != 3 && cells.size() != 6 && cells.size() != 9)
+      return Problem{where,
+                     "expected x,y,z or x,y,z,roll,pitch,yaw (then constrain, tolerance, "
+                     "orientation_tolerance)",
+                     ProblemCode::CsvCells,
                      {static_cast<double>(n)}};
-    const bool orientation = cells.size() == 6 && !cells[3].empty();
-    double v[6] = {};
-    for (std::size_t i = 0; i < (orientation ? 6u : 3u); ++i) {
+    const bool orientation = cells.size() >= 6 && !cells[3].empty();
+    double v[9] = {};
+    auto read = [&](std::size_t i) -> std::optional<Problem> {
       const std::string& c = cells[i];
       const auto r = std::from_chars(c.data(), c.data() + c.size(), v[i]);
       if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size() || !std::isfinite(v[i]))
         return Problem{where + ", column " + std::to_string(i + 1),
                        "\"" + c + "\" is not a number", ProblemCode::NotANumber,
                        {static_cast<double>(n), static_cast<double>(i + 1)}};
-    }
+      return std::nullopt;
+    };
+    for (std::size_t i = 0; i < (orientation ? 6u : 3u); ++i)
+      if (auto p = read(i)) return p;
     Waypoint w;
     w.position = Eigen::Vector3d(v[0], v[1], v[2]);
     if (orientation) {
       w.rpy = Eigen::Vector3d(v[3], v[4], v[5]);
       w.constrained = ComponentMask::fullPose();
     }
+    if (cells.size() == 9) {
+      if (!cells[6].empty()) {
+        ComponentMask mask;
+        std::istringstream names(cells[6]);
+        for (std::string name; names >> name;) {
+          const auto component = componentFromName(name);
+          if (!component)
+            return Problem{where + ", column 7",
+                           "unknown component \"" + name + "\" (x, y, z, roll, pitch, yaw)",
+                           ProblemCode::NoComponent,
+                           {static_cast<double>(n), 7.0}};
+          mask.set(*component);
+        }
+        w.constrained = mask;
+      }
+      if (!cells[7].empty()) {
+        if (auto p = read(7)) return p;
+        w.tolerance = v[7];
+      }
+      if (!cells[8].empty()) {
+        if (auto p = read(8)) return p;
+        w.orientationTolerance = v[8];
+      }
+    }
     out.push_back(w);
+    lines.push_back(n);
   }
   if (out.empty()) return Problem{"", "no waypoints in the file", ProblemCode::NoWaypoints, {}};
+  // A waypoint rule (a constrained orientation without rpy, a tolerance of 0) names its line.
+  Task task;
+  task.waypoints = out;
+  for (Problem p : validate(task)) {
+    const auto close = p.path.find(']');
+    if (p.path.rfind("waypoints[", 0) == 0 && close != std::string::npos)
+      p.path = "line " + std::to_string(lines[std::stoul(p.path.substr(10, close - 10))]) +
+               (close + 1 < p.path.size() ? ", " + p.path.substr(close + 2) : "");
+    return p;
+  }
   return std::nullopt;
 }
 

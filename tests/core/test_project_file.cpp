@@ -327,6 +327,31 @@ TEST(WaypointCsv, RoundTripsExactlyAndNamesTheBadLineAndColumn) {
   EXPECT_EQ(waypointsFromCsv("", back)->code, ProblemCode::NoWaypoints);
   EXPECT_TRUE(waypointsFromCsv("1,2,3e999\n", back).has_value()); // not finite
   EXPECT_TRUE(waypointsFromCsv("1,2,3x\n", back).has_value());    // trailing garbage
+  // Constraint masks and tolerances come back too (a position-plus-yaw task stays one).
+  Task mixed;
+  Waypoint pyaw;
+  pyaw.position = Eigen::Vector3d(0.1, 0.2, 0.3);
+  pyaw.rpy = Eigen::Vector3d(0.0, 0.0, 1.25);
+  pyaw.constrained = ComponentMask::position();
+  pyaw.constrained.set(ComponentMask::Yaw);
+  pyaw.tolerance = 2.5e-4;
+  pyaw.orientationTolerance = 0.01;
+  mixed.waypoints = {pyaw};
+  ASSERT_FALSE(waypointsFromCsv(waypointsToCsv(mixed), back).has_value());
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].constrained, pyaw.constrained);
+  EXPECT_EQ(back[0].tolerance, pyaw.tolerance);
+  EXPECT_EQ(back[0].orientationTolerance, pyaw.orientationTolerance);
+  error = waypointsFromCsv("1,2,3,,,,x y w,,\n", back);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "line 1, column 7");
+  error = waypointsFromCsv("x\n1,2,3,,,,yaw,,\n", back); // an angle without rpy
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "line 2, constrain");
+  EXPECT_EQ(error->code, ProblemCode::OrientationWithoutRpy);
+  error = waypointsFromCsv("1,2,3,,,,,0,\n", back);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "line 1, tolerance");
   // Position-only lines, a comment, and six cells with an empty orientation.
   ASSERT_FALSE(waypointsFromCsv("# plate\n0.5,-0.25,1e-3\n1,2,3,,,\n", back).has_value());
   ASSERT_EQ(back.size(), 2u);

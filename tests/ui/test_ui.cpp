@@ -12,11 +12,15 @@
 
 #include "io/project_file.hpp"
 
-#include <QStandardPaths>
 #include <QAbstractItemModelTester>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QMenuBar>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTranslator>
@@ -165,6 +169,32 @@ private slots:
     QVERIFY(threw);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), saved);
+  }
+
+  void theAutosaveNamesItsProjectEvenWithQuotesInThePath() {
+    const QString dir = QDir::tempPath() + "/ms-autosave \"quoted\" \\dir";
+    QDir(dir).removeRecursively();
+    QVERIFY(QDir().mkpath(dir));
+    const QString file = dir + "/plate.json";
+    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    MainWindow w;
+    QVERIFY(w.openFile(file));
+    Robot r = *w.document()->robot();
+    r.joints[0].a += 0.1;
+    w.document()->editRobot(w.document()->currentRobot(), r, "edit");
+    QFile::remove(MainWindow::autosavePath());
+    w.autosave();
+    QVERIFY(QFile::exists(MainWindow::autosavePath()));
+    const Project saved = loadProject(MainWindow::autosavePath().toStdString());
+    QCOMPARE(QString::fromStdString(saved.extra.at("autosave_of")),
+             QString::fromUtf8(QJsonDocument(QJsonArray{QFileInfo(file).absoluteFilePath()})
+                                   .toJson(QJsonDocument::Compact)
+                                   .mid(1)
+                                   .chopped(1)));
+    QCOMPARE(saved.robots.front().joints[0].a, r.joints[0].a);
+    QFile::remove(MainWindow::autosavePath());
+    w.document()->undoStack()->setClean();
+    QDir(dir).removeRecursively();
   }
 
   void analysisRunsInTheBackgroundAndDropsStaleResults() {
