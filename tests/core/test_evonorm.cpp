@@ -98,6 +98,46 @@ TEST(EvoNorm, ThesisVariantsRunAndStopEarly) {
   EXPECT_LT(r.bestValue, 0.5);
 }
 
+TEST(EvoNorm, WithAQuarterOfFourSelectedEveryChildIsTheBest) {
+  // 25 % of 4 individuals is one: the selected set's spread is 0, so both of the thesis'
+  // sampling rules give the best individual itself. (Selecting 50 % would not.)
+  EvoNormOptions o;
+  o.population = 4;
+  o.generations = 3;
+  o.seed = 11;
+  const Eigen::VectorXd lo = Eigen::Vector3d(-5, -5, -5), hi = Eigen::Vector3d(5, 5, 5);
+  EvoNorm e(lo, hi, o);
+  const std::vector<Eigen::VectorXd> first = e.population();
+  std::vector<double> f{3.0, 1.0, 4.0, 2.0}; // individual 1 is the best
+  e.tell(f);
+  for (const Eigen::VectorXd& child : e.population())
+    EXPECT_EQ(child, first[1]);
+  EXPECT_EQ(e.best(), first[1]);
+  EXPECT_EQ(e.bestValue(), 1.0);
+}
+
+TEST(EvoNorm, HalfTheChildrenAreCentredOnTheBest) {
+  // Minimising x on [-10, 10]: the selected quarter lies in [-10, -5] (mean about -7.5, spread
+  // about 1.44) and the best is near -10. By the fair coin of the thesis' rule, half the
+  // children come from N(best, sigma) and half from N(mean of the selected, sigma): about half
+  // fall below -8.75, against a fifth if no child were centred on the best.
+  EvoNormOptions o;
+  o.population = 4000;
+  o.generations = 2;
+  o.seed = 3;
+  EvoNorm e(Eigen::VectorXd::Constant(1, -10), Eigen::VectorXd::Constant(1, 10), o);
+  std::vector<double> f;
+  for (const Eigen::VectorXd& x : e.population())
+    f.push_back(x(0));
+  e.tell(f);
+  int low = 0;
+  for (const Eigen::VectorXd& child : e.population())
+    low += child(0) < -8.75;
+  const double share = static_cast<double>(low) / o.population;
+  EXPECT_GT(share, 0.4);
+  EXPECT_LT(share, 0.6);
+}
+
 TEST(EvoNorm, BadArgumentsAreRefused) {
   const Eigen::VectorXd lo = Eigen::VectorXd::Zero(2), hi = Eigen::VectorXd::Ones(2);
   EvoNormOptions o;

@@ -93,6 +93,31 @@ TEST(Ik, TargetsOutsideTheWorkspaceAreUnreachableWithTheClosestPose) {
   }
 }
 
+TEST(Ik, TargetsJustBeyondReachAreNotReachedAndJustWithinAre) {
+  // The thesis' arm reaches 6 m from the origin. A target a few tolerances beyond the sphere is
+  // out of reach (the closest pose misses it by more than the tolerance); one just inside the
+  // tolerance band counts as reached. A residual accepted at 10 tolerances would pass the first.
+  const Robot robot = loadPreset("thesis-a-angular-3dof.json");
+  std::mt19937_64 rng(9);
+  IkSolver solver;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Vector3d dir =
+        Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -0.5, 0.5))
+            .normalized();
+    Waypoint beyond;
+    beyond.tolerance = 1e-3;
+    beyond.position = (6.0 + 3 * beyond.tolerance) * dir;
+    const IkResult& out = solver.solve(robot, beyond, {});
+    EXPECT_NE(out.status, IkStatus::Converged) << beyond.position.transpose();
+    EXPECT_GT(out.best.positionError, beyond.tolerance);
+    Waypoint within = beyond;
+    within.position = (6.0 + 0.5 * within.tolerance) * dir;
+    const IkResult& in = solver.solve(robot, within, {});
+    EXPECT_EQ(in.status, IkStatus::Converged) << within.position.transpose();
+    EXPECT_LE(in.best.positionError, within.tolerance);
+  }
+}
+
 Waypoint planarTarget(double x, double y) {
   Waypoint w;
   w.position = Eigen::Vector3d(x, y, 0);

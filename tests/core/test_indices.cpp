@@ -189,6 +189,46 @@ TEST(Indices, DynamicIsotropyIsZeroForIsotropicMassMatrix) {
   EXPECT_NEAR(w.di, di, 1e-14);
 }
 
+TEST(Indices, DynamicIsotropyFollowsItsDefinitionOnFullMassMatrices) {
+  // A second check of DI, on coupled (non-diagonal) M of random robots: s = tr(M^2) / tr(M),
+  // E = (M - s I) / s, DI = 1/2 of the sum of E_ij^2 over the upper triangle with the diagonal.
+  std::mt19937_64 rng(77);
+  IndexData data;
+  for (int k = 0; k < 20; ++k) {
+    const Robot r = randomRobot(rng);
+    const Eigen::VectorXd q = randomVector(rng, r.dof(), M_PI);
+    const IndexValues v = evaluateIndices(r, data, q, {ComponentMask::position(), 1.0});
+    const Eigen::MatrixXd M = data.dyn.M;
+    const double s = (M * M).trace() / M.trace();
+    const Eigen::MatrixXd E = (M - s * Eigen::MatrixXd::Identity(M.rows(), M.cols())) / s;
+    double di = 0.0;
+    for (Eigen::Index i = 0; i < E.rows(); ++i)
+      for (Eigen::Index j = i; j < E.cols(); ++j)
+        di += E(i, j) * E(i, j);
+    EXPECT_NEAR(v.di, 0.5 * di, 1e-12 * std::max(1.0, di)) << "robot " << k;
+  }
+}
+
+TEST(Indices, TheCharacteristicLengthScalesOnlyTheTranslationalRows) {
+  // CN of a full-pose task against an SVD of the geometric Jacobian with its v rows divided by L.
+  std::mt19937_64 rng(78);
+  IndexData data;
+  KinematicsData kin;
+  Jacobian J;
+  for (int k = 0; k < 20; ++k) {
+    const Robot r = randomRobot(rng, {.minDof = 6, .maxDof = 6});
+    const Eigen::VectorXd q = randomVector(rng, r.dof(), M_PI);
+    const double L = uniform(rng, 0.1, 3.0);
+    const IndexValues v = evaluateIndices(r, data, q, {ComponentMask::fullPose(), L});
+    geometricJacobian(r, q, kin, J);
+    Eigen::MatrixXd scaled = J;
+    scaled.topRows(3) /= L;
+    const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled).singularValues();
+    if (sigma(sigma.size() - 1) < 1e-8 * sigma(0)) continue; // singular: CN is infinite
+    EXPECT_NEAR(v.cn, sigma(0) / sigma(sigma.size() - 1), 1e-8 * v.cn) << "robot " << k;
+  }
+}
+
 TEST(Indices, SingularMassMatrixMakesDmUndefinedAndSaysSo) {
   // The only mass sits on the second joint's axis: M(1, 1) = 0.
   Robot r = planarArm({1.0, 1.0});
