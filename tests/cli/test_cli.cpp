@@ -402,6 +402,9 @@ TEST(CliFaults, TwoRunsToOneNewFileNeverReplaceEachOther) {
 }
 
 TEST(CliFaults, ThreadsThatCannotBeCreatedShrinkThePool) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no address limit fits";
+#endif
   if (std::system("command -v prlimit > /dev/null 2>&1") != 0) GTEST_SKIP() << "no prlimit";
   const std::string dir = ::testing::TempDir() + "/ms-threads";
   std::filesystem::create_directories(dir);

@@ -412,3 +412,28 @@ TEST(DesignRun, BundledDesignResultsAreTheirRunsBestDesigns) {
 
 } // namespace
 } // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+TEST(ThesisFitness, EachIndexIsJudgedInItsOwnDirection) {
+  // Against best-so-far values, an individual that ties on five indices and improves the sixth
+  // in the thesis' direction pays MetDisc five times; moving that index the other way instead
+  // makes it pay six times. A reversed direction for any one index fails here.
+  const std::array<double, 6> bestSoFar{2.0, 0.5, 2.0, 0.3, 0.1, 0.4};
+  FitnessSettings s;
+  for (std::size_t k = 0; k < 6; ++k) {
+    SCOPED_TRACE(std::string(indexName(kAllIndices[k])));
+    DesignEvaluation e;
+    e.qep = 0.6;
+    e.indices = bestSoFar;
+    const double step = indexDirection(kAllIndices[k]) == Better::Lower ? -0.05 : 0.05;
+    e.indices[k] = bestSoFar[k] + step;
+    EXPECT_DOUBLE_EQ(thesisFitness(e, &bestSoFar, s), 0.6 + 5 * 0.1);
+    e.indices[k] = bestSoFar[k] - step;
+    EXPECT_DOUBLE_EQ(thesisFitness(e, &bestSoFar, s), 0.6 + 6 * 0.1);
+  }
+}
+
+} // namespace
+} // namespace ms::test
