@@ -421,13 +421,16 @@ TEST(ThesisFitness, EachIndexIsJudgedInItsOwnDirection) {
   // in the thesis' direction pays MetDisc five times; moving that index the other way instead
   // makes it pay six times. A reversed direction for any one index fails here.
   const std::array<double, 6> bestSoFar{2.0, 0.5, 2.0, 0.3, 0.1, 0.4};
+  // The thesis' directions, written out here rather than taken from the code under test:
+  // CN lower, KM, FM, MSV and DM higher, DI lower.
+  const std::array<double, 6> improving{-0.05, 0.05, 0.05, 0.05, 0.05, -0.05};
   FitnessSettings s;
   for (std::size_t k = 0; k < 6; ++k) {
     SCOPED_TRACE(std::string(indexName(kAllIndices[k])));
     DesignEvaluation e;
     e.qep = 0.6;
     e.indices = bestSoFar;
-    const double step = indexDirection(kAllIndices[k]) == Better::Lower ? -0.05 : 0.05;
+    const double step = improving[k];
     e.indices[k] = bestSoFar[k] + step;
     EXPECT_DOUBLE_EQ(thesisFitness(e, &bestSoFar, s), 0.6 + 5 * 0.1);
     e.indices[k] = bestSoFar[k] - step;
