@@ -26,10 +26,8 @@ struct Result {
   std::string out;
 };
 
-/// Runs the CLI with `args` (shell words); stderr is folded into out when `withStderr`.
-Result run(const std::string& args, bool withStderr = false) {
-  const std::string cmd =
-      std::string("'") + MS_CLI + "' " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
+/// Runs a shell command line and returns its stdout and exit status.
+Result capture(const std::string& cmd) {
   Result r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -39,6 +37,11 @@ Result run(const std::string& args, bool withStderr = false) {
   const int st = ::pclose(pipe);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
+}
+
+/// Runs the CLI with `args` (shell words); stderr is folded into out when `withStderr`.
+Result run(const std::string& args, bool withStderr = false) {
+  return capture(std::string("'") + MS_CLI + "' " + args + (withStderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 const std::string kPlate = std::string("'") + MS_RESOURCE_DIR + "/examples/thesis-plate.json'";
@@ -342,18 +345,9 @@ TEST(Cli, ResumeNeverDeletesTheTemplate) {
   std::filesystem::remove_all(dir);
 }
 
-/// Runs a shell script (with $CLI set to the program) and returns its stdout and status.
+/// Runs a shell script (with $CLI set to the program) and returns its output and status.
 Result shell(const std::string& script) {
-  const std::string cmd = "CLI='" + std::string(MS_CLI) + "' sh -c '" + script + "' 2>&1";
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe))
-    r.out.append(buf.data(), n);
-  const int st = ::pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return capture("CLI='" + std::string(MS_CLI) + "' sh -c '" + script + "' 2>&1");
 }
 
 TEST(CliFaults, SigtermAndSighupStopADesignRunAndWriteItsResult) {
