@@ -99,24 +99,60 @@ const JointMatrix& coriolisMatrix(const Robot& robot, DynamicsData& data,
   requireSize(robot, qd, "qd");
   updateDynamicsGeometry(robot, data, q);
   const int n = robot.dof();
-  // Body velocities and the time derivatives of the joint axes, dS_j/dt = v_j x S_j.
-  std::array<spatial::Vector6d, kMaxJoints> Sdot;
+  // World-frame spatial quantities: body velocities v_b, axis rates dS_i/dt = v_i x S_i,
+  // momenta h_b = I_b v_b, composite inertias Ic_j = sum_{b >= j} I_b and momenta
+  // Hc_j = sum_{b >= j} h_b.
+  std::array<spatial::Vector6d, kMaxJoints> Sdot, h, Hc;
   spatial::Vector6d vPrev = spatial::Vector6d::Zero();
   for (int i = 0; i < n; ++i) {
     data.v[i] = vPrev + data.S[i] * qd(i);
     Sdot[i] = crossMotion(data.v[i], data.S[i]);
+    h[i] = data.inertia[i] * data.v[i];
     vPrev = data.v[i];
   }
-  data.C.setZero(n, n);
-  for (int b = 0; b < n; ++b) {
-    const spatial::Inertia& Ib = data.inertia[b];
-    for (int j = 0; j <= b; ++j) {
-      const spatial::Vector6d w = Ib * Sdot[j] + crossForce(data.v[b], Ib * data.S[j]);
-      for (int i = 0; i <= b; ++i)
-        data.C(i, j) += data.S[i].dot(w);
-    }
+  spatial::Inertia composite;
+  spatial::Vector6d momentum = spatial::Vector6d::Zero();
+  for (int j = n - 1; j >= 0; --j) {
+    composite += data.inertia[j];
+    momentum += h[j];
+    data.composite[j] = composite;
+    Hc[j] = momentum;
   }
-  return data.C;
+  // The Christoffel form C = 1/2 dM/dt + 1/2 (D - D^T), where D = d(M qd)/dq at fixed qd, built
+  // from M_kj = S_k . Ic_max(k,j) S_j and (M qd)_k = S_k . Hc_k:
+  // - dM_kj/dt (k <= j) = dS_k . Ic_j S_j + S_k . W_j + S_k . Ic_j dS_j, with
+  //   W_j = sum_{b >= j} (v_b x* I_b S_j - I_b (v_b x S_j)) (the rate of change of Ic_j on S_j);
+  // - moving q_j turns every body b >= j about S_j: dh_b/dq_j = S_j x* h_b - I_b (S_j x v_j),
+  //   so D_kj = -S_k . Ic_k (S_j x v_j) for j <= k (the axis terms cancel) and
+  //   D_kj = S_k . (S_j x* Hc_j - Ic_j (S_j x v_j)) for j > k.
+  std::array<spatial::Vector6d, kMaxJoints> W, turn;
+  for (int j = 0; j < n; ++j) {
+    W[j].setZero();
+    for (int b = j; b < n; ++b) {
+      const spatial::Inertia& Ib = data.inertia[b];
+      W[j] += crossForce(data.v[b], Ib * data.S[j]) - Ib * crossMotion(data.v[b], data.S[j]);
+    }
+    turn[j] = crossMotion(data.S[j], data.v[j]); // S_j x v_j
+  }
+  JointMatrix& C = data.C;
+  C.setZero(n, n);
+  for (int k = 0; k < n; ++k)
+    for (int j = k; j < n; ++j) {
+      const spatial::Vector6d F = data.composite[j] * data.S[j];
+      const double mdot = Sdot[k].dot(F) + data.S[k].dot(W[j]) +
+                          data.S[k].dot(data.composite[j] * Sdot[j]);
+      C(k, j) += 0.5 * mdot;
+      if (j != k) C(j, k) += 0.5 * mdot;
+    }
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j) {
+      const double Dkj =
+          j <= k ? -data.S[k].dot(data.composite[k] * turn[j])
+                 : data.S[k].dot(crossForce(data.S[j], Hc[j]) - data.composite[j] * turn[j]);
+      C(k, j) += 0.5 * Dkj;
+      C(j, k) -= 0.5 * Dkj;
+    }
+  return C;
 }
 
 const JointVector& gravityTorques(const Robot& robot, DynamicsData& data,

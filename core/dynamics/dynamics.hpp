@@ -40,8 +40,11 @@ const JointVector& rnea(const Robot& robot, DynamicsData& data,
 const JointMatrix& massMatrix(const Robot& robot, DynamicsData& data,
                               const Eigen::Ref<const Eigen::VectorXd>& q);
 
-/// Coriolis and centrifugal matrix C(q, qd), with C qd the velocity-product torques and
-/// dM/dt - 2 C skew-symmetric; stored in data.C. C = sum_b J_b^T (I_b dJ_b/dt + v_b x* I_b J_b).
+/// Coriolis and centrifugal matrix C(q, qd) in the Christoffel form that textbooks (Craig,
+/// Spong) and the Robotics Toolbox use: C_kj = sum_i 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_k)
+/// qd_i. C qd is the velocity-product torques and dM/dt - 2 C is skew-symmetric (as for every
+/// factorisation; C is not unique, the Christoffel one is). Computed exactly in O(n^2) spatial
+/// algebra, without differentiating M numerically; stored in data.C.
 const JointMatrix& coriolisMatrix(const Robot& robot, DynamicsData& data,
                                   const Eigen::Ref<const Eigen::VectorXd>& q,
                                   const Eigen::Ref<const Eigen::VectorXd>& qd);

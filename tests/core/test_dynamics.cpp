@@ -62,6 +62,56 @@ TEST(Dynamics, MdotMinusTwoCIsSkewSymmetric) {
   }
 }
 
+/// The Christoffel-symbol matrix from central differences of M:
+/// C_kj = sum_i 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_k) qd_i.
+Eigen::MatrixXd christoffelByDifferences(const Robot& r, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& qd) {
+  const int n = r.dof();
+  DynamicsData data;
+  const double h = 1e-6;
+  std::vector<Eigen::MatrixXd> dM(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, i) * h;
+    const Eigen::MatrixXd plus = massMatrix(r, data, q + e);
+    const Eigen::MatrixXd minus = massMatrix(r, data, q - e);
+    dM[static_cast<std::size_t>(i)] = (plus - minus) / (2 * h);
+  }
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j),
+                   K = static_cast<std::size_t>(k);
+        C(k, j) += 0.5 * (dM[I](k, j) + dM[J](k, i) - dM[K](i, j)) * qd(i);
+      }
+  return C;
+}
+
+TEST(Dynamics, CoriolisMatrixIsTheChristoffelOne) {
+  // C is not unique (any C with C qd right and dM/dt - 2C skew would pass the tests above);
+  // the one reported is the Christoffel-symbol matrix, checked entry by entry.
+  std::mt19937_64 rng(25);
+  for (int k = 0; k < 100; ++k) {
+    const Robot r = randomRobot(rng);
+    const Eigen::VectorXd q = randomVector(rng, r.dof(), M_PI), qd = randomVector(rng, r.dof(), 2);
+    DynamicsData data;
+    const Eigen::MatrixXd C = coriolisMatrix(r, data, q, qd);
+    EXPECT_TRUE(compareMatrices(C, christoffelByDifferences(r, q, qd), 1e-6)) << "robot " << k;
+  }
+  // The Puma 560 at qn = (0, pi/4, pi, 0, pi/4, 0) with qd = (1, 2, 3, 1, 2, 3): the first row
+  // a peer reported from the Christoffel form (its non-Christoffel row was -0.155, -3.464, ...).
+  const Robot puma = loadPreset("puma560.json");
+  Eigen::VectorXd qn(6), qd(6);
+  qn << 0, M_PI / 4, M_PI, 0, M_PI / 4, 0;
+  qd << 1, 2, 3, 1, 2, 3;
+  DynamicsData data;
+  const Eigen::MatrixXd C = coriolisMatrix(puma, data, qn, qd);
+  EXPECT_TRUE(compareMatrices(C, christoffelByDifferences(puma, qn, qd), 1e-6));
+  const double row[6] = {-0.155, -2.046, -0.114, -0.0002, -0.0045, 0.0001};
+  for (int j = 0; j < 6; ++j)
+    EXPECT_NEAR(C(0, j), row[j], 1e-3) << "C(0, " << j << ")";
+}
+
 TEST(Dynamics, TipWrenchAddsJacobianTransposeTimesWrench) {
   std::mt19937_64 rng(24);
   for (int k = 0; k < 100; ++k) {
