@@ -768,8 +768,17 @@ void MainWindow::addPreset(const QString& resource) {
 void MainWindow::addRecent(const QString& path) {
   QSettings s;
   QStringList recent = s.value("recentFiles").toStringList();
-  recent.removeAll(path);
-  recent.prepend(QFileInfo(path).absoluteFilePath());
+  // One entry per file, however it was named (relative, through "..", a symbolic link).
+  const auto canonical = [](const QString& p) {
+    const QFileInfo info(p);
+    const QString c = info.canonicalFilePath();
+    return c.isEmpty() ? info.absoluteFilePath() : c;
+  };
+  const QString file = canonical(path);
+  recent.erase(std::remove_if(recent.begin(), recent.end(),
+                              [&](const QString& r) { return canonical(r) == file; }),
+               recent.end());
+  recent.prepend(file);
   while (recent.size() > kMaxRecent)
     recent.removeLast();
   s.setValue("recentFiles", recent);

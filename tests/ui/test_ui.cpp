@@ -19,6 +19,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QMenuBar>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -169,6 +170,23 @@ private slots:
     QVERIFY(threw);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), saved);
+  }
+
+  void openRecentListsEachFileOnce() {
+    QSettings().remove("recentFiles");
+    const QString dir = QDir::tempPath() + "/ms-recent";
+    QDir(dir).removeRecursively();
+    QVERIFY(QDir().mkpath(dir + "/sub"));
+    const QString file = dir + "/plate.json";
+    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    QVERIFY(QFile::link(file, dir + "/link.json"));
+    MainWindow w;
+    for (const QString& name : {file, dir + "/sub/../plate.json", dir + "/link.json", file})
+      QVERIFY(w.openFile(name));
+    const QStringList recent = QSettings().value("recentFiles").toStringList();
+    QCOMPARE(recent.size(), 1);
+    QCOMPARE(recent.front(), QFileInfo(file).canonicalFilePath());
+    QDir(dir).removeRecursively();
   }
 
   void theAutosaveNamesItsProjectEvenWithQuotesInThePath() {
