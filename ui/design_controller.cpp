@@ -136,7 +136,7 @@ void DesignController::deliver() {
   }
   if (batch.isEmpty()) return;
   for (const GenerationReport& r : batch)
-    m_history.push_back(r);
+    appendToHistory(m_history, r);
   const double seconds = static_cast<double>(m_rateClock.restart()) / 1000.0;
   const long evaluations = batch.back().evaluations;
   if (seconds > 0) m_rate = static_cast<double>(evaluations - m_rateEvaluations) / seconds;

@@ -26,6 +26,14 @@ std::uint64_t mix(std::uint64_t seed, std::uint64_t g, std::uint64_t i) {
 
 } // namespace
 
+void appendToHistory(std::vector<GenerationReport>& history, GenerationReport report) {
+  if (!history.empty()) {
+    history.back().pareto.clear();
+    history.back().pareto.shrink_to_fit();
+  }
+  history.push_back(std::move(report));
+}
+
 void requireRunnable(const DesignSpace& space, const Task& task) {
   const std::vector<Problem> problems = space.problems();
   if (!problems.empty()) throw std::invalid_argument("design space: " + problems.front().toString());

@@ -62,6 +62,11 @@ struct GenerationReport {
   std::vector<ParetoPoint> pareto; ///< NSGA-II: the first non-dominated front of the population
 };
 
+/// Appends a report to a run's history, which keeps the Pareto front of its last generation
+/// only (an NSGA-II front of 100 designs is about 30 kB; kept for every generation, a long run's
+/// history would grow without need, since only the latest front is shown and stored).
+void appendToHistory(std::vector<GenerationReport>& history, GenerationReport report);
+
 /// The state after a finished generation, from which optimizeDesign() continues exactly.
 struct DesignCheckpoint {
   EvoNormState evonorm;

@@ -196,7 +196,7 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
   auto report = [&](const GenerationReport& r) {
     {
       std::lock_guard<std::mutex> lock(m_mutex);
-      m_reports.push_back(r);
+      appendToHistory(m_reports, r);
     }
     if (onGeneration) onGeneration(r);
   };

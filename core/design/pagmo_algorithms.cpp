@@ -231,14 +231,14 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
   };
   // A generation cut short by a stop is not reported: the run keeps its finished generations.
   if (!shared->stopped) {
-    result.history.push_back(logToResult(0)); // the initial population is generation 0
+    appendToHistory(result.history, logToResult(0)); // the initial population is generation 0
     if (onGeneration) onGeneration(result.history.back());
   }
   for (int g = 1; g < o.evonorm.generations && !shared->stopped; ++g) {
     if (stopRequested()) break;
     pop = algorithm.evolve(pop);
     if (shared->stopped) break;
-    result.history.push_back(logToResult(g));
+    appendToHistory(result.history, logToResult(g));
     if (onGeneration) onGeneration(result.history.back());
   }
   result.stopped = shared->stopped || (control && control->stop.load() &&

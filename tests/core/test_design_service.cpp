@@ -478,3 +478,27 @@ TEST(WeightedFitness, EveryScalarAlgorithmFindsTheIsotropicPlanar2R) {
 
 } // namespace
 } // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+TEST(DesignHistory, KeepsOnlyTheLastParetoFront) {
+  DesignJob job = smallJob(Algorithm::Nsga2);
+  job.settings.generations = 6;
+  DesignService service(job);
+  std::size_t frontsSeen = 0;
+  const DesignRun run = service.run([&](const GenerationReport& r) {
+    frontsSeen += r.pareto.empty() ? 0 : 1; // every report still carries its front
+  });
+  EXPECT_EQ(frontsSeen, 6u);
+  ASSERT_EQ(run.history.size(), 6u);
+  for (std::size_t g = 0; g + 1 < run.history.size(); ++g)
+    EXPECT_TRUE(run.history[g].pareto.empty()) << g;
+  EXPECT_FALSE(run.history.back().pareto.empty());
+  EXPECT_EQ(run.pareto.size(), run.history.back().pareto.size());
+  for (std::size_t g = 0; g + 1 < service.snapshot().history.size(); ++g)
+    EXPECT_TRUE(service.snapshot().history[g].pareto.empty());
+}
+
+} // namespace
+} // namespace ms::test
