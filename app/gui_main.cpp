@@ -64,10 +64,11 @@ int main(int argc, char** argv) {
   ms::ui::MainWindow window;
   window.show();
   const QStringList args = parser.positionalArguments();
-  if (!args.isEmpty()) {
+  // Work left by a crash is offered first, also when a project is named (the usual way back
+  // into it); recovered, it is that project with the unsaved changes, so the file is not read.
+  const bool recovered = !parser.isSet(screenshot) && window.offerRecovery();
+  if (!args.isEmpty() && !recovered) {
     if (!window.openFile(args.first()) && parser.isSet(screenshot)) return 1;
-  } else if (!parser.isSet(screenshot)) {
-    window.offerRecovery();
   }
 
   if (parser.isSet(screenshot)) {

@@ -1369,6 +1369,22 @@ No se escribió ningún archivo.</translation>
         <source>Exported the robot &apos;%1&apos; to %2</source>
         <translation>Exportado el robot «%1» a %2</translation>
     </message>
+    <message>
+        <source>File changed on disk</source>
+        <translation>Archivo cambiado en disco</translation>
+    </message>
+    <message>
+        <source>%1 was changed on disk since it was opened here (by another program or window). Overwrite those changes?</source>
+        <translation>%1 cambió en disco desde que se abrió aquí (otro programa u otra ventana). ¿Sobrescribir esos cambios?</translation>
+    </message>
+    <message>
+        <source>Not saved: %1 changed on disk</source>
+        <translation>No guardado: %1 cambió en disco</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes of %1; save to keep them.</source>
+        <translation>Se recuperaron los cambios autoguardados de %1; guarde para conservarlos.</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::SymbolicDialog</name>

@@ -20,6 +20,8 @@
 #include "io/waypoint_csv.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
+#include <csignal>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -660,6 +662,17 @@ void MainWindow::open() {
 }
 
 bool MainWindow::saveTo(const QString& path) {
+  // Another program (or another window) may have written the file since it was opened.
+  if (path == m_doc.filePath() && m_doc.changedOnDisk() &&
+      QMessageBox::warning(this, tr("File changed on disk"),
+                           tr("%1 was changed on disk since it was opened here (by another "
+                              "program or window). Overwrite those changes?")
+                               .arg(path),
+                           QMessageBox::Save | QMessageBox::Cancel,
+                           QMessageBox::Cancel) != QMessageBox::Save) {
+    log(tr("Not saved: %1 changed on disk").arg(path));
+    return false;
+  }
   // Saving during a design run writes the run so far, with the state to continue it.
   if (m_designPanel->controller()->running()) m_designPanel->recordRun();
   try {
@@ -796,9 +809,28 @@ void MainWindow::updateRecentMenu() {
 }
 
 QString MainWindow::autosavePath() {
+  // One autosave per running instance, so that one instance never deletes another's.
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
   QDir().mkpath(dir);
-  return dir + "/autosave.json";
+  return dir + QStringLiteral("/autosave-%1.json").arg(QCoreApplication::applicationPid());
+}
+
+QStringList MainWindow::orphanedAutosaves() {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  QStringList out;
+  const QFileInfoList files =
+      QDir(dir).entryInfoList({"autosave-*.json", "autosave.json"}, QDir::Files, QDir::Time);
+  for (const QFileInfo& f : files) {
+    bool ok = false;
+    const qint64 pid = f.completeBaseName().mid(9).toLongLong(&ok); // "autosave-<pid>"
+    // An instance that still runs keeps its autosave; a dead one's is an orphan.
+    if (ok && pid != QCoreApplication::applicationPid() &&
+        ::kill(static_cast<pid_t>(pid), 0) == 0)
+      continue;
+    if (ok && pid == QCoreApplication::applicationPid()) continue;
+    out << f.absoluteFilePath();
+  }
+  return out; // newest first
 }
 
 void MainWindow::autosave() {
@@ -816,22 +848,35 @@ void MainWindow::autosave() {
   }
 }
 
-void MainWindow::offerRecovery() {
-  const QString path = autosavePath();
-  if (!QFile::exists(path)) return;
+bool MainWindow::offerRecovery() {
+  const QStringList orphans = orphanedAutosaves();
+  if (orphans.isEmpty()) return false;
+  const QString path = orphans.front();
+  bool recovered = false;
   if (QMessageBox::question(this, tr("Recover"),
                             tr("Manipulator Studio did not close cleanly last time. Recover the "
                                "autosaved project?")) == QMessageBox::Yes) {
     try {
       Project p = loadProject(path.toStdString());
-      p.extra.erase("autosave_of");
-      m_doc.reset(std::move(p), QString());
-      log(tr("Recovered the autosaved project; save it under a name."));
+      // The project's own file, so that the recovered work saves back there.
+      QString of;
+      if (const auto it = p.extra.find("autosave_of"); it != p.extra.end()) {
+        const QJsonDocument d =
+            QJsonDocument::fromJson(QByteArray::fromStdString("[" + it->second + "]"));
+        if (d.isArray() && !d.array().isEmpty()) of = d.array().first().toString();
+        p.extra.erase(it);
+      }
+      m_doc.resetRecovered(std::move(p), of);
+      recovered = true;
+      log(of.isEmpty() ? tr("Recovered the autosaved project; save it under a name.")
+                       : tr("Recovered the autosaved changes of %1; save to keep them.").arg(of));
     } catch (const std::exception& e) {
       QMessageBox::warning(this, tr("Recover"), QString::fromStdString(e.what()));
     }
   }
-  QFile::remove(path);
+  for (const QString& orphan : orphans)
+    QFile::remove(orphan);
+  return recovered;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

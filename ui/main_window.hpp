@@ -69,8 +69,12 @@ public:
   bool saveWindowScreenshot(const QString& path);
   /// Where the autosave of the current session goes.
   static QString autosavePath();
-  /// Offers to recover an autosave left by a session that did not end cleanly.
-  void offerRecovery();
+  /// Offers to recover the newest autosave left by an instance that did not end cleanly (each
+  /// running instance has its own); the recovered work is tied to its file again and marked
+  /// modified. Removes the orphaned autosaves. True when something was recovered.
+  bool offerRecovery();
+  /// Autosaves of instances that no longer run, newest first.
+  static QStringList orphanedAutosaves();
   /// Writes the autosave now if the project has unsaved changes (the timer calls it each minute).
   void autosave();
 

@@ -1,5 +1,7 @@
 #include "ui/project_document.hpp"
 
+#include <QFileInfo>
+
 #include <QUndoCommand>
 
 namespace ms {
@@ -97,6 +99,14 @@ void ProjectDocument::reset(Project project, const QString& path) {
 void ProjectDocument::load(const QString& path) {
   Project p = loadProject(path.toStdString());
   reset(std::move(p), path);
+  rememberDiskState();
+}
+
+void ProjectDocument::resetRecovered(Project project, const QString& path) {
+  reset(std::move(project), path);
+  rememberDiskState(); // the file as it is now: the recovered changes are on top of it
+  m_undo.resetClean(); // not saved: Save, the prompt on closing and autosave all apply
+  emit modifiedChanged(true);
 }
 
 void ProjectDocument::save(const QString& path) {
@@ -106,6 +116,20 @@ void ProjectDocument::save(const QString& path) {
     m_path = path;
     emit filePathChanged(path);
   }
+  rememberDiskState();
+}
+
+void ProjectDocument::rememberDiskState() {
+  const QFileInfo info(m_path);
+  m_diskTime = info.exists() ? info.lastModified() : QDateTime();
+  m_diskSize = info.exists() ? info.size() : -1;
+}
+
+bool ProjectDocument::changedOnDisk() const {
+  if (m_path.isEmpty()) return false;
+  const QFileInfo info(m_path);
+  if (!info.exists()) return m_diskSize >= 0; // removed meanwhile
+  return info.lastModified() != m_diskTime || info.size() != m_diskSize;
 }
 
 void ProjectDocument::editRobot(int index, const Robot& after, const QString& text) {

@@ -4,6 +4,7 @@
 
 #include "io/project_file.hpp"
 
+#include <QDateTime>
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -34,6 +35,10 @@ public:
   void reset(Project project, const QString& path);
   /// Loads a file; throws ms::ProjectError.
   void load(const QString& path);
+  /// Like reset(), for recovered work: tied to `path` but marked modified (it is not saved).
+  void resetRecovered(Project project, const QString& path);
+  /// True when the file was written by someone else since this document read or saved it.
+  bool changedOnDisk() const;
   /// Saves atomically; on success the document is clean. Throws ms::ProjectError.
   void save(const QString& path);
 
@@ -68,6 +73,9 @@ signals:
 private:
   Project m_project;
   QString m_path;
+  QDateTime m_diskTime; // of the file when it was read or saved here
+  qint64 m_diskSize = -1;
+  void rememberDiskState();
   int m_current = -1;
   QUndoStack m_undo;
 };

@@ -9,6 +9,7 @@
 #include "ui/project_document.hpp"
 #include "ui/robot_view.hpp"
 #include "ui/table_models.hpp"
+#include "ui_test_support.hpp"
 
 #include "io/project_file.hpp"
 
@@ -18,6 +19,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QMessageBox>
 #include <QMenuBar>
 #include <QSettings>
 #include <QSignalSpy>
@@ -27,9 +29,12 @@
 #include <QTranslator>
 
 #include <cmath>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace ms;
 using namespace ms::ui;
+using ms::ui::test::answerNextMessageBox;
 
 namespace {
 
@@ -170,6 +175,73 @@ private slots:
     QVERIFY(threw);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), saved);
+  }
+
+  void crashRecoveryBringsBackTheWorkTiedToItsFile() {
+    const QString dir = QDir::tempPath() + "/ms-recovery";
+    QDir(dir).removeRecursively();
+    QVERIFY(QDir().mkpath(dir));
+    const QString file = dir + "/plate.json";
+    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    for (const QString& f : MainWindow::orphanedAutosaves())
+      QFile::remove(f);
+    // The autosave of an instance that crashed (its pid runs no more), with unsaved changes.
+    Project changed = loadProject(file.toStdString());
+    changed.robots[0].joints[0].a = 0.75;
+    const QByteArray of = QJsonDocument(QJsonArray{file}).toJson(QJsonDocument::Compact);
+    changed.extra["autosave_of"] = of.mid(1, of.size() - 2).toStdString();
+    const QString appData = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QDir().mkpath(appData);
+    const pid_t dead = ::fork();
+    if (dead == 0) ::_exit(0);
+    ::waitpid(dead, nullptr, 0);
+    const QString orphan = appData + QStringLiteral("/autosave-%1.json").arg(dead);
+    saveProject(changed, orphan.toStdString());
+    // A running instance's autosave (here: the parent's pid) is not an orphan.
+    const QString running = appData + QStringLiteral("/autosave-%1.json").arg(::getppid());
+    saveProject(changed, running.toStdString());
+    QCOMPARE(MainWindow::orphanedAutosaves(), QStringList{orphan});
+
+    MainWindow w;
+    answerNextMessageBox(QMessageBox::Yes);
+    QVERIFY(w.offerRecovery());
+    QCOMPARE(w.document()->filePath(), file);             // tied to its file again
+    QVERIFY(w.document()->isModified());                  // and not saved
+    QCOMPARE(w.document()->project().robots[0].joints[0].a, 0.75);
+    QVERIFY(!QFile::exists(orphan));
+    QVERIFY(QFile::exists(running));                      // another instance's: kept
+    w.autosave();                                         // autosaving goes on, in its own file
+    QVERIFY(QFile::exists(MainWindow::autosavePath()));
+    QVERIFY(w.saveTo(w.document()->filePath()));          // saves back to the project's file
+    QCOMPARE(loadProject(file.toStdString()).robots[0].joints[0].a, 0.75);
+    QVERIFY(!QFile::exists(MainWindow::autosavePath()));
+    QFile::remove(running);
+    QDir(dir).removeRecursively();
+  }
+
+  void savingOverAFileChangedOnDiskAsks() {
+    const QString dir = QDir::tempPath() + "/ms-changed";
+    QDir(dir).removeRecursively();
+    QVERIFY(QDir().mkpath(dir));
+    const QString file = dir + "/plate.json";
+    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    MainWindow w;
+    QVERIFY(w.openFile(file));
+    Robot r = *w.document()->robot();
+    r.joints[0].a += 0.1;
+    w.document()->editRobot(w.document()->currentRobot(), r, "edit");
+    // Another program writes the file meanwhile.
+    Project other = loadProject(file.toStdString());
+    other.robots[0].name = "changed-elsewhere";
+    saveProject(other, file.toStdString());
+    answerNextMessageBox(QMessageBox::Cancel);
+    QVERIFY(!w.saveTo(file)); // asked, and the user kept the other program's work
+    QCOMPARE(loadProject(file.toStdString()).robots[0].name, std::string("changed-elsewhere"));
+    answerNextMessageBox(QMessageBox::Save);
+    QVERIFY(w.saveTo(file)); // asked again, and overwritten on purpose
+    QCOMPARE(loadProject(file.toStdString()).robots[0].joints[0].a, r.joints[0].a);
+    QVERIFY(w.saveTo(file)); // unchanged on disk since: no question
+    QDir(dir).removeRecursively();
   }
 
   void openRecentListsEachFileOnce() {
