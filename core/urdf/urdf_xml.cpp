@@ -211,14 +211,23 @@ void requireTree(const TiXmlElement& robot, const std::string& sourceName) {
       throw UrdfError(sourceName + ": link '" + childLink + "' is the child of two joints ('" +
                       it->second.first + "' and '" + name + "'); only a tree can be imported");
   }
-  for (const auto& [start, up] : parentOf) {
-    std::string link = start;
-    for (std::size_t steps = 0; parentOf.count(link); ++steps) {
-      if (steps > parentOf.size())
-        throw UrdfError(sourceName + ": the joints form a loop through link '" + start +
+  // Each link is walked up towards the root once: a walk stops at a link already known to
+  // reach a root, so the check is linear in the links (it was quadratic for long chains).
+  std::set<std::string> reachesRoot;
+  for (const auto& entry : parentOf) {
+    std::vector<std::string> path;
+    std::set<std::string> onPath;
+    std::string link = entry.first;
+    while (!reachesRoot.count(link)) {
+      if (!onPath.insert(link).second)
+        throw UrdfError(sourceName + ": the joints form a loop through link '" + link +
                         "'; only a tree can be imported");
-      link = parentOf.at(link).second;
+      path.push_back(link);
+      const auto up = parentOf.find(link);
+      if (up == parentOf.end()) break; // a root
+      link = up->second.second;
     }
+    reachesRoot.insert(path.begin(), path.end());
   }
 }
 

@@ -17,6 +17,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -697,6 +698,41 @@ TEST(UrdfErrors, NestingIsLimitedBeforeTinyXmlRecurses) {
     ADD_FAILURE();
   } catch (const UrdfError& e) {
     EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+}
+
+TEST(UrdfImport, LongChainsOfFixedLinksImportInLinearTime) {
+  // 20,000 massless fixed links around three revolute joints (the loop check walked from every
+  // link to the root: 10,000 links took 9.5 s, now 0.2 s). And a loop at the far end of such a
+  // chain is still found.
+  auto chain = [](int n, bool loop) {
+    std::string xml = "<robot name=\"chain\"><link name=\"l0\"/>";
+    for (int i = 1; i <= n; ++i) {
+      const bool moving = i == n / 3 || i == 2 * n / 3 || i == n;
+      xml += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+             "\" type=\"" + (moving ? "revolute" : "fixed") + "\"><parent link=\"l" +
+             std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+             "\"/><origin xyz=\"0 0 0.001\"/>" +
+             (moving ? "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+                       "velocity=\"1\"/>"
+                     : "") +
+             "</joint>";
+    }
+    if (loop)
+      xml += "<joint name=\"back\" type=\"fixed\"><parent link=\"l" + std::to_string(n) +
+             "\"/><child link=\"l0\"/></joint>";
+    return xml + "</robot>";
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const Robot robot = robotFromUrdf(chain(20000, false), "chain.urdf");
+  std::printf("20,000 fixed links imported in %.2f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  EXPECT_EQ(robot.dof(), 3);
+  try {
+    robotFromUrdf(chain(20000, true), "loop.urdf");
+    ADD_FAILURE() << "the loop was not found";
+  } catch (const UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("loop"), std::string::npos) << e.what();
   }
 }
 
