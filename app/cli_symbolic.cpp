@@ -9,9 +9,18 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unistd.h>
 
 namespace ms::cli {
 namespace {
@@ -26,7 +35,16 @@ struct SymbolicOptions {
   bool symbolicConstants = false;
   bool overwrite = false;
   bool timing = false;
+  double timeLimit = 600.0; // seconds; 0: none
 };
+
+std::atomic<bool> g_cancel{false};
+std::atomic<int> g_signal{0};
+
+extern "C" void onSymbolicSignal(int sig) {
+  g_signal = sig;
+  g_cancel = true; // an atomic store: safe in a signal handler
+}
 
 void runSymbolic(const SymbolicOptions& o) {
   // Check the words before the (possibly long) generation.
@@ -38,7 +56,55 @@ void runSymbolic(const SymbolicOptions& o) {
   const Robot* robot = &chooseRobot(project, o.robot, o.project);
   symbolic::Options options;
   options.symbolicConstants = o.symbolicConstants;
-  const symbolic::Model model = symbolic::generate(*robot, what, options);
+  // Ctrl-C, SIGTERM and SIGHUP cancel the generation; so does the time limit.
+  options.cancel = &g_cancel;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(sig, onSymbolicSignal);
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  options.progress = [tty](double fraction, const std::string& step) {
+    if (tty) std::fprintf(stderr, "\r%3.0f %%  %-50.50s", 100.0 * fraction, step.c_str());
+  };
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::thread watchdog;
+  if (o.timeLimit > 0)
+    watchdog = std::thread([&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      if (!finished.wait_for(lock, std::chrono::duration<double>(o.timeLimit), [&] { return done; }))
+        g_cancel = true;
+    });
+  auto stopWatchdog = [&] {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+    }
+    finished.notify_all();
+    if (watchdog.joinable()) watchdog.join();
+    for (int sig : {SIGINT, SIGTERM, SIGHUP})
+      std::signal(sig, SIG_DFL);
+    if (tty) std::fprintf(stderr, "\r%60s\r", "");
+  };
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<symbolic::Model> generated;
+  try {
+    generated = symbolic::generate(*robot, what, options);
+  } catch (const symbolic::Cancelled&) {
+    stopWatchdog();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char when[32];
+    std::snprintf(when, sizeof when, "%.1f", seconds);
+    throw std::runtime_error(
+        std::string(g_signal ? "cancelled" : "stopped at the time limit") + " after " + when +
+        " s; nothing was written" +
+        (g_signal ? "" : " (raise --time-limit; a model of fewer joints is much smaller)"));
+  } catch (...) {
+    stopWatchdog();
+    throw;
+  }
+  stopWatchdog();
+  const symbolic::Model& model = *generated;
   const std::string text = symbolic::exportModel(model, format, o.function);
   if (o.timing)
     std::cerr << "generated " << symbolic::quantityName(what) << " of '" << robot->name << "' in "
@@ -69,6 +135,10 @@ void addSymbolicCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "write to this file (atomically) instead of stdout");
   cmd->add_flag("--force", o->overwrite, "replace the --out file if it exists");
   cmd->add_flag("--time", o->timing, "print the generation time and size on stderr");
+  cmd->add_option("--time-limit", o->timeLimit,
+                  "stop the generation after this many seconds (default 600; 0: no limit); "
+                  "Ctrl-C cancels it too")
+      ->check(CLI::Range(0.0, 1e7));
   cmd->callback(verb([o] {
     runSymbolic(*o);
     return 0;

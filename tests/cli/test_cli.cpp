@@ -572,6 +572,36 @@ TEST(CliUrdf, ErrorsNameTheProblem) {
 
 // manipulator-cli symbolic (the models themselves are checked in tests/symbolic).
 
+TEST(CliFaults, SymbolicHonoursItsTimeLimitAndCtrlC) {
+  // A 12-joint arm with general DH constants: its symbolic FK takes far longer than a second.
+  const std::string dir = ::testing::TempDir() + "/ms-symbolic-limit";
+  std::filesystem::create_directories(dir);
+  ms::Project p;
+  ms::Robot r;
+  r.name = "long";
+  for (int i = 0; i < 12; ++i) {
+    ms::Joint j;
+    j.d = 0.1 + 0.01 * i;
+    j.a = 0.2 + 0.03 * i;
+    j.alpha = 0.3 + 0.1 * i;
+    j.offset = 0.05 * i;
+    r.joints.push_back(j);
+    r.links.emplace_back();
+  }
+  p.robots.push_back(r);
+  const std::string project = dir + "/long.json", out = dir + "/fk.txt";
+  ms::saveProject(p, project);
+  Result res = run("symbolic '" + project + "' --what fk --time-limit 1 -o '" + out + "'", true);
+  EXPECT_EQ(res.status, 1) << res.out;
+  EXPECT_NE(res.out.find("stopped at the time limit after"), std::string::npos) << res.out;
+  EXPECT_FALSE(std::filesystem::exists(out)); // nothing written
+  res = shell("\"$CLI\" symbolic " + project + " --what fk --time-limit 0 > /dev/null & pid=$!; " +
+              "sleep 1; kill -INT $pid; wait $pid; echo status=$?");
+  EXPECT_NE(res.out.find("cancelled after"), std::string::npos) << res.out;
+  EXPECT_NE(res.out.find("status=1"), std::string::npos) << res.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, SymbolicTextOfTheThesisArm) {
   const Result r = run("symbolic " + kPlate + " --robot angular-3dof --what fk --format text");
   ASSERT_EQ(r.status, 0) << r.out;
