@@ -596,7 +596,7 @@ TEST(CliFaults, SymbolicHonoursItsTimeLimitAndCtrlC) {
   EXPECT_NE(res.out.find("stopped at the time limit after"), std::string::npos) << res.out;
   EXPECT_FALSE(std::filesystem::exists(out)); // nothing written
   res = shell("\"$CLI\" symbolic " + project + " --what fk --time-limit 0 > /dev/null & pid=$!; " +
-              "sleep 1; kill -INT $pid; wait $pid; echo status=$?");
+              "sleep 2; kill -INT $pid; wait $pid; echo status=$?");
   EXPECT_NE(res.out.find("cancelled after"), std::string::npos) << res.out;
   EXPECT_NE(res.out.find("status=1"), std::string::npos) << res.out;
   std::filesystem::remove_all(dir);
