@@ -23,6 +23,7 @@ add_library(ms_core STATIC
   design/design_service.cpp
   io/atomic_file.cpp
   io/json_reader.cpp
+  io/read_file.cpp
   io/project_file.cpp
   io/design_json.cpp
   io/table_export.cpp

@@ -95,6 +95,17 @@ public:
   }
 };
 
+/// A string as JSON text (quotes and backslashes escaped), and back ("" for anything else).
+std::string jsonString(const QString& text) {
+  const QByteArray array = QJsonDocument(QJsonArray{text}).toJson(QJsonDocument::Compact);
+  return array.mid(1, array.size() - 2).toStdString(); // without the brackets
+}
+
+QString fromJsonString(const std::string& json) {
+  const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString("[" + json + "]"));
+  return d.isArray() && !d.array().isEmpty() ? d.array().first().toString() : QString();
+}
+
 int selectedRow(QTableView* t) {
   const QModelIndexList rows = t->selectionModel()->selectedRows();
   return rows.isEmpty() ? -1 : rows.first().row();
@@ -823,11 +834,9 @@ QStringList MainWindow::orphanedAutosaves() {
   for (const QFileInfo& f : files) {
     bool ok = false;
     const qint64 pid = f.completeBaseName().mid(9).toLongLong(&ok); // "autosave-<pid>"
-    // An instance that still runs keeps its autosave; a dead one's is an orphan.
-    if (ok && pid != QCoreApplication::applicationPid() &&
-        ::kill(static_cast<pid_t>(pid), 0) == 0)
+    // Ours, or that of an instance that still runs, is not an orphan.
+    if (ok && (pid == QCoreApplication::applicationPid() || ::kill(static_cast<pid_t>(pid), 0) == 0))
       continue;
-    if (ok && pid == QCoreApplication::applicationPid()) continue;
     out << f.absoluteFilePath();
   }
   return out; // newest first
@@ -837,11 +846,9 @@ void MainWindow::autosave() {
   if (!m_doc.isModified()) return;
   try {
     Project p = m_doc.project();
-    // The project's file as a JSON string (a path may hold quotes or backslashes), absolute.
-    const QString of = m_doc.filePath().isEmpty() ? QString()
-                                                  : QFileInfo(m_doc.filePath()).absoluteFilePath();
-    const QByteArray quoted = QJsonDocument(QJsonArray{of}).toJson(QJsonDocument::Compact);
-    p.extra["autosave_of"] = quoted.mid(1, quoted.size() - 2).toStdString();
+    // The project's file, absolute (an unknown top-level key holds JSON text).
+    p.extra["autosave_of"] = jsonString(
+        m_doc.filePath().isEmpty() ? QString() : QFileInfo(m_doc.filePath()).absoluteFilePath());
     writeFileAtomically(autosavePath().toStdString(), serializeProject(p));
   } catch (const std::exception& e) {
     log(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
@@ -861,9 +868,7 @@ bool MainWindow::offerRecovery() {
       // The project's own file, so that the recovered work saves back there.
       QString of;
       if (const auto it = p.extra.find("autosave_of"); it != p.extra.end()) {
-        const QJsonDocument d =
-            QJsonDocument::fromJson(QByteArray::fromStdString("[" + it->second + "]"));
-        if (d.isArray() && !d.array().isEmpty()) of = d.array().first().toString();
+        of = fromJsonString(it->second);
         p.extra.erase(it);
       }
       m_doc.resetRecovered(std::move(p), of);

@@ -223,27 +223,20 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
-  auto stopRequested = [&] {
-    if (!control) return false;
-    if (!control->waitWhilePaused()) return true;
-    std::lock_guard<std::mutex> lock(shared->mutex);
-    return shared->stopped;
-  };
-  // A generation cut short by a stop is not reported: the run keeps its finished generations.
+  // Stops are seen between generations (after a pause) and inside them (an evaluation skipped:
+  // shared->stopped, set on this thread); a generation cut short is not reported.
+  auto stopping = [&] { return shared->stopped || (control && !control->waitWhilePaused()); };
   if (!shared->stopped) {
     appendToHistory(result.history, logToResult(0)); // the initial population is generation 0
     if (onGeneration) onGeneration(result.history.back());
   }
-  for (int g = 1; g < o.evonorm.generations && !shared->stopped; ++g) {
-    if (stopRequested()) break;
+  for (int g = 1; g < o.evonorm.generations && !stopping(); ++g) {
     pop = algorithm.evolve(pop);
     if (shared->stopped) break;
     appendToHistory(result.history, logToResult(g));
     if (onGeneration) onGeneration(result.history.back());
   }
-  result.stopped = shared->stopped || (control && control->stop.load() &&
-                                       static_cast<int>(result.history.size()) <
-                                           o.evonorm.generations);
+  result.stopped = static_cast<int>(result.history.size()) < o.evonorm.generations;
   if (result.history.empty()) return result;
   result.pareto = result.history.back().pareto;
   if (result.bestDesign.size() == space.size()) result.bestRobot = space.robotAt(result.bestDesign);

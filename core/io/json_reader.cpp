@@ -1,8 +1,5 @@
 #include "io/json_reader.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <set>
 #include <vector>
 
@@ -127,22 +124,6 @@ json parseJson(const std::string& text, const std::string& sourceName) {
   } catch (const json::exception& e) {
     throw ProjectError(sourceName, pathOf(frames), std::string("invalid JSON (") + e.what() + ")");
   }
-}
-
-std::string readFileLimited(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw ProjectError(file.string(), "", std::string("cannot open: ") + std::strerror(errno));
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes)
-      throw ProjectError(file.string(), "",
-                         "is larger than " + std::to_string(kMaxFileBytes) +
-                             " bytes, the most a file may have");
-  }
-  return text;
 }
 
 } // namespace ms::io

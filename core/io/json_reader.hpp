@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <filesystem>
 #include <initializer_list>
 #include <limits>
 #include <string>
@@ -156,9 +155,5 @@ private:
 /// duplicate key in an object, numbers within the range of a double. Throws ProjectError with
 /// `sourceName` (and line:column where the text has one) and the JSON path of a duplicate key.
 json parseJson(const std::string& text, const std::string& sourceName);
-
-/// The bytes of `file`, refusing more than kMaxFileBytes (also from a pipe or device, which are
-/// read only up to the limit). Throws ProjectError naming the file.
-std::string readFileLimited(const std::filesystem::path& file);
 
 } // namespace ms::io

@@ -3,21 +3,14 @@
 #include "io/atomic_file.hpp"
 #include "io/design_json_detail.hpp"
 #include "io/json_reader.hpp"
+#include "io/read_file.hpp"
 
 #include "model/validation.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <fstream>
-#include <sstream>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace ms {
 namespace {
@@ -299,7 +292,13 @@ Project parseProject(const std::string& text, const std::string& sourceName) {
 }
 
 Project loadProject(const std::filesystem::path& file) {
-  return parseProject(io::readFileLimited(file), file.string());
+  std::string text;
+  try {
+    text = readFileLimited(file);
+  } catch (const std::runtime_error& e) {
+    throw ProjectError(file.string(), "", e.what());
+  }
+  return parseProject(text, file.string());
 }
 
 std::string serializeProject(const Project& project) {

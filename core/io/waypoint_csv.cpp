@@ -44,7 +44,6 @@ std::string waypointsToCsv(const Task& task) {
 
 std::optional<Problem> waypointsFromCsv(const std::string& text, std::vector<Waypoint>& out) {
   out.clear();
-  std::vector<int> lines; // of each waypoint
   std::istringstream in(text);
   std::string raw;
   for (int n = 1; std::getline(in, raw); ++n) {
@@ -105,20 +104,23 @@ std::optional<Problem> waypointsFromCsv(const std::string& text, std::vector<Way
         w.orientationTolerance = v[8];
       }
     }
+    // A waypoint rule (a constrained angle without rpy, a tolerance of 0) names its line.
+    Task one;
+    one.waypoints.push_back(w);
+    if (std::vector<Problem> problems = validate(one); !problems.empty()) {
+      Problem p = problems.front();
+      const std::string rest = p.path.substr(p.path.find(']') + 1); // after "waypoints[0]"
+      p.path = where + (rest.empty() ? "" : ", " + rest.substr(1));
+      return p;
+    }
     out.push_back(w);
-    lines.push_back(n);
   }
   if (out.empty()) return Problem{"", "no waypoints in the file", ProblemCode::NoWaypoints, {}};
-  // A waypoint rule (a constrained orientation without rpy, a tolerance of 0) names its line.
-  Task task;
-  task.waypoints = out;
-  for (Problem p : validate(task)) {
-    const auto close = p.path.find(']');
-    if (p.path.rfind("waypoints[", 0) == 0 && close != std::string::npos)
-      p.path = "line " + std::to_string(lines[std::stoul(p.path.substr(10, close - 10))]) +
-               (close + 1 < p.path.size() ? ", " + p.path.substr(close + 2) : "");
-    return p;
-  }
+  if (out.size() > kMaxWaypoints)
+    return Problem{"", "the file has " + std::to_string(out.size()) + " waypoints; at most " +
+                           std::to_string(kMaxWaypoints) + " are supported",
+                   ProblemCode::TooManyWaypoints,
+                   {static_cast<double>(out.size()), static_cast<double>(kMaxWaypoints)}};
   return std::nullopt;
 }
 

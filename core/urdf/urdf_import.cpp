@@ -4,12 +4,11 @@
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_model.hpp"
 
-#include "io/limits.hpp"
+#include "io/read_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "model/validation.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -337,17 +336,12 @@ Robot robotFromUrdf(const std::string& xml, const std::string& sourceName) {
 }
 
 Robot loadUrdf(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw UrdfError(file.string() + ": cannot open the file");
   std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes)
-      throw UrdfError(file.string() + ": the file is larger than " +
-                      std::to_string(kMaxFileBytes) + " bytes, the most a file may have");
+  try {
+    text = readFileLimited(file);
+  } catch (const std::runtime_error& e) {
+    throw UrdfError(file.string() + ": " + e.what());
   }
-  if (in.bad()) throw UrdfError(file.string() + ": cannot read the file");
   return robotFromUrdf(text, file.string());
 }
 

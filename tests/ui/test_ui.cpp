@@ -46,6 +46,23 @@ bool sameRobot(const Robot& a, const Robot& b) {
   return serializeProject(Project{{a}, {}, {}, {}}) == serializeProject(Project{{b}, {}, {}, {}});
 }
 
+/// A fresh folder `name` under the temporary folder with a copy of the plate example in it.
+QString plateCopyIn(const QString& name) {
+  const QString dir = QDir::tempPath() + "/" + name;
+  QDir(dir).removeRecursively();
+  QDir().mkpath(dir + "/sub");
+  QFile::copy(resource("examples/thesis-plate.json"), dir + "/plate.json");
+  return dir + "/plate.json";
+}
+
+/// Moves the current robot's first joint by 0.1 m (an unsaved edit); returns the robot.
+Robot editFirstJoint(MainWindow& w) {
+  Robot r = *w.document()->robot();
+  r.joints[0].a += 0.1;
+  w.document()->editRobot(w.document()->currentRobot(), r, "edit");
+  return r;
+}
+
 } // namespace
 
 class UiTest : public QObject {
@@ -178,11 +195,9 @@ private slots:
   }
 
   void crashRecoveryBringsBackTheWorkTiedToItsFile() {
-    const QString dir = QDir::tempPath() + "/ms-recovery";
-    QDir(dir).removeRecursively();
-    QVERIFY(QDir().mkpath(dir));
-    const QString file = dir + "/plate.json";
-    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    const QString file = plateCopyIn("ms-recovery");
+    const QString dir = QFileInfo(file).absolutePath();
+    QVERIFY(QFile::exists(file));
     for (const QString& f : MainWindow::orphanedAutosaves())
       QFile::remove(f);
     // The autosave of an instance that crashed (its pid runs no more), with unsaved changes.
@@ -220,16 +235,12 @@ private slots:
   }
 
   void savingOverAFileChangedOnDiskAsks() {
-    const QString dir = QDir::tempPath() + "/ms-changed";
-    QDir(dir).removeRecursively();
-    QVERIFY(QDir().mkpath(dir));
-    const QString file = dir + "/plate.json";
-    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    const QString file = plateCopyIn("ms-changed");
+    const QString dir = QFileInfo(file).absolutePath();
+    QVERIFY(QFile::exists(file));
     MainWindow w;
     QVERIFY(w.openFile(file));
-    Robot r = *w.document()->robot();
-    r.joints[0].a += 0.1;
-    w.document()->editRobot(w.document()->currentRobot(), r, "edit");
+    const Robot r = editFirstJoint(w);
     // Another program writes the file meanwhile.
     Project other = loadProject(file.toStdString());
     other.robots[0].name = "changed-elsewhere";
@@ -246,11 +257,9 @@ private slots:
 
   void openRecentListsEachFileOnce() {
     QSettings().remove("recentFiles");
-    const QString dir = QDir::tempPath() + "/ms-recent";
-    QDir(dir).removeRecursively();
-    QVERIFY(QDir().mkpath(dir + "/sub"));
-    const QString file = dir + "/plate.json";
-    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    const QString file = plateCopyIn("ms-recent");
+    const QString dir = QFileInfo(file).absolutePath();
+    QVERIFY(QFile::exists(file));
     QVERIFY(QFile::link(file, dir + "/link.json"));
     MainWindow w;
     for (const QString& name : {file, dir + "/sub/../plate.json", dir + "/link.json", file})
@@ -262,16 +271,12 @@ private slots:
   }
 
   void theAutosaveNamesItsProjectEvenWithQuotesInThePath() {
-    const QString dir = QDir::tempPath() + "/ms-autosave \"quoted\" \\dir";
-    QDir(dir).removeRecursively();
-    QVERIFY(QDir().mkpath(dir));
-    const QString file = dir + "/plate.json";
-    QVERIFY(QFile::copy(resource("examples/thesis-plate.json"), file));
+    const QString file = plateCopyIn("ms-autosave \"quoted\" \\dir");
+    const QString dir = QFileInfo(file).absolutePath();
+    QVERIFY(QFile::exists(file));
     MainWindow w;
     QVERIFY(w.openFile(file));
-    Robot r = *w.document()->robot();
-    r.joints[0].a += 0.1;
-    w.document()->editRobot(w.document()->currentRobot(), r, "edit");
+    const Robot r = editFirstJoint(w);
     QFile::remove(MainWindow::autosavePath());
     w.autosave();
     QVERIFY(QFile::exists(MainWindow::autosavePath()));
