@@ -195,7 +195,7 @@ int runDesign(const Options& o) {
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
             << l.project.task.waypoints.size() << " waypoints reached) after "
-            << run.history.size() << " generations; wrote " << o.out << added << "\n";
+            << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
   return 0;
 }
 

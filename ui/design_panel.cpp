@@ -389,7 +389,7 @@ void DesignPanel::loadFromProject() {
           m_stored->history.empty()
               ? tr("Settings from the project.")
               : tr("The project's run: %n generation(s)%1.", nullptr,
-                   static_cast<int>(m_stored->history.size()))
+                   generationsRun(m_stored->history))
                     .arg(m_stored->checkpoint ? tr("; Continue runs it further") : QString()));
       m_recorded = true;
     } catch (const std::exception& e) {
@@ -633,7 +633,7 @@ bool DesignPanel::continueRun() {
     m_status->setText(m_controller.lastError());
     return false;
   }
-  m_firstGeneration = static_cast<int>(m_stored->checkpoint->history.size());
+  m_firstGeneration = generationsRun(m_stored->checkpoint->history);
   m_recorded = false;
   m_status->setText(tr("Continuing…"));
   emit message(tr("Design run continued to %1 generations").arg(s.generations));
@@ -660,8 +660,8 @@ void DesignPanel::onFinished(bool stopped) {
   const DesignRun run = m_controller.snapshot();
   m_status->setText(
       (stopped
-           ? tr("Stopped after %n generation(s). ", nullptr, static_cast<int>(run.history.size()))
-           : tr("Finished %n generation(s). ", nullptr, static_cast<int>(run.history.size()))) +
+           ? tr("Stopped after %n generation(s). ", nullptr, generationsRun(run.history))
+           : tr("Finished %n generation(s). ", nullptr, generationsRun(run.history))) +
       tr("Best fitness %1, QEP %2.").arg(run.bestFitness, 0, 'g', 4).arg(run.best.qep, 0, 'g', 3));
   emit message(m_status->text());
   recordRun();

@@ -31,7 +31,7 @@ void appendToHistory(std::vector<GenerationReport>& history, GenerationReport re
     history.back().pareto.clear();
     history.back().pareto.shrink_to_fit();
   }
-  history.push_back(std::move(report));
+  appendThinned(history, std::move(report));
 }
 
 void requireRunnable(const DesignSpace& space, const Task& task) {
@@ -130,7 +130,7 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     report.evaluations = evaluations;
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.history.push_back(report);
+    appendToHistory(result.history, report);
     if (control && control->keepCheckpoint) {
       DesignCheckpoint c{evo.state(),       bestSoFar,          haveBestSoFar, result.history,
                          result.bestDesign, result.bestFitness, result.best,   evaluations};

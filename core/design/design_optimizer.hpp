@@ -15,6 +15,7 @@
 #include "design/fitness.hpp"
 #include "ik/ik_solver.hpp"
 #include "search/evonorm.hpp"
+#include "search/history.hpp"
 #include "search/run_control.hpp"
 
 #include <array>
@@ -64,7 +65,8 @@ struct GenerationReport {
 
 /// Appends a report to a run's history, which keeps the Pareto front of its last generation
 /// only (an NSGA-II front of 100 designs is about 30 kB; kept for every generation, a long run's
-/// history would grow without need, since only the latest front is shown and stored).
+/// history would grow without need, since only the latest front is shown and stored), and at
+/// most kMaxHistoryKept reports, spread evenly over the run (search/history.hpp).
 void appendToHistory(std::vector<GenerationReport>& history, GenerationReport report);
 
 /// The state after a finished generation, from which optimizeDesign() continues exactly.

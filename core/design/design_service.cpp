@@ -133,10 +133,14 @@ std::vector<Problem> checkpointProblems(const DesignCheckpoint& c, const DesignS
         break;
       }
   }
-  if (c.evonorm.generation != static_cast<int>(c.history.size()))
-    bad("evonorm.generation", "is " + std::to_string(c.evonorm.generation) + " but " +
-                                  std::to_string(c.history.size()) +
-                                  " generations are recorded");
+  for (std::size_t i = 1; i < c.history.size() && out.empty(); ++i)
+    if (c.history[i].generation <= c.history[i - 1].generation)
+      bad("history[" + std::to_string(i) + "].generation",
+          "is " + std::to_string(c.history[i].generation) +
+              "; the generations must increase from report to report");
+  if (c.evonorm.generation != generationsRun(c.history))
+    bad("evonorm.generation", "is " + std::to_string(c.evonorm.generation) + " but the history ends at generation " +
+                                  std::to_string(generationsRun(c.history) - 1));
   if (c.bestDesign.size() != 0 && c.bestDesign.size() != space.size())
     bad("best_design", "has " + std::to_string(c.bestDesign.size()) +
                            " values; the design space has " + std::to_string(space.size()));
@@ -164,7 +168,7 @@ std::vector<Problem> validate(const DesignJob& job) {
                      ProblemCode::CannotContinue, {}});
     for (Problem& p : checkpointProblems(*job.resume, job.settings, job.settings.space(job.templ)))
       out.push_back(std::move(p));
-    const int done = static_cast<int>(job.resume->history.size());
+    const int done = generationsRun(job.resume->history);
     if (job.settings.generations <= done)
       out.push_back({"generations",
                      std::to_string(job.settings.generations) + " generations are not more than the " +
@@ -187,6 +191,7 @@ DesignService::DesignService(DesignJob job) : m_job(std::move(job)) {
   if (!problems.empty()) throw ValidationError(std::move(problems));
   m_space = m_job.settings.space(m_job.templ);
   m_control.keepCheckpoint = canContinue(m_job.settings.algorithm);
+  if (m_job.resume) m_reports = m_job.resume->history;
 }
 
 DesignRun DesignService::run(const std::function<void(const GenerationReport&)>& onGeneration) {
@@ -240,8 +245,7 @@ DesignRun DesignService::snapshot() const {
   run.stopped = true; // not finished (yet)
   {
     std::lock_guard<std::mutex> lock(m_mutex);
-    run.history = m_job.resume ? m_job.resume->history : std::vector<GenerationReport>{};
-    run.history.insert(run.history.end(), m_reports.begin(), m_reports.end());
+    run.history = m_reports;
   }
   if (!run.history.empty()) {
     const GenerationReport& last = run.history.back();

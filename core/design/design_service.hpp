@@ -134,7 +134,7 @@ private:
   DesignSpace m_space;
   RunControl m_control;
   mutable std::mutex m_mutex; // guards m_reports, m_result
-  std::vector<GenerationReport> m_reports;
+  std::vector<GenerationReport> m_reports; // the resumed run's and this run's (thinned)
   std::optional<DesignRun> m_result;
 };
 

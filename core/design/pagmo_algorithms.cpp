@@ -236,7 +236,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
     appendToHistory(result.history, logToResult(g));
     if (onGeneration) onGeneration(result.history.back());
   }
-  result.stopped = static_cast<int>(result.history.size()) < o.evonorm.generations;
+  result.stopped = generationsRun(result.history) < o.evonorm.generations;
   if (result.history.empty()) return result;
   result.pareto = result.history.back().pareto;
   if (result.bestDesign.size() == space.size()) result.bestRobot = space.robotAt(result.bestDesign);

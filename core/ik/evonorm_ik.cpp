@@ -23,10 +23,10 @@ IkResult solveIkEvoNorm(const Robot& robot, const Waypoint& target, const EvoNor
   IkResult r;
   forwardKinematics(robot, found.best, kin);
   const PoseError e = poseError(kin.tool, target);
-  r.best = {found.best, e.position, e.orientation, static_cast<int>(found.history.size())};
+  r.best = {found.best, e.position, e.orientation, found.generations};
   r.reached = kin.tool;
   r.starts = found.evaluations;
-  r.iterations = static_cast<int>(found.history.size());
+  r.iterations = found.generations;
   r.status = e.within(target) ? IkStatus::Converged : IkStatus::Unreachable;
   if (r.status == IkStatus::Converged) r.solutions.push_back(r.best);
   return r;

@@ -1,4 +1,5 @@
 #include "search/evonorm.hpp"
+#include "search/history.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -86,7 +87,7 @@ void EvoNorm::tell(const std::vector<double>& fitness) {
     m_bestValue = value[bestIndex];
     m_best = m_population[bestIndex];
   }
-  m_history.push_back({m_generation, m_bestValue, value[bestIndex], sum / n});
+  appendThinned(m_history, EvoNormGeneration{m_generation, m_bestValue, value[bestIndex], sum / n});
   ++m_generation;
   // The next generation is drawn even after the last one, so that a saved state can continue
   // a finished run with more generations exactly as a longer run would have gone on.
@@ -137,6 +138,7 @@ EvoNormResult evoNormMinimize(const std::function<double(const Eigen::VectorXd&)
   result.best = e.best();
   result.bestValue = e.bestValue();
   result.history = e.history();
+  result.generations = e.generation();
   return result;
 }
 

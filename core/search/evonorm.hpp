@@ -56,7 +56,8 @@ struct EvoNormResult {
   Eigen::VectorXd best;
   double bestValue = 0.0;
   int evaluations = 0;
-  std::vector<EvoNormGeneration> history;
+  int generations = 0;                    ///< generations run
+  std::vector<EvoNormGeneration> history; ///< thinned as search/history.hpp says
 };
 
 /// Everything EvoNorm needs to continue a run exactly: the current generation's individuals,
@@ -67,7 +68,7 @@ struct EvoNormState {
   std::string rng;
   Eigen::VectorXd best;
   double bestValue = 0.0;
-  std::vector<EvoNormGeneration> history;
+  std::vector<EvoNormGeneration> history; ///< thinned as search/history.hpp says
 };
 
 /// EvoNorm with the evaluation left to the caller (ask / tell), so that a generation can be

@@ -500,5 +500,42 @@ TEST(DesignHistory, KeepsOnlyTheLastParetoFront) {
     EXPECT_TRUE(service.snapshot().history[g].pareto.empty());
 }
 
+TEST(DesignHistory, ALongRunKeepsABoundedHistoryAndContinuesExactly) {
+  DesignJob job = smallJob(Algorithm::EvoNorm, 1);
+  job.settings.population = 2;
+  job.settings.generations = static_cast<int>(kMaxHistoryKept) + 100;
+  const DesignRun first = DesignService(job).run();
+  EXPECT_EQ(generationsRun(first.history), job.settings.generations);
+  EXPECT_LE(first.history.size(), kMaxHistoryKept);
+  EXPECT_EQ(first.history.front().generation, 0);
+  EXPECT_EQ(first.history[1].generation, 2); // every second generation kept
+  ASSERT_TRUE(first.checkpoint.has_value());
+  EXPECT_LE(first.checkpoint->evonorm.history.size(), kMaxHistoryKept);
+
+  // Through the file and continued, it is the run that went on without a stop: the same
+  // generations kept, with the same values.
+  DesignJob longer = job;
+  longer.settings.generations += 300;
+  const DesignRun whole = DesignService(longer).run();
+  const DesignRun stored = designRunFromJson(designRunToJson(first));
+  longer.resume = stored.checkpoint;
+  const DesignRun continued = DesignService(longer).run();
+  ASSERT_EQ(continued.history.size(), whole.history.size());
+  for (std::size_t i = 0; i < whole.history.size(); ++i) {
+    EXPECT_EQ(continued.history[i].generation, whole.history[i].generation) << i;
+    EXPECT_EQ(continued.history[i].bestFitness, whole.history[i].bestFitness) << i;
+  }
+  EXPECT_EQ(continued.bestDesign, whole.bestDesign);
+  EXPECT_EQ(continued.checkpoint->evonorm.history.size(), whole.checkpoint->evonorm.history.size());
+
+  // A checkpoint whose reports do not go forward is refused with the report's path.
+  DesignJob bad = longer;
+  bad.resume->history[5].generation = bad.resume->history[4].generation;
+  const std::vector<Problem> problems = validate(bad);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].code, ProblemCode::BadCheckpoint);
+  EXPECT_EQ(problems[0].path, "checkpoint.history[5].generation");
+}
+
 } // namespace
 } // namespace ms::test

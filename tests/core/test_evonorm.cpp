@@ -1,6 +1,10 @@
-// EvoNorm as a minimiser: convergence on smooth functions, bounds, seeding, reproducibility.
+// EvoNorm as a minimiser: convergence on smooth functions, bounds, seeding, reproducibility;
+// the bounded per-generation history.
 
 #include "search/evonorm.hpp"
+#include "search/history.hpp"
+
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -145,6 +149,71 @@ TEST(EvoNorm, BadArgumentsAreRefused) {
   EXPECT_THROW(evoNormMinimize(sphere, lo, hi, o), std::invalid_argument);
   EXPECT_THROW(evoNormMinimize(sphere, hi, lo, {}), std::invalid_argument);
   EXPECT_THROW(evoNormMinimize(sphere, lo, Eigen::VectorXd::Ones(3), {}), std::invalid_argument);
+}
+
+struct Entry {
+  int generation = 0;
+};
+
+std::vector<int> generationsOf(const std::vector<Entry>& h) {
+  std::vector<int> out;
+  for (const Entry& e : h)
+    out.push_back(e.generation);
+  return out;
+}
+
+TEST(History, KeepsEveryGenerationUpToTheLimitThenAnEvenStride) {
+  // Worked by hand from the rule, with room for 4 reports: 0..3 all kept; 0..4 needs stride 2
+  // ({0, 2, 4}); 0..5 keeps the latest off the stride; 0..7 needs stride 4.
+  std::vector<Entry> h;
+  const std::vector<std::vector<int>> expected = {
+      {0}, {0, 1}, {0, 1, 2}, {0, 1, 2, 3}, {0, 2, 4}, {0, 2, 4, 5}, {0, 2, 4, 6}, {0, 4, 7},
+      {0, 4, 8}, {0, 4, 8, 9}, {0, 4, 8, 10}, {0, 4, 8, 11}, {0, 4, 8, 12}, {0, 8, 13}};
+  for (int g = 0; g < static_cast<int>(expected.size()); ++g) {
+    appendThinned(h, Entry{g}, 4);
+    EXPECT_EQ(generationsOf(h), expected[static_cast<std::size_t>(g)]) << "after " << g;
+    EXPECT_EQ(generationsRun(h), g + 1);
+  }
+
+  // Against the rule read literally (the smallest power-of-two stride whose multiples and the
+  // latest fit), for many generations and limits: never more than the limit, the first and
+  // the latest always there.
+  for (std::size_t limit : {2u, 3u, 5u, 16u, 100u}) {
+    std::vector<Entry> thinned;
+    for (int g = 0; g < 1000; ++g) {
+      appendThinned(thinned, Entry{g}, limit);
+      long s = 1;
+      auto count = [&](long stride) {
+        std::set<int> kept;
+        for (int k = 0; k <= g; k += static_cast<int>(stride))
+          kept.insert(k);
+        kept.insert(g);
+        return kept;
+      };
+      while (count(s).size() > limit)
+        s *= 2;
+      const std::set<int> want = count(s);
+      ASSERT_EQ(generationsOf(thinned), std::vector<int>(want.begin(), want.end()))
+          << "limit " << limit << " after " << g;
+      ASSERT_LE(thinned.size(), limit);
+    }
+  }
+  EXPECT_EQ(historyStride(kMaxHistoryKept - 1), 1);
+  EXPECT_EQ(historyStride(kMaxHistoryKept), 2);
+}
+
+TEST(EvoNorm, ALongRunKeepsABoundedHistory) {
+  const Eigen::VectorXd lo = Eigen::VectorXd::Zero(2), hi = Eigen::VectorXd::Ones(2);
+  EvoNormOptions o;
+  o.population = 4;
+  o.generations = static_cast<int>(kMaxHistoryKept) * 3 + 7;
+  const EvoNormResult r = evoNormMinimize(sphere, lo, hi, o);
+  EXPECT_EQ(r.generations, o.generations);
+  EXPECT_LE(r.history.size(), kMaxHistoryKept);
+  EXPECT_GT(r.history.size(), kMaxHistoryKept / 2);
+  EXPECT_EQ(r.history.front().generation, 0);
+  EXPECT_EQ(r.history.back().generation, o.generations - 1);
+  EXPECT_EQ(r.history.back().bestValue, r.bestValue);
 }
 
 } // namespace
