@@ -30,13 +30,23 @@ Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
 }
 
 Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R) {
-  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
-  if (std::hypot(R(0, 0), R(1, 0)) < 1e-12) {
-    // Gimbal lock: only roll - yaw (pitch = +90 deg) or roll + yaw (-90 deg) is defined.
-    const double yaw = std::atan2(-R(0, 1), R(1, 1));
-    return {0.0, pitch, yaw};
-  }
-  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+  // Pitch from the first column, accurate everywhere (atan2, not asin).
+  const double c = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), c);
+  // Yaw from the first column; at gimbal lock (cos(pitch) within rounding of 0, as for a pitch
+  // of exactly +-pi/2 in double) only roll - yaw or roll + yaw is defined and roll is taken
+  // as 0. The roll below absorbs the lock formula's error, a rotation of about 1e-15 rad.
+  const double yaw = c < 1e-15 ? std::atan2(-R(0, 1), R(1, 1)) : std::atan2(R(1, 0), R(0, 0));
+  // Roll from what is left once yaw and pitch are taken out: Ry(pitch)^T Rz(yaw)^T R = Rx(roll).
+  // Near gimbal lock yaw comes from two tiny entries and is inaccurate, but this roll makes up
+  // for it, so the three angles reproduce R to rounding (reading roll from R's third row as
+  // well would lose accuracy as 1e-16 / cos(pitch)).
+  const Eigen::Matrix3d X = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix()
+                                .transpose() *
+                            R;
+  return {std::atan2(X(2, 1) - X(1, 2), X(1, 1) + X(2, 2)), pitch, yaw};
 }
 
 Eigen::Isometry3d transformFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {

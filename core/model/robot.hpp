@@ -101,7 +101,8 @@ std::string uniqueRobotName(const std::string& wanted, const std::vector<Robot>&
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll), with rpy = (roll mu, pitch beta, yaw gamma) as in the thesis.
 Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy);
-/// Inverse of rotationFromRpy, with pitch in [-pi/2, pi/2]. At pitch = +-pi/2 roll is set to 0.
+/// Inverse of rotationFromRpy, with pitch in [-pi/2, pi/2]; the angles reproduce R to rounding
+/// also near pitch = +-pi/2. At pitch = +-pi/2 (to rounding) roll is set to 0.
 Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R);
 /// A rigid transform from a translation and roll-pitch-yaw angles (the URDF origin form).
 Eigen::Isometry3d transformFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);

@@ -119,6 +119,28 @@ TEST(Rpy, RoundTripAndGimbalLock) {
   }
 }
 
+TEST(Rpy, NearGimbalLockTheAnglesStillReproduceTheRotation) {
+  // Pitches just off +-90 degrees, as URDF literals such as 1.57079632679 give them: reading
+  // roll and yaw both from the tiny entries of R would be off by about 1e-16 / cos(pitch).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for (double off : {0.0, 1e-15, 1e-13, 1e-12, 1e-11, 1e-10, 1e-9, 1e-7, 1e-5}) {
+    for (double side : {1.0, -1.0}) {
+      for (int k = 0; k < 20; ++k) {
+        const double pitch = side * (M_PI / 2 - off);
+        const Eigen::Matrix3d R =
+            rotationFromRpy(Eigen::Vector3d(angle(rng), pitch, angle(rng)));
+        const Eigen::Vector3d rpy = rpyFromRotation(R);
+        const double error = (rotationFromRpy(rpy) - R).cwiseAbs().maxCoeff();
+        EXPECT_LT(error, 1e-14) << "pitch " << pitch << " off " << off;
+      }
+    }
+  }
+  // The literal of the ROS-Industrial and Kinova files.
+  const Eigen::Matrix3d R = rotationFromRpy(Eigen::Vector3d(1.57079632679, 1.57079632679, 0));
+  EXPECT_LT((rotationFromRpy(rpyFromRotation(R)) - R).cwiseAbs().maxCoeff(), 1e-14);
+}
+
 TEST(AnalyticJacobian, MatchesDifferencesOfRollPitchYaw) {
   std::mt19937_64 rng(5);
   for (int k = 0; k < 100; ++k) {
