@@ -14,6 +14,8 @@ std::function<void()> verb(std::function<int()> run) {
     int status = 0;
     try {
       status = run();
+    } catch (const CLI::ParseError&) {
+      throw; // a command-line error found by the verb: main reports it and exits 2
     } catch (const std::exception& e) {
       std::cerr << "manipulator-cli: error: " << e.what() << '\n';
       throw CLI::RuntimeError(1);

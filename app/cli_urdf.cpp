@@ -21,6 +21,11 @@ struct UrdfOptions {
   std::string robot;
   std::string out;
   bool overwrite = false;
+  // import-urdf
+  std::string root, tip;
+  bool carryBranches = false;
+  std::vector<std::string> branchPositions; // NAME=VALUE
+  bool listTree = false;
 };
 
 void refuseToOverwrite(const UrdfOptions& o) {
@@ -51,14 +56,52 @@ void exportUrdf(const UrdfOptions& o) {
             << " joints)\n";
 }
 
+/// The link tree as an indented list, for --list.
+void printTree(const UrdfTree& tree) {
+  for (const UrdfTreeLink& l : tree.links) {
+    std::cout << std::string(static_cast<std::size_t>(2 * l.depth), ' ') << l.name;
+    if (l.parent >= 0)
+      std::cout << "  <- " << l.jointType << " '" << l.joint << "'" << (l.mimic ? " (mimic)" : "");
+    if (l.hasInertial) std::cout << "  " << l.mass << " kg";
+    std::cout << "\n";
+  }
+}
+
 void importUrdf(const UrdfOptions& o) {
+  const std::string xml = readUrdfFile(o.input);
+  if (o.listTree) {
+    printTree(urdfTree(xml, o.input));
+    return;
+  }
   refuseToOverwrite(o);
+  UrdfImportOptions options;
+  options.root = o.root;
+  options.tip = o.tip;
+  options.carryBranches = o.carryBranches || !o.branchPositions.empty();
+  for (const std::string& item : o.branchPositions) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--branch-q: '" + item + "' is not JOINT=VALUE");
+    const std::vector<double> v = parseList(item.substr(eq + 1), "--branch-q");
+    if (v.size() != 1)
+      throw std::invalid_argument("--branch-q: '" + item + "' needs one value after '='");
+    options.branchPositions[item.substr(0, eq)] = v.front();
+  }
+  UrdfImport imported;
+  try {
+    imported = importUrdf(xml, options, o.input);
+  } catch (const UrdfAmbiguousTip& e) {
+    throw UrdfError(std::string(e.what()) + "; pass --tip LINK (--list shows the tree)");
+  }
   Project project;
-  project.robots.push_back(loadUrdf(o.input));
+  project.robots.push_back(imported.robot);
   const Robot& robot = project.robots.front();
   saveProject(project, o.out, outputMode(o.overwrite));
+  for (const std::string& note : imported.notes)
+    std::cerr << "note: " << note << "\n";
   std::cerr << "wrote " << o.out << " with robot '" << robot.name << "': " << robot.dof()
-            << " joints (" << jointTypes(robot) << "), standard DH\n";
+            << " joints (" << jointTypes(robot) << "), standard DH, from link '" << imported.root
+            << "' to link '" << imported.tip << "'\n";
 }
 
 } // namespace
@@ -81,9 +124,24 @@ void addUrdfCommands(CLI::App& app) {
   CLI::App* importCmd = app.add_subcommand(
       "import-urdf", "convert a URDF serial chain to a project with that robot (standard DH)");
   importCmd->add_option("urdf", im->input, "URDF file")->required();
-  importCmd->add_option("-o,--out", im->out, "project file to write (atomically)")->required();
+  CLI::Option* out =
+      importCmd->add_option("-o,--out", im->out, "project file to write (atomically)");
+  importCmd->add_flag("--list", im->listTree,
+                      "print the link tree (joint types, masses) and write nothing");
+  importCmd->add_option("--root", im->root, "first link of the chain (default: the tree's root)");
+  importCmd->add_option("--tip", im->tip,
+                        "last link of the chain, the tool frame (default: chosen when the tree "
+                        "has one arm; see docs/urdf.md)");
+  importCmd->add_flag("--carry-branches", im->carryBranches,
+                      "carry moving side branches (fingers) as fixed bodies at their zero "
+                      "position instead of leaving them out");
+  importCmd->add_option("--branch-q", im->branchPositions,
+                        "JOINT=VALUE: a side branch joint's position when carried (implies "
+                        "--carry-branches; repeatable)");
   importCmd->add_flag("--force", im->overwrite, "replace the --out file if it exists");
-  importCmd->callback(verb([im] {
+  importCmd->callback(verb([im, out] {
+    if (!im->listTree && out->count() == 0)
+      throw CLI::RequiredError("--out (-o), unless --list is given,");
     importUrdf(*im);
     return 0;
   }));

@@ -1,6 +1,7 @@
 # URDF export and import through urdfdom (and TinyXML, which urdfdom 3.0 uses).
 find_package(urdfdom REQUIRED)
 add_library(ms_urdf STATIC
+  urdf_chain.cpp
   urdf_export.cpp
   urdf_import.cpp
   urdf_xml.cpp

@@ -8,6 +8,7 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "model/validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -81,32 +82,59 @@ Isometry3d chainPose(const std::vector<ChainJoint>& chain, const Eigen::VectorXd
 
 } // namespace
 
-Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& sourceName) {
+UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOptions& options,
+                           const std::string& sourceName) {
   auto fail = [&](const std::string& what) { throw UrdfError(sourceName + ": " + what); };
-  urdf::LinkConstSharedPtr link = model.getRoot();
-  if (!link) fail("the model has no root link");
-  const std::string rootName = link->name;
+  if (!model.getRoot()) fail("the model has no root link");
+  const UrdfTree tree = urdfTreeOf(model);
+  UrdfImport result;
+  const int rootIndex = options.root.empty() ? 0 : tree.find(options.root);
+  if (rootIndex < 0) fail("there is no link '" + options.root + "' (the root asked for)");
+  if (options.tip.empty()) {
+    UrdfChain proposed = chooseUrdfChainOf(model, options.root, sourceName);
+    result.notes = std::move(proposed.notes);
+    result.tip = proposed.tip;
+  } else {
+    result.tip = options.tip;
+  }
+  const int tipIndex = tree.find(result.tip);
+  if (tipIndex < 0) fail("there is no link '" + result.tip + "' (the tip asked for)");
+  const std::string rootName = tree.links[static_cast<std::size_t>(rootIndex)].name;
+  result.root = rootName;
+  const int count = static_cast<int>(tree.links.size());
+  auto node = [&](int i) -> const UrdfTreeLink& { return tree.links[static_cast<std::size_t>(i)]; };
 
-  // The chain from the root to the only leaf.
+  // The chain: the links from the tip up to the root.
+  std::vector<int> path;
+  for (int i = tipIndex; i >= 0 && i != rootIndex; i = node(i).parent)
+    path.push_back(i);
+  if (tipIndex != rootIndex && (path.empty() || node(path.back()).parent != rootIndex))
+    fail("link '" + result.tip + "' is not below link '" + rootName + "'");
+  std::reverse(path.begin(), path.end());
+  std::vector<char> onPath(static_cast<std::size_t>(count), 0);
+  onPath[rootIndex] = 1;
+  for (int i : path)
+    onPath[i] = 1;
+
+  auto axisOf = [&](const urdf::Joint& joint) {
+    const std::string where = "joint '" + joint.name + "'";
+    const urdf::Vector3& a = joint.axis;
+    const Vector3d axis(a.x, a.y, a.z);
+    const double length = axis.norm();
+    if (!std::isfinite(length)) fail(where + ": axis " + show(a) + " is not finite");
+    if (length == 0.0) fail(where + ": axis " + show(a) + " is zero");
+    if (std::abs(length - 1.0) > kAxisTolerance)
+      fail(where + ": axis " + show(a) + " is not a unit vector (length " + show(length) + ")");
+    return Vector3d(axis / length);
+  };
+
+  // The chain's joints with their frames at q = 0.
   std::vector<ChainJoint> chain;
-  std::vector<urdf::LinkConstSharedPtr> links{link};
-  std::set<std::string> seen{link->name};
   Isometry3d X_WJ = Isometry3d::Identity();
-  while (!link->child_joints.empty()) {
-    if (link->child_joints.size() > 1) {
-      std::string names;
-      for (const urdf::JointSharedPtr& j : link->child_joints)
-        names += (names.empty() ? "'" : ", '") + j->name + "'";
-      fail("the chain is not serial: link '" + link->name + "' has " +
-           std::to_string(link->child_joints.size()) + " child joints (" + names +
-           "); only a serial chain can be imported");
-    }
-    const urdf::JointConstSharedPtr joint = link->child_joints.front();
+  for (int i : path) {
+    const urdf::LinkConstSharedPtr child = model.getLink(node(i).name);
+    const urdf::JointConstSharedPtr joint = child->parent_joint;
     const std::string where = "joint '" + joint->name + "'";
-    const urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);
-    if (!child) fail(where + ": its child link '" + joint->child_link_name + "' does not exist");
-    if (!seen.insert(child->name).second)
-      fail(where + ": the chain returns to link '" + child->name + "'");
     ChainJoint c;
     c.joint = joint;
     switch (joint->type) {
@@ -121,26 +149,14 @@ Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& s
     if (joint->mimic)
       fail(where + " mimics joint '" + joint->mimic->joint_name +
            "': a mimic joint has no variable of its own and cannot be imported");
-    const urdf::Pose& origin = joint->parent_to_joint_origin_transform;
-    const Isometry3d X_PJ = fromPose(origin);
+    const Isometry3d X_PJ = fromPose(joint->parent_to_joint_origin_transform);
     if (!X_PJ.matrix().allFinite()) fail(where + ": its origin is not finite");
-    if (c.moving) {
-      const urdf::Vector3& a = joint->axis;
-      const Vector3d axis(a.x, a.y, a.z);
-      const double length = axis.norm();
-      if (!std::isfinite(length)) fail(where + ": axis " + show(a) + " is not finite");
-      if (length == 0.0) fail(where + ": axis " + show(a) + " is zero");
-      if (std::abs(length - 1.0) > kAxisTolerance)
-        fail(where + ": axis " + show(a) + " is not a unit vector (length " + show(length) + ")");
-      c.axis = axis / length;
-    }
+    if (c.moving) c.axis = axisOf(*joint);
     X_WJ = X_WJ * X_PJ;
     c.X_WJ = X_WJ;
     chain.push_back(c);
-    links.push_back(child);
-    link = child;
   }
-  const std::string tipName = link->name;
+  const std::string tipName = result.tip;
 
   int n = 0;
   for (const ChainJoint& c : chain)
@@ -256,12 +272,66 @@ Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& s
   robot.base.linear().col(2) = z[0];
   robot.base.translation() = o[0];
 
+  // Every link below the root with its pose at q = 0 (carried branches at their given joint
+  // values) and the moving joint whose body it joins (0: fixed to the world). Moving side
+  // branches are left out unless carried. Parents come before children in the tree.
+  std::vector<Isometry3d> X_W(static_cast<std::size_t>(count), Isometry3d::Identity());
+  std::vector<int> carrier(static_cast<std::size_t>(count), -1); // -1: not part of the robot
+  carrier[rootIndex] = 0;
+  {
+    int moved = 0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      moved += chain[k].moving ? 1 : 0;
+      carrier[path[k]] = moved;
+      X_W[path[k]] = chain[k].X_WJ;
+    }
+  }
+  std::vector<std::string> leftOut, carried;
+  for (int i = rootIndex + 1; i < count; ++i) {
+    const int up = node(i).parent;
+    if (onPath[i] || up < 0 || carrier[up] < 0) continue;
+    const urdf::LinkConstSharedPtr link = model.getLink(node(i).name);
+    const urdf::Joint& joint = *link->parent_joint;
+    Isometry3d motion = Isometry3d::Identity();
+    if (joint.type != urdf::Joint::FIXED) {
+      const std::string mimic = joint.mimic ? ", a mimic of '" + joint.mimic->joint_name + "'" : "";
+      if (!options.carryBranches) {
+        leftOut.push_back("'" + joint.name + "' (" + node(i).jointType + mimic + ")");
+        continue;
+      }
+      const auto at = options.branchPositions.find(joint.name);
+      const double q = at == options.branchPositions.end() ? 0.0 : at->second;
+      if (!std::isfinite(q)) fail("joint '" + joint.name + "': its position is not finite");
+      if (joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS)
+        motion.linear() = Eigen::AngleAxisd(q, axisOf(joint)).toRotationMatrix();
+      else if (joint.type == urdf::Joint::PRISMATIC)
+        motion.translation() = q * axisOf(joint);
+      carried.push_back("'" + joint.name + "' at " + show(q));
+    }
+    const Isometry3d X_PJ = fromPose(joint.parent_to_joint_origin_transform);
+    if (!X_PJ.matrix().allFinite()) fail("joint '" + joint.name + "': its origin is not finite");
+    X_W[i] = X_W[up] * X_PJ * motion;
+    carrier[i] = carrier[up];
+  }
+  auto list = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& name : names)
+      text += (text.empty() ? "" : ", ") + name;
+    return text;
+  };
+  if (!leftOut.empty())
+    result.notes.push_back("left out the moving side branch(es) at joint(s) " + list(leftOut) +
+                           " with the links below them (carry them as fixed bodies to include "
+                           "their mass)");
+  if (!carried.empty())
+    result.notes.push_back("carried as fixed bodies: the branch(es) at joint(s) " + list(carried));
+
   // Mass properties, in the root frame, grouped by the moving joint that carries them.
   std::vector<std::vector<Mass>> bodies(n + 1);
-  int body = 0;
-  for (std::size_t k = 0; k < links.size(); ++k) {
-    if (k > 0 && chain[k - 1].moving) ++body;
-    const urdf::Link& l = *links[k];
+  for (int k = rootIndex; k < count; ++k) {
+    if (carrier[k] < 0) continue;
+    const urdf::LinkConstSharedPtr link = model.getLink(node(k).name);
+    const urdf::Link& l = *link;
     if (!l.inertial) continue;
     const urdf::Inertial& in = *l.inertial;
     const std::string where = "link '" + l.name + "'";
@@ -271,10 +341,9 @@ Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& s
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const std::vector<Problem> problems = validateInertia(I, where + " inertia");
     if (!problems.empty()) fail(problems.front().toString());
-    const Isometry3d X_WL = k == 0 ? Isometry3d::Identity() : chain[k - 1].X_WJ;
-    const Isometry3d X_WI = X_WL * fromPose(in.origin);
+    const Isometry3d X_WI = X_W[k] * fromPose(in.origin);
     if (!X_WI.matrix().allFinite()) fail(where + ": the inertial origin is not finite");
-    bodies[body].push_back(
+    bodies[carrier[k]].push_back(
         {in.mass, X_WI.translation(), X_WI.linear() * I * X_WI.linear().transpose()});
   }
 
@@ -282,7 +351,7 @@ Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& s
   robot.links.assign(n, Link{});
   KinematicsData kin;
   forwardKinematics(robot, Eigen::VectorXd::Zero(n), kin);
-  robot.tool = kin.frames[n].inverse() * X_WJ;
+  robot.tool = kin.frames[n].inverse() * X_W[tipIndex];
   for (int i = 1; i <= n; ++i) {
     const Isometry3d& X_WS = kin.frames[i];
     double m = 0.0;
@@ -327,22 +396,54 @@ Robot robotFromUrdfModel(const urdf::ModelInterface& model, const std::string& s
       why += (why.empty() ? "" : "; ") + pr.toString();
     fail("the imported robot is not valid: " + why);
   }
-  return robot;
+
+  // What the user should know about the model.
+  std::vector<std::string> continuous, massless;
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (moving[static_cast<std::size_t>(i)]->joint->type == urdf::Joint::CONTINUOUS)
+      continuous.push_back("'" + robot.joints[static_cast<std::size_t>(i)].name + "'");
+    if (!(robot.links[static_cast<std::size_t>(i)].mass > 0.0))
+      massless.push_back("'" + robot.joints[static_cast<std::size_t>(i)].name + "'");
+    total += robot.links[static_cast<std::size_t>(i)].mass;
+  }
+  if (!continuous.empty())
+    result.notes.push_back("continuous joint(s) " + list(continuous) + " have no limits");
+  if (!(total > 0.0))
+    result.notes.push_back("no link of the chain has mass (no <inertial>): the robot is "
+                           "massless, so its mass matrix is zero and the dynamic indices DM "
+                           "and DI are undefined");
+  else if (!massless.empty())
+    result.notes.push_back("the bodies moved by joint(s) " + list(massless) +
+                           " have no mass (no <inertial>)");
+  result.robot = std::move(robot);
+  return result;
 }
 
-Robot robotFromUrdf(const std::string& xml, const std::string& sourceName) {
-  const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, sourceName);
-  return robotFromUrdfModel(*model, sourceName);
-}
-
-Robot loadUrdf(const std::filesystem::path& file) {
-  std::string text;
+std::string readUrdfFile(const std::filesystem::path& file) {
   try {
-    text = readFileLimited(file);
+    return readFileLimited(file);
   } catch (const std::runtime_error& e) {
     throw UrdfError(file.string() + ": " + e.what());
   }
-  return robotFromUrdf(text, file.string());
+}
+
+UrdfImport importUrdf(const std::string& xml, const UrdfImportOptions& options,
+                      const std::string& sourceName) {
+  const urdf::ModelInterfaceSharedPtr model = parseUrdfModel(xml, sourceName);
+  return importUrdfModel(*model, options, sourceName);
+}
+
+UrdfImport importUrdfFile(const std::filesystem::path& file, const UrdfImportOptions& options) {
+  return importUrdf(readUrdfFile(file), options, file.string());
+}
+
+Robot robotFromUrdf(const std::string& xml, const std::string& sourceName) {
+  return importUrdf(xml, {}, sourceName).robot;
+}
+
+Robot loadUrdf(const std::filesystem::path& file) {
+  return importUrdfFile(file).robot;
 }
 
 } // namespace ms

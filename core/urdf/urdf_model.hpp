@@ -5,6 +5,7 @@
 /// the text forms and the conventions).
 
 #include "model/robot.hpp"
+#include "urdf/urdf_import.hpp"
 
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
@@ -30,9 +31,17 @@ std::string writeUrdfXml(const urdf::ModelInterface& model);
 urdf::ModelInterfaceSharedPtr parseUrdfModel(const std::string& xml,
                                              const std::string& sourceName = "<text>");
 
-/// The robot described by a parsed model (the rules of urdf_import.hpp).
+/// The chosen chain of a parsed model as a robot (the rules of urdf_import.hpp).
 /// \throws UrdfError
-Robot robotFromUrdfModel(const urdf::ModelInterface& model,
-                         const std::string& sourceName = "<text>");
+UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOptions& options,
+                           const std::string& sourceName = "<text>");
+
+/// The tree of a parsed model (see urdfTree()).
+UrdfTree urdfTreeOf(const urdf::ModelInterface& model);
+
+/// The chain that importUrdfModel() takes without a tip (see chooseUrdfChain()).
+/// \throws UrdfAmbiguousTip, UrdfError
+UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string& root,
+                            const std::string& sourceName = "<text>");
 
 } // namespace ms

@@ -570,6 +570,57 @@ TEST(CliUrdf, ErrorsNameTheProblem) {
   EXPECT_NE(run("import-urdf", true).status, 0); // a bad command line
 }
 
+TEST(CliUrdf, RealFilesChainChoiceListAndBranches) {
+  if (!haveUrdfVerbs()) GTEST_SKIP() << "built without URDF support";
+  const std::string panda = std::string(MS_SOURCE_DIR) + "/tests/urdf/real/panda.urdf";
+  const std::string out = ::testing::TempDir() + "/ms-cli-panda.json";
+  std::remove(out.c_str());
+  // --list: the tree, and nothing written.
+  Result r = run("import-urdf '" + panda + "' --list");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("panda_leftfinger  <- prismatic 'panda_finger_joint1'"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("<- prismatic 'panda_finger_joint2' (mimic)"), std::string::npos) << r.out;
+  // Chosen chain, with its notes on stderr.
+  r = run("import-urdf '" + panda + "' -o '" + out + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("note: left out the moving side branch(es)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("from link 'panda_link0' to link 'panda_hand_tcp'"), std::string::npos)
+      << r.out;
+  const double plainMass = ms::loadProject(out).robots[0].links.back().mass;
+  // A chosen tip and carried fingers.
+  r = run("import-urdf '" + panda + "' --force -o '" + out +
+              "' --tip panda_hand --branch-q panda_finger_joint1=0.03 --branch-q "
+              "panda_finger_joint2=0.03",
+          true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("'panda_finger_joint1' at 0.03"), std::string::npos) << r.out;
+  EXPECT_NEAR(ms::loadProject(out).robots[0].links.back().mass, plainMass + 2 * 0.015, 1e-12);
+  // Errors: an ambiguous tip names the arms and the option; a bad --branch-q; no -o.
+  const std::string twoArms = ::testing::TempDir() + "/ms-cli-two-arms.urdf";
+  std::FILE* f = std::fopen(twoArms.c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+             "<joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>"
+             "</joint><joint name=\"j2\" type=\"continuous\"><parent link=\"a\"/>"
+             "<child link=\"c\"/></joint></robot>",
+             f);
+  std::fclose(f);
+  r = run("import-urdf '" + twoArms + "' --force -o '" + out + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("ambiguous"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pass --tip LINK"), std::string::npos) << r.out;
+  EXPECT_EQ(run("import-urdf '" + twoArms + "' --force -o '" + out + "' --tip c").status, 0);
+  r = run("import-urdf '" + panda + "' --force -o '" + out + "' --branch-q finger", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("is not JOINT=VALUE"), std::string::npos) << r.out;
+  r = run("import-urdf '" + panda + "'", true);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--out"), std::string::npos) << r.out;
+  std::remove(twoArms.c_str());
+  std::remove(out.c_str());
+}
+
 // manipulator-cli symbolic (the models themselves are checked in tests/symbolic).
 
 TEST(CliFaults, SymbolicHonoursItsTimeLimitAndCtrlC) {

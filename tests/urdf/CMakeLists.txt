@@ -13,3 +13,14 @@ target_link_libraries(ms_urdf_tests PRIVATE ms_urdf ms_kdl_oracle ${MS_KDL_PARSE
 target_compile_definitions(ms_urdf_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
                            MS_CHECK_URDF="${MS_CHECK_URDF}")
 gtest_discover_tests(ms_urdf_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+
+# The URDF files of real arms (tests/urdf/real/README.md names their sources and licences).
+add_executable(ms_real_urdf_tests test_real_urdf.cpp)
+target_include_directories(ms_real_urdf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+target_include_directories(ms_real_urdf_tests SYSTEM PRIVATE ${MS_KDL_PARSER_INCLUDE_DIR})
+target_link_libraries(ms_real_urdf_tests PRIVATE ms_urdf ms_kdl_oracle ${MS_KDL_PARSER_LIBRARY}
+                      GTest::gtest_main ms_warnings)
+target_compile_definitions(ms_real_urdf_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
+                           MS_CHECK_URDF="${MS_CHECK_URDF}"
+                           MS_REAL_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/real")
+gtest_discover_tests(ms_real_urdf_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,7 @@
 
 #include "dynamics/dynamics.hpp"
 #include "kdl_oracle.hpp"
+#include "urdf_test_support.hpp"
 #include "kinematics/arm_geometry.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "test_support.hpp"
@@ -29,54 +30,12 @@
 namespace ms::test {
 namespace {
 
-constexpr double kTol = 1e-9;
-
 std::vector<std::string> presetFiles() {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(resource("robots")))
     if (e.path().extension() == ".json") files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
   return files;
-}
-
-KDL::JntArray toKdl(const Eigen::VectorXd& q) {
-  KDL::JntArray k(static_cast<unsigned>(q.size()));
-  k.data = q;
-  return k;
-}
-
-/// The chain from `root` to `tip` of a URDF document, through kdl_parser.
-KDL::Chain kdlChain(const std::string& xml, const std::string& root, const std::string& tip) {
-  KDL::Tree tree;
-  EXPECT_TRUE(kdl_parser::treeFromString(xml, tree));
-  KDL::Chain chain;
-  EXPECT_TRUE(tree.getChain(root, tip, chain)) << root << " -> " << tip;
-  return chain;
-}
-
-/// Pose of the chain's segment called `segment` (or the tip when empty) at q.
-Eigen::Isometry3d kdlPose(const KDL::Chain& chain, const Eigen::VectorXd& q,
-                          const std::string& segment = "") {
-  int count = static_cast<int>(chain.getNrOfSegments());
-  if (!segment.empty())
-    for (unsigned s = 0; s < chain.getNrOfSegments(); ++s)
-      if (chain.getSegment(s).getName() == segment) count = static_cast<int>(s) + 1;
-  KDL::ChainFkSolverPos_recursive fk(chain);
-  KDL::Frame f;
-  EXPECT_GE(fk.JntToCart(toKdl(q), f, count), 0);
-  return fromKdl(f);
-}
-
-Eigen::VectorXd randomQ(std::mt19937_64& rng, const Robot& robot) {
-  Eigen::VectorXd q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i)
-    q(i) = robot.joints[i].isRevolute() ? uniform(rng, -M_PI, M_PI) : uniform(rng, -0.5, 0.5);
-  return q;
-}
-
-::testing::AssertionResult samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
-                                    double tol = kTol) {
-  return compareMatrices(a.matrix(), b.matrix(), tol);
 }
 
 /// Mass, first moment and rotational inertia about the world origin of every link at q: a
@@ -101,18 +60,6 @@ std::vector<WorldInertia> worldInertias(const Robot& robot, const Eigen::VectorX
     out.push_back({l.mass, l.mass * c, I});
   }
   return out;
-}
-
-/// Runs a command and returns its exit status and output.
-std::pair<int, std::string> runCommand(const std::string& cmd) {
-  std::string out;
-  FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, out};
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int st = ::pclose(pipe);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
 }
 
 /// Export checked against kdl_parser + KDL: every DH frame and the tool, M(q) and G(q).
@@ -582,9 +529,10 @@ std::string oneJoint(const std::string& joint, const std::string& extraLinks = "
   return "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>" + extraLinks + joint + "</robot>";
 }
 
-void expectError(const std::string& xml, const std::vector<std::string>& parts) {
+void expectError(const std::string& xml, const std::vector<std::string>& parts,
+                 const UrdfImportOptions& options = {}) {
   try {
-    robotFromUrdf(xml, "bad.urdf");
+    importUrdf(xml, options, "bad.urdf");
     ADD_FAILURE() << "no error for\n" << xml;
   } catch (const UrdfError& e) {
     const std::string what = e.what();
@@ -620,12 +568,28 @@ TEST(UrdfErrors, EachProblemIsNamed) {
   // A joint whose child link does not exist: urdfdom's reason, with the names.
   expectError("<robot name=\"r\"><link name=\"a\"/>" + joint("revolute", "0 0 1") + "</robot>",
               {"b"});
-  // A branching tree.
-  expectError(oneJoint(joint("revolute", "0 0 1") +
-                           "<joint name=\"side\" type=\"fixed\"><parent link=\"a\"/><child "
-                           "link=\"c\"/></joint>",
-                       "<link name=\"c\"/>"),
-              {"not serial", "link 'a' has 2 child joints", "'elbow'", "'side'"});
+  // A tree with two arms: the tip is ambiguous, and the message lists the candidates.
+  const std::string twoArms =
+      oneJoint(joint("revolute", "0 0 1") +
+                   "<joint name=\"side\" type=\"prismatic\"><parent link=\"a\"/><child "
+                   "link=\"c\"/><axis xyz=\"1 0 0\"/>" + limit + "</joint>",
+               "<link name=\"c\"/>");
+  expectError(twoArms, {"tip of the arm is ambiguous", "2 arms", "'b', 'c'", "part at link 'a'"});
+  try {
+    importUrdf(twoArms);
+    ADD_FAILURE() << "no error";
+  } catch (const UrdfAmbiguousTip& e) {
+    EXPECT_EQ(e.candidates, (std::vector<std::string>{"b", "c", "a"}));
+  }
+  UrdfImportOptions tipC;
+  tipC.tip = "c";
+  EXPECT_EQ(importUrdf(twoArms, tipC).robot.joints.front().name, "side");
+  expectError(twoArms, {"there is no link 'nowhere'"}, UrdfImportOptions{"", "nowhere", false, {}});
+  expectError(twoArms, {"link 'c' is not below link 'b'"}, UrdfImportOptions{"b", "c", false, {}});
+  expectError(twoArms, {"there is no link 'x' (the root asked for)"},
+              UrdfImportOptions{"x", "", false, {}});
+  expectError(twoArms, {"has no revolute, continuous or prismatic joint"},
+              UrdfImportOptions{"", "a", false, {}});
   // A link with two parents, and a loop (urdfdom leaks these; they are refused before it).
   expectError(oneJoint(joint("revolute", "0 0 1") +
                        "<joint name=\"again\" type=\"fixed\"><parent link=\"a\"/><child "
@@ -637,13 +601,16 @@ TEST(UrdfErrors, EachProblemIsNamed) {
               {"the joints form a loop through link"});
   // Two roots.
   expectError(oneJoint(joint("revolute", "0 0 1"), "<link name=\"c\"/>"), {"root"});
-  // A mimic joint.
-  expectError(oneJoint(joint("revolute", "0 0 1") +
-                           "<joint name=\"finger\" type=\"revolute\"><parent link=\"b\"/><child "
-                           "link=\"c\"/><axis xyz=\"0 0 1\"/>" +
-                           limit + "<mimic joint=\"elbow\"/></joint>",
-                       "<link name=\"c\"/>"),
-              {"joint 'finger' mimics joint 'elbow'"});
+  // A mimic joint: a gripper's, left out when the tip is chosen, refused on a chosen chain.
+  const std::string mimic = oneJoint(joint("revolute", "0 0 1") +
+                                         "<joint name=\"finger\" type=\"revolute\"><parent "
+                                         "link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/>" +
+                                         limit + "<mimic joint=\"elbow\"/></joint>",
+                                     "<link name=\"c\"/>");
+  const UrdfImport withoutFinger = importUrdf(mimic);
+  EXPECT_EQ(withoutFinger.tip, "b");
+  EXPECT_EQ(withoutFinger.robot.dof(), 1);
+  expectError(mimic, {"joint 'finger' mimics joint 'elbow'"}, UrdfImportOptions{"", "c", false, {}});
   // Bad inertials.
   const std::string negative =
       "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"><inertial><mass value=\"-1\"/>"
@@ -657,6 +624,99 @@ TEST(UrdfErrors, EachProblemIsNamed) {
   expectError(unphysical, {"link 'b' inertia"});
   // Garbage numbers, as urdfdom reports them.
   expectError(oneJoint(joint("revolute", "0 0 x")), {"elbow"});
+}
+
+/// A URDF of links joined as `joints` lists them: {name, type, parent, child}; every link
+/// named `heavy...` gets 1 kg.
+std::string tree(const std::vector<std::array<std::string, 4>>& joints) {
+  std::set<std::string> links;
+  std::string body;
+  for (const auto& [name, type, parent, child] : joints) {
+    links.insert(parent);
+    links.insert(child);
+    body += "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
+            "\"/><child link=\"" + child + "\"/><origin xyz=\"0 0.1 0.2\"/><axis xyz=\"0 1 0\"/>" +
+            (type == "revolute" || type == "prismatic"
+                 ? "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
+                 : "") +
+            "</joint>";
+  }
+  std::string xml = "<robot name=\"t\">";
+  for (const std::string& l : links)
+    xml += "<link name=\"" + l + "\">" +
+           (l.rfind("heavy", 0) == 0
+                ? "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+                  "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>"
+                : "") +
+           "</link>";
+  return xml + body + "</robot>";
+}
+
+bool hasNote(const UrdfImport& i, const std::string& part) {
+  for (const std::string& n : i.notes)
+    if (n.find(part) != std::string::npos) return true;
+  return false;
+}
+
+TEST(UrdfChainChoice, ToolFramesGrippersAndSideBodies) {
+  // A UR-like end: two frames fixed to the last link; tool0 is preferred to ee_link.
+  const std::string ur = tree({{"j1", "revolute", "base", "heavy1"},
+                               {"j2", "continuous", "heavy1", "heavy2"},
+                               {"ee_fixed", "fixed", "heavy2", "ee_link"},
+                               {"tool_fixed", "fixed", "heavy2", "tool0"},
+                               {"base_fixed", "fixed", "base", "base_frame"}});
+  UrdfImport i = importUrdf(ur);
+  EXPECT_EQ(i.tip, "tool0");
+  EXPECT_TRUE(hasNote(i, "the tool is frame 'tool0', fixed to link 'heavy2'"));
+  EXPECT_TRUE(hasNote(i, "continuous joint(s) 'j2' have no limits"));
+  // Two frames of the same rank: the tool is the link, and the note says why.
+  i = importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                       {"a", "fixed", "heavy1", "left_tool0"},
+                       {"b", "fixed", "heavy1", "right_tool0"}}));
+  EXPECT_EQ(i.tip, "heavy1");
+  EXPECT_TRUE(hasNote(i, "several tool frames"));
+  // A gripper jaw at the end of the chain (as the Unitree Z1's) is no seventh arm joint.
+  i = importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                       {"stator", "fixed", "heavy1", "heavyStator"},
+                       {"jointGripper", "revolute", "heavyStator", "heavyMover"}}));
+  EXPECT_EQ(i.tip, "heavyStator");
+  EXPECT_EQ(i.robot.dof(), 1);
+  EXPECT_NEAR(i.robot.links[0].mass, 2.0, 1e-15); // the stator is carried, the jaw left out
+  EXPECT_TRUE(hasNote(i, "without the gripper joint(s) 'jointGripper'"));
+  EXPECT_TRUE(hasNote(i, "left out the moving side branch(es) at joint(s) 'jointGripper'"));
+  UrdfImportOptions carry;
+  carry.carryBranches = true;
+  EXPECT_NEAR(importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                               {"jointGripper", "revolute", "heavy1", "heavyMover"}}),
+                         carry)
+                  .robot.links[0]
+                  .mass,
+              2.0, 1e-15);
+  // A massive body fixed beside the chain (a camera on the upper arm) is carried by its link,
+  // also when it is a leaf; a massless robot is said to be one.
+  i = importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                       {"j2", "revolute", "heavy1", "heavy2"},
+                       {"camera", "fixed", "heavy1", "heavyCamera"},
+                       {"tip", "fixed", "heavy2", "flange"}}));
+  EXPECT_EQ(i.tip, "flange");
+  EXPECT_NEAR(i.robot.links[0].mass, 2.0, 1e-15);
+  // A hand fixed beyond the last joint is on the chain; two bodies there end it at their link.
+  EXPECT_EQ(importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                             {"f", "fixed", "heavy1", "flange"},
+                             {"h", "fixed", "flange", "heavyHand"}}))
+                .tip,
+            "heavyHand");
+  i = importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                       {"h", "fixed", "heavy1", "heavyHand"},
+                       {"c", "fixed", "heavy1", "heavyCamera"}}));
+  EXPECT_EQ(i.tip, "heavy1");
+  EXPECT_TRUE(hasNote(i, "several bodies are fixed to link 'heavy1'"));
+  EXPECT_NEAR(i.robot.links[0].mass, 3.0, 1e-15);
+  const std::string massless = tree({{"j1", "revolute", "base", "l1"}, {"j2", "revolute", "l1", "l2"}});
+  EXPECT_TRUE(hasNote(importUrdf(massless), "the robot is massless"));
+  EXPECT_TRUE(hasNote(importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                                       {"j2", "revolute", "heavy1", "l2"}})),
+                      "the bodies moved by joint(s) 'j2' have no mass"));
 }
 
 TEST(UrdfErrors, TooManyJoints) {
