@@ -52,6 +52,8 @@ void exportUrdf(const UrdfOptions& o) {
   const Robot& robot = o.robot.empty() ? project.robots.front() : project.robot(o.robot);
   refuseToOverwrite(o);
   saveUrdf(robot, o.out, outputMode(o.overwrite));
+  for (const std::string& note : urdfExportNotes(robot))
+    std::cerr << "note: " << note << "\n";
   std::cerr << "wrote " << o.out << " (robot '" << robot.name << "', " << robot.dof()
             << " joints)\n";
 }

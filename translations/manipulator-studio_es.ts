@@ -130,6 +130,14 @@
         <source>the checkpoint does not belong to this run (it was edited or mixed up)</source>
         <translation>el punto de control no pertenece a esta ejecución (fue editado o confundido)</translation>
     </message>
+    <message>
+        <source>must not be negative (%1)</source>
+        <translation>no debe ser negativo (%1)</translation>
+    </message>
+    <message>
+        <source>has %1 shapes; at most %2 are allowed</source>
+        <translation>tiene %1 formas; se admiten como mucho %2</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1346,10 +1354,6 @@ El archivo anterior no se modificó.</translation>
         <translation>Error al importar el URDF: %1</translation>
     </message>
     <message>
-        <source>Imported %1 as the robot &apos;%2&apos; (%3 joints)</source>
-        <translation>Importado %1 como el robot «%2» (%3 articulaciones)</translation>
-    </message>
-    <message>
         <source>Cannot export URDF</source>
         <translation>No se puede exportar el URDF</translation>
     </message>
@@ -1384,6 +1388,14 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Recovered the autosaved changes of %1; save to keep them.</source>
         <translation>Se recuperaron los cambios autoguardados de %1; guarde para conservarlos.</translation>
+    </message>
+    <message>
+        <source>Imported %1 as the robot &apos;%2&apos; (%3 joints, from link &apos;%4&apos; to link &apos;%5&apos;)</source>
+        <translation>Se importó %1 como el robot &apos;%2&apos; (%3 articulaciones, del eslabón &apos;%4&apos; al eslabón &apos;%5&apos;)</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Nota: %1</translation>
     </message>
 </context>
 <context>
@@ -1467,6 +1479,64 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Cannot write %1: %2</source>
         <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::UrdfImportDialog</name>
+    <message>
+        <source>Import URDF: %1</source>
+        <translation>Importar URDF: %1</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Eslabón</translation>
+    </message>
+    <message>
+        <source>Joint from parent</source>
+        <translation>Articulación desde el padre</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>Mass [kg]</source>
+        <translation>Masa [kg]</translation>
+    </message>
+    <message>
+        <source> (mimic)</source>
+        <translation> (mimic)</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguna</translation>
+    </message>
+    <message>
+        <source>Carry moving side branches (fingers) as fixed bodies at q = 0</source>
+        <translation>Llevar las ramas laterales móviles (dedos) como cuerpos fijos en q = 0</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importar</translation>
+    </message>
+    <message>
+        <source>Root link:</source>
+        <translation>Eslabón raíz:</translation>
+    </message>
+    <message>
+        <source>Tip link (tool frame):</source>
+        <translation>Eslabón final (marco de la herramienta):</translation>
+    </message>
+    <message>
+        <source>Choose the chain to import; clicking a link makes it the tip.</source>
+        <translation>Elija la cadena que desea importar; al pulsar un eslabón, este pasa a ser el final.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n joint(s) (%1) from &apos;%2&apos; to &apos;%3&apos;.</source>
+        <translation>
+            <numerusform>%n articulación (%1) de &apos;%2&apos; a &apos;%3&apos;.</numerusform>
+            <numerusform>%n articulaciones (%1) de &apos;%2&apos; a &apos;%3&apos;.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

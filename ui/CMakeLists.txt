@@ -20,7 +20,8 @@ add_library(ms_ui STATIC
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.
 if(TARGET ms_urdf)
-  target_link_libraries(ms_ui PRIVATE ms_urdf)
+  target_sources(ms_ui PRIVATE urdf_import_dialog.cpp)
+  target_link_libraries(ms_ui PUBLIC ms_urdf)
   target_compile_definitions(ms_ui PUBLIC MS_HAVE_URDF)
 endif()
 if(TARGET ms_symbolic)

@@ -10,6 +10,7 @@
 #ifdef MS_HAVE_URDF
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_import.hpp"
+#include "ui/urdf_import_dialog.hpp"
 #endif
 #include "ui/robot_view.hpp"
 #include "ui/table_models.hpp"
@@ -515,21 +516,28 @@ void MainWindow::updateGhost() {
 
 bool MainWindow::importUrdf(const QString& path) {
 #ifdef MS_HAVE_URDF
-  Robot robot;
+  UrdfImport imported;
   try {
-    robot = loadUrdf(path.toStdString());
+    const std::string xml = readUrdfFile(path.toStdString());
+    UrdfImportDialog dialog(xml, path, this);
+    if (dialog.exec() != QDialog::Accepted || !dialog.result()) return false;
+    imported = *dialog.result();
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot import URDF"), QString::fromStdString(e.what()));
     log(tr("URDF import failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
+  Robot& robot = imported.robot;
   const std::string name =
       uniqueRobotName(robot.name.empty() ? "imported" : robot.name, m_doc.project().robots);
   robot.name = name;
   m_doc.addRobot(robot, tr("Import URDF"));
-  log(tr("Imported %1 as the robot '%2' (%3 joints)")
+  log(tr("Imported %1 as the robot '%2' (%3 joints, from link '%4' to link '%5')")
           .arg(path, QString::fromStdString(name))
-          .arg(robot.dof()));
+          .arg(robot.dof())
+          .arg(QString::fromStdString(imported.root), QString::fromStdString(imported.tip)));
+  for (const std::string& note : imported.notes)
+    log(tr("Note: %1").arg(QString::fromStdString(note)));
   return true;
 #else
   Q_UNUSED(path);
@@ -550,6 +558,8 @@ bool MainWindow::exportUrdf(const QString& path) {
     return false;
   }
   log(tr("Exported the robot '%1' to %2").arg(QString::fromStdString(r->name), path));
+  for (const std::string& note : urdfExportNotes(*r))
+    log(tr("Note: %1").arg(QString::fromStdString(note)));
   return true;
 #else
   Q_UNUSED(path);

@@ -83,6 +83,14 @@ QString problemText(const Problem& p) {
   case ProblemCode::NotPositive:
     why = QCoreApplication::translate("Problem", "must be positive");
     break;
+  case ProblemCode::Negative:
+    why = QCoreApplication::translate("Problem", "must not be negative (%1)").arg(v(0));
+    break;
+  case ProblemCode::TooManyShapes:
+    why = QCoreApplication::translate("Problem", "has %1 shapes; at most %2 are allowed")
+              .arg(v(0))
+              .arg(v(1));
+    break;
   case ProblemCode::NoFreeQuantity:
     why = QCoreApplication::translate("Problem", "no quantity is free");
     break;

@@ -18,15 +18,71 @@ namespace {
 using json = nlohmann::json;
 using io::Node;
 
-Eigen::Isometry3d readTransform(const Node& node) {
-  node.requireObject({"xyz", "rpy"});
+/// The transform of an object's "xyz" and "rpy" keys (each zero when absent).
+Eigen::Isometry3d xyzRpy(const Node& node) {
   const Eigen::Vector3d xyz = node.has("xyz") ? node.key("xyz").vector3() : Eigen::Vector3d::Zero();
   const Eigen::Vector3d rpy = node.has("rpy") ? node.key("rpy").vector3() : Eigen::Vector3d::Zero();
   return transformFromXyzRpy(xyz, rpy);
 }
 
+Eigen::Isometry3d readTransform(const Node& node) {
+  node.requireObject({"xyz", "rpy"});
+  return xyzRpy(node);
+}
+
+const char* shapeKindName(Shape::Kind k) {
+  switch (k) {
+  case Shape::Kind::Mesh: return "mesh";
+  case Shape::Kind::Box: return "box";
+  case Shape::Kind::Cylinder: return "cylinder";
+  case Shape::Kind::Sphere: return "sphere";
+  }
+  return "mesh";
+}
+
+Shape readShape(const Node& node) {
+  node.requireObject({"type", "collision", "xyz", "rpy", "mesh", "scale", "size", "radius",
+                      "length", "material", "rgba"});
+  Shape s;
+  const std::string type = node.stringOr("type", "mesh");
+  bool known = false;
+  for (Shape::Kind k : {Shape::Kind::Mesh, Shape::Kind::Box, Shape::Kind::Cylinder,
+                        Shape::Kind::Sphere})
+    if (type == shapeKindName(k)) {
+      s.kind = k;
+      known = true;
+    }
+  if (!known)
+    node.key("type").fail("must be \"mesh\", \"box\", \"cylinder\" or \"sphere\", not \"" +
+                          type + "\"");
+  if (node.has("collision")) s.collision = node.key("collision").boolean();
+  s.origin = xyzRpy(node);
+  s.mesh = node.stringOr("mesh", "");
+  if (node.has("scale")) s.size = node.key("scale").vector3();
+  if (node.has("size")) s.size = node.key("size").vector3();
+  s.radius = node.numberOr("radius", 0.0);
+  s.length = node.numberOr("length", 0.0);
+  s.material = node.stringOr("material", "");
+  if (node.has("rgba")) {
+    const Node rgba = node.key("rgba");
+    if (rgba.arraySize() != 4) rgba.fail("expected [r, g, b, a]");
+    for (std::size_t k = 0; k < 4; ++k)
+      s.color[k] = rgba.at(k).number();
+    s.hasColor = true;
+  }
+  return s;
+}
+
+std::vector<Shape> readShapes(const Node& node) {
+  std::vector<Shape> out;
+  for (std::size_t i = 0, n = node.arraySize(); i < n; ++i)
+    out.push_back(readShape(node.at(i)));
+  return out;
+}
+
 Joint readJoint(const Node& node, std::size_t index) {
-  node.requireObject({"name", "type", "theta", "d", "a", "alpha", "sign", "offset", "limits"});
+  node.requireObject({"name", "type", "theta", "d", "a", "alpha", "sign", "offset", "limits",
+                      "velocity_limit", "effort_limit", "damping", "friction"});
   Joint j;
   j.name = node.stringOr("name", "q" + std::to_string(index + 1));
   const std::string type = node.stringOr("type", "revolute");
@@ -51,15 +107,21 @@ Joint readJoint(const Node& node, std::size_t index) {
   if (node.has("limits")) {
     const Node limits = node.key("limits");
     if (limits.arraySize() != 2) limits.fail("expected [lower, upper]");
-    j.lower = limits.at(0).number();
-    j.upper = limits.at(1).number();
+    j.lower = limits.at(0).numberOrNull(-std::numeric_limits<double>::infinity());
+    j.upper = limits.at(1).numberOrNull(std::numeric_limits<double>::infinity());
   }
+  j.velocityLimit = node.numberOr("velocity_limit", j.velocityLimit);
+  j.effortLimit = node.numberOr("effort_limit", j.effortLimit);
+  j.damping = node.numberOr("damping", 0.0);
+  j.friction = node.numberOr("friction", 0.0);
   return j;
 }
 
 Link readLink(const Node& node) {
-  node.requireObject({"mass", "com", "inertia"});
+  node.requireObject({"name", "mass", "com", "inertia", "shapes"});
   Link l;
+  l.name = node.stringOr("name", "");
+  if (node.has("shapes")) l.shapes = readShapes(node.key("shapes"));
   l.mass = node.numberOr("mass", 0.0);
   if (node.has("com")) l.com = node.key("com").vector3();
   if (node.has("inertia")) {
@@ -86,8 +148,8 @@ void rethrowProblems(const std::vector<Problem>& problems, const Node& node) {
 }
 
 Robot readRobot(const Node& node, std::size_t index) {
-  node.requireObject(
-      {"name", "description", "convention", "gravity", "base", "tool", "joints", "links"});
+  node.requireObject({"name", "description", "convention", "gravity", "base", "tool", "joints",
+                      "links", "base_name", "tool_name", "base_shapes"});
   Robot r;
   r.name = node.stringOr("name", "robot-" + std::to_string(index + 1));
   r.description = node.stringOr("description", "");
@@ -101,6 +163,9 @@ Robot readRobot(const Node& node, std::size_t index) {
   if (node.has("gravity")) r.gravity = node.key("gravity").vector3();
   if (node.has("base")) r.base = readTransform(node.key("base"));
   if (node.has("tool")) r.tool = readTransform(node.key("tool"));
+  r.baseName = node.stringOr("base_name", "");
+  r.toolName = node.stringOr("tool_name", "");
+  if (node.has("base_shapes")) r.baseShapes = readShapes(node.key("base_shapes"));
   if (!node.has("joints")) node.fail("the robot has no \"joints\"");
   const Node joints = node.key("joints");
   for (std::size_t i = 0, n = joints.arraySize(); i < n; ++i)
@@ -163,6 +228,28 @@ bool isIdentity(const Eigen::Isometry3d& X) {
   return X.matrix().isIdentity(0.0);
 }
 
+json shapesJson(const std::vector<Shape>& shapes) {
+  json out = json::array();
+  for (const Shape& s : shapes) {
+    json o = transformJson(s.origin);
+    o["type"] = shapeKindName(s.kind);
+    if (s.collision) o["collision"] = true;
+    switch (s.kind) {
+    case Shape::Kind::Mesh:
+      o["mesh"] = s.mesh;
+      if (s.size != Eigen::Vector3d::Ones()) o["scale"] = vec(s.size);
+      break;
+    case Shape::Kind::Box: o["size"] = vec(s.size); break;
+    case Shape::Kind::Cylinder: o["length"] = s.length; [[fallthrough]];
+    case Shape::Kind::Sphere: o["radius"] = s.radius; break;
+    }
+    if (!s.material.empty()) o["material"] = s.material;
+    if (s.hasColor) o["rgba"] = json::array({s.color[0], s.color[1], s.color[2], s.color[3]});
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
 json robotJson(const Robot& r) {
   json out = json::object();
   out["name"] = r.name;
@@ -171,6 +258,9 @@ json robotJson(const Robot& r) {
   out["gravity"] = vec(r.gravity);
   if (!isIdentity(r.base)) out["base"] = transformJson(r.base);
   if (!isIdentity(r.tool)) out["tool"] = transformJson(r.tool);
+  if (!r.baseName.empty()) out["base_name"] = r.baseName;
+  if (!r.toolName.empty()) out["tool_name"] = r.toolName;
+  if (!r.baseShapes.empty()) out["base_shapes"] = shapesJson(r.baseShapes);
   json joints = json::array();
   for (const Joint& j : r.joints) {
     json o = json::object();
@@ -184,14 +274,19 @@ json robotJson(const Robot& r) {
     o["alpha"] = j.alpha;
     o["sign"] = j.sign;
     o["offset"] = j.offset;
-    if (std::isfinite(j.lower) && std::isfinite(j.upper))
-      o["limits"] = json::array({j.lower, j.upper});
+    if (std::isfinite(j.lower) || std::isfinite(j.upper)) // an infinite side as null
+      o["limits"] = json::array({io::jsonNumber(j.lower), io::jsonNumber(j.upper)});
+    if (std::isfinite(j.velocityLimit)) o["velocity_limit"] = j.velocityLimit;
+    if (std::isfinite(j.effortLimit)) o["effort_limit"] = j.effortLimit;
+    if (j.damping != 0.0) o["damping"] = j.damping;
+    if (j.friction != 0.0) o["friction"] = j.friction;
     joints.push_back(std::move(o));
   }
   out["joints"] = std::move(joints);
   json links = json::array();
   for (const Link& l : r.links) {
     json o = json::object();
+    if (!l.name.empty()) o["name"] = l.name;
     o["mass"] = l.mass;
     o["com"] = vec(l.com);
     if (!l.inertia.isZero(0.0)) {
@@ -199,6 +294,7 @@ json robotJson(const Robot& r) {
       o["inertia"] = json{{"ixx", I(0, 0)}, {"iyy", I(1, 1)}, {"izz", I(2, 2)},
                           {"ixy", I(0, 1)}, {"ixz", I(0, 2)}, {"iyz", I(1, 2)}};
     }
+    if (!l.shapes.empty()) o["shapes"] = shapesJson(l.shapes);
     links.push_back(std::move(o));
   }
   out["links"] = std::move(links);

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <string>
@@ -55,8 +56,34 @@ struct Joint {
   double offset = 0.0; ///< added to sign * q [rad or m]
   double lower = -std::numeric_limits<double>::infinity(); ///< joint limit on q [rad or m]
   double upper = std::numeric_limits<double>::infinity();  ///< joint limit on q [rad or m]
+  /// Largest |dq/dt| [rad/s or m/s] (URDF's velocity limit); infinite when not known.
+  double velocityLimit = std::numeric_limits<double>::infinity();
+  /// Largest |torque| [N m] or |force| [N] (URDF's effort limit); infinite when not known.
+  double effortLimit = std::numeric_limits<double>::infinity();
+  /// Viscous friction [N m s/rad or N s/m] and Coulomb friction [N m or N], as URDF's
+  /// <dynamics damping friction>. Kept and exported; not part of the dynamics (yet).
+  double damping = 0.0;
+  double friction = 0.0;
 
   bool isRevolute() const { return type == JointType::Revolute; }
+};
+
+/// A visual or collision shape of a body as URDF holds it: kept from an imported file so that
+/// export writes it back (the 3D view draws the DH geometry, not these).
+struct Shape {
+  enum class Kind { Mesh, Box, Cylinder, Sphere };
+  Kind kind = Kind::Mesh;
+  bool collision = false; ///< a <collision> shape, else a <visual>
+  /// Pose in the body's frame: {S_i} for Link::shapes, the world (base) frame for
+  /// Robot::baseShapes.
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  std::string mesh;                              ///< a mesh's file name as the URDF gives it
+  Eigen::Vector3d size = Eigen::Vector3d::Ones(); ///< a mesh's scale, a box's size [m]
+  double radius = 0.0;                           ///< cylinder, sphere [m]
+  double length = 0.0;                           ///< cylinder [m]
+  std::string material;                          ///< material name ("" for none)
+  bool hasColor = false;
+  std::array<double, 4> color{0.0, 0.0, 0.0, 1.0}; ///< rgba in [0, 1], when hasColor
 };
 
 /// Mass properties of the body moved by a joint.
@@ -64,6 +91,8 @@ struct Link {
   double mass = 0.0;                                 ///< [kg]
   Eigen::Vector3d com = Eigen::Vector3d::Zero();     ///< centre of mass in {S_i} [m]
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero(); ///< about the COM, in {S_i} [kg m^2]
+  std::string name;          ///< the link's own name (URDF's); "" when it has none
+  std::vector<Shape> shapes; ///< visual and collision shapes, in {S_i}
 };
 
 /// A serial robot: an ordered DH table with one link per joint.
@@ -76,6 +105,9 @@ struct Robot {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity(); ///< world (base) frame to frame {S_0}
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity(); ///< last DH frame {S_n} to the tool
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};               ///< in the base frame [m/s^2]
+  std::string baseName;          ///< the base (world) link's name (URDF's root); "" for none
+  std::string toolName;          ///< the tool frame's name (URDF's tip); "" for none
+  std::vector<Shape> baseShapes; ///< shapes of the bodies fixed to the base, in the world frame
 
   int dof() const { return static_cast<int>(joints.size()); }
 };

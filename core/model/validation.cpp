@@ -17,8 +17,8 @@ std::string joinProblems(const std::vector<Problem>& problems) {
   return text;
 }
 
-std::string indexed(const char* name, std::size_t i) {
-  return std::string(name) + "[" + std::to_string(i) + "]";
+std::string indexed(const std::string& name, std::size_t i) {
+  return name + "[" + std::to_string(i) + "]";
 }
 
 std::string fmt(double v) {
@@ -100,6 +100,52 @@ void validateTransform(Checker& check, const Eigen::Isometry3d& X, const std::st
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
       R.determinant() < 0.0)
     check.add(path, ProblemCode::NotRotation, "rotation part is not a proper rotation matrix");
+}
+
+void validateShapes(Checker& check, const std::vector<Shape>& shapes, const std::string& path) {
+  if (shapes.size() > kMaxShapes) {
+    check.add(path, ProblemCode::TooManyShapes,
+              "has " + std::to_string(shapes.size()) + " shapes; at most " +
+                  std::to_string(kMaxShapes) + " are allowed",
+              {static_cast<double>(shapes.size()), static_cast<double>(kMaxShapes)});
+    return;
+  }
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Shape& s = shapes[i];
+    const std::string p = indexed(path, i);
+    validateTransform(check, s.origin, p + ".origin");
+    check.name(p + ".mesh", s.mesh, kMaxMeshNameLength);
+    check.name(p + ".material", s.material, kMaxNameLength);
+    auto positive = [&](const std::string& where, double v) {
+      if (check.within(where, v, kMaxLength, "m") && !(v > 0.0))
+        check.add(where, ProblemCode::NotPositive, "must be positive");
+    };
+    switch (s.kind) {
+    case Shape::Kind::Mesh: // a scale
+      for (int k = 0; k < 3; ++k)
+        if (!check.within(p + ".size[" + std::to_string(k) + "]", s.size(k), kMaxLength, "m"))
+          break;
+      break;
+    case Shape::Kind::Box:
+      for (int k = 0; k < 3; ++k)
+        positive(p + ".size[" + std::to_string(k) + "]", s.size(k));
+      break;
+    case Shape::Kind::Cylinder:
+      positive(p + ".length", s.length);
+      [[fallthrough]];
+    case Shape::Kind::Sphere: positive(p + ".radius", s.radius); break;
+    }
+    for (std::size_t k = 0; s.hasColor && k < 4; ++k) {
+      const std::string where = p + ".rgba[" + std::to_string(k) + "]";
+      if (!check.finite(where, s.color[k])) continue;
+      if (s.color[k] < 0.0)
+        check.add(where, ProblemCode::Negative, "must not be negative (" + fmt(s.color[k]) + ")",
+                  {s.color[k]});
+      else if (s.color[k] > 1.0)
+        check.add(where, ProblemCode::TooLarge,
+                  "is " + fmt(s.color[k]) + "; a colour component is at most 1", {s.color[k], 1.0});
+    }
+  }
 }
 
 } // namespace
@@ -189,6 +235,17 @@ std::vector<Problem> validate(const Robot& robot) {
       check.add(p + ".limits", ProblemCode::LimitsOrder,
                 "lower limit " + fmt(j.lower) + " is above upper limit " + fmt(j.upper),
                 {j.lower, j.upper});
+    for (const auto& [what, v] : {std::pair{".velocity_limit", j.velocityLimit},
+                                  std::pair{".effort_limit", j.effortLimit}}) {
+      if (std::isnan(v))
+        check.nonFinite(p + what, v);
+      else if (!(v > 0.0))
+        check.add(p + what, ProblemCode::NotPositive, "must be positive");
+    }
+    for (const auto& [what, v] :
+         {std::pair{".damping", j.damping}, std::pair{".friction", j.friction}})
+      if (check.finite(p + what, v) && v < 0.0)
+        check.add(p + what, ProblemCode::Negative, "must not be negative (" + fmt(v) + ")", {v});
   }
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const Link& l = robot.links[i];
@@ -199,7 +256,12 @@ std::vector<Problem> validate(const Robot& robot) {
     check.within(p + ".com", l.com, kMaxLength, "m");
     for (Problem& pr : validateInertia(l.inertia, p + ".inertia"))
       out.push_back(std::move(pr));
+    check.name(p + ".name", l.name, kMaxNameLength);
+    validateShapes(check, l.shapes, p + ".shapes");
   }
+  validateShapes(check, robot.baseShapes, "base_shapes");
+  check.name("base_name", robot.baseName, kMaxNameLength);
+  check.name("tool_name", robot.toolName, kMaxNameLength);
   validateTransform(check, robot.base, "base");
   validateTransform(check, robot.tool, "tool");
   check.within("gravity", robot.gravity, kMaxGravity, "m/s^2");

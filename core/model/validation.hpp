@@ -47,6 +47,8 @@ enum class ProblemCode {
   TooLong,           ///< values: the length, the longest allowed
   TooManyWaypoints,  ///< values: waypoints, the most allowed
   BadCheckpoint,     ///< a checkpoint that does not belong to the run it would continue
+  Negative,          ///< values: the value (must not be negative)
+  TooManyShapes,     ///< values: shapes, the most allowed
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double
@@ -62,6 +64,9 @@ inline constexpr double kMaxGravity = 1e3;
 inline constexpr std::size_t kMaxWaypoints = 100000;
 /// Longest name of a robot, joint or task [bytes]; a description may have 64 times as many.
 inline constexpr std::size_t kMaxNameLength = 256;
+/// Longest file name of a mesh [bytes], and most shapes of one body.
+inline constexpr std::size_t kMaxMeshNameLength = 4096;
+inline constexpr std::size_t kMaxShapes = 1000;
 
 /// One thing wrong with a model: where (a path such as "joints[2].alpha"), why (an English
 /// message), and the same as a code with its numbers.

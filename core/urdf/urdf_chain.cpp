@@ -202,11 +202,16 @@ UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string
   // A conventional tool frame among the frames fixed to the leaf (directly or through other
   // frames; parents come before children, so one pass marks them).
   std::vector<char> fixedToLeaf(static_cast<std::size_t>(n), 0);
-  int best = -1, bestRank = 1000, tied = 0;
+  int best = -1, bestRank = 1000, tied = 0, lastFrame = -1;
+  bool line = true; // the frames fixed to the leaf follow one another (no two share a parent)
+  std::vector<char> hasFrameChild(static_cast<std::size_t>(n), 0);
   for (int i = tip + 1; i < n; ++i) {
     const int p = tree.links[static_cast<std::size_t>(i)].parent;
     fixedToLeaf[i] = frame[i] && (p == tip || (p >= 0 && fixedToLeaf[p]));
     if (!fixedToLeaf[i]) continue;
+    line = line && !hasFrameChild[p];
+    hasFrameChild[p] = 1;
+    lastFrame = i;
     const int r = toolRank(tree.links[static_cast<std::size_t>(i)].name);
     if (r < 0) continue;
     if (r < bestRank) {
@@ -224,6 +229,10 @@ UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string
   } else if (best >= 0) {
     chain.notes.push_back("several tool frames are fixed to link '" + leafName +
                           "'; the tool is that link (choose a frame as the tip to use it)");
+  } else if (lastFrame >= 0 && line) {
+    tip = lastFrame;
+    chain.notes.push_back("the tool is frame '" + tree.links[static_cast<std::size_t>(tip)].name +
+                          "', the end of the frames fixed to link '" + leafName + "'");
   }
   chain.tip = tree.links[static_cast<std::size_t>(tip)].name;
   if (!grippersSetAside.empty())

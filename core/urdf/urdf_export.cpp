@@ -42,6 +42,13 @@ double bound(double v) {
   return std::isinf(v) ? std::copysign(kUrdfUnboundedLimit, v) : v;
 }
 
+bool hasShapes(const Robot& robot) {
+  if (!robot.baseShapes.empty()) return true;
+  for (const Link& l : robot.links)
+    if (!l.shapes.empty()) return true;
+  return false;
+}
+
 class Builder {
 public:
   explicit Builder(const Robot& robot) : m_model(std::make_shared<urdf::ModelInterface>()) {
@@ -58,8 +65,11 @@ public:
 
   urdf::ModelInterfaceSharedPtr model() const { return m_model; }
 
-  urdf::LinkSharedPtr link(const std::string& name) {
+  /// A new link called `wanted`, or `wanted_2`, ... when another link has that name.
+  urdf::LinkSharedPtr link(const std::string& wanted) {
     auto l = std::make_shared<urdf::Link>();
+    const std::string name = uniqueName(
+        wanted, [&](const std::string& n) { return m_model->links_.count(n) > 0; }, "_");
     l->name = name;
     m_model->links_[name] = l;
     if (!m_model->root_link_) m_model->root_link_ = l;
@@ -114,6 +124,79 @@ public:
     link.collision_array.push_back(collision);
   }
 
+  /// A robot's kept shape (import of a URDF) as a visual or a collision of `link`.
+  void shape(urdf::Link& link, const Shape& s) {
+    urdf::GeometrySharedPtr g;
+    switch (s.kind) {
+    case Shape::Kind::Mesh: {
+      auto m = std::make_shared<urdf::Mesh>();
+      m->filename = s.mesh;
+      m->scale = urdf::Vector3(s.size.x(), s.size.y(), s.size.z());
+      g = m;
+      break;
+    }
+    case Shape::Kind::Box: {
+      auto b = std::make_shared<urdf::Box>();
+      b->dim = urdf::Vector3(s.size.x(), s.size.y(), s.size.z());
+      g = b;
+      break;
+    }
+    case Shape::Kind::Cylinder: {
+      auto c = std::make_shared<urdf::Cylinder>();
+      c->radius = s.radius;
+      c->length = s.length;
+      g = c;
+      break;
+    }
+    case Shape::Kind::Sphere: {
+      auto sp = std::make_shared<urdf::Sphere>();
+      sp->radius = s.radius;
+      g = sp;
+      break;
+    }
+    }
+    if (s.collision) {
+      auto collision = std::make_shared<urdf::Collision>();
+      collision->origin = toPose(s.origin);
+      collision->geometry = g;
+      if (!link.collision) link.collision = collision;
+      link.collision_array.push_back(collision);
+      return;
+    }
+    auto visual = std::make_shared<urdf::Visual>();
+    visual->origin = toPose(s.origin);
+    visual->geometry = g;
+    if (s.hasColor) {
+      // A document-wide material of that name and colour (a name used with two colours, as in
+      // two merged files, gets `_2`, ...).
+      urdf::Color c;
+      c.r = static_cast<float>(s.color[0]);
+      c.g = static_cast<float>(s.color[1]);
+      c.b = static_cast<float>(s.color[2]);
+      c.a = static_cast<float>(s.color[3]);
+      auto same = [&](const urdf::MaterialSharedPtr& m) {
+        return m->color.r == c.r && m->color.g == c.g && m->color.b == c.b && m->color.a == c.a;
+      };
+      const std::string name = uniqueName(
+          s.material.empty() ? "material" : s.material,
+          [&](const std::string& n) {
+            const auto it = m_model->materials_.find(n);
+            return it != m_model->materials_.end() && !same(it->second);
+          },
+          "_");
+      urdf::MaterialSharedPtr& material = m_model->materials_[name];
+      if (!material) {
+        material = std::make_shared<urdf::Material>();
+        material->name = name;
+        material->color = c;
+      }
+      visual->material_name = name;
+      visual->material = material;
+    }
+    if (!link.visual) link.visual = visual;
+    link.visual_array.push_back(visual);
+  }
+
 private:
   urdf::ModelInterfaceSharedPtr m_model;
   std::set<std::string> m_jointNames;
@@ -147,22 +230,29 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
     jointNames.push_back(b.reserve(robot.joints[i].name.empty() ? "joint" + std::to_string(i + 1)
                                                                 : robot.joints[i].name));
 
-  urdf::LinkSharedPtr world = b.link("base_link");
+  urdf::LinkSharedPtr world = b.link(robot.baseName.empty() ? "base_link" : robot.baseName);
+  const std::string toolName = robot.toolName.empty() ? "tool" : robot.toolName;
   urdf::LinkSharedPtr previous = b.link("link0");
   b.joint(b.reserve("base_joint"), urdf::Joint::FIXED, world, previous, robot.base);
   // The URDF link that carries each link of the arm's geometry, and its pose at q = 0.
   std::vector<urdf::LinkSharedPtr> carrier{previous};
   std::vector<Isometry3d> carrierPose{robot.base};
   Isometry3d pose = robot.base; // of `previous`
+  std::vector<urdf::LinkSharedPtr> frames; // the link whose frame is {S_i}, i = 1..n
   const bool standard = robot.convention == DhConvention::Standard;
   for (int i = 0; i < n; ++i) {
     const Joint& j = robot.joints[i];
     const std::string index = std::to_string(i + 1);
+    const std::string& own = robot.links[i].name;
+    // The DH frame {S_i} is not the URDF link's own frame; when the tool frame has the link's
+    // name (a chain imported up to that link), the tool keeps it, exactly where it was.
+    const std::string linkName =
+        own.empty() ? "link" + index : (own == toolName ? own + "_dh" : own);
     // The part of the row before the joint's motion, and (standard DH) the part after it.
     const Isometry3d slide =
         j.isRevolute() ? rotZ(j.offset) * trans(0, 0, j.d) : rotZ(j.theta) * trans(0, 0, j.offset);
     const Isometry3d twist = rotX(j.alpha) * trans(j.a, 0, 0); // = Tx(a) Rx(alpha), commuting
-    urdf::LinkSharedPtr moved = b.link(standard ? "link" + index + "_joint" : "link" + index);
+    urdf::LinkSharedPtr moved = b.link(standard ? linkName + "_axis" : linkName);
     const int type = j.isRevolute()
                          ? (std::isinf(j.lower) && std::isinf(j.upper) ? urdf::Joint::CONTINUOUS
                                                                        : urdf::Joint::REVOLUTE)
@@ -175,20 +265,39 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
       joint->limits->lower = bound(j.lower);
       joint->limits->upper = bound(j.upper);
     }
+    joint->limits->velocity = bound(j.velocityLimit);
+    joint->limits->effort = bound(j.effortLimit);
+    if (j.damping != 0.0 || j.friction != 0.0) {
+      joint->dynamics = std::make_shared<urdf::JointDynamics>();
+      joint->dynamics->damping = j.damping;
+      joint->dynamics->friction = j.friction;
+    }
     pose = pose * origin;
     carrier.push_back(moved);
     carrierPose.push_back(pose);
     if (standard) {
-      urdf::LinkSharedPtr frame = b.link("link" + index);
-      b.joint(b.reserve("link" + index + "_dh"), urdf::Joint::FIXED, moved, frame, twist);
+      urdf::LinkSharedPtr frame = b.link(linkName);
+      b.joint(b.reserve(linkName + "_dh"), urdf::Joint::FIXED, moved, frame, twist);
       moved = frame;
       pose = pose * twist;
     }
     setInertial(*moved, robot.links[i]);
+    frames.push_back(moved);
     previous = moved;
   }
-  urdf::LinkSharedPtr tool = b.link("tool");
-  b.joint(b.reserve("tool_joint"), urdf::Joint::FIXED, previous, tool, robot.tool);
+  urdf::LinkSharedPtr tool = b.link(toolName);
+  b.joint(b.reserve(toolName + "_joint"), urdf::Joint::FIXED, previous, tool, robot.tool);
+
+  // The shapes an imported robot kept, in the frames they were re-expressed in (the base's
+  // in the world frame, each link's in {S_i}); the drawn arm only when there are none.
+  if (hasShapes(robot)) {
+    for (const Shape& s : robot.baseShapes)
+      b.shape(*world, s);
+    for (int i = 0; i < n; ++i)
+      for (const Shape& s : robot.links[i].shapes)
+        b.shape(*frames[static_cast<std::size_t>(i)], s);
+    return b.model();
+  }
 
   // Visuals: the arm's geometry (the one the 3D view draws) at q = 0, in the frame of the link
   // that carries each segment. A prismatic joint's stroke changes with q and is not drawn.
@@ -202,6 +311,29 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
     b.segment(*carrier[static_cast<std::size_t>(s.link)], toLink * s.from, toLink * s.to);
   }
   return b.model();
+}
+
+std::vector<std::string> urdfExportNotes(const Robot& robot) {
+  std::vector<std::string> velocity, effort;
+  for (const Joint& j : robot.joints) {
+    if (std::isinf(j.velocityLimit)) velocity.push_back("'" + j.name + "'");
+    if (std::isinf(j.effortLimit)) effort.push_back("'" + j.name + "'");
+  }
+  std::vector<std::string> notes;
+  auto list = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& name : names)
+      text += (text.empty() ? "" : ", ") + name;
+    return text;
+  };
+  const std::string unlimited = std::to_string(static_cast<long>(kUrdfUnboundedLimit));
+  if (!velocity.empty())
+    notes.push_back("no velocity limit is known for joint(s) " + list(velocity) +
+                    "; written as " + unlimited + " (unlimited), not 0");
+  if (!effort.empty())
+    notes.push_back("no effort limit is known for joint(s) " + list(effort) + "; written as " +
+                    unlimited + " (unlimited), not 0");
+  return notes;
 }
 
 std::string robotToUrdf(const Robot& robot) {

@@ -80,6 +80,42 @@ Isometry3d chainPose(const std::vector<ChainJoint>& chain, const Eigen::VectorXd
   return X;
 }
 
+/// A URDF geometry as a Shape at `origin`.
+template <class Fail>
+Shape shapeOf(const urdf::Geometry& g, const Isometry3d& origin, const std::string& where,
+              const Fail& fail) {
+  if (!origin.matrix().allFinite()) fail(where + ": a shape's origin is not finite");
+  Shape s;
+  s.origin = origin;
+  switch (g.type) {
+  case urdf::Geometry::MESH: {
+    const auto& m = static_cast<const urdf::Mesh&>(g);
+    s.kind = Shape::Kind::Mesh;
+    s.mesh = m.filename;
+    s.size = Vector3d(m.scale.x, m.scale.y, m.scale.z);
+    break;
+  }
+  case urdf::Geometry::BOX: {
+    const auto& b = static_cast<const urdf::Box&>(g);
+    s.kind = Shape::Kind::Box;
+    s.size = Vector3d(b.dim.x, b.dim.y, b.dim.z);
+    break;
+  }
+  case urdf::Geometry::CYLINDER: {
+    const auto& c = static_cast<const urdf::Cylinder&>(g);
+    s.kind = Shape::Kind::Cylinder;
+    s.radius = c.radius;
+    s.length = c.length;
+    break;
+  }
+  case urdf::Geometry::SPHERE:
+    s.kind = Shape::Kind::Sphere;
+    s.radius = static_cast<const urdf::Sphere&>(g).radius;
+    break;
+  }
+  return s;
+}
+
 } // namespace
 
 UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOptions& options,
@@ -175,6 +211,7 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
       "Imported from URDF (root link '" + rootName + "', tip link '" + tipName + "')";
   robot.convention = DhConvention::Standard;
   std::vector<const ChainJoint*> moving;
+  std::vector<std::string> zeroLimits;
   for (const ChainJoint& c : chain) {
     if (!c.moving) continue;
     moving.push_back(&c);
@@ -191,6 +228,25 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
       if (std::isnan(j.lower) || std::isnan(j.upper) || j.lower > j.upper)
         fail("joint '" + u.name + "': lower limit " + show(u.limits->lower) +
              " is above the upper limit " + show(u.limits->upper));
+    }
+    if (u.limits) {
+      // 0 (as many files write when the value is not known) and huge values mean "not known".
+      const auto known = [](double v) { return v > 0.0 && v < kUrdfUnboundedLimit; };
+      const double velocity = u.limits->velocity, effort = u.limits->effort;
+      if (std::isnan(velocity) || std::isnan(effort) || velocity < 0.0 || effort < 0.0)
+        fail("joint '" + u.name + "': velocity " + show(velocity) + " and effort " +
+             show(effort) + " limits must be non-negative numbers");
+      if (known(velocity)) j.velocityLimit = velocity;
+      if (known(effort)) j.effortLimit = effort;
+      if (velocity == 0.0 || effort == 0.0) zeroLimits.push_back("'" + u.name + "'");
+    }
+    if (u.dynamics) {
+      j.damping = u.dynamics->damping;
+      j.friction = u.dynamics->friction;
+      if (!(j.damping >= 0.0 && j.friction >= 0.0 && std::isfinite(j.damping) &&
+            std::isfinite(j.friction)))
+        fail("joint '" + u.name + "': damping " + show(j.damping) + " and friction " +
+             show(j.friction) + " must be finite and non-negative");
     }
     robot.joints.push_back(j);
   }
@@ -373,6 +429,42 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
     l.inertia = 0.5 * (l.inertia + l.inertia.transpose()).eval();
   }
 
+  // Names, and the shapes of every body the robot carries, in the frames of their bodies.
+  robot.baseName = rootName;
+  {
+    int i = 0;
+    for (std::size_t k = 0; k < path.size(); ++k)
+      if (chain[k].moving) robot.links[static_cast<std::size_t>(i++)].name = node(path[k]).name;
+  }
+  robot.toolName = tipName;
+  for (int k = rootIndex; k < count; ++k) {
+    if (carrier[k] < 0) continue;
+    const urdf::LinkConstSharedPtr link = model.getLink(node(k).name);
+    const int c = carrier[k];
+    const Isometry3d toBody =
+        (c == 0 ? Isometry3d::Identity() : kin.frames[static_cast<std::size_t>(c)]).inverse() *
+        X_W[k];
+    std::vector<Shape>& shapes = c == 0 ? robot.baseShapes : robot.links[c - 1].shapes;
+    const std::string where = "link '" + link->name + "'";
+    for (const urdf::VisualSharedPtr& v : link->visual_array)
+      if (v && v->geometry) {
+        Shape s = shapeOf(*v->geometry, toBody * fromPose(v->origin), where, fail);
+        s.material = v->material_name;
+        if (v->material) {
+          const urdf::Color& rgba = v->material->color;
+          s.hasColor = true;
+          s.color = {rgba.r, rgba.g, rgba.b, rgba.a};
+        }
+        shapes.push_back(std::move(s));
+      }
+    for (const urdf::CollisionSharedPtr& col : link->collision_array)
+      if (col && col->geometry) {
+        Shape s = shapeOf(*col->geometry, toBody * fromPose(col->origin), where, fail);
+        s.collision = true;
+        shapes.push_back(std::move(s));
+      }
+  }
+
   // The DH model must reproduce the chain.
   double size = 1.0;
   for (const ChainJoint& c : chain)
@@ -409,6 +501,9 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
   }
   if (!continuous.empty())
     result.notes.push_back("continuous joint(s) " + list(continuous) + " have no limits");
+  if (!zeroLimits.empty())
+    result.notes.push_back("joint(s) " + list(zeroLimits) +
+                           " give a velocity or effort limit of 0, read as not known");
   if (!(total > 0.0))
     result.notes.push_back("no link of the chain has mass (no <inertial>): the robot is "
                            "massless, so its mass matrix is zero and the dynamic indices DM "

@@ -13,7 +13,8 @@
 ///   beyond it while they form a single line (a flange, a hand), and then the conventional tool
 ///   frame fixed to that link if there is one (`tool0`, then `tcp`, `flange`, `ee_link`,
 ///   `end_effector`, `ee`, `tool`, `eef`, also as a name's last `_` part and before a trailing
-///   `_link` or `_frame`). Bodies fixed elsewhere (a camera on the upper arm) do not count.
+///   `_link` or `_frame`), or else, when the frames fixed to it form one line, the last of
+///   them, whatever its name. Bodies fixed elsewhere (a camera on the upper arm) do not count.
 ///   Several such joints (two arms) make the tip ambiguous: UrdfAmbiguousTip lists them.
 ///
 /// What the chain carries (importUrdf()):

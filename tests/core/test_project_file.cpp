@@ -190,6 +190,72 @@ TEST(ProjectFile, ErrorsNameTheJsonPath) {
                       "task.waypoints[0].tolerance", "positive"));
 }
 
+TEST(ProjectFile, JointLimitsNamesAndShapesRoundTripAndAreChecked) {
+  Robot r = planar2R(1.0, 0.5);
+  r.joints[0].upper = 1.5; // the lower side unbounded
+  r.joints[0].velocityLimit = 3.15;
+  r.joints[0].effortLimit = 150.0;
+  r.joints[1].damping = 0.2;
+  r.joints[1].friction = 0.05;
+  r.baseName = "world";
+  r.toolName = "tool0";
+  r.links[1].name = "forearm_link";
+  Shape mesh;
+  mesh.mesh = "package://arm/meshes/forearm.dae";
+  mesh.size = Eigen::Vector3d(0.001, 0.001, 0.001);
+  mesh.origin = transformFromXyzRpy(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.3, 1.2, -2));
+  mesh.material = "grey";
+  mesh.hasColor = true;
+  mesh.color = {0.5, 0.5, 0.5, 1.0};
+  Shape box;
+  box.kind = Shape::Kind::Box;
+  box.collision = true;
+  box.size = Eigen::Vector3d(0.1, 0.2, 0.3);
+  r.links[1].shapes = {mesh, box};
+  Shape cylinder;
+  cylinder.kind = Shape::Kind::Cylinder;
+  cylinder.radius = 0.05;
+  cylinder.length = 0.2;
+  r.baseShapes = {cylinder};
+  Project p;
+  p.robots.push_back(r);
+  const Robot back = parseProject(serializeProject(p)).robots.front();
+  EXPECT_TRUE(std::isinf(back.joints[0].lower) && back.joints[0].lower < 0);
+  EXPECT_EQ(back.joints[0].upper, 1.5);
+  EXPECT_EQ(back.joints[0].velocityLimit, 3.15);
+  EXPECT_EQ(back.joints[0].effortLimit, 150.0);
+  EXPECT_TRUE(std::isinf(back.joints[1].velocityLimit)); // not known
+  EXPECT_EQ(back.joints[1].damping, 0.2);
+  EXPECT_EQ(back.joints[1].friction, 0.05);
+  EXPECT_EQ(back.baseName, "world");
+  EXPECT_EQ(back.toolName, "tool0");
+  EXPECT_EQ(back.links[1].name, "forearm_link");
+  ASSERT_EQ(back.links[1].shapes.size(), 2u);
+  EXPECT_EQ(back.links[1].shapes[0].mesh, mesh.mesh);
+  EXPECT_EQ(back.links[1].shapes[0].size, mesh.size);
+  EXPECT_EQ(back.links[1].shapes[0].color, mesh.color);
+  EXPECT_TRUE(compareMatrices(back.links[1].shapes[0].origin.matrix(), mesh.origin.matrix(), 1e-15));
+  EXPECT_TRUE(back.links[1].shapes[1].collision);
+  EXPECT_EQ(back.links[1].shapes[1].size, box.size);
+  ASSERT_EQ(back.baseShapes.size(), 1u);
+  EXPECT_EQ(back.baseShapes[0].length, 0.2);
+
+  const std::string joint = R"({"type": "revolute", )";
+  EXPECT_TRUE(failsAt(withRobot(R"({"name": "r", "joints": [)" + joint + R"("velocity_limit": 0}]})"),
+                      "robots[0].joints[0].velocity_limit", "positive"));
+  EXPECT_TRUE(failsAt(withRobot(R"({"name": "r", "joints": [)" + joint + R"("damping": -1}]})"),
+                      "robots[0].joints[0].damping", "negative"));
+  EXPECT_TRUE(failsAt(withRobot(R"({"name": "r", "joints": [)" + kJoint +
+                                R"(], "links": [{"shapes": [{"type": "cone"}]}]})"),
+                      "robots[0].links[0].shapes[0].type", "\"mesh\", \"box\""));
+  EXPECT_TRUE(failsAt(withRobot(R"({"name": "r", "joints": [)" + kJoint +
+                                R"(], "links": [{"shapes": [{"type": "sphere", "radius": 0}]}]})"),
+                      "robots[0].links[0].shapes[0].radius", "positive"));
+  EXPECT_TRUE(failsAt(withRobot(R"({"name": "r", "joints": [)" + kJoint +
+                                R"(], "base_shapes": [{"type": "box", "size": [1, 1, 1], "rgba": [1, 1, 2, 1]}]})"),
+                      "robots[0].base_shapes[0].rgba[2]", "at most 1"));
+}
+
 TEST(ProjectFile, SyntaxErrorsGiveLineAndColumn) {
   try {
     parseProject("{\n  \"schema_version\": 1,\n  \"robots\": [ oops ]\n}", "bad.json");

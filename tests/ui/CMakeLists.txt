@@ -27,7 +27,8 @@ set_tests_properties(ms_design_panel_tests PROPERTIES LABELS "ui;rendering" TIME
 
 add_executable(ms_ui_tools_tests test_tools.cpp)
 target_link_libraries(ms_ui_tools_tests PRIVATE ms_ui Qt6::Test ms_warnings)
-target_compile_definitions(ms_ui_tools_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+target_compile_definitions(ms_ui_tools_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
+                           MS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME ms_ui_tools_tests COMMAND ms_ui_tools_tests)
 set_tests_properties(ms_ui_tools_tests PROPERTIES LABELS "ui" TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")

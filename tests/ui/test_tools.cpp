@@ -4,6 +4,9 @@
 // stays responsive), shown, exported and cancellable.
 
 #include "ui/main_window.hpp"
+#ifdef MS_HAVE_URDF
+#include "ui/urdf_import_dialog.hpp"
+#endif
 #include "ui/project_document.hpp"
 #include "ui/robot_view.hpp"
 #include "ui/symbolic_dialog.hpp"
@@ -13,7 +16,10 @@
 
 #include <QStandardPaths>
 #include <QApplication>
+
+#include <cmath>
 #include <QElapsedTimer>
+#include <QDir>
 #include <QFile>
 #include <QMessageBox>
 #include <QPushButton>
@@ -25,6 +31,7 @@
 using namespace ms;
 using namespace ms::ui;
 using ms::ui::test::answerNextMessageBox;
+using ms::ui::test::onNextDialog;
 using ms::ui::test::resource;
 
 class ToolsTest : public QObject {
@@ -46,7 +53,17 @@ private slots:
     QVERIFY(w.exportUrdf(file));
     QVERIFY(QFile::exists(file));
     const std::size_t before = w.document()->project().robots.size();
+    // The dialog proposes the exported chain; cancelled, nothing is added.
+    onNextDialog<UrdfImportDialog>([](UrdfImportDialog* d) { d->reject(); });
+    QVERIFY(!w.importUrdf(file));
+    QCOMPARE(w.document()->project().robots.size(), before);
+    QString preview;
+    onNextDialog<UrdfImportDialog>([&preview](UrdfImportDialog* d) {
+      preview = d->previewText();
+      d->accept();
+    });
     QVERIFY(w.importUrdf(file));
+    QVERIFY2(preview.contains("(RRRRRR) from 'base_link' to 'tool'"), qPrintable(preview));
     const auto& robots = w.document()->project().robots;
     QCOMPARE(robots.size(), before + 1);
     QVERIFY(robots.back().name != robots.front().name); // made unique
@@ -63,12 +80,65 @@ private slots:
     f.write("<robot name='x'><link name='a'/><joint name='j' type='floating'>"
             "<parent link='a'/><child link='b'/></joint><link name='b'/></robot>");
     f.close();
+    bool okEnabled = true;
+    onNextDialog<UrdfImportDialog>([&](UrdfImportDialog* d) {
+      preview = d->previewText();
+      okEnabled = d->result().has_value();
+      d->accept(); // what Import would do, were it enabled: nothing is imported
+    });
+    QVERIFY(!w.importUrdf(bad));
+    QVERIFY2(preview.contains("floating"), qPrintable(preview));
+    QVERIFY(!okEnabled);
+    // Text that is not URDF at all: a message that says why.
+    QFile g(bad);
+    QVERIFY(g.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    g.write("<robot name='x'><link name='a'>");
+    g.close();
     QString message;
     answerNextMessageBox(QMessageBox::Ok, &message);
     QVERIFY(!w.importUrdf(bad));
-    QVERIFY(message.contains("floating"));
+    QVERIFY2(message.contains("malformed XML"), qPrintable(message));
     QCOMPARE(w.document()->project().robots.size(), before);
     w.document()->undoStack()->setClean();
+#endif
+  }
+
+  void theImportDialogProposesAChainAndPreviewsEachChoice() {
+#ifndef MS_HAVE_URDF
+    QSKIP("built without URDF support");
+#else
+    QFile f(QString(MS_SOURCE_DIR) + "/tests/urdf/real/panda.urdf");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    UrdfImportDialog d(f.readAll().toStdString(), "panda.urdf");
+    QCOMPARE(QString::fromStdString(d.options().root), QString("panda_link0"));
+    QCOMPARE(QString::fromStdString(d.options().tip), QString("panda_hand_tcp"));
+    QVERIFY(d.result().has_value());
+    QVERIFY2(d.previewText().contains("(RRRRRRR) from 'panda_link0'"), qPrintable(d.previewText()));
+    QVERIFY(d.previewText().contains("left out the moving side branch"));
+    // A finger as the tip: its mimic joint cannot be an arm joint; Import is disabled.
+    d.setTip("panda_rightfinger");
+    QVERIFY(!d.result().has_value());
+    QVERIFY2(d.previewText().contains("mimics joint 'panda_finger_joint1'"), qPrintable(d.previewText()));
+    // The other finger makes an 8-joint arm; carrying the branches adds the fingers' mass.
+    d.setTip("panda_hand");
+    QVERIFY(d.result().has_value());
+    const double plain = d.result()->robot.links.back().mass;
+    d.setCarryBranches(true);
+    QVERIFY(std::abs(d.result()->robot.links.back().mass - plain - 0.03) < 1e-12);
+    // A tip above the root.
+    d.setRoot("panda_link3");
+    d.setTip("panda_link1");
+    QVERIFY(!d.result().has_value());
+    QVERIFY(d.previewText().contains("is not below link 'panda_link3'"));
+    // The window at its size: look at it (the proposed chain in bold).
+    d.setRoot("panda_link0");
+    d.setTip("panda_hand_tcp");
+    d.setCarryBranches(false);
+    QVERIFY(d.result().has_value());
+    d.resize(700, 640);
+    d.show();
+    QTest::qWait(100);
+    d.grab().save(QDir::temp().filePath("ms-urdf-import-dialog.png"));
 #endif
   }
 

@@ -7,6 +7,8 @@
 #include <QString>
 #include <QTimer>
 
+#include <functional>
+
 namespace ms::ui::test {
 
 inline QString resource(const char* relative) {
@@ -26,6 +28,20 @@ inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* te
         b->click();
       else
         box->accept();
+    }
+  });
+  timer->start(20);
+}
+
+/// Runs `act` on the next modal dialog of type D once it is shown (act accepts or rejects it).
+template <class D>
+void onNextDialog(std::function<void(D*)> act) {
+  auto* timer = new QTimer(qApp);
+  QObject::connect(timer, &QTimer::timeout, timer, [timer, act = std::move(act)] {
+    if (auto* d = qobject_cast<D*>(QApplication::activeModalWidget())) {
+      timer->stop();
+      timer->deleteLater();
+      act(d);
     }
   });
   timer->start(20);

@@ -10,15 +10,19 @@
 #include "kinematics/jacobian.hpp"
 #include "urdf/urdf_export.hpp"
 #include "urdf/urdf_import.hpp"
+#include "urdf/urdf_model.hpp"
 #include "urdf_test_support.hpp"
 
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <urdf_parser/urdf_parser.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 namespace ms::test {
 namespace {
@@ -182,6 +186,38 @@ TEST_P(RealUrdf, TheProjectFileAndTheExportKeepEveryTransform) {
     const Eigen::VectorXd q = randomQ(rng, robot);
     ASSERT_TRUE(samePose(toolPose(stored, q), kdlPose(chain, q), 1e-12)) << "sample " << s;
   }
+  // Names, limits, damping, shapes survive the project file (poses to rounding).
+  EXPECT_EQ(stored.baseName, robot.baseName);
+  EXPECT_EQ(stored.toolName, robot.toolName);
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint &a = robot.joints[i], &b = stored.joints[i];
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.lower, a.lower);
+    EXPECT_EQ(b.upper, a.upper);
+    EXPECT_EQ(b.velocityLimit, a.velocityLimit);
+    EXPECT_EQ(b.effortLimit, a.effortLimit);
+    EXPECT_EQ(b.damping, a.damping);
+    EXPECT_EQ(b.friction, a.friction);
+    EXPECT_EQ(stored.links[i].name, robot.links[i].name);
+  }
+  auto sameShapes = [](const std::vector<Shape>& a, const std::vector<Shape>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].kind, b[k].kind);
+      EXPECT_EQ(a[k].collision, b[k].collision);
+      EXPECT_EQ(a[k].mesh, b[k].mesh);
+      EXPECT_EQ(a[k].size, b[k].size);
+      EXPECT_EQ(a[k].radius, b[k].radius);
+      EXPECT_EQ(a[k].length, b[k].length);
+      EXPECT_EQ(a[k].material, b[k].material);
+      EXPECT_EQ(a[k].hasColor, b[k].hasColor);
+      EXPECT_EQ(a[k].color, b[k].color);
+      EXPECT_TRUE(compareMatrices(a[k].origin.matrix(), b[k].origin.matrix(), 1e-14)) << k;
+    }
+  };
+  sameShapes(stored.baseShapes, robot.baseShapes);
+  for (int i = 0; i < robot.dof(); ++i)
+    sameShapes(stored.links[i].shapes, robot.links[i].shapes);
   EXPECT_TRUE(compareMatrices(stored.base.matrix(), robot.base.matrix(), 1e-14));
   EXPECT_TRUE(compareMatrices(stored.tool.matrix(), robot.tool.matrix(), 1e-14));
 
@@ -195,8 +231,10 @@ TEST_P(RealUrdf, TheProjectFileAndTheExportKeepEveryTransform) {
   const auto [status, output] = runCommand(std::string("'") + MS_CHECK_URDF + "' '" + path + "'");
   EXPECT_EQ(status, 0) << output;
   std::filesystem::remove(path);
-  const UrdfChain exportedChain = chooseUrdfChain(exported);
-  const KDL::Chain back = kdlChain(exported, exportedChain.root, exportedChain.tip);
+  const UrdfChain exportedChain = chooseUrdfChain(exported); // the names are kept
+  EXPECT_EQ(exportedChain.root, arm.root);
+  EXPECT_EQ(exportedChain.tip, arm.tip);
+  const KDL::Chain back = kdlChain(exported, arm.root, arm.tip);
   ASSERT_EQ(back.getNrOfJoints(), chain.getNrOfJoints());
   for (int s = 0; s < 10; ++s) {
     const Eigen::VectorXd q = randomQ(rng, robot);
@@ -244,6 +282,119 @@ TEST(RealUrdfChains, TheChainCanStartAndEndWhereTheUserSays) {
   EXPECT_THROW(importUrdf(xml, options, "ur5.urdf"), UrdfError); // not below shoulder_link
   options.tip = "no_such_link";
   EXPECT_THROW(importUrdf(xml, options, "ur5.urdf"), UrdfError);
+}
+
+/// Every visual and collision shape of a URDF document with its world pose at joint values
+/// given by name (others 0), from KDL's tree FK.
+struct PlacedShape {
+  std::string link, what; // what: "visual mesh FILE", "collision box", ...
+  Eigen::Isometry3d pose;
+};
+
+Eigen::Isometry3d poseOf(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+std::string describe(const urdf::Geometry& g) {
+  switch (g.type) {
+  case urdf::Geometry::MESH: return "mesh " + static_cast<const urdf::Mesh&>(g).filename;
+  case urdf::Geometry::BOX: return "box";
+  case urdf::Geometry::CYLINDER: return "cylinder";
+  default: return "sphere";
+  }
+}
+
+std::vector<PlacedShape> placedShapes(const std::string& xml,
+                                      const std::map<std::string, double>& q) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  KDL::Tree tree;
+  EXPECT_TRUE(kdl_parser::treeFromString(xml, tree));
+  KDL::JntArray qt(tree.getNrOfJoints());
+  for (const auto& [name, element] : tree.getSegments()) {
+    const KDL::Joint& j = GetTreeElementSegment(element).getJoint();
+    if (const auto v = q.find(j.getName()); j.getType() != KDL::Joint::None && v != q.end())
+      qt(GetTreeElementQNr(element)) = v->second;
+  }
+  KDL::TreeFkSolverPos_recursive fk(tree);
+  std::vector<PlacedShape> out;
+  for (const auto& [name, link] : model->links_) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    if (name != model->getRoot()->name) {
+      KDL::Frame f;
+      EXPECT_GE(fk.JntToCart(qt, f, name), 0) << name;
+      X = fromKdl(f);
+    }
+    for (const auto& v : link->visual_array)
+      out.push_back({name, "visual " + describe(*v->geometry), X * poseOf(v->origin)});
+    for (const auto& c : link->collision_array)
+      out.push_back({name, "collision " + describe(*c->geometry), X * poseOf(c->origin)});
+  }
+  return out;
+}
+
+TEST_P(RealUrdf, TheExportKeepsNamesShapesAndLimits) {
+  const RealArm& arm = GetParam();
+  const std::string xml = readText(realFile(arm.file));
+  const UrdfImport imported = importUrdf(xml, {}, arm.file);
+  const Robot& robot = imported.robot;
+  const std::string exported = robotToUrdf(robot);
+  const urdf::ModelInterfaceSharedPtr original = urdf::parseURDF(xml), back = urdf::parseURDF(exported);
+  ASSERT_TRUE(original && back);
+  // Names: the root, every link of the chain, the tool frame.
+  EXPECT_TRUE(back->getLink(arm.root)) << arm.root;
+  EXPECT_TRUE(back->getLink(arm.tip)) << arm.tip;
+  EXPECT_EQ(chooseUrdfChain(exported).tip, arm.tip);
+  for (const Link& l : robot.links)
+    EXPECT_TRUE(back->getLink(l.name)) << l.name;
+  // Limits, damping and friction of every joint as the file has them.
+  for (const Joint& j : robot.joints) {
+    const urdf::JointConstSharedPtr a = original->getJoint(j.name), b = back->getJoint(j.name);
+    ASSERT_TRUE(a && b) << j.name;
+    ASSERT_TRUE(a->limits && b->limits) << j.name;
+    if (a->type != urdf::Joint::CONTINUOUS) {
+      EXPECT_EQ(b->limits->lower, a->limits->lower) << j.name;
+      EXPECT_EQ(b->limits->upper, a->limits->upper) << j.name;
+    }
+    EXPECT_EQ(b->limits->velocity, a->limits->velocity > 0 ? a->limits->velocity : kUrdfUnboundedLimit);
+    EXPECT_EQ(b->limits->effort, a->limits->effort > 0 ? a->limits->effort : kUrdfUnboundedLimit);
+    EXPECT_EQ(b->dynamics ? b->dynamics->damping : 0.0, a->dynamics ? a->dynamics->damping : 0.0);
+    EXPECT_EQ(b->dynamics ? b->dynamics->friction : 0.0, a->dynamics ? a->dynamics->friction : 0.0);
+  }
+  // Every shape at the same place in the world as in the original, at random q; the shapes of
+  // the left-out branches (fingers) are the only ones missing.
+  std::set<std::string> leftOut;
+  const UrdfTree tree = urdfTree(xml);
+  std::vector<char> out(tree.links.size(), 0);
+  for (std::size_t i = 0; i < tree.links.size(); ++i) {
+    const UrdfTreeLink& l = tree.links[i];
+    bool onChain = l.parent < 0 || l.jointType == "fixed";
+    for (const Joint& j : robot.joints)
+      onChain = onChain || j.name == l.joint;
+    out[i] = !onChain || (l.parent >= 0 && out[static_cast<std::size_t>(l.parent)]);
+    if (out[i]) leftOut.insert(l.name);
+  }
+  std::mt19937_64 rng(25);
+  for (int s = 0; s < 5; ++s) {
+    const Eigen::VectorXd q = randomQ(rng, robot);
+    std::map<std::string, double> byName;
+    for (int i = 0; i < robot.dof(); ++i)
+      byName[robot.joints[i].name] = q(i);
+    const std::vector<PlacedShape> before = placedShapes(xml, byName), after = placedShapes(exported, byName);
+    std::size_t expected = 0;
+    for (const PlacedShape& p : before)
+      expected += leftOut.count(p.link) ? 0 : 1;
+    ASSERT_EQ(after.size(), expected);
+    for (const PlacedShape& p : after) {
+      bool found = false;
+      for (const PlacedShape& o : before)
+        found = found || (o.what == p.what && samePose(o.pose, p.pose, 1e-12));
+      EXPECT_TRUE(found) << p.what << " on " << p.link << ", sample " << s;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
