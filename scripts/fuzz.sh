@@ -31,7 +31,7 @@ mkdir -p "$build/seeds-project" "$build/seeds-urdf" "$build/corpus-project" "$bu
 cp resources/robots/*.json resources/examples/*.json tests/fuzz/regressions/project/* \
   "$build/seeds-project/"
 "$build/core/urdf/ms_urdf_fuzz_seeds" "$build/seeds-urdf" resources/robots/*.json
-cp tests/fuzz/regressions/urdf/* "$build/seeds-urdf/"
+cp tests/fuzz/regressions/urdf/* tests/urdf/real/*.urdf "$build/seeds-urdf/"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

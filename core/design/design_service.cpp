@@ -275,6 +275,10 @@ Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<
   if (run.bestDesign.size() != space.size() || space.size() == 0)
     throw std::invalid_argument("the design run has no best design yet");
   Robot designed = space.robotAt(run.bestDesign);
+  // A template's meshes (kept from a URDF) fit its own link lengths, not the designed ones: the
+  // designed robot is drawn and exported from its DH geometry.
+  for (Link& l : designed.links)
+    l.shapes.clear();
   designed.name = uniqueRobotName(templ.name + "-designed", existing);
   designed.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
                          " from '" + templ.name + "' (seed " + std::to_string(run.settings.seed) +

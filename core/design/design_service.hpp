@@ -140,7 +140,9 @@ private:
 
 /// The designed robot of a run: the template with the run's best design, named
 /// "<template>-designed" made unique among `existing` (uniqueRobotName()), with a description
-/// of where it comes from. Throws std::invalid_argument when the run has no best design.
+/// of where it comes from, and without the template's link shapes (URDF meshes fit the
+/// template's lengths, not the designed ones). Throws std::invalid_argument when the run has no
+/// best design.
 Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<Robot>& existing);
 
 } // namespace ms

@@ -247,6 +247,15 @@ TEST(DesignService, TheDesignedRobotHasAUniqueNameAndSaysWhereItComesFrom) {
   EXPECT_EQ(designedRobot(run, job.templ, robots).name, "angular-3dof-designed-3");
   EXPECT_TRUE(compareMatrices(job.settings.space(job.templ).vectorOf(first), run.bestDesign, 0.0));
   EXPECT_THROW(designedRobot(DesignRun{}, job.templ, robots), std::invalid_argument);
+  // Names and limits stay; meshes that fit the template's lengths do not.
+  Robot withMesh = job.templ;
+  withMesh.links[1].name = "upper_arm";
+  withMesh.links[1].shapes.push_back(Shape{});
+  withMesh.joints[0].velocityLimit = 2.0;
+  const Robot designed = designedRobot(run, withMesh, robots);
+  EXPECT_EQ(designed.links[1].name, "upper_arm");
+  EXPECT_TRUE(designed.links[1].shapes.empty());
+  EXPECT_EQ(designed.joints[0].velocityLimit, 2.0);
 }
 
 TEST(UniqueName, CountsFromTwoWithTheSeparator) {
