@@ -268,6 +268,14 @@
         <source>Orientation tolerance</source>
         <translation>Tolerancia de orientación</translation>
     </message>
+    <message>
+        <source>Max speed</source>
+        <translation>Velocidad máx.</translation>
+    </message>
+    <message>
+        <source>Max effort</source>
+        <translation>Esfuerzo máx.</translation>
+    </message>
 </context>
 <context>
     <name>TableModel</name>
@@ -958,6 +966,14 @@
     <message>
         <source>Move joint %1</source>
         <translation>Mover la articulación %1</translation>
+    </message>
+    <message>
+        <source>Edit the largest speed of joint %1</source>
+        <translation>Editar la velocidad máxima de la articulación %1</translation>
+    </message>
+    <message>
+        <source>Edit the largest effort of joint %1</source>
+        <translation>Editar el esfuerzo máximo de la articulación %1</translation>
     </message>
 </context>
 <context>

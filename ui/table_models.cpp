@@ -55,6 +55,10 @@ QString EditableTableModel::unitSuffix(Quantity q) const {
   case Quantity::Angle: return m_units.angleUnit();
   case Quantity::Mass: return QStringLiteral("kg");
   case Quantity::Inertia: return QStringLiteral("kg m²");
+  case Quantity::AngularRate: return m_units.angleUnit() + QStringLiteral("/s");
+  case Quantity::LinearRate: return m_units.lengthUnit() + QStringLiteral("/s");
+  case Quantity::Torque: return QStringLiteral("N m");
+  case Quantity::Force: return QStringLiteral("N");
   default: return QString();
   }
 }
@@ -68,6 +72,10 @@ QVariant EditableTableModel::headerData(int section, Qt::Orientation orientation
   const QString unit = unitSuffix(c.quantity);
   if (c.quantity == Quantity::JointVariable)
     return name + QStringLiteral(" [%1 | %2]").arg(m_units.angleUnit(), m_units.lengthUnit());
+  if (c.quantity == Quantity::JointRate)
+    return name + QStringLiteral(" [%1 | %2]")
+                      .arg(unitSuffix(Quantity::AngularRate), unitSuffix(Quantity::LinearRate));
+  if (c.quantity == Quantity::JointEffort) return name + QStringLiteral(" [N m | N]");
   return unit.isEmpty() ? name : name + QStringLiteral(" [%1]").arg(unit);
 }
 
@@ -89,14 +97,14 @@ Quantity EditableTableModel::quantity(const QModelIndex& index) const {
 }
 
 double EditableTableModel::toDisplay(Quantity q, double si) const {
-  if (q == Quantity::Length) return si * m_units.lengthFactor();
-  if (q == Quantity::Angle) return si * m_units.angleFactor();
+  if (q == Quantity::Length || q == Quantity::LinearRate) return si * m_units.lengthFactor();
+  if (q == Quantity::Angle || q == Quantity::AngularRate) return si * m_units.angleFactor();
   return si;
 }
 
 double EditableTableModel::fromDisplay(Quantity q, double shown) const {
-  if (q == Quantity::Length) return shown / m_units.lengthFactor();
-  if (q == Quantity::Angle) return shown / m_units.angleFactor();
+  if (q == Quantity::Length || q == Quantity::LinearRate) return shown / m_units.lengthFactor();
+  if (q == Quantity::Angle || q == Quantity::AngularRate) return shown / m_units.angleFactor();
   return shown;
 }
 
@@ -218,13 +226,20 @@ const std::vector<EditableTableModel::Column>& JointTableModel::columns() const 
       {QT_TRANSLATE_NOOP("TableHeader", "Offset"), Quantity::JointVariable},
       {QT_TRANSLATE_NOOP("TableHeader", "Lower limit"), Quantity::JointVariable},
       {QT_TRANSLATE_NOOP("TableHeader", "Upper limit"), Quantity::JointVariable},
+      {QT_TRANSLATE_NOOP("TableHeader", "Max speed"), Quantity::JointRate},
+      {QT_TRANSLATE_NOOP("TableHeader", "Max effort"), Quantity::JointEffort},
   };
   return c;
 }
 
 Quantity JointTableModel::cellQuantity(int row, int column) const {
-  if (columns()[column].quantity != Quantity::JointVariable) return columns()[column].quantity;
-  return m_doc->robot()->joints.at(row).isRevolute() ? Quantity::Angle : Quantity::Length;
+  const bool revolute = m_doc->robot()->joints.at(row).isRevolute();
+  switch (columns()[column].quantity) {
+  case Quantity::JointVariable: return revolute ? Quantity::Angle : Quantity::Length;
+  case Quantity::JointRate: return revolute ? Quantity::AngularRate : Quantity::LinearRate;
+  case Quantity::JointEffort: return revolute ? Quantity::Torque : Quantity::Force;
+  default: return columns()[column].quantity;
+  }
 }
 
 bool JointTableModel::editable(int row, int column) const {
@@ -247,6 +262,8 @@ QVariant JointTableModel::value(int row, int column) const {
   case Offset: return j.offset;
   case Lower: return j.lower;
   case Upper: return j.upper;
+  case MaxSpeed: return j.velocityLimit; // infinite (not known): an empty cell
+  case MaxEffort: return j.effortLimit;
   }
   return {};
 }
@@ -284,6 +301,8 @@ std::optional<QString> JointTableModel::apply(int row, int column, const QVarian
     }
     j.lower = -kInf;
     j.upper = kInf;
+    j.velocityLimit = kInf; // rad/s and m/s, N m and N: the old values mean nothing now
+    j.effortLimit = kInf;
     what = tr("Make joint %1 %2").arg(name, toPrismatic ? tr("prismatic") : tr("revolute"));
     break;
   }
@@ -312,6 +331,14 @@ std::optional<QString> JointTableModel::apply(int row, int column, const QVarian
   case Upper:
     j.upper = v;
     what = tr("Edit upper limit of joint %1").arg(name);
+    break;
+  case MaxSpeed:
+    j.velocityLimit = v; // empty: not known
+    what = tr("Edit the largest speed of joint %1").arg(name);
+    break;
+  case MaxEffort:
+    j.effortLimit = v;
+    what = tr("Edit the largest effort of joint %1").arg(name);
     break;
   default: return tr("This column cannot be edited.");
   }

@@ -25,6 +25,12 @@ enum class Quantity {
   Length,
   Angle,
   JointVariable,
+  JointRate,   ///< the joint variable's rate: AngularRate or LinearRate by joint type
+  JointEffort, ///< Torque or Force by joint type
+  AngularRate,
+  LinearRate,
+  Torque,
+  Force,
   Mass,
   Inertia,
   Components
@@ -82,11 +88,26 @@ private:
   QString unitSuffix(Quantity q) const;
 };
 
-/// The DH table of the current robot: name, type, theta, d, a, alpha, sign, offset, limits.
+/// The DH table of the current robot: name, type, theta, d, a, alpha, sign, offset, limits,
+/// and the drive limits (largest speed and effort; an empty cell: not known).
 class JointTableModel : public EditableTableModel {
   Q_OBJECT
 public:
-  enum Column { Name, Type, Theta, D, A, Alpha, Sign, Offset, Lower, Upper, ColumnCount };
+  enum Column {
+    Name,
+    Type,
+    Theta,
+    D,
+    A,
+    Alpha,
+    Sign,
+    Offset,
+    Lower,
+    Upper,
+    MaxSpeed,
+    MaxEffort,
+    ColumnCount
+  };
   explicit JointTableModel(ProjectDocument* doc, QObject* parent = nullptr);
   int rowCount(const QModelIndex& parent = {}) const override;
   bool addRow(int before) override;

@@ -251,6 +251,11 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
     robot.joints.push_back(j);
   }
 
+  // The chain's size [m], for tolerances: 1 plus the lengths of its joint origins.
+  double chainSize = 1.0;
+  for (const ChainJoint& c : chain)
+    chainSize += fromPose(c.joint->parent_to_joint_origin_transform).translation().norm();
+
   // DH frames at q = 0. Joint k+1 (0-based k) turns about line k: point p[k], direction z[k].
   std::vector<Vector3d> p(n), z(n + 1), x(n + 1), o(n + 1), foot(n + 1);
   std::vector<double> a(n + 1, 0.0);
@@ -310,10 +315,15 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
   }
   for (int i = 1; i < n; ++i) {
     Joint& j = robot.joints[i - 1];
-    const double d = (foot[i] - o[i - 1]).dot(z[i - 1]);
-    const double theta = std::atan2(x[i - 1].cross(x[i]).dot(z[i - 1]), x[i - 1].dot(x[i]));
-    j.a = a[i];
-    j.alpha = std::atan2(z[i - 1].cross(z[i]).dot(x[i]), z[i - 1].dot(z[i]));
+    // Rounding noise (a d of 7e-17 m where the file has 0) is shown as 0: a change far below
+    // what any check or the file itself can resolve.
+    const auto length = [&](double v) { return std::abs(v) < 1e-15 * chainSize ? 0.0 : v; };
+    const auto angle = [](double v) { return std::abs(v) < 1e-15 ? 0.0 : v; };
+    const double d = length((foot[i] - o[i - 1]).dot(z[i - 1]));
+    const double theta =
+        angle(std::atan2(x[i - 1].cross(x[i]).dot(z[i - 1]), x[i - 1].dot(x[i])));
+    j.a = length(a[i]);
+    j.alpha = angle(std::atan2(z[i - 1].cross(z[i]).dot(x[i]), z[i - 1].dot(z[i])));
     if (j.isRevolute()) {
       j.d = d;
       j.offset = theta;
@@ -466,9 +476,7 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
   }
 
   // The DH model must reproduce the chain.
-  double size = 1.0;
-  for (const ChainJoint& c : chain)
-    size += fromPose(c.joint->parent_to_joint_origin_transform).translation().norm();
+  const double size = chainSize;
   for (int k = 0; k < 4; ++k) {
     Eigen::VectorXd q(n);
     for (int i = 0; i < n; ++i)

@@ -133,6 +133,33 @@ private slots:
     QCOMPARE(doc.robot()->joints[1].a, 2.5);
   }
 
+  void driveLimitsAreEditedInDisplayUnitsAndEmptyMeansNotKnown() {
+    ProjectDocument doc;
+    doc.load(resource("examples/thesis-plate.json"));
+    JointTableModel joints(&doc);
+    Units u;
+    u.degrees = true;
+    joints.setUnits(u);
+    QVERIFY(joints.headerData(JointTableModel::MaxSpeed, Qt::Horizontal, Qt::DisplayRole)
+                .toString()
+                .contains("deg/s | m/s"));
+    QVERIFY(joints.headerData(JointTableModel::MaxEffort, Qt::Horizontal, Qt::DisplayRole)
+                .toString()
+                .contains("N m | N"));
+    const QModelIndex speed = joints.index(0, JointTableModel::MaxSpeed);
+    QCOMPARE(joints.data(speed, Qt::DisplayRole).toString(), QString()); // not known
+    QVERIFY(joints.setData(speed, "180", Qt::EditRole));                   // deg/s
+    QVERIFY(std::abs(doc.robot()->joints[0].velocityLimit - M_PI) < 1e-15);
+    QVERIFY(joints.setData(joints.index(0, JointTableModel::MaxEffort), "150", Qt::EditRole));
+    QCOMPARE(doc.robot()->joints[0].effortLimit, 150.0);
+    // Zero is no limit a drive can have; an empty cell makes it unknown again.
+    QSignalSpy rejected(&joints, &EditableTableModel::editRejected);
+    QVERIFY(!joints.setData(speed, "0", Qt::EditRole));
+    QCOMPARE(rejected.count(), 1);
+    QVERIFY(joints.setData(speed, "", Qt::EditRole));
+    QVERIFY(std::isinf(doc.robot()->joints[0].velocityLimit));
+  }
+
   void invalidInputIsRefusedWithAReason() {
     ProjectDocument doc;
     doc.load(resource("examples/thesis-plate.json"));
