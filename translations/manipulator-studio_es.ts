@@ -1528,10 +1528,6 @@ No se escribió ningún archivo.</translation>
         <translation>ninguna</translation>
     </message>
     <message>
-        <source>Carry moving side branches (fingers) as fixed bodies at q = 0</source>
-        <translation>Llevar las ramas laterales móviles (dedos) como cuerpos fijos en q = 0</translation>
-    </message>
-    <message>
         <source>Import</source>
         <translation>Importar</translation>
     </message>
@@ -1553,6 +1549,18 @@ No se escribió ningún archivo.</translation>
             <numerusform>%n articulación (%1) de &apos;%2&apos; a &apos;%3&apos;.</numerusform>
             <numerusform>%n articulaciones (%1) de &apos;%2&apos; a &apos;%3&apos;.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Carry moving side branches (fingers) as fixed bodies, held at:</source>
+        <translation>Llevar las ramas laterales móviles (dedos) como cuerpos fijos, sujetas en:</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>Position [rad | m]</source>
+        <translation>Posición [rad | m]</translation>
     </message>
 </context>
 <context>

@@ -8,7 +8,12 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QLocale>
+#include <QTableWidget>
 #include <QTreeWidget>
+
+#include <limits>
+#include <set>
 #include <QVBoxLayout>
 
 namespace ms::ui {
@@ -41,8 +46,26 @@ UrdfImportDialog::UrdfImportDialog(const std::string& xml, const QString& source
     m_root->addItem(QString::fromStdString(l.name));
     m_tip->addItem(QString::fromStdString(l.name));
   }
-  m_carry = new QCheckBox(tr("Carry moving side branches (fingers) as fixed bodies at q = 0"), this);
+  m_carry = new QCheckBox(tr("Carry moving side branches (fingers) as fixed bodies, held at:"),
+                          this);
   m_carry->setObjectName("urdfCarry");
+  m_positions = new QTableWidget(0, 2, this);
+  m_positions->setObjectName("urdfBranchPositions");
+  m_positions->setHorizontalHeaderLabels({tr("Joint"), tr("Position [rad | m]")});
+  m_positions->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  m_positions->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  m_positions->verticalHeader()->hide();
+  for (const UrdfTreeLink& l : m_tree.links) {
+    if (l.parent < 0 || l.jointType == "fixed") continue;
+    const int row = m_positions->rowCount();
+    m_positions->insertRow(row);
+    auto* name = new QTableWidgetItem(QString::fromStdString(l.joint));
+    name->setFlags(name->flags() & ~Qt::ItemIsEditable);
+    m_positions->setItem(row, 0, name);
+    m_positions->setItem(row, 1, new QTableWidgetItem("0"));
+  }
+  m_positions->setMaximumHeight(110);
+  m_positions->setEnabled(false);
   m_preview = new QLabel(this);
   m_preview->setObjectName("urdfPreview");
   m_preview->setWordWrap(true);
@@ -59,6 +82,7 @@ UrdfImportDialog::UrdfImportDialog(const std::string& xml, const QString& source
   layout->addWidget(m_view, 1);
   layout->addLayout(form);
   layout->addWidget(m_carry);
+  layout->addWidget(m_positions);
   layout->addWidget(m_preview);
   layout->addWidget(m_buttons);
 
@@ -76,7 +100,11 @@ UrdfImportDialog::UrdfImportDialog(const std::string& xml, const QString& source
           [this](QTreeWidgetItem* item) { m_tip->setCurrentText(item->text(0)); });
   connect(m_root, &QComboBox::currentTextChanged, this, &UrdfImportDialog::preview);
   connect(m_tip, &QComboBox::currentTextChanged, this, &UrdfImportDialog::preview);
-  connect(m_carry, &QCheckBox::toggled, this, &UrdfImportDialog::preview);
+  connect(m_carry, &QCheckBox::toggled, this, [this](bool on) {
+    m_positions->setEnabled(on);
+    preview();
+  });
+  connect(m_positions, &QTableWidget::itemChanged, this, [this] { preview(); });
   connect(m_buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(m_buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   preview();
@@ -91,6 +119,15 @@ UrdfImportOptions UrdfImportDialog::options() const {
   o.root = m_root->currentText().toStdString();
   o.tip = m_tip->currentText().toStdString();
   o.carryBranches = m_carry->isChecked();
+  for (int row = 0; row < m_positions->rowCount(); ++row) {
+    bool ok = false;
+    const QString text = m_positions->item(row, 1) ? m_positions->item(row, 1)->text() : QString();
+    double v = QLocale().toDouble(text, &ok);
+    if (!ok) v = text.toDouble(&ok);
+    // A cell that is not a number is passed on as NaN, which the import refuses by name.
+    o.branchPositions[m_positions->item(row, 0)->text().toStdString()] =
+        ok ? v : std::numeric_limits<double>::quiet_NaN();
+  }
   return o;
 }
 
@@ -110,7 +147,22 @@ void UrdfImportDialog::setCarryBranches(bool carry) {
   m_carry->setChecked(carry);
 }
 
+void UrdfImportDialog::setBranchPosition(const QString& joint, double value) {
+  for (int row = 0; row < m_positions->rowCount(); ++row)
+    if (m_positions->item(row, 0)->text() == joint)
+      m_positions->item(row, 1)->setText(QLocale().toString(value, 'g', 17));
+}
+
 void UrdfImportDialog::preview() {
+  // Only the joints off the chosen chain can be held: the chain's own rows are hidden.
+  std::set<QString> onChain;
+  const int chainRoot = m_tree.find(m_root->currentText().toStdString());
+  for (int i = m_tree.find(m_tip->currentText().toStdString()); i >= 0 && i != chainRoot;
+       i = m_tree.links[static_cast<std::size_t>(i)].parent)
+    onChain.insert(QString::fromStdString(m_tree.links[static_cast<std::size_t>(i)].joint));
+  for (int row = 0; row < m_positions->rowCount(); ++row)
+    m_positions->setRowHidden(row, onChain.count(m_positions->item(row, 0)->text()) > 0);
+
   m_result.reset();
   QString text;
   try {

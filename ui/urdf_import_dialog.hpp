@@ -1,6 +1,7 @@
 #pragma once
 // File > Import URDF: the file's link tree, the chain the importer proposes (root and tip,
-// editable; clicking a link makes it the tip), whether moving side branches are carried, and a
+// editable; clicking a link makes it the tip), whether moving side branches are carried and at
+// which joint positions, and a
 // preview of the import with its notes or its error; the chain is shown in bold in the tree. OK is enabled only for a chain that
 // imports.
 
@@ -15,6 +16,7 @@ class QCheckBox;
 class QComboBox;
 class QDialogButtonBox;
 class QLabel;
+class QTableWidget;
 class QTreeWidget;
 class QTreeWidgetItem;
 
@@ -36,6 +38,8 @@ public:
   void setRoot(const QString& link);
   void setTip(const QString& link);
   void setCarryBranches(bool carry);
+  /// The position [rad or m] at which a carried side branch's joint is held.
+  void setBranchPosition(const QString& joint, double value);
 
 private:
   void preview();
@@ -49,6 +53,7 @@ private:
   QComboBox* m_root = nullptr;
   QComboBox* m_tip = nullptr;
   QCheckBox* m_carry = nullptr;
+  QTableWidget* m_positions = nullptr; ///< every moving joint of the tree and its held position
   QLabel* m_preview = nullptr;
   QDialogButtonBox* m_buttons = nullptr;
   std::optional<UrdfImport> m_result;

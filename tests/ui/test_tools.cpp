@@ -125,6 +125,17 @@ private slots:
     const double plain = d.result()->robot.links.back().mass;
     d.setCarryBranches(true);
     QVERIFY(std::abs(d.result()->robot.links.back().mass - plain - 0.03) < 1e-12);
+    // Held 4 cm open, the fingers (slid apart) change the last body's inertia.
+    const Eigen::Matrix3d closed = d.result()->robot.links.back().inertia;
+    d.setBranchPosition("panda_finger_joint1", 0.04);
+    d.setBranchPosition("panda_finger_joint2", 0.04);
+    QVERIFY(d.result().has_value());
+    QVERIFY((d.result()->robot.links.back().inertia - closed).norm() > 1e-6);
+    d.setBranchPosition("panda_finger_joint1", std::nan(""));
+    QVERIFY(!d.result().has_value());
+    QVERIFY2(d.previewText().contains("panda_finger_joint1"), qPrintable(d.previewText()));
+    d.setBranchPosition("panda_finger_joint1", 0.0);
+    d.setBranchPosition("panda_finger_joint2", 0.0);
     // A tip above the root.
     d.setRoot("panda_link3");
     d.setTip("panda_link1");
