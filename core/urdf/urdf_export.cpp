@@ -232,6 +232,9 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
 
   urdf::LinkSharedPtr world = b.link(robot.baseName.empty() ? "base_link" : robot.baseName);
   const std::string toolName = robot.toolName.empty() ? "tool" : robot.toolName;
+  // The tool frame's name first, so that a generated name (`link0`, `<name>_axis`) cannot take
+  // it: an imported robot's tip is found again by its name.
+  urdf::LinkSharedPtr tool = b.link(toolName);
   urdf::LinkSharedPtr previous = b.link("link0");
   b.joint(b.reserve("base_joint"), urdf::Joint::FIXED, world, previous, robot.base);
   // The URDF link that carries each link of the arm's geometry, and its pose at q = 0.
@@ -285,7 +288,6 @@ urdf::ModelInterfaceSharedPtr robotToUrdfModel(const Robot& robot) {
     frames.push_back(moved);
     previous = moved;
   }
-  urdf::LinkSharedPtr tool = b.link(toolName);
   b.joint(b.reserve(toolName + "_joint"), urdf::Joint::FIXED, previous, tool, robot.tool);
 
   // The shapes an imported robot kept, in the frames they were re-expressed in (the base's

@@ -712,6 +712,15 @@ TEST(UrdfChainChoice, ToolFramesGrippersAndSideBodies) {
   EXPECT_EQ(i.tip, "heavy1");
   EXPECT_TRUE(hasNote(i, "several bodies are fixed to link 'heavy1'"));
   EXPECT_NEAR(i.robot.links[0].mass, 3.0, 1e-15);
+  // A tip named as the export names its own frames keeps its name; the others give way.
+  const UrdfImport named = importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
+                                            {"f", "fixed", "heavy1", "link0"}}));
+  EXPECT_EQ(named.tip, "link0");
+  UrdfImportOptions again;
+  again.tip = "link0";
+  const UrdfImport back = importUrdf(robotToUrdf(named.robot), again);
+  EXPECT_TRUE(samePose(toolPose(back.robot, Eigen::VectorXd::Constant(1, 0.3)),
+                       toolPose(named.robot, Eigen::VectorXd::Constant(1, 0.3)), 1e-12));
   const std::string massless = tree({{"j1", "revolute", "base", "l1"}, {"j2", "revolute", "l1", "l2"}});
   EXPECT_TRUE(hasNote(importUrdf(massless), "the robot is massless"));
   EXPECT_TRUE(hasNote(importUrdf(tree({{"j1", "revolute", "base", "heavy1"},
