@@ -42,6 +42,9 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
@@ -119,7 +122,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
   setAcceptDrops(true);
   m_units = Units::load();
   m_view = new RobotView(this);
-  m_view->setMinimumSize(480, 360);
+  m_view->setMinimumSize(320, 240);
   setCentralWidget(m_view);
 
   m_jointModel = new JointTableModel(&m_doc, this);
@@ -187,7 +190,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
   restoreState(s.value("window/state").toByteArray());
-  if (!s.contains("window/geometry")) resize(1400, 900);
+  if (!s.contains("window/geometry")) {
+    // The default size, within the screen (a 1366x768 laptop gets a window that fits it).
+    QSize size(1400, 900);
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+      size = size.boundedTo(screen->availableGeometry().size());
+    resize(size);
+  }
   newProject();
 }
 
@@ -398,7 +407,14 @@ void MainWindow::buildDocks() {
                      Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
-    d->setWidget(content);
+    // Each dock scrolls when the window is smaller than its content wants, so that no dock
+    // sets the window's minimum size (a 1280x720 screen holds the whole window).
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName(QString(name) + "Scroll");
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    d->setWidget(scroll);
     addDockWidget(area, d);
     return d;
   };

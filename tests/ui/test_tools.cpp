@@ -20,6 +20,7 @@
 #include <cmath>
 #include <QElapsedTimer>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QMessageBox>
 #include <QPushButton>
@@ -151,6 +152,25 @@ private slots:
     QTest::qWait(100);
     d.grab().save(QDir::temp().filePath("ms-urdf-import-dialog.png"));
 #endif
+  }
+
+  void theWindowFitsA1280x720Screen() {
+    // No dock sets the window's minimum size: each scrolls when the window is small.
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.minimumSizeHint().width() <= 1280 && w.minimumSizeHint().height() <= 720,
+             qPrintable(QString("minimum %1x%2").arg(w.minimumSizeHint().width())
+                            .arg(w.minimumSizeHint().height())));
+    w.resize(1280, 720);
+    QTest::qWait(300);
+    QCOMPARE(w.size(), QSize(1280, 720));
+    for (QDockWidget* d : w.findChildren<QDockWidget*>())
+      if (d->isVisible() && !d->visibleRegion().isEmpty())
+        QVERIFY2(d->width() > 0 && d->height() > 0, qPrintable(d->windowTitle()));
+    w.grab().save(QDir::temp().filePath("ms-window-1280x720.png"));
+    w.document()->undoStack()->setClean();
   }
 
   void theSymbolicModelIsMadeInTheBackground() {
