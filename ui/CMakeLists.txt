@@ -4,6 +4,7 @@ add_library(ms_ui STATIC
   project_document.cpp
   table_models.cpp
   units.hpp
+  file_dialogs.cpp
   problem_text.cpp
   analysis_runner.cpp
   analysis_model.cpp

@@ -1,4 +1,5 @@
 #include "ui/comparison_view.hpp"
+#include "ui/file_dialogs.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
@@ -154,7 +155,7 @@ ComparisonView::ComparisonView(ProjectDocument* doc, QWidget* parent)
   connect(&m_watcher, &QFutureWatcherBase::finished, this, &ComparisonView::onFinished);
   connect(m_robots, &QListWidget::itemChanged, this, [this] { refresh(); });
   connect(exportButton, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(
+    const QString path = saveFileName(
         this, tr("Export Comparison"), QString(),
         tr("CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)"));
     if (path.isEmpty()) return;

@@ -1,4 +1,5 @@
 #include "ui/design_panel.hpp"
+#include "ui/file_dialogs.hpp"
 
 #include "ik/ik_solver.hpp"
 #include "model/validation.hpp"
@@ -297,8 +298,8 @@ void DesignPanel::buildUi() {
     if (best >= 0) selectParetoPoint(best);
   });
   connect(exportPlotButton, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Plot"), "plot.png",
-                                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    const QString path = saveFileName(this, tr("Export Plot"), "plot.png",
+                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (path.isEmpty()) return;
     QString error;
     if (!exportPlot(path, &error)) QMessageBox::warning(this, tr("Export Plot"), error);

@@ -1,4 +1,5 @@
 #include "ui/main_window.hpp"
+#include "ui/file_dialogs.hpp"
 
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_panel.hpp"
@@ -238,9 +239,9 @@ void MainWindow::buildActions() {
   connect(a->exportUrdf, &QAction::triggered, this, [this] {
     const Robot* r = m_doc.robot();
     if (!r) return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export URDF"),
-                                                      QString::fromStdString(r->name) + ".urdf",
-                                                      tr("URDF files (*.urdf)"));
+    const QString path = saveFileName(this, tr("Export URDF"),
+                                      QString::fromStdString(r->name) + ".urdf",
+                                      tr("URDF files (*.urdf)"));
     if (!path.isEmpty()) exportUrdf(path);
   });
   connect(a->symbolic, &QAction::triggered, this, [this] { openSymbolicModel(); });
@@ -732,10 +733,9 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), m_doc.filePath(),
-                                              tr("Manipulator Studio projects (*.json)"));
+  const QString path = saveFileName(this, tr("Save Project"), m_doc.filePath(),
+                                    tr("Manipulator Studio projects (*.json)"));
   if (path.isEmpty()) return false;
-  if (!path.endsWith(".json")) path += ".json";
   return saveTo(path);
 }
 
@@ -758,8 +758,8 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::exportViewPng() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export 3D View"), "view.png",
-                                                    tr("PNG images (*.png)"));
+  const QString path =
+      saveFileName(this, tr("Export 3D View"), "view.png", tr("PNG images (*.png)"));
   if (path.isEmpty()) return;
   if (!m_view->renderImage().save(path, "PNG"))
     QMessageBox::warning(this, tr("Export"), tr("Cannot write %1").arg(path));
@@ -790,8 +790,8 @@ void MainWindow::importWaypoints() {
 }
 
 void MainWindow::exportWaypoints() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export Waypoints"), "waypoints.csv",
-                                                    tr("CSV files (*.csv)"));
+  const QString path =
+      saveFileName(this, tr("Export Waypoints"), "waypoints.csv", tr("CSV files (*.csv)"));
   if (path.isEmpty()) return;
   try {
     writeFileAtomically(path.toStdString(),

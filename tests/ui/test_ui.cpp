@@ -5,6 +5,7 @@
 
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_runner.hpp"
+#include "ui/file_dialogs.hpp"
 #include "ui/main_window.hpp"
 #include "ui/project_document.hpp"
 #include "ui/robot_view.hpp"
@@ -131,6 +132,15 @@ private slots:
     QVERIFY(!doc.isModified());
     doc.undoStack()->redo();
     QCOMPARE(doc.robot()->joints[1].a, 2.5);
+  }
+
+  void saveDialogsAddTheChosenFileType() {
+    QCOMPARE(withFilterSuffix("/tmp/cmp2", "Markdown (*.md)"), QString("/tmp/cmp2.md"));
+    QCOMPARE(withFilterSuffix("/tmp/cmp2", "LaTeX (*.tex *.latex)"), QString("/tmp/cmp2.tex"));
+    QCOMPARE(withFilterSuffix("/tmp/cmp2.csv", "Markdown (*.md)"), QString("/tmp/cmp2.csv"));
+    QCOMPARE(withFilterSuffix("/tmp/dir.v2/cmp2", "CSV (*.csv)"), QString("/tmp/dir.v2/cmp2.csv"));
+    QCOMPARE(withFilterSuffix("/tmp/cmp2", "All files (*)"), QString("/tmp/cmp2"));
+    QCOMPARE(withFilterSuffix("", "CSV (*.csv)"), QString());
   }
 
   void driveLimitsAreEditedInDisplayUnitsAndEmptyMeansNotKnown() {
