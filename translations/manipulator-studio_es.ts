@@ -710,14 +710,6 @@
         <translation>La mejor aptitud no es positiva: la gráfica de convergencia pasa a ser lineal.</translation>
     </message>
     <message>
-        <source>Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · %7 designs/s · ETA %8 s%9</source>
-        <translation>Generación %1 de %2 · mejor aptitud %3 · QEP %4 · %5 de %6 puntos de paso · %7 diseños/s · tiempo restante %8 s%9</translation>
-    </message>
-    <message>
-        <source> · paused</source>
-        <translation> · en pausa</translation>
-    </message>
-    <message>
         <source>QEP %1</source>
         <translation>QEP %1</translation>
     </message>
@@ -810,6 +802,18 @@
     <message>
         <source>Design %1 of the front: %2.</source>
         <translation>Diseño %1 del frente: %2.</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>en pausa</translation>
+    </message>
+    <message>
+        <source>ETA %1 s</source>
+        <translation>tiempo restante %1 s</translation>
+    </message>
+    <message>
+        <source>Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · %7 designs/s · %8</source>
+        <translation>Generación %1 de %2 · mejor aptitud %3 · QEP %4 · %5 de %6 puntos de paso · %7 diseños/s · %8</translation>
     </message>
 </context>
 <context>

@@ -68,6 +68,8 @@ bool DesignController::start(const DesignSettings& settings, const Robot& templ,
   m_rate = 0.0;
   m_rateEvaluations = m_history.empty() ? 0 : m_history.back().evaluations;
   m_rateClock.start();
+  m_runClock.start();
+  m_pausedMs = 0;
 
   m_sinceBatch.start();
   m_thread = QThread::create([this, service]() {
@@ -106,11 +108,22 @@ bool DesignController::start(const DesignSettings& settings, const Robot& templ,
 }
 
 void DesignController::pause() {
-  if (m_thread && m_service) m_service->pause();
+  if (!m_thread || !m_service || m_service->paused()) return;
+  m_service->pause();
+  m_pauseClock.start();
 }
 
 void DesignController::resume() {
-  if (m_service) m_service->resume();
+  if (!m_service || !m_service->paused()) return;
+  m_service->resume();
+  m_pausedMs += m_pauseClock.elapsed();
+  m_rateClock.restart(); // the rate counts from here, not over the pause
+}
+
+double DesignController::activeSeconds() const {
+  if (!m_runClock.isValid()) return 0.0;
+  const qint64 pausing = paused() && m_pauseClock.isValid() ? m_pauseClock.elapsed() : 0;
+  return static_cast<double>(m_runClock.elapsed() - m_pausedMs - pausing) / 1000.0;
 }
 
 bool DesignController::paused() const {

@@ -42,8 +42,10 @@ public:
   bool running() const { return m_thread != nullptr; }
   bool paused() const;
   QString lastError() const { return m_error; }
-  /// Designs evaluated per second, over the last batch of reports.
+  /// Designs evaluated per second, over the last batch of reports (a pause not counted).
   double evaluationsPerSecond() const { return m_rate; }
+  /// Seconds this run has been running, its pauses not counted.
+  double activeSeconds() const;
 
   /// The run so far (or the finished run): settings, the reports received, the best design
   /// and, for EvoNorm, the checkpoint of the last finished generation.
@@ -93,6 +95,9 @@ private:
   double m_rate = 0.0;
   long m_rateEvaluations = 0;
   QElapsedTimer m_rateClock;
+  QElapsedTimer m_runClock;   // since start()
+  QElapsedTimer m_pauseClock; // since the current pause began
+  qint64 m_pausedMs = 0;      // in pauses that have ended
 };
 
 } // namespace ui

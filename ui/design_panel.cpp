@@ -473,11 +473,15 @@ void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
 void DesignPanel::updateStatus(const GenerationReport& r) {
   const int done = r.generation + 1;
   const int total = r.generations > 0 ? r.generations : m_generations->value();
-  // r.seconds counts from the start of this run (a continued run starts later than 0).
-  const double perGeneration = r.seconds / std::max(1, done - m_firstGeneration);
-  const double eta = perGeneration * (total - done);
+  // The time this run has been running (a continued run starts later than 0; pauses do not
+  // count), over the generations it has done.
+  const double perGeneration =
+      m_controller.activeSeconds() / std::max(1, done - m_firstGeneration);
+  const QString when = m_controller.paused()
+                           ? tr("paused")
+                           : tr("ETA %1 s").arg(perGeneration * (total - done), 0, 'f', 1);
   m_status->setText(tr("Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · "
-                       "%7 designs/s · ETA %8 s%9")
+                       "%7 designs/s · %8")
                         .arg(done)
                         .arg(total)
                         .arg(r.bestFitness, 0, 'g', 4)
@@ -485,8 +489,7 @@ void DesignPanel::updateStatus(const GenerationReport& r) {
                         .arg(r.best.reached)
                         .arg(m_controller.task().waypoints.size())
                         .arg(m_controller.evaluationsPerSecond(), 0, 'f', 0)
-                        .arg(eta, 0, 'f', 1)
-                        .arg(m_controller.paused() ? tr(" · paused") : QString()));
+                        .arg(when));
 }
 
 void DesignPanel::updatePareto(const std::vector<ParetoPoint>& front) {

@@ -25,6 +25,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QLabel>
 #include <QSpinBox>
 #include <QAbstractItemModelTester>
 #include <QTableView>
@@ -115,6 +116,37 @@ private slots:
     // Undo removes it again.
     w.document()->undoStack()->undo();
     QCOMPARE(w.document()->project().robots.size(), robotsBefore);
+    w.document()->undoStack()->setClean();
+  }
+
+  void aPauseStopsTheClockAndTheEta() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DesignPanel* panel = w.designPanel();
+    prepareRun(panel, 20, 20000, 1);
+    QVERIFY(panel->startRun());
+    QTRY_VERIFY_WITH_TIMEOUT(panel->plottedGenerations() > 2, 20000);
+    auto* status = panel->findChild<QLabel*>("designStatus");
+    auto* pause = panel->findChild<QPushButton*>("designPause");
+    QTRY_VERIFY_WITH_TIMEOUT(status->text().contains("ETA"), 5000);
+    pause->click();
+    QVERIFY(panel->controller()->paused());
+    // While paused: no ETA, and the run's clock does not move (both clocks advance together,
+    // so this is exact up to the millisecond of each reading).
+    QVERIFY2(status->text().contains("paused") && !status->text().contains("ETA"),
+             qPrintable(status->text()));
+    const double before = panel->controller()->activeSeconds();
+    QTest::qWait(400);
+    const double during = panel->controller()->activeSeconds();
+    QVERIFY2(std::abs(during - before) < 0.01, qPrintable(QString::number(during - before)));
+    pause->click(); // resume
+    QVERIFY(!panel->controller()->paused());
+    QTRY_VERIFY_WITH_TIMEOUT(status->text().contains("ETA"), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->controller()->activeSeconds() > during + 0.05, 5000);
+    panel->stopRun();
+    QVERIFY(panel->controller()->wait(5000));
     w.document()->undoStack()->setClean();
   }
 
