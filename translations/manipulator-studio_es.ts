@@ -397,6 +397,10 @@
         <source>waypoint</source>
         <translation>punto de paso</translation>
     </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 de %2</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::ComparisonModel</name>

@@ -34,7 +34,16 @@ AnalysisPanel::AnalysisPanel(AnalysisModel* model, QWidget* parent)
   m_slider->setRange(0, 0);
   connect(m_slider, &QSlider::valueChanged, this, &AnalysisPanel::waypointChanged);
   sl->addWidget(m_slider);
+  m_waypointLabel = new QLabel;
+  m_waypointLabel->setObjectName("waypointNumber");
+  sl->addWidget(m_waypointLabel);
   al->addLayout(sl);
+  auto showNumber = [this] {
+    const int n = m_model->result() ? static_cast<int>(m_model->result()->analysis.waypoints.size()) : 0;
+    m_waypointLabel->setText(n > 0 ? tr("%1 of %2").arg(m_slider->value() + 1).arg(n) : QString());
+  };
+  connect(m_slider, &QSlider::valueChanged, this, showNumber);
+  connect(m_slider, &QSlider::rangeChanged, this, showNumber);
   m_table = makeTableView(m_model, this);
   connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& i) {
@@ -122,6 +131,7 @@ void AnalysisPanel::plot(const AnalysisResult& result) {
   ax->setRange(1, std::max<double>(2, static_cast<double>(r->analysis.waypoints.size())));
   ax->setTickCount(std::clamp(static_cast<int>(r->analysis.waypoints.size()), 2, 11));
   auto* ay = new QValueAxis;
+  ay->setLabelFormat("%.4g"); // not Qt's default, which prints 699382798.2
   ay->setTitleText(QString::fromLatin1(indexName(k).data(), static_cast<int>(indexName(k).size())));
   if (std::isfinite(lo)) ay->setRange(lo - 0.05 * (hi - lo + 1e-12), hi + 0.05 * (hi - lo + 1e-12));
   chart->addAxis(ax, Qt::AlignBottom);

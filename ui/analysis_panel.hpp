@@ -48,6 +48,7 @@ private:
 
   AnalysisModel* m_model;
   QLabel* m_status = nullptr;
+  QLabel* m_waypointLabel = nullptr; ///< "3 of 5" beside the slider
   QSlider* m_slider = nullptr;
   QTableView* m_table = nullptr;
   QComboBox* m_plotIndex = nullptr;

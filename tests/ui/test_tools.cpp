@@ -22,6 +22,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -169,6 +170,10 @@ private slots:
     for (QDockWidget* d : w.findChildren<QDockWidget*>())
       if (d->isVisible() && !d->visibleRegion().isEmpty())
         QVERIFY2(d->width() > 0 && d->height() > 0, qPrintable(d->windowTitle()));
+    // The pose slider says which waypoint it shows.
+    auto* number = w.findChild<QLabel*>("waypointNumber");
+    QVERIFY(number);
+    QTRY_COMPARE_WITH_TIMEOUT(number->text(), QString("1 of 5"), 10000);
     w.grab().save(QDir::temp().filePath("ms-window-1280x720.png"));
     w.document()->undoStack()->setClean();
   }
