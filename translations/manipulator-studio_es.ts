@@ -138,6 +138,26 @@
         <source>has %1 shapes; at most %2 are allowed</source>
         <translation>tiene %1 formas; se admiten como mucho %2</translation>
     </message>
+    <message>
+        <source>joint %1</source>
+        <translation>articulación %1</translation>
+    </message>
+    <message>
+        <source>link %1</source>
+        <translation>eslabón %1</translation>
+    </message>
+    <message>
+        <source>waypoint %1</source>
+        <translation>punto de paso %1</translation>
+    </message>
+    <message>
+        <source>robot %1</source>
+        <translation>robot %1</translation>
+    </message>
+    <message>
+        <source>shape %1</source>
+        <translation>forma %1</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <QLocale>
+#include <QRegularExpression>
 
 namespace ms {
 namespace ui {
@@ -141,7 +142,37 @@ QString problemText(const Problem& p) {
               .arg(v(0), v(1));
     break;
   }
-  return p.path.empty() ? why : QString::fromStdString(p.path) + QStringLiteral(": ") + why;
+  return p.path.empty() ? why : problemPath(p.path) + QStringLiteral(": ") + why;
+}
+
+QString problemPath(const std::string& path) {
+  // "links[1].mass" is table row 2: counted from 1 and named as the tables name them.
+  static const QRegularExpression item(QStringLiteral("([A-Za-z_]+)\\[(\\d+)\\]"));
+  const QString text = QString::fromStdString(path);
+  QString out;
+  qsizetype last = 0;
+  QRegularExpressionMatchIterator it = item.globalMatch(text);
+  while (it.hasNext()) {
+    const QRegularExpressionMatch m = it.next();
+    out += text.mid(last, m.capturedStart() - last);
+    const QString list = m.captured(1);
+    const qlonglong number = m.captured(2).toLongLong() + 1;
+    QString one;
+    if (list == QLatin1String("joints"))
+      one = QCoreApplication::translate("Problem", "joint %1");
+    else if (list == QLatin1String("links"))
+      one = QCoreApplication::translate("Problem", "link %1");
+    else if (list == QLatin1String("waypoints"))
+      one = QCoreApplication::translate("Problem", "waypoint %1");
+    else if (list == QLatin1String("robots"))
+      one = QCoreApplication::translate("Problem", "robot %1");
+    else if (list == QLatin1String("shapes") || list == QLatin1String("base_shapes"))
+      one = QCoreApplication::translate("Problem", "shape %1");
+    out += one.isEmpty() ? m.captured(0) : one.arg(number);
+    last = m.capturedEnd();
+  }
+  out += text.mid(last);
+  return out.replace(QLatin1Char('.'), QStringLiteral(", "));
 }
 
 QString firstProblemText(const std::vector<Problem>& problems) {

@@ -5,11 +5,18 @@
 
 #include <QString>
 
+#include <string>
+
 namespace ms {
 namespace ui {
 
-/// "links[1].mass: is negative (-1 kg)" in the current language (the path stays as in files).
+/// "link 2, mass: is negative (-1 kg)" in the current language, for the problem at
+/// "links[1].mass" (problemPath()).
 QString problemText(const Problem& problem);
+
+/// A problem's path as the tables show it: list items counted from 1 and named ("links[1].mass"
+/// is "link 2, mass", "task.waypoints[0].position" is "task, waypoint 1, position").
+QString problemPath(const std::string& path);
 
 /// The first problem of a list, or an empty string.
 QString firstProblemText(const std::vector<Problem>& problems);

@@ -7,6 +7,7 @@
 #include "ui/analysis_runner.hpp"
 #include "ui/file_dialogs.hpp"
 #include "ui/main_window.hpp"
+#include "ui/problem_text.hpp"
 #include "ui/project_document.hpp"
 #include "ui/robot_view.hpp"
 #include "ui/table_models.hpp"
@@ -132,6 +133,22 @@ private slots:
     QVERIFY(!doc.isModified());
     doc.undoStack()->redo();
     QCOMPARE(doc.robot()->joints[1].a, 2.5);
+  }
+
+  void problemsNameTheRowAsTheTableCountsIt() {
+    QCOMPARE(problemPath("links[1].mass"), QString("link 2, mass"));
+    QCOMPARE(problemPath("task.waypoints[0].position"), QString("task, waypoint 1, position"));
+    QCOMPARE(problemPath("joints[11].limits[0]"), QString("joint 12, limits[0]"));
+    QCOMPARE(problemPath("generations"), QString("generations"));
+    // A negative mass typed into row 2 of the links table.
+    ProjectDocument doc;
+    doc.load(resource("examples/thesis-plate.json"));
+    LinkTableModel links(&doc);
+    QSignalSpy rejected(&links, &EditableTableModel::editRejected);
+    QVERIFY(!links.setData(links.index(1, LinkTableModel::Mass), "-1", Qt::EditRole));
+    QCOMPARE(rejected.count(), 1);
+    const QString why = rejected.at(0).at(0).toString();
+    QVERIFY2(why.startsWith("link 2, mass: "), qPrintable(why));
   }
 
   void saveDialogsAddTheChosenFileType() {
