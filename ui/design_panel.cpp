@@ -646,6 +646,10 @@ bool DesignPanel::continueRun() {
   return true;
 }
 
+void DesignPanel::setUnits(const Units& units) {
+  m_spaceModel->setUnits(units);
+}
+
 void DesignPanel::togglePause() {
   if (!m_controller.running()) return;
   if (m_controller.paused())

@@ -6,6 +6,7 @@
 // section, from which a stopped EvoNorm run continues after reopening.
 
 #include "ui/design_controller.hpp"
+#include "ui/units.hpp"
 
 #include <QElapsedTimer>
 #include <QWidget>
@@ -73,6 +74,8 @@ public:
   /// Selects Pareto point i as if clicked (shows it in 3D; "Add" then adds it).
   void selectParetoPoint(int i);
   DesignSpaceModel* designSpaceModel() const { return m_spaceModel; }
+  /// Lengths and angles of the design space table in the View menu's units.
+  void setUnits(const Units& units);
   IndexWeightsModel* indexWeightsModel() const { return m_indexModel; }
   /// Writes the visible plot as PNG or SVG (by the suffix).
   bool exportPlot(const QString& path, QString* error = nullptr) const;

@@ -14,11 +14,6 @@ namespace ui {
 
 namespace {
 
-QString unitOf(const Robot& r, const DesignParameter& p) {
-  if (p.quantity == DesignQuantity::Mass) return QStringLiteral("kg");
-  return DesignSpace::isLength(r, p) ? QStringLiteral("m") : QStringLiteral("rad");
-}
-
 QString latin1(std::string_view s) {
   return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
 }
@@ -51,8 +46,8 @@ void DesignSpaceModel::setTemplate(const Robot& templ, const std::vector<DesignP
         found != free.end() ? *found : DesignSpace::withDefaultBounds(templ, q.joint, q.quantity);
     row.value = DesignSpace::valueOf(templ, row.parameter);
     row.free = found != free.end();
-    row.label = QStringLiteral("%1 [%2]").arg(QString::fromStdString(row.parameter.name()),
-                                             unitOf(templ, row.parameter));
+    row.name = QString::fromStdString(row.parameter.name());
+    row.length = DesignSpace::isLength(templ, row.parameter);
     m_rows.push_back(row);
   }
   endResetModel();
@@ -69,6 +64,23 @@ int DesignSpaceModel::rowOf(const std::string& name) const {
   for (std::size_t i = 0; i < m_rows.size(); ++i)
     if (m_rows[i].parameter.name() == name) return static_cast<int>(i);
   return -1;
+}
+
+void DesignSpaceModel::setUnits(const Units& units) {
+  m_units = units;
+  if (!m_rows.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+}
+
+double DesignSpaceModel::factor(const Row& r) const {
+  if (r.parameter.quantity == DesignQuantity::Mass) return 1.0;
+  return r.length ? m_units.lengthFactor() : m_units.angleFactor();
+}
+
+QString DesignSpaceModel::label(const Row& r) const {
+  const QString unit = r.parameter.quantity == DesignQuantity::Mass ? QStringLiteral("kg")
+                       : r.length ? m_units.lengthUnit()
+                                  : m_units.angleUnit();
+  return QStringLiteral("%1 [%2]").arg(r.name, unit);
 }
 
 int DesignSpaceModel::rowCount(const QModelIndex& parent) const {
@@ -88,10 +100,10 @@ QVariant DesignSpaceModel::data(const QModelIndex& index, int role) const {
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole && role != Qt::EditRole) return {};
   switch (c) {
-  case Quantity: return r.label;
-  case Value: return displayNumber(r.value, kEditDigits);
-  case Lower: return displayNumber(r.parameter.lower, kEditDigits);
-  case Upper: return displayNumber(r.parameter.upper, kEditDigits);
+  case Quantity: return label(r);
+  case Value: return displayNumber(r.value * factor(r), kEditDigits);
+  case Lower: return displayNumber(r.parameter.lower * factor(r), kEditDigits);
+  case Upper: return displayNumber(r.parameter.upper * factor(r), kEditDigits);
   default: return {};
   }
 }
@@ -107,16 +119,18 @@ bool DesignSpaceModel::setData(const QModelIndex& index, const QVariant& value, 
   }
   if ((c != Lower && c != Upper) || role != Qt::EditRole) return false;
   double v = 0.0;
-  const QString what = r.label + QStringLiteral(", ") + (c == Lower ? tr("lower") : tr("upper"));
+  const QString what = label(r) + QStringLiteral(", ") + (c == Lower ? tr("lower") : tr("upper"));
   if (!readLocaleNumber(value.toString(), v)) {
     emit rejected(tr("%1: '%2' is not a number").arg(what, value.toString()));
     return false;
   }
+  v /= factor(r); // to SI
   const double lower = c == Lower ? v : r.parameter.lower;
   const double upper = c == Upper ? v : r.parameter.upper;
   if (lower > upper) {
     emit rejected(tr("%1: the lower bound %2 is above the upper bound %3")
-                      .arg(what, displayNumber(lower, kEditDigits), displayNumber(upper, kEditDigits)));
+                      .arg(what, displayNumber(lower * factor(r), kEditDigits),
+                           displayNumber(upper * factor(r), kEditDigits)));
     return false;
   }
   if (r.parameter.quantity == DesignQuantity::Mass && lower < 0.0) {

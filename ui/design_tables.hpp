@@ -7,6 +7,8 @@
 
 #include "design/design_service.hpp"
 
+#include "ui/units.hpp"
+
 #include <QAbstractTableModel>
 #include <QStyledItemDelegate>
 
@@ -29,6 +31,8 @@ public:
   std::vector<DesignParameter> freeParameters() const;
   /// The row of a quantity such as "a2", or -1.
   int rowOf(const std::string& name) const;
+  /// Lengths in m or mm, angles in rad or deg (the View menu's choice); the model keeps SI.
+  void setUnits(const Units& units);
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -46,9 +50,13 @@ private:
     DesignParameter parameter;
     double value = 0.0;
     bool free = false;
-    QString label; // "a2 [m]"
+    QString name;        // "a2"
+    bool length = false; // else an angle, or a mass
   };
+  double factor(const Row& r) const; ///< shown = SI * factor
+  QString label(const Row& r) const; ///< "a2 [mm]"
   std::vector<Row> m_rows;
+  Units m_units;
 };
 
 class IndexWeightsModel : public QAbstractTableModel {

@@ -488,6 +488,7 @@ void MainWindow::buildDocks() {
 
   // Optimisation and comparison, tabbed with the log at the bottom.
   m_designPanel = new DesignPanel(&m_doc, this);
+  m_designPanel->setUnits(m_units);
   connect(m_designPanel, &DesignPanel::message, this, &MainWindow::log);
   connect(m_designPanel, &DesignPanel::designToShow, this, [this](const Robot& r) {
     m_overlay.setDesign(r);
@@ -654,6 +655,7 @@ void MainWindow::setUnits(const Units& units) {
   m_linkModel->setUnits(units);
   m_waypointModel->setUnits(units);
   m_analysisModel->setUnits(units);
+  m_designPanel->setUnits(units);
 }
 
 void MainWindow::setLanguage(const QString& code) {

@@ -282,6 +282,35 @@ private slots:
     QLocale::setDefault(QLocale::c());
   }
 
+  void theDesignSpaceTableShowsTheChosenUnits() {
+    const Robot templ =
+        loadProject(resource("examples/thesis-plate.json").toStdString()).robot("angular-3dof");
+    DesignSpaceModel model;
+    model.setTemplate(templ, {parseDesignParameter("a2", 0.5, 4.5)});
+    Units u;
+    u.degrees = true;
+    u.millimetres = true;
+    model.setUnits(u);
+    const int a2 = model.rowOf("a2"), alpha1 = model.rowOf("alpha1");
+    QVERIFY(a2 >= 0 && alpha1 >= 0);
+    QCOMPARE(model.index(a2, DesignSpaceModel::Quantity).data().toString(), QString("a2 [mm]"));
+    QCOMPARE(model.index(a2, DesignSpaceModel::Value).data().toString(),
+             QLocale().toString(3000.0, 'g', 10));
+    QCOMPARE(model.index(a2, DesignSpaceModel::Lower).data().toString(),
+             QLocale().toString(500.0, 'g', 10));
+    QCOMPARE(model.index(alpha1, DesignSpaceModel::Quantity).data().toString(),
+             QString("alpha1 [deg]"));
+    QCOMPARE(model.index(alpha1, DesignSpaceModel::Value).data().toString(),
+             QLocale().toString(-90.0, 'g', 10));
+    // Typed in millimetres, kept in metres.
+    QVERIFY(model.setData(model.index(a2, DesignSpaceModel::Lower), "250", Qt::EditRole));
+    QCOMPARE(model.freeParameters().front().lower, 0.25);
+    u.millimetres = false;
+    model.setUnits(u);
+    QCOMPARE(model.index(a2, DesignSpaceModel::Lower).data().toString(),
+             QLocale().toString(0.25, 'g', 10));
+  }
+
   void aRunNeverOutlivesItsProject() {
     // For every algorithm: a run in one project, then another project is opened. The run has
     // ended by then, and nothing of it reaches the next project, even later.
