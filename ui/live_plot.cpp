@@ -4,7 +4,6 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
-#include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
 
 #include <algorithm>
@@ -31,10 +30,7 @@ LivePlot::LivePlot(const QString& title, const QStringList& names, bool withLog,
   linear = new QValueAxis;
   linear->setLabelFormat("%.3g");
   chart->addAxis(linear, Qt::AlignLeft);
-  if (withLog) {
-    logAxis = new QLogValueAxis;
-    logAxis->setLabelFormat("%.0e");
-  }
+  logOffered = withLog;
   for (const QString& name : names) {
     auto* s = new QLineSeries;
     s->setName(name);
@@ -72,6 +68,15 @@ bool LivePlot::shows(const QPointF& p) const {
   return std::isfinite(p.y()) && (!log || p.y() > 0) && static_cast<long>(p.x()) % stride == 0;
 }
 
+namespace {
+
+/// A recorded point as drawn: log10 of its value on the logarithmic scale.
+QPointF drawn(const QPointF& p, bool log) {
+  return log ? QPointF(p.x(), std::log10(p.y())) : p;
+}
+
+} // namespace
+
 void LivePlot::sync() {
   bool widened = false;
   for (std::size_t s = 0; s < series.size(); ++s) {
@@ -79,9 +84,10 @@ void LivePlot::sync() {
     for (qsizetype i = consumed[s]; i < data[s].size(); ++i) {
       const QPointF& p = data[s][i];
       if (!shows(p)) continue;
-      tail.append(p);
-      if (p.y() < lo) lo = p.y(), widened = true;
-      if (p.y() > hi) hi = p.y(), widened = true;
+      const QPointF d = drawn(p, log);
+      tail.append(d);
+      if (d.y() < lo) lo = d.y(), widened = true;
+      if (d.y() > hi) hi = d.y(), widened = true;
     }
     consumed[s] = data[s].size();
     if (!tail.isEmpty()) series[s]->append(tail);
@@ -90,17 +96,16 @@ void LivePlot::sync() {
 }
 
 void LivePlot::setLog(bool on) {
-  if (!logAxis || on == log) return;
-  QChart* chart = view->chart();
-  QAbstractAxis* from = log ? static_cast<QAbstractAxis*>(logAxis) : linear;
-  QAbstractAxis* to = on ? static_cast<QAbstractAxis*>(logAxis) : linear;
-  for (QLineSeries* s : series)
-    s->detachAxis(from);
-  chart->removeAxis(from); // the chart gives the axis back; it is kept for later
-  chart->addAxis(to, Qt::AlignLeft);
-  for (QLineSeries* s : series)
-    s->attachAxis(to);
+  if (!logOffered || on == log) return;
   log = on;
+  if (on) {
+    linear->setLabelFormat("1e%.0f"); // the drawn values are exponents
+    linear->setTickType(QValueAxis::TicksDynamic);
+    linear->setTickAnchor(0.0);
+  } else {
+    linear->setLabelFormat("%.3g");
+    linear->setTickType(QValueAxis::TicksFixed);
+  }
   // Rebuild the shown points under the new rule.
   lo = std::numeric_limits<double>::infinity();
   hi = -lo;
@@ -113,7 +118,10 @@ void LivePlot::setLog(bool on) {
 void LivePlot::fitY() {
   if (!std::isfinite(lo)) return;
   if (log) {
-    logAxis->setRange(lo / 2, hi * 2);
+    // Whole decades around the values, ticks every decade (or every few, up to about eight).
+    const double bottom = std::floor(lo), top = std::max(std::ceil(hi), bottom + 1.0);
+    linear->setTickInterval(std::max(1.0, std::ceil((top - bottom) / 8.0)));
+    linear->setRange(bottom, top);
   } else {
     const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(hi) * 0.05 + 1e-12;
     linear->setRange(lo - pad, hi + pad);

@@ -13,7 +13,6 @@
 
 class QChartView;
 class QLineSeries;
-class QLogValueAxis;
 class QValueAxis;
 class QWidget;
 
@@ -34,15 +33,17 @@ public:
   void add(std::size_t s, double generation, double value);
   /// Appends the points recorded since the last sync.
   void sync();
-  /// Switches the y axis between linear and logarithmic.
+  /// Switches the y axis between linear and logarithmic. On the logarithmic scale the series
+  /// hold log10 of the values on the same linear axis, labelled as powers of ten (Qt's own
+  /// logarithmic axis lost lines of values near 1e-12 in long runs); values <= 0 are not shown.
   void setLog(bool on);
   /// Points recorded in the first series.
   int size() const { return data.empty() ? 0 : static_cast<int>(data.front().size()); }
 
   QChartView* view;
   QValueAxis* x = nullptr;
-  QValueAxis* linear = nullptr;
-  QLogValueAxis* logAxis = nullptr;
+  QValueAxis* linear = nullptr; ///< the y axis, on either scale
+  bool logOffered = false;
   std::vector<QLineSeries*> series;
   std::vector<QList<QPointF>> data;
   std::vector<qsizetype> consumed;

@@ -111,6 +111,17 @@ QString fromJsonString(const std::string& json) {
   return d.isArray() && !d.array().isEmpty() ? d.array().first().toString() : QString();
 }
 
+/// A dock's scroll area: as large as its content wants when there is room (the docks' first
+/// layout is the one they had without it), as small as a scroll bar needs when there is not.
+class DockScrollArea : public QScrollArea {
+public:
+  QSize sizeHint() const override {
+    if (!widget()) return QScrollArea::sizeHint();
+    const int frame = 2 * frameWidth();
+    return widget()->sizeHint() + QSize(frame, frame);
+  }
+};
+
 int selectedRow(QTableView* t) {
   const QModelIndexList rows = t->selectionModel()->selectedRows();
   return rows.isEmpty() ? -1 : rows.first().row();
@@ -410,7 +421,7 @@ void MainWindow::buildDocks() {
     d->setObjectName(name);
     // Each dock scrolls when the window is smaller than its content wants, so that no dock
     // sets the window's minimum size (a 1280x720 screen holds the whole window).
-    auto* scroll = new QScrollArea;
+    auto* scroll = new DockScrollArea;
     scroll->setObjectName(QString(name) + "Scroll");
     scroll->setWidget(content);
     scroll->setWidgetResizable(true);

@@ -6,6 +6,7 @@
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_runner.hpp"
 #include "ui/file_dialogs.hpp"
+#include "ui/live_plot.hpp"
 #include "ui/main_window.hpp"
 #include "ui/problem_text.hpp"
 #include "ui/project_document.hpp"
@@ -25,6 +26,8 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -149,6 +152,37 @@ private slots:
     QCOMPARE(rejected.count(), 1);
     const QString why = rejected.at(0).at(0).toString();
     QVERIFY2(why.startsWith("link 2, mass: "), qPrintable(why));
+  }
+
+  void theLogScaleKeepsEveryLineOfALongRunInView() {
+    // A long run whose best fitness falls to 1e-13 and whose QEP lives near 1e-22: on the
+    // logarithmic scale every point shown lies within the axis, as log10 of its value.
+    LivePlot plot("convergence", {"best", "qep"}, true, nullptr);
+    plot.reset(1500);
+    plot.setLog(true);
+    for (int g = 0; g < 1500; ++g) {
+      plot.add(0, g, std::pow(10.0, -3.0 - 10.0 * g / 1499.0));
+      plot.add(1, g, std::pow(10.0, -20.0 - 5.0 * g / 1499.0));
+      if (g % 100 == 99) plot.sync(); // as the panel syncs, batch by batch
+    }
+    plot.add(1, 1500, 0.0); // a zero cannot be drawn on a logarithmic scale: left out
+    plot.sync();
+    QCOMPARE(plot.linear->labelFormat(), QString("1e%.0f"));
+    for (QLineSeries* series : plot.series) {
+      const QList<QPointF> points = series->points();
+      QCOMPARE(points.size(), 1500 / plot.stride);
+      for (const QPointF& p : points)
+        QVERIFY2(p.y() >= plot.linear->min() && p.y() <= plot.linear->max(),
+                 qPrintable(QString("%1 outside %2..%3").arg(p.y()).arg(plot.linear->min())
+                                .arg(plot.linear->max())));
+    }
+    QVERIFY(std::abs(plot.series[0]->points().front().y() - (-3.0)) < 1e-12);
+    QCOMPARE(plot.linear->min(), -25.0);
+    QCOMPARE(plot.linear->max(), -3.0);
+    // Back on the linear scale the values are the values.
+    plot.setLog(false);
+    QVERIFY(std::abs(plot.series[0]->points().front().y() - 1e-3) < 1e-15);
+    QCOMPARE(plot.series[1]->points().size(), 1500 / plot.stride + 1); // the zero as well
   }
 
   void saveDialogsAddTheChosenFileType() {
