@@ -74,7 +74,7 @@ public:
   /// Selects Pareto point i as if clicked (shows it in 3D; "Add" then adds it).
   void selectParetoPoint(int i);
   DesignSpaceModel* designSpaceModel() const { return m_spaceModel; }
-  /// Lengths and angles of the design space table in the View menu's units.
+  /// Lengths and angles of the design space table in the Edit menu's units.
   void setUnits(const Units& units);
   IndexWeightsModel* indexWeightsModel() const { return m_indexModel; }
   /// Writes the visible plot as PNG or SVG (by the suffix).

@@ -31,7 +31,7 @@ public:
   std::vector<DesignParameter> freeParameters() const;
   /// The row of a quantity such as "a2", or -1.
   int rowOf(const std::string& name) const;
-  /// Lengths in m or mm, angles in rad or deg (the View menu's choice); the model keeps SI.
+  /// Lengths in m or mm, angles in rad or deg (the Edit menu's choice); the model keeps SI.
   void setUnits(const Units& units);
 
   int rowCount(const QModelIndex& parent = {}) const override;
