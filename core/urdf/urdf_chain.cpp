@@ -58,15 +58,15 @@ int toolRank(const std::string& linkName) {
   return -1;
 }
 
-std::string quotedList(const std::vector<std::string>& names, std::size_t most = 8) {
+} // namespace
+
+std::string listOf(const std::vector<std::string>& items, std::size_t most) {
   std::string s;
-  for (std::size_t i = 0; i < names.size() && i < most; ++i)
-    s += (i == 0 ? "'" : ", '") + names[i] + "'";
-  if (names.size() > most) s += " and " + std::to_string(names.size() - most) + " more";
+  for (std::size_t i = 0; i < items.size() && i < most; ++i)
+    s += (i == 0 ? "" : ", ") + items[i];
+  if (items.size() > most) s += " and " + std::to_string(items.size() - most) + " more";
   return s;
 }
-
-} // namespace
 
 int UrdfTree::find(const std::string& link) const {
   for (std::size_t i = 0; i < links.size(); ++i)
@@ -107,9 +107,8 @@ UrdfTree urdfTreeOf(const urdf::ModelInterface& model) {
   return tree;
 }
 
-UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string& rootName,
+UrdfChain chooseUrdfChainIn(const UrdfTree& tree, const std::string& rootName,
                             const std::string& sourceName) {
-  const UrdfTree tree = urdfTreeOf(model);
   auto fail = [&](const std::string& what) { throw UrdfError(sourceName + ": " + what); };
   if (tree.links.empty()) fail("the model has no root link");
   const int root = rootName.empty() ? 0 : tree.find(rootName);
@@ -157,12 +156,15 @@ UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string
     if (!inside[i]) continue;
     const UrdfTreeLink& l = tree.links[static_cast<std::size_t>(i)];
     if (i != root && kept[i] && moves(l.jointType) && !movingBelow[i]) leaves.push_back(i);
-    if (grippers(l) && !(l.parent >= 0 && underGripper[l.parent])) grippersSetAside.push_back(l.joint);
+    if (grippers(l) && !(l.parent >= 0 && underGripper[l.parent]))
+      grippersSetAside.push_back("'" + l.joint + "'");
   }
   if (leaves.size() > 1) {
-    std::vector<std::string> names;
-    for (int i : leaves)
+    std::vector<std::string> names, quoted;
+    for (int i : leaves) {
       names.push_back(tree.links[static_cast<std::size_t>(i)].name);
+      quoted.push_back("'" + names.back() + "'");
+    }
     // Where the leaves part: the deepest link above all of them (pairwise, by depth).
     auto up = [&](int i) { return tree.links[static_cast<std::size_t>(i)].parent; };
     auto depth = [&](int i) { return tree.links[static_cast<std::size_t>(i)].depth; };
@@ -184,7 +186,7 @@ UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string
     candidates.push_back(at);
     throw UrdfAmbiguousTip(sourceName + ": the tip of the arm is ambiguous: below link '" +
                                chain.root + "' the tree has " + std::to_string(names.size()) +
-                               " arms, ending at links (" + quotedList(names) +
+                               " arms, ending at links (" + listOf(quoted, 8) +
                                "), which part at link '" + at +
                                "'; choose the tip link (one of them, or '" + at +
                                "' for the arm without those branches)",
@@ -237,7 +239,7 @@ UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string
   chain.tip = tree.links[static_cast<std::size_t>(tip)].name;
   if (!grippersSetAside.empty())
     chain.notes.push_back("the tip was chosen without the gripper joint(s) " +
-                          quotedList(grippersSetAside) +
+                          listOf(grippersSetAside) +
                           " (choose a link below them as the tip to make them arm joints)");
   return chain;
 }
@@ -248,7 +250,7 @@ UrdfTree urdfTree(const std::string& xml, const std::string& sourceName) {
 
 UrdfChain chooseUrdfChain(const std::string& xml, const std::string& root,
                           const std::string& sourceName) {
-  return chooseUrdfChainOf(*parseUrdfModel(xml, sourceName), root, sourceName);
+  return chooseUrdfChainIn(urdfTreeOf(*parseUrdfModel(xml, sourceName)), root, sourceName);
 }
 
 } // namespace ms

@@ -322,18 +322,12 @@ std::vector<std::string> urdfExportNotes(const Robot& robot) {
     if (std::isinf(j.effortLimit)) effort.push_back("'" + j.name + "'");
   }
   std::vector<std::string> notes;
-  auto list = [](const std::vector<std::string>& names) {
-    std::string text;
-    for (const std::string& name : names)
-      text += (text.empty() ? "" : ", ") + name;
-    return text;
-  };
   const std::string unlimited = std::to_string(static_cast<long>(kUrdfUnboundedLimit));
   if (!velocity.empty())
-    notes.push_back("no velocity limit is known for joint(s) " + list(velocity) +
+    notes.push_back("no velocity limit is known for joint(s) " + listOf(velocity) +
                     "; written as " + unlimited + " (unlimited), not 0");
   if (!effort.empty())
-    notes.push_back("no effort limit is known for joint(s) " + list(effort) + "; written as " +
+    notes.push_back("no effort limit is known for joint(s) " + listOf(effort) + "; written as " +
                     unlimited + " (unlimited), not 0");
   return notes;
 }

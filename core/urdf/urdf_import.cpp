@@ -127,7 +127,7 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
   const int rootIndex = options.root.empty() ? 0 : tree.find(options.root);
   if (rootIndex < 0) fail("there is no link '" + options.root + "' (the root asked for)");
   if (options.tip.empty()) {
-    UrdfChain proposed = chooseUrdfChainOf(model, options.root, sourceName);
+    UrdfChain proposed = chooseUrdfChainIn(tree, options.root, sourceName);
     result.notes = std::move(proposed.notes);
     result.tip = proposed.tip;
   } else {
@@ -379,18 +379,12 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
     X_W[i] = X_W[up] * X_PJ * motion;
     carrier[i] = carrier[up];
   }
-  auto list = [](const std::vector<std::string>& names) {
-    std::string text;
-    for (const std::string& name : names)
-      text += (text.empty() ? "" : ", ") + name;
-    return text;
-  };
   if (!leftOut.empty())
-    result.notes.push_back("left out the moving side branch(es) at joint(s) " + list(leftOut) +
+    result.notes.push_back("left out the moving side branch(es) at joint(s) " + listOf(leftOut) +
                            " with the links below them (carry them as fixed bodies to include "
                            "their mass)");
   if (!carried.empty())
-    result.notes.push_back("carried as fixed bodies: the branch(es) at joint(s) " + list(carried));
+    result.notes.push_back("carried as fixed bodies: the branch(es) at joint(s) " + listOf(carried));
 
   // Mass properties, in the root frame, grouped by the moving joint that carries them.
   std::vector<std::vector<Mass>> bodies(n + 1);
@@ -476,13 +470,12 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
   }
 
   // The DH model must reproduce the chain.
-  const double size = chainSize;
   for (int k = 0; k < 4; ++k) {
     Eigen::VectorXd q(n);
     for (int i = 0; i < n; ++i)
       q(i) = k == 0 ? 0.0 : 0.7 * std::sin(1.3 * (i + 1) + k);
     const Isometry3d want = chainPose(chain, q), got = toolPose(robot, q);
-    const double error = std::max((want.translation() - got.translation()).norm() / size,
+    const double error = std::max((want.translation() - got.translation()).norm() / chainSize,
                                   (want.linear() - got.linear()).cwiseAbs().maxCoeff());
     if (!(error <= kCheckTolerance))
       fail("the chain cannot be expressed in DH to " + show(kCheckTolerance) +
@@ -508,16 +501,16 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
     total += robot.links[static_cast<std::size_t>(i)].mass;
   }
   if (!continuous.empty())
-    result.notes.push_back("continuous joint(s) " + list(continuous) + " have no limits");
+    result.notes.push_back("continuous joint(s) " + listOf(continuous) + " have no limits");
   if (!zeroLimits.empty())
-    result.notes.push_back("joint(s) " + list(zeroLimits) +
+    result.notes.push_back("joint(s) " + listOf(zeroLimits) +
                            " give a velocity or effort limit of 0, read as not known");
   if (!(total > 0.0))
     result.notes.push_back("no link of the chain has mass (no <inertial>): the robot is "
                            "massless, so its mass matrix is zero and the dynamic indices DM "
                            "and DI are undefined");
   else if (!massless.empty())
-    result.notes.push_back("the bodies moved by joint(s) " + list(massless) +
+    result.notes.push_back("the bodies moved by joint(s) " + listOf(massless) +
                            " have no mass (no <inertial>)");
   result.robot = std::move(robot);
   return result;

@@ -11,6 +11,7 @@
 #include <urdf_world/types.h>
 
 #include <string>
+#include <vector>
 
 namespace ms {
 
@@ -39,9 +40,13 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
 /// The tree of a parsed model (see urdfTree()).
 UrdfTree urdfTreeOf(const urdf::ModelInterface& model);
 
-/// The chain that importUrdfModel() takes without a tip (see chooseUrdfChain()).
+/// The chain that importUrdfModel() takes without a tip, in a model's tree (see
+/// chooseUrdfChain()).
 /// \throws UrdfAmbiguousTip, UrdfError
-UrdfChain chooseUrdfChainOf(const urdf::ModelInterface& model, const std::string& root,
+UrdfChain chooseUrdfChainIn(const UrdfTree& tree, const std::string& root,
                             const std::string& sourceName = "<text>");
+
+/// Items of a message joined with ", ", the first `most` of them and "and N more".
+std::string listOf(const std::vector<std::string>& items, std::size_t most = 1000);
 
 } // namespace ms

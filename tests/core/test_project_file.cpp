@@ -37,33 +37,6 @@ private:
   fs::path m_path;
 };
 
-void expectSameRobot(const Robot& a, const Robot& b) {
-  ASSERT_EQ(a.dof(), b.dof());
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.description, b.description);
-  EXPECT_EQ(a.convention, b.convention);
-  for (int i = 0; i < a.dof(); ++i) {
-    const Joint &x = a.joints[i], &y = b.joints[i];
-    EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.type, y.type);
-    EXPECT_EQ(x.theta, y.theta);
-    EXPECT_EQ(x.d, y.d);
-    EXPECT_EQ(x.a, y.a);
-    EXPECT_EQ(x.alpha, y.alpha);
-    EXPECT_EQ(x.sign, y.sign);
-    EXPECT_EQ(x.offset, y.offset);
-    EXPECT_EQ(x.lower, y.lower);
-    EXPECT_EQ(x.upper, y.upper);
-    EXPECT_EQ(a.links[i].mass, b.links[i].mass);
-    EXPECT_TRUE(compareMatrices(a.links[i].com, b.links[i].com, 0.0));
-    EXPECT_TRUE(compareMatrices(a.links[i].inertia, b.links[i].inertia, 0.0));
-  }
-  // Base and tool are stored as xyz + roll-pitch-yaw: exact to rounding of the angle conversion.
-  EXPECT_TRUE(compareMatrices(a.base.matrix(), b.base.matrix(), 1e-14));
-  EXPECT_TRUE(compareMatrices(a.tool.matrix(), b.tool.matrix(), 1e-14));
-  EXPECT_TRUE(compareMatrices(a.gravity, b.gravity, 0.0));
-}
-
 TEST(ProjectFile, RoundTripOfRandomRobotsAndTask) {
   std::mt19937_64 rng(51);
   Project p;

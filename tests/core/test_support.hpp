@@ -47,6 +47,59 @@ template <typename A, typename B>
   return ::testing::AssertionFailure() << s.str();
 }
 
+/// Two robots are the same model: every DH constant, limit, mass property, name and shape
+/// exactly (base, tool and shape poses to the rounding of their roll-pitch-yaw form).
+inline void expectSameRobot(const Robot& a, const Robot& b) {
+  ASSERT_EQ(a.dof(), b.dof());
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  EXPECT_EQ(a.convention, b.convention);
+  EXPECT_EQ(a.baseName, b.baseName);
+  EXPECT_EQ(a.toolName, b.toolName);
+  auto sameShapes = [](const std::vector<Shape>& x, const std::vector<Shape>& y) {
+    ASSERT_EQ(x.size(), y.size());
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      EXPECT_EQ(x[k].kind, y[k].kind);
+      EXPECT_EQ(x[k].collision, y[k].collision);
+      EXPECT_EQ(x[k].mesh, y[k].mesh);
+      EXPECT_EQ(x[k].size, y[k].size);
+      EXPECT_EQ(x[k].radius, y[k].radius);
+      EXPECT_EQ(x[k].length, y[k].length);
+      EXPECT_EQ(x[k].material, y[k].material);
+      EXPECT_EQ(x[k].hasColor, y[k].hasColor);
+      EXPECT_EQ(x[k].color, y[k].color);
+      EXPECT_TRUE(compareMatrices(x[k].origin.matrix(), y[k].origin.matrix(), 1e-14)) << k;
+    }
+  };
+  sameShapes(a.baseShapes, b.baseShapes);
+  for (int i = 0; i < a.dof(); ++i) {
+    const Joint &x = a.joints[i], &y = b.joints[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.type, y.type);
+    EXPECT_EQ(x.theta, y.theta);
+    EXPECT_EQ(x.d, y.d);
+    EXPECT_EQ(x.a, y.a);
+    EXPECT_EQ(x.alpha, y.alpha);
+    EXPECT_EQ(x.sign, y.sign);
+    EXPECT_EQ(x.offset, y.offset);
+    EXPECT_EQ(x.lower, y.lower);
+    EXPECT_EQ(x.upper, y.upper);
+    EXPECT_EQ(x.velocityLimit, y.velocityLimit);
+    EXPECT_EQ(x.effortLimit, y.effortLimit);
+    EXPECT_EQ(x.damping, y.damping);
+    EXPECT_EQ(x.friction, y.friction);
+    EXPECT_EQ(a.links[i].name, b.links[i].name);
+    EXPECT_EQ(a.links[i].mass, b.links[i].mass);
+    EXPECT_TRUE(compareMatrices(a.links[i].com, b.links[i].com, 0.0));
+    EXPECT_TRUE(compareMatrices(a.links[i].inertia, b.links[i].inertia, 0.0));
+    sameShapes(a.links[i].shapes, b.links[i].shapes);
+  }
+  // Base and tool are stored as xyz + roll-pitch-yaw: exact to rounding of the angle conversion.
+  EXPECT_TRUE(compareMatrices(a.base.matrix(), b.base.matrix(), 1e-14));
+  EXPECT_TRUE(compareMatrices(a.tool.matrix(), b.tool.matrix(), 1e-14));
+  EXPECT_TRUE(compareMatrices(a.gravity, b.gravity, 0.0));
+}
+
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }

@@ -5,22 +5,19 @@ find_library(MS_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 find_path(MS_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
 find_program(MS_CHECK_URDF check_urdf REQUIRED)
 
-add_executable(ms_urdf_tests test_urdf.cpp)
-target_include_directories(ms_urdf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-target_include_directories(ms_urdf_tests SYSTEM PRIVATE ${MS_KDL_PARSER_INCLUDE_DIR})
-target_link_libraries(ms_urdf_tests PRIVATE ms_urdf ms_kdl_oracle ${MS_KDL_PARSER_LIBRARY}
-                      GTest::gtest_main ms_warnings)
-target_compile_definitions(ms_urdf_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
-                           MS_CHECK_URDF="${MS_CHECK_URDF}")
-gtest_discover_tests(ms_urdf_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+# One test program of the URDF library: its tests against urdfdom, check_urdf and kdl_parser.
+function(ms_urdf_test target source)
+  add_executable(${target} ${source})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+  target_include_directories(${target} SYSTEM PRIVATE ${MS_KDL_PARSER_INCLUDE_DIR})
+  target_link_libraries(${target} PRIVATE ms_urdf ms_kdl_oracle ${MS_KDL_PARSER_LIBRARY}
+                        GTest::gtest_main ms_warnings)
+  target_compile_definitions(${target} PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
+                             MS_CHECK_URDF="${MS_CHECK_URDF}"
+                             MS_REAL_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/real")
+  gtest_discover_tests(${target} PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+endfunction()
 
+ms_urdf_test(ms_urdf_tests test_urdf.cpp)
 # The URDF files of real arms (tests/urdf/real/README.md names their sources and licences).
-add_executable(ms_real_urdf_tests test_real_urdf.cpp)
-target_include_directories(ms_real_urdf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-target_include_directories(ms_real_urdf_tests SYSTEM PRIVATE ${MS_KDL_PARSER_INCLUDE_DIR})
-target_link_libraries(ms_real_urdf_tests PRIVATE ms_urdf ms_kdl_oracle ${MS_KDL_PARSER_LIBRARY}
-                      GTest::gtest_main ms_warnings)
-target_compile_definitions(ms_real_urdf_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
-                           MS_CHECK_URDF="${MS_CHECK_URDF}"
-                           MS_REAL_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/real")
-gtest_discover_tests(ms_real_urdf_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+ms_urdf_test(ms_real_urdf_tests test_real_urdf.cpp)

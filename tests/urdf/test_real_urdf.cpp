@@ -47,21 +47,6 @@ std::ostream& operator<<(std::ostream& out, const RealArm& a) {
   return out << a.file;
 }
 
-/// Values for a KDL tree's joints: the robot's q by joint name, `others` for the rest.
-KDL::JntArray treeQ(const KDL::Tree& tree, const Robot& robot, const Eigen::VectorXd& q,
-                    const std::map<std::string, double>& others = {}) {
-  KDL::JntArray out(tree.getNrOfJoints());
-  for (const auto& [name, element] : tree.getSegments()) {
-    const KDL::Joint& j = GetTreeElementSegment(element).getJoint();
-    if (j.getType() == KDL::Joint::None) continue;
-    const unsigned k = GetTreeElementQNr(element);
-    for (int i = 0; i < robot.dof(); ++i)
-      if (robot.joints[i].name == j.getName()) out(k) = q(i);
-    if (const auto o = others.find(j.getName()); o != others.end()) out(k) = o->second;
-  }
-  return out;
-}
-
 /// The tree index of each of the robot's joints.
 std::vector<unsigned> treeIndices(const KDL::Tree& tree, const Robot& robot) {
   std::vector<unsigned> out(static_cast<std::size_t>(robot.dof()), 0);
@@ -70,6 +55,22 @@ std::vector<unsigned> treeIndices(const KDL::Tree& tree, const Robot& robot) {
     for (int i = 0; i < robot.dof(); ++i)
       if (j.getType() != KDL::Joint::None && robot.joints[i].name == j.getName())
         out[static_cast<std::size_t>(i)] = GetTreeElementQNr(element);
+  }
+  return out;
+}
+
+/// Values for a KDL tree's joints: the robot's q by joint name, `others` by name, 0 elsewhere.
+KDL::JntArray treeQ(const KDL::Tree& tree, const Robot& robot, const Eigen::VectorXd& q,
+                    const std::map<std::string, double>& others = {}) {
+  KDL::JntArray out(tree.getNrOfJoints());
+  const std::vector<unsigned> index = treeIndices(tree, robot);
+  for (int i = 0; i < robot.dof(); ++i)
+    out(index[static_cast<std::size_t>(i)]) = q(i);
+  for (const auto& [name, element] : tree.getSegments()) {
+    const KDL::Joint& j = GetTreeElementSegment(element).getJoint();
+    const auto o = others.find(j.getName());
+    if (j.getType() != KDL::Joint::None && o != others.end())
+      out(GetTreeElementQNr(element)) = o->second;
   }
   return out;
 }
@@ -187,39 +188,7 @@ TEST_P(RealUrdf, TheProjectFileAndTheExportKeepEveryTransform) {
     ASSERT_TRUE(samePose(toolPose(stored, q), kdlPose(chain, q), 1e-12)) << "sample " << s;
   }
   // Names, limits, damping, shapes survive the project file (poses to rounding).
-  EXPECT_EQ(stored.baseName, robot.baseName);
-  EXPECT_EQ(stored.toolName, robot.toolName);
-  for (int i = 0; i < robot.dof(); ++i) {
-    const Joint &a = robot.joints[i], &b = stored.joints[i];
-    EXPECT_EQ(b.name, a.name);
-    EXPECT_EQ(b.lower, a.lower);
-    EXPECT_EQ(b.upper, a.upper);
-    EXPECT_EQ(b.velocityLimit, a.velocityLimit);
-    EXPECT_EQ(b.effortLimit, a.effortLimit);
-    EXPECT_EQ(b.damping, a.damping);
-    EXPECT_EQ(b.friction, a.friction);
-    EXPECT_EQ(stored.links[i].name, robot.links[i].name);
-  }
-  auto sameShapes = [](const std::vector<Shape>& a, const std::vector<Shape>& b) {
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      EXPECT_EQ(a[k].kind, b[k].kind);
-      EXPECT_EQ(a[k].collision, b[k].collision);
-      EXPECT_EQ(a[k].mesh, b[k].mesh);
-      EXPECT_EQ(a[k].size, b[k].size);
-      EXPECT_EQ(a[k].radius, b[k].radius);
-      EXPECT_EQ(a[k].length, b[k].length);
-      EXPECT_EQ(a[k].material, b[k].material);
-      EXPECT_EQ(a[k].hasColor, b[k].hasColor);
-      EXPECT_EQ(a[k].color, b[k].color);
-      EXPECT_TRUE(compareMatrices(a[k].origin.matrix(), b[k].origin.matrix(), 1e-14)) << k;
-    }
-  };
-  sameShapes(stored.baseShapes, robot.baseShapes);
-  for (int i = 0; i < robot.dof(); ++i)
-    sameShapes(stored.links[i].shapes, robot.links[i].shapes);
-  EXPECT_TRUE(compareMatrices(stored.base.matrix(), robot.base.matrix(), 1e-14));
-  EXPECT_TRUE(compareMatrices(stored.tool.matrix(), robot.tool.matrix(), 1e-14));
+  expectSameRobot(stored, robot);
 
   // The export: check_urdf reads it, and its chain is the original one.
   const std::string exported = robotToUrdf(robot);
