@@ -18,6 +18,8 @@ option(MS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(MS_BUILD_URDF "Build URDF export and import (needs urdfdom)" ON)
 option(MS_BUILD_SYMBOLIC "Build the symbolic models (needs GiNaC)" ON)
 
+include(GNUInstallDirs)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -61,6 +63,32 @@ if(MS_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+add_subdirectory(resources)
+# /usr/share/doc/<package>, as Debian has it (GNUInstallDirs would use the project's name).
+set(MS_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/manipulator-studio)
+install(FILES LICENSE README.md DESTINATION ${MS_DOC_DIR})
+install(DIRECTORY docs/ DESTINATION ${MS_DOC_DIR}/docs PATTERN man EXCLUDE)
+
+# A Debian package: `cpack -G DEB` in the build folder (scripts/package.sh builds and tries it).
+set(CPACK_PACKAGE_NAME manipulator-studio)
+set(CPACK_PACKAGE_VENDOR "Manipulator Studio developers")
+set(CPACK_PACKAGE_CONTACT "Manipulator Studio developers <maintainers@users.noreply.manipulatorstudio.example>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Rates serial robot arms (Denavit-Hartenberg tables or URDF) on a task of end-effector waypoints
+ with six kinematic and dynamic performance indices, compares them, and optimises their DH
+ parameters and masses with evolutionary algorithms (EvoNorm, CMA-ES, NSGA-II). A desktop
+ application with a 3D view and live plots, and a command-line program.")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+if(MS_BUILD_GUI)
+  # The Qt platform plugins and the OpenGL drivers are loaded at run time, not linked.
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libgl1-mesa-dri")
+endif()
+include(CPack)
 
 if(MS_BUILD_TESTS OR MS_BUILD_BENCHMARKS)
   enable_testing()

@@ -13,6 +13,7 @@ if(TARGET ms_urdf) # URDF verbs (core/urdf)
   target_link_libraries(manipulator-cli PRIVATE ms_urdf)
   target_compile_definitions(manipulator-cli PRIVATE MS_HAVE_URDF)
 endif()
+target_compile_definitions(manipulator-cli PRIVATE MS_VERSION="${PROJECT_VERSION}")
 install(TARGETS manipulator-cli)
 
 if(MS_BUILD_GUI)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   using namespace ms::cli;
   CLI::App app{"manipulator-cli: kinematics, dynamics, performance indices and design of the "
                "robots in a Manipulator Studio project"};
+  app.set_version_flag("--version", "manipulator-cli " MS_VERSION);
   app.require_subcommand(1);
   Options o;
   addModelCommands(app, o);

@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
@@ -14,6 +15,7 @@
 #include <QTranslator>
 
 #include <cstdio>
+#include <string_view>
 
 namespace {
 
@@ -28,6 +30,16 @@ void chooseGlxPlatform() {
 } // namespace
 
 int main(int argc, char** argv) {
+  // Answered before QApplication, which needs a display: `--version` works in a terminal
+  // without one (packaging checks, scripts).
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") break;
+    if (arg == "--version" || arg == "-v") {
+      std::printf("manipulator-studio %s\n", MS_VERSION);
+      return 0;
+    }
+  }
   chooseGlxPlatform();
   ms::ui::RobotView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
@@ -35,6 +47,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("manipulator-studio");
   QApplication::setApplicationDisplayName("Manipulator Studio");
   QApplication::setApplicationVersion(MS_VERSION);
+  QApplication::setDesktopFileName("org.manipulatorstudio.ManipulatorStudio");
+  QApplication::setWindowIcon(QIcon(":/icons/manipulator-studio.svg"));
 
   QCommandLineParser parser;
   parser.setApplicationDescription("Design serial robot manipulators for a task.");

@@ -20,6 +20,8 @@ packages=(
   qt6-translations-l10n qt6-svg-dev libvtk9-dev
   # GUI tests and screenshots under a virtual X server
   xvfb xauth libgl1-mesa-dri
+  # packaging checks (scripts/package.sh)
+  dpkg-dev desktop-file-utils appstream groff-base
 )
 
 missing=()

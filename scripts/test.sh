@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds Manipulator Studio and runs every test: the layer check, the release build (GUI tests
 # under Xvfb), the core tests again under AddressSanitizer + UndefinedBehaviorSanitizer, a build
-# without the optional libraries, and 30 s of fuzzing for each file reader. Installs the Debian
+# without the optional libraries, the installed programs and the Debian package
+# (scripts/package.sh), and 30 s of fuzzing for each file reader. Installs the Debian
 # packages it needs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +17,9 @@ echo "== release build and all tests (the desktop application's under a virtual 
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset release -j "$jobs"
+
+echo "== installed programs, desktop files and the Debian package"
+scripts/package.sh build/release
 
 echo "== core tests under ASan + UBSan"
 cmake --preset asan >/dev/null

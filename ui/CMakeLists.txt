@@ -43,6 +43,11 @@ foreach(f ${MS_PRESETS})
   list(APPEND MS_PRESET_FILES ${PROJECT_SOURCE_DIR}/resources/robots/${f})
 endforeach()
 qt_add_resources(ms_ui "presets" PREFIX "/presets" FILES ${MS_PRESET_FILES})
+# The application icon, for the windows (the installed desktop entry uses the same file).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/resources/desktop/manipulator-studio.svg
+                            PROPERTIES QT_RESOURCE_ALIAS manipulator-studio.svg)
+qt_add_resources(ms_ui "icons" PREFIX "/icons"
+                 FILES ${PROJECT_SOURCE_DIR}/resources/desktop/manipulator-studio.svg)
 
 # Spanish translation, compiled into the library as :/i18n/manipulator-studio_es.qm.
 # `cmake --build . --target update_translations` refreshes the .ts from the sources.
