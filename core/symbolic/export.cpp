@@ -6,14 +6,84 @@
 #include <cctype>
 #include <charconv>
 #include <iomanip>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 namespace ms::symbolic {
+namespace print {
+
+// GiNaC finds a context's parent by the name given here, unqualified as it registers its own.
+using GiNaC::print_dflt;
+using GiNaC::print_latex;
+
+// Print contexts that write a floating-point number with the fewest digits that read back as
+// the same double: GiNaC's own contexts print 17 to 20 digits (0.20000000000000001110).
+class ShortestLatex : public GiNaC::print_latex {
+  GINAC_DECLARE_PRINT_CONTEXT(ShortestLatex, print_latex)
+public:
+  explicit ShortestLatex(std::ostream& os, unsigned opts = 0) : GiNaC::print_latex(os, opts) {}
+};
+ShortestLatex::ShortestLatex() : GiNaC::print_latex(std::cout) {}
+GINAC_IMPLEMENT_PRINT_CONTEXT(ShortestLatex, print_latex)
+
+class ShortestText : public GiNaC::print_dflt {
+  GINAC_DECLARE_PRINT_CONTEXT(ShortestText, print_dflt)
+public:
+  explicit ShortestText(std::ostream& os, unsigned opts = 0) : GiNaC::print_dflt(os, opts) {}
+};
+ShortestText::ShortestText() : GiNaC::print_dflt(std::cout) {}
+GINAC_IMPLEMENT_PRINT_CONTEXT(ShortestText, print_dflt)
+
+} // namespace print
+
 namespace {
 
 using GiNaC::ex;
+using print::ShortestLatex;
+using print::ShortestText;
+
+/// A float as its shortest round-trip decimal; exact numbers (integers, fractions) and complex
+/// ones as GiNaC prints them in the parent context `Plain`.
+template <class Plain, bool latex>
+void printShortest(const GiNaC::numeric& n, const GiNaC::print_context& c, unsigned level) {
+  if (n.is_rational() || !n.is_real()) {
+    Plain plain(c.s, c.options);
+    n.print(plain, level);
+    return;
+  }
+  const double v = n.to_double();
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, std::abs(v));
+  std::string digits(buf, r.ptr);
+  if (const auto e = digits.find('e'); latex && e != std::string::npos) {
+    const int exponent = std::stoi(digits.substr(e + 1));
+    digits = digits.substr(0, e) + " \\cdot 10^{" + std::to_string(exponent) + "}";
+  }
+  // As GiNaC does for a negative number inside a product or power: in parentheses.
+  constexpr unsigned kNumericPrecedence = 30;
+  const bool negative = v < 0, wrap = negative && level >= kNumericPrecedence;
+  c.s << (wrap ? "(" : "") << (negative ? "-" : "") << digits << (wrap ? ")" : "");
+}
+
+void printShortestLatex(const GiNaC::numeric& n, const ShortestLatex& c, unsigned level) {
+  printShortest<GiNaC::print_latex, true>(n, c, level);
+}
+
+void printShortestText(const GiNaC::numeric& n, const ShortestText& c, unsigned level) {
+  printShortest<GiNaC::print_dflt, false>(n, c, level);
+}
+
+/// Registers the two print functions once (GiNaC keeps them per context class).
+void registerShortestPrinting() {
+  static const bool once = [] {
+    GiNaC::set_print_func<GiNaC::numeric, ShortestLatex>(printShortestLatex);
+    GiNaC::set_print_func<GiNaC::numeric, ShortestText>(printShortestText);
+    return true;
+  }();
+  (void)once;
+}
 
 const char* describeQuantity(Quantity what) {
   switch (what) {
@@ -88,8 +158,16 @@ bool printed(const Output& o, unsigned i, unsigned j) {
 }
 
 std::string latexOf(const ex& e) {
+  registerShortestPrinting();
   std::ostringstream s;
-  s << GiNaC::latex << e;
+  e.print(ShortestLatex(s));
+  return s.str();
+}
+
+std::string textOf(const ex& e) {
+  registerShortestPrinting();
+  std::ostringstream s;
+  e.print(ShortestText(s));
   return s.str();
 }
 
@@ -291,7 +369,8 @@ std::string toText(const Model& model) {
     if (o.symmetric) s << "# " << o.name << " is symmetric: the upper triangle is shown.\n";
     for (unsigned i = 0; i < o.value.rows(); ++i)
       for (unsigned j = 0; j < o.value.cols(); ++j)
-        if (printed(o, i, j)) s << entryName(o, i, j, false) << " = " << o.value(i, j) << '\n';
+        if (printed(o, i, j))
+          s << entryName(o, i, j, false) << " = " << textOf(o.value(i, j)) << '\n';
   }
   return s.str();
 }

@@ -267,4 +267,40 @@ TEST(LatexExport, OneEquationPerEntry) {
   EXPECT_THROW(symbolic::formatFromName("pdf"), std::invalid_argument);
 }
 
+TEST(Export, ConstantsThatAreNotShortDecimalsPrintWithTheirShortestDigits) {
+  // 13 significant digits: kept as a floating-point number, not as a fraction. GiNaC's own print
+  // wrote such constants with 17 to 20 digits (0.12345678901230000377).
+  Robot r = test::loadPreset("thesis-a-angular-3dof.json");
+  r.joints[1].a = 0.1234567890123;
+  r.joints[2].a = -1.2345678901234e-7;
+  const Model fk = symbolic::generate(r, Quantity::ForwardKinematics);
+  const std::string tex = symbolic::toLatex(fk), text = symbolic::toText(fk);
+  EXPECT_NE(tex.find("0.1234567890123"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("1.2345678901234 \\cdot 10^{-7}"), std::string::npos) << tex;
+  EXPECT_NE(text.find("1.2345678901234e-07"), std::string::npos) << text;
+  for (const std::string* out : {&tex, &text}) {
+    int run = 0, longest = 0;
+    for (char c : *out)
+      longest = std::max(longest, run = std::isdigit(static_cast<unsigned char>(c)) ? run + 1 : 0);
+    EXPECT_LE(longest, 14) << *out;
+  }
+  // The text still parses back to the model's expressions, to the last bit of each constant.
+  GiNaC::symtab table;
+  for (const symbolic::InputGroup& g : fk.inputs)
+    for (const GiNaC::symbol& s : g.symbols)
+      table[s.get_name()] = s;
+  GiNaC::parser reader(table, true);
+  const auto px = text.find("\npx = ") + 1;
+  ASSERT_NE(px, 0u) << text;
+  const std::string line = text.substr(px + 6, text.find('\n', px) - px - 6);
+  GiNaC::exmap at;
+  for (const symbolic::InputGroup& g : fk.inputs)
+    for (std::size_t k = 0; k < g.symbols.size(); ++k)
+      at[g.symbols[k]] = GiNaC::numeric(0.3 + 0.1 * static_cast<double>(k));
+  const double parsed = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(reader(line).subs(at))).to_double();
+  const double model = GiNaC::ex_to<GiNaC::numeric>(
+                           GiNaC::evalf(fk.outputs[1].value(0, 0).subs(at))).to_double();
+  EXPECT_NEAR(parsed, model, 1e-15 * (1.0 + std::abs(model)));
+}
+
 } // namespace
