@@ -469,6 +469,31 @@ UrdfImport importUrdfModel(const urdf::ModelInterface& model, const UrdfImportOp
       }
   }
 
+  // Rounding left by the frame changes (a centre of mass of -2.22e-16 m on an axis) is zero:
+  // lengths and angles below 1e-14 of the robot's size (a file's own 1e-12 stays), and inertia
+  // products below 1e-14 of the link's largest moment.
+  {
+    const double tiny = 1e-14 * chainSize;
+    const auto snap = [](double& v, double below) {
+      if (std::abs(v) < below) v = 0.0;
+    };
+    for (Joint& j : robot.joints) {
+      for (double* v : {&j.a, &j.d, &j.theta, &j.offset, &j.alpha})
+        snap(*v, tiny);
+    }
+    for (Link& l : robot.links) {
+      for (int r = 0; r < 3; ++r)
+        snap(l.com(r), tiny);
+      const double moment = l.inertia.diagonal().cwiseAbs().maxCoeff();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          snap(l.inertia(r, c), 1e-14 * moment);
+    }
+    for (Isometry3d* frame : {&robot.base, &robot.tool})
+      for (int r = 0; r < 3; ++r)
+        snap(frame->translation()(r), tiny);
+  }
+
   // The DH model must reproduce the chain.
   for (int k = 0; k < 4; ++k) {
     Eigen::VectorXd q(n);

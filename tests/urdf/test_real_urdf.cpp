@@ -152,6 +152,34 @@ TEST_P(RealUrdf, ImportsTheArmAndAgreesWithKdl) {
   }
 }
 
+TEST_P(RealUrdf, NoValueIsLeftoverRounding) {
+  // A centre of mass on an axis is 0, not -2.22e-16: every imported length and inertia is 0 or
+  // clearly not rounding.
+  const RealArm& arm = GetParam();
+  for (const bool carry : {false, true}) {
+    UrdfImportOptions options;
+    options.carryBranches = carry;
+    const Robot robot = importUrdf(readText(realFile(arm.file)), options, arm.file).robot;
+    const auto clean = [](double v, double scale) { return v == 0.0 || std::abs(v) > 1e-14 * scale; };
+    for (const Joint& j : robot.joints)
+      for (double v : {j.a, j.d, j.theta, j.offset, j.alpha})
+        EXPECT_TRUE(clean(v, 1.0)) << arm.file << " joint " << j.name << ": " << v;
+    for (const Link& l : robot.links) {
+      for (int r = 0; r < 3; ++r)
+        EXPECT_TRUE(clean(l.com(r), 1.0)) << arm.file << " link " << l.name << ": " << l.com(r);
+      const double moment = l.inertia.diagonal().cwiseAbs().maxCoeff();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          EXPECT_TRUE(clean(l.inertia(r, c), moment))
+              << arm.file << " link " << l.name << ": I" << r << c << " = " << l.inertia(r, c);
+    }
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_TRUE(clean(robot.tool.translation()(r), 1.0)) << arm.file << " tool";
+      EXPECT_TRUE(clean(robot.base.translation()(r), 1.0)) << arm.file << " base";
+    }
+  }
+}
+
 TEST_P(RealUrdf, CarriedBranchesMatchKdlTreeDynamics) {
   const RealArm& arm = GetParam();
   const std::string xml = readText(realFile(arm.file));
