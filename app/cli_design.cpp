@@ -116,12 +116,15 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
 }
 
 int runDesign(const Options& o) {
-  std::optional<DesignRun> stored = loadProject(o.project).design;
+  // The project's latest run: the defaults of a new run, and the run --resume continues.
+  const std::vector<DesignRun> runs = loadProject(o.project).designs;
+  std::optional<DesignRun> stored;
+  if (!runs.empty()) stored = runs.back();
   Options chosen = o;
   if (o.resume) {
     if (!stored)
-      throw std::invalid_argument(o.project +
-                                  ": there is no design run to resume (no \"design\" section)");
+      throw std::invalid_argument(o.project + ": there is no design run to resume (the project "
+                                              "has no \"designs\" section)");
     if (!stored->checkpoint)
       throw std::invalid_argument(
           o.project + ": the design run has no checkpoint (only EvoNorm runs can be resumed)");
@@ -190,7 +193,11 @@ int runDesign(const Options& o) {
   } else {
     added = " with the run's settings only (stopped before its first generation finished)";
   }
-  out.design = run;
+  // A new run joins the project's earlier runs; a resumed one replaces the run it continues.
+  if (o.resume)
+    out.designs.back() = run;
+  else
+    out.designs.push_back(run);
   saveProject(out, o.out, outputMode(o.overwrite));
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "

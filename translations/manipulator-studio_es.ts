@@ -711,23 +711,8 @@
         <translation>espacio de diseño: ninguna magnitud es libre</translation>
     </message>
     <message>
-        <source>Settings from the project.</source>
-        <translation>Configuración del proyecto.</translation>
-    </message>
-    <message numerus="yes">
-        <source>The project&apos;s run: %n generation(s)%1.</source>
-        <translation>
-            <numerusform>La ejecución del proyecto: %n generación%1.</numerusform>
-            <numerusform>La ejecución del proyecto: %n generaciones%1.</numerusform>
-        </translation>
-    </message>
-    <message>
         <source>; Continue runs it further</source>
         <translation>; «Continuar» la prolonga</translation>
-    </message>
-    <message>
-        <source>The project&apos;s design section is not usable: %1</source>
-        <translation>La sección de diseño del proyecto no se puede usar: %1</translation>
     </message>
     <message>
         <source>The best fitness is not positive: the convergence plot is now linear.</source>
@@ -838,6 +823,105 @@
     <message>
         <source>Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · %7 designs/s · %8</source>
         <translation>Generación %1 de %2 · mejor aptitud %3 · QEP %4 · %5 de %6 puntos de paso · %7 diseños/s · %8</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ejecución</translation>
+    </message>
+    <message>
+        <source>Algorithm</source>
+        <translation>Algoritmo</translation>
+    </message>
+    <message>
+        <source>Template</source>
+        <translation>Plantilla</translation>
+    </message>
+    <message>
+        <source>Generations</source>
+        <translation>Generaciones</translation>
+    </message>
+    <message>
+        <source>Best fitness</source>
+        <translation>Mejor aptitud</translation>
+    </message>
+    <message>
+        <source>QEP [m²]</source>
+        <translation>QEP [m²]</translation>
+    </message>
+    <message>
+        <source>Designed robot</source>
+        <translation>Robot diseñado</translation>
+    </message>
+    <message>
+        <source>Tick a run to draw its best fitness in the convergence plot over the shown run&apos;s</source>
+        <translation>Marque una ejecución para dibujar su mejor aptitud en la gráfica de convergencia sobre la de la ejecución mostrada</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Comparar</translation>
+    </message>
+    <message>
+        <source>Compare the selected runs&apos; designed robots and their templates in the Comparison dock</source>
+        <translation>Comparar los robots diseñados de las ejecuciones seleccionadas y sus plantillas en el panel Comparación</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Remove the selected runs from the project (their robots stay)</source>
+        <translation>Quitar del proyecto las ejecuciones seleccionadas (sus robots se quedan)</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Ejecuciones</translation>
+    </message>
+    <message>
+        <source>Run %1: settings only.</source>
+        <translation>Ejecución %1: solo la configuración.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Run %1: %n generation(s)%2.</source>
+        <translation>
+            <numerusform>Ejecución %1: %n generación%2.</numerusform>
+            <numerusform>Ejecución %1: %n generaciones%2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Run %1 is not usable: %2</source>
+        <translation>La ejecución %1 no se puede usar: %2</translation>
+    </message>
+    <message>
+        <source> (stopped)</source>
+        <translation> (detenida)</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>sin ejecutar</translation>
+    </message>
+    <message>
+        <source>Run %1 is running; stop it first.</source>
+        <translation>La ejecución %1 está en curso; deténgala primero.</translation>
+    </message>
+    <message>
+        <source>Delete Design Run %1</source>
+        <translation>Eliminar la ejecución de diseño %1</translation>
+    </message>
+    <message>
+        <source>Deleted design run %1</source>
+        <translation>Eliminada la ejecución de diseño %1</translation>
+    </message>
+    <message>
+        <source>Run %1: %2</source>
+        <translation>Ejecución %1: %2</translation>
+    </message>
+    <message>
+        <source>The selected runs have no designed robot to compare.</source>
+        <translation>Las ejecuciones seleccionadas no tienen robot diseñado que comparar.</translation>
+    </message>
+    <message>
+        <source>run %1: best fitness</source>
+        <translation>ejecución %1: mejor aptitud</translation>
     </message>
 </context>
 <context>
@@ -1440,6 +1524,10 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Note: %1</source>
         <translation>Nota: %1</translation>
+    </message>
+    <message>
+        <source>Comparing %1</source>
+        <translation>Comparando %1</translation>
     </message>
 </context>
 <context>

@@ -10,6 +10,7 @@
 #include "ui/units.hpp"
 
 #include <QCheckBox>
+#include <QColor>
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -28,6 +29,7 @@
 #include <QSvgGenerator>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -36,7 +38,9 @@
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace ms {
@@ -69,6 +73,7 @@ DesignPanel::DesignPanel(ProjectDocument* doc, QWidget* parent) : QWidget(parent
   });
   connect(doc, &ProjectDocument::projectReset, this, &DesignPanel::loadFromProject);
   connect(doc, &ProjectDocument::robotsChanged, this, &DesignPanel::fillTemplates);
+  connect(doc, &ProjectDocument::designChanged, this, &DesignPanel::onDesignsChanged);
   connect(doc, &ProjectDocument::robotChanged, this, [this](int index) {
     if (m_controller.running()) return;
     const auto& robots = m_doc->project().robots;
@@ -156,6 +161,37 @@ void DesignPanel::buildUi() {
   tables->addTab(m_space, tr("Design space"));
   tables->addTab(m_indices, tr("Indices"));
 
+  // Every run of the project: click to show one, tick to overlay its convergence.
+  auto* runsPage = new QWidget(this);
+  auto* runsLayout = new QVBoxLayout(runsPage);
+  runsLayout->setContentsMargins(0, 0, 0, 0);
+  m_runs = new QTableWidget(0, 7, runsPage);
+  m_runs->setObjectName("designRuns");
+  m_runs->setHorizontalHeaderLabels({tr("Run"), tr("Algorithm"), tr("Template"),
+                                     tr("Generations"), tr("Best fitness"), tr("QEP [m²]"),
+                                     tr("Designed robot")});
+  m_runs->horizontalHeaderItem(0)->setToolTip(
+      tr("Tick a run to draw its best fitness in the convergence plot over the shown run's"));
+  m_runs->verticalHeader()->hide();
+  m_runs->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_runs->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_runs->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_runs->horizontalHeader()->setStretchLastSection(true);
+  m_compareRuns = new QPushButton(tr("Compare"), runsPage);
+  m_compareRuns->setObjectName("designCompareRuns");
+  m_compareRuns->setToolTip(tr("Compare the selected runs' designed robots and their templates "
+                               "in the Comparison dock"));
+  m_deleteRun = new QPushButton(tr("Delete"), runsPage);
+  m_deleteRun->setObjectName("designDeleteRun");
+  m_deleteRun->setToolTip(tr("Remove the selected runs from the project (their robots stay)"));
+  auto* runButtons = new QHBoxLayout;
+  runButtons->addStretch();
+  runButtons->addWidget(m_compareRuns);
+  runButtons->addWidget(m_deleteRun);
+  runsLayout->addWidget(m_runs, 1);
+  runsLayout->addLayout(runButtons);
+  tables->addTab(runsPage, tr("Runs"));
+
   // --- run controls ---
   m_start = new QPushButton(tr("Start"), this);
   m_start->setObjectName("designStart");
@@ -199,6 +235,7 @@ void DesignPanel::buildUi() {
   m_convergence = std::make_unique<LivePlot>(
       tr("Best fitness and its QEP per generation"),
       QStringList{tr("best fitness"), tr("QEP of the best [m²]")}, true, convergence);
+  m_convergence->view->setObjectName("designConvergence");
   m_logScale = new QCheckBox(tr("Logarithmic scale"), convergence);
   m_logScale->setObjectName("designLogScale");
   m_logScale->setChecked(true);
@@ -234,6 +271,11 @@ void DesignPanel::buildUi() {
   m_paretoSeries = new QScatterSeries;
   m_paretoSeries->setMarkerSize(9);
   m_paretoView->chart()->addSeries(m_paretoSeries);
+  m_paretoSelected = new QScatterSeries; // the clicked design, drawn over its point
+  m_paretoSelected->setMarkerSize(15);
+  m_paretoSelected->setColor(QColor(230, 120, 20));
+  m_paretoSelected->setBorderColor(Qt::black);
+  m_paretoView->chart()->addSeries(m_paretoSelected);
   m_paretoX = new QComboBox(pareto);
   m_paretoY = new QComboBox(pareto);
   m_paretoX->setObjectName("designParetoX");
@@ -275,6 +317,25 @@ void DesignPanel::buildUi() {
   connect(m_continue, &QPushButton::clicked, this, [this] { continueRun(); });
   connect(m_add, &QPushButton::clicked, this, [this] { addBestDesign(); });
   connect(m_logScale, &QCheckBox::toggled, this, [this](bool on) { m_convergence->setLog(on); });
+  connect(m_runs, &QTableWidget::itemSelectionChanged, this, [this] {
+    const QList<int> chosen = selectedRuns();
+    if (!m_fillingRuns && chosen.size() == 1 && chosen.front() != m_runIndex) showRun(chosen.front());
+    updateButtons();
+  });
+  connect(m_runs, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+    if (m_fillingRuns || item->column() != 0) return;
+    QList<int> ticked;
+    for (int r = 0; r < m_runs->rowCount(); ++r)
+      if (m_runs->item(r, 0)->checkState() == Qt::Checked) ticked << r;
+    setOverlaidRuns(ticked);
+  });
+  connect(m_compareRuns, &QPushButton::clicked, this, [this] { compareRuns(selectedRuns()); });
+  connect(m_deleteRun, &QPushButton::clicked, this, [this] {
+    QList<int> chosen = selectedRuns();
+    std::sort(chosen.begin(), chosen.end(), std::greater<>());
+    for (int i : chosen) // the last first, so the others keep their indices
+      deleteRun(i);
+  });
   connect(m_plots, &QTabWidget::currentChanged, this, &DesignPanel::syncVisiblePlots);
   connect(m_template, &QComboBox::currentTextChanged, this, [this] {
     if (const Robot* r = templateRobot()) fillSpace(*r, {});
@@ -369,47 +430,237 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_indexModel->setSettings(s);
 }
 
+namespace {
+
+/// Whether two runs are the same run (as far as the panel needs to know after an undo).
+bool sameRun(const DesignRun& a, const DesignRun& b) {
+  return a.settings.algorithm == b.settings.algorithm && a.settings.seed == b.settings.seed &&
+         a.settings.templateRobot == b.settings.templateRobot &&
+         a.history.size() == b.history.size() && a.resultRobot == b.resultRobot &&
+         (a.history.empty() || a.history.back().generation == b.history.back().generation);
+}
+
+} // namespace
+
 void DesignPanel::loadFromProject() {
   if (m_controller.running()) return;
   m_controller.reset(); // the last run belonged to the previous project
   fillTemplates();
+  m_overlaid.clear();
+  m_runIndex = -1;
   m_stored.reset();
-  m_recorded = false;
+  fillRuns();
+  const int runs = static_cast<int>(m_doc->designs().size());
+  if (runs > 0) {
+    showRun(runs - 1); // the latest
+  } else {
+    m_recorded = false;
+    m_selectedPareto = -1;
+    m_add->setText(tr("Add Best Design to Project"));
+    clearPlots();
+    if (const Robot* r = templateRobot()) fillSpace(*r, {});
+    updateButtons();
+  }
+}
+
+bool DesignPanel::showRun(int index) {
+  const auto& runs = m_doc->designs();
+  if (m_controller.running() || index < 0 || index >= static_cast<int>(runs.size())) return false;
+  m_controller.reset(); // the panel now shows a run of the project, not the last one run here
+  m_runIndex = index;
+  m_stored = runs[static_cast<std::size_t>(index)];
+  m_recorded = true;
   m_selectedPareto = -1;
   m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
-  if (m_doc->design()) {
-    try {
-      m_stored = m_doc->design();
-      if (!m_stored->settings.templateRobot.empty() &&
-          m_template->findText(QString::fromStdString(m_stored->settings.templateRobot)) >= 0)
-        setSettings(m_stored->settings);
-      appendReports(QVector<GenerationReport>(m_stored->history.begin(), m_stored->history.end()));
-      if (!m_stored->pareto.empty()) updatePareto(m_stored->pareto);
-      m_status->setText(
-          m_stored->history.empty()
-              ? tr("Settings from the project.")
-              : tr("The project's run: %n generation(s)%1.", nullptr,
-                   generationsRun(m_stored->history))
-                    .arg(m_stored->checkpoint ? tr("; Continue runs it further") : QString()));
-      m_recorded = true;
-    } catch (const std::exception& e) {
-      m_stored.reset();
-      m_status->setText(tr("The project's design section is not usable: %1")
-                            .arg(QString::fromStdString(e.what())));
-    }
-  } else if (const Robot* r = templateRobot()) {
-    fillSpace(*r, {});
+  try {
+    if (!m_stored->settings.templateRobot.empty() &&
+        m_template->findText(QString::fromStdString(m_stored->settings.templateRobot)) >= 0)
+      setSettings(m_stored->settings);
+    appendReports(QVector<GenerationReport>(m_stored->history.begin(), m_stored->history.end()));
+    if (!m_stored->pareto.empty()) updatePareto(m_stored->pareto);
+    m_status->setText(
+        m_stored->history.empty()
+            ? tr("Run %1: settings only.").arg(index + 1)
+            : tr("Run %1: %n generation(s)%2.", nullptr, generationsRun(m_stored->history))
+                  .arg(index + 1)
+                  .arg(m_stored->checkpoint ? tr("; Continue runs it further") : QString()));
+  } catch (const std::exception& e) {
+    m_stored.reset();
+    m_runIndex = -1;
+    m_status->setText(tr("Run %1 is not usable: %2")
+                          .arg(index + 1)
+                          .arg(QString::fromStdString(e.what())));
   }
+  {
+    QSignalBlocker block(m_runs);
+    m_fillingRuns = true;
+    m_runs->selectRow(index);
+    m_fillingRuns = false;
+  }
+  drawOverlays();
+  updateButtons();
+  return m_stored.has_value();
+}
+
+void DesignPanel::fillRuns() {
+  m_fillingRuns = true;
+  const auto& runs = m_doc->designs();
+  const QLocale locale;
+  m_runs->setRowCount(static_cast<int>(runs.size()));
+  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
+    const DesignRun& run = runs[static_cast<std::size_t>(i)];
+    const bool ran = !run.history.empty();
+    const QString generations =
+        ran ? QString::number(generationsRun(run.history)) +
+                  (run.stopped ? tr(" (stopped)") : QString())
+            : tr("not run");
+    const QStringList cells{
+        QString::number(i + 1),
+        latin1(algorithmTitle(run.settings.algorithm)),
+        QString::fromStdString(run.settings.templateRobot),
+        generations,
+        ran ? locale.toString(run.bestFitness, 'g', 4) : QString(),
+        ran ? locale.toString(run.best.qep, 'g', 3) : QString(),
+        QString::fromStdString(run.resultRobot)};
+    for (int c = 0; c < cells.size(); ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      if (c == 0) {
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(m_overlaid.contains(i) ? Qt::Checked : Qt::Unchecked);
+      }
+      m_runs->setItem(i, c, item);
+    }
+  }
+  if (m_runIndex >= 0 && m_runIndex < m_runs->rowCount()) m_runs->selectRow(m_runIndex);
+  m_fillingRuns = false;
+}
+
+void DesignPanel::onDesignsChanged() {
+  const auto& runs = m_doc->designs();
+  const int n = static_cast<int>(runs.size());
+  m_overlaid.erase(std::remove_if(m_overlaid.begin(), m_overlaid.end(), [n](int i) { return i >= n; }),
+                   m_overlaid.end());
+  // An undo or a delete may have taken the shown run away or moved it.
+  const bool shownIsThere =
+      m_runIndex >= 0 && m_runIndex < n && m_stored &&
+      sameRun(runs[static_cast<std::size_t>(m_runIndex)], *m_stored);
+  if (!m_controller.running() && m_runIndex >= 0 && !shownIsThere) {
+    m_runIndex = -1;
+    fillRuns();
+    if (n > 0)
+      showRun(n - 1);
+    else
+      loadFromProject();
+    return;
+  }
+  if (shownIsThere) m_stored = runs[static_cast<std::size_t>(m_runIndex)];
+  if (m_controller.running() && m_runIndex >= n) m_runIndex = -1; // recorded anew next time
+  fillRuns();
+  drawOverlays();
   updateButtons();
 }
 
-void DesignPanel::clearPlots() {
-  const int generations = m_generations->value();
+QList<int> DesignPanel::selectedRuns() const {
+  QList<int> rows;
+  for (const QModelIndex& i : m_runs->selectionModel()->selectedRows())
+    rows << i.row();
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+bool DesignPanel::deleteRun(int index) {
+  if (index < 0 || index >= static_cast<int>(m_doc->designs().size())) return false;
+  if (m_controller.running() && index == m_runIndex) {
+    m_status->setText(tr("Run %1 is running; stop it first.").arg(index + 1));
+    return false;
+  }
+  const bool shown = index == m_runIndex;
+  if (m_runIndex > index) --m_runIndex; // the shown run moves up
+  if (shown) {
+    m_runIndex = -1;
+    m_stored.reset();
+  }
+  QList<int> overlaid;
+  for (int i : m_overlaid)
+    if (i != index) overlaid << (i > index ? i - 1 : i);
+  m_overlaid = overlaid;
+  m_doc->removeDesign(index, tr("Delete Design Run %1").arg(index + 1));
+  emit message(tr("Deleted design run %1").arg(index + 1));
+  return true;
+}
+
+void DesignPanel::compareRuns(const QList<int>& chosen) {
+  QStringList names;
+  for (int index : chosen) {
+    if (index < 0 || index >= static_cast<int>(m_doc->designs().size())) continue;
+    DesignRun run = m_doc->designs()[static_cast<std::size_t>(index)];
+    const auto& robots = m_doc->project().robots;
+    const auto named = [&robots](const std::string& name) {
+      return !name.empty() && std::any_of(robots.begin(), robots.end(),
+                                          [&](const Robot& r) { return r.name == name; });
+    };
+    if (!named(run.settings.templateRobot)) continue;
+    names << QString::fromStdString(run.settings.templateRobot);
+    if (!named(run.resultRobot) && run.bestDesign.size() > 0) {
+      const Robot* templ = nullptr;
+      for (const Robot& r : robots)
+        if (r.name == run.settings.templateRobot) templ = &r;
+      try {
+        const Robot designed = designedRobot(run, *templ, robots);
+        if (!validate(designed).empty()) continue;
+        run.resultRobot = designed.name;
+        m_doc->addRobotAndDesign(designed, index, run, tr("Add Designed Robot"));
+      } catch (const std::exception& e) {
+        emit message(tr("Run %1: %2").arg(index + 1).arg(QString::fromStdString(e.what())));
+        continue;
+      }
+    }
+    if (named(run.resultRobot)) names << QString::fromStdString(run.resultRobot);
+  }
+  names.removeDuplicates();
+  if (names.isEmpty()) {
+    m_status->setText(tr("The selected runs have no designed robot to compare."));
+    return;
+  }
+  emit compareRobots(names);
+}
+
+void DesignPanel::setOverlaidRuns(const QList<int>& runs) {
+  m_overlaid.clear();
+  for (int i : runs)
+    if (i >= 0 && i < static_cast<int>(m_doc->designs().size()) && !m_overlaid.contains(i))
+      m_overlaid << i;
+  fillRuns();
+  drawOverlays();
+}
+
+void DesignPanel::resetPlots(int generations) {
+  m_plotTotal = generations;
   m_convergence->reset(generations);
   for (auto& p : m_indexPlots)
     p->reset(generations);
   m_populationPlot->reset(generations);
+  drawOverlays();
+}
+
+void DesignPanel::drawOverlays() {
+  m_convergence->removeExtraSeries();
+  int longest = m_plotTotal;
+  for (int i : m_overlaid) {
+    if (i == m_runIndex || i >= static_cast<int>(m_doc->designs().size())) continue;
+    const DesignRun& run = m_doc->designs()[static_cast<std::size_t>(i)];
+    const std::size_t s = m_convergence->addExtraSeries(tr("run %1: best fitness").arg(i + 1));
+    for (const GenerationReport& r : run.history)
+      m_convergence->add(s, r.generation, r.bestFitness);
+    if (!run.history.empty()) longest = std::max(longest, run.history.back().generation + 1);
+  }
+  m_convergence->setGenerations(longest);
+  m_convergence->sync();
+}
+
+void DesignPanel::clearPlots() {
+  resetPlots(m_generations->value());
   m_plotted = 0;
   m_front.clear();
   updatePareto({});
@@ -430,17 +681,15 @@ void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
   if (batch.isEmpty()) return;
   const GenerationReport& last = batch.back();
   const int total = last.generations > 0 ? last.generations : m_generations->value();
-  if (m_plotted == 0 || total != static_cast<int>(m_convergence->x->max())) {
+  if (m_plotted == 0 || total != m_plotTotal) {
     if (m_plotted == 0) {
-      m_convergence->reset(total);
-      for (auto& p : m_indexPlots)
-        p->reset(total);
-      m_populationPlot->reset(total);
+      resetPlots(total);
     } else {
-      m_convergence->setGenerations(total);
+      m_plotTotal = total;
       for (auto& p : m_indexPlots)
         p->setGenerations(total);
       m_populationPlot->setGenerations(total);
+      drawOverlays(); // the convergence plot spans the overlaid runs too
     }
   }
   // A logarithmic axis cannot show the weighted fitness once it turns negative.
@@ -518,16 +767,35 @@ void DesignPanel::updatePareto(const std::vector<ParetoPoint>& front) {
   x->setLabelFormat("%.3g");
   y->setLabelFormat("%.3g");
   if (std::isfinite(x0)) {
-    const double px = x1 > x0 ? 0.05 * (x1 - x0) : std::abs(x0) * 0.05 + 1e-12;
-    const double py = y1 > y0 ? 0.05 * (y1 - y0) : std::abs(y0) * 0.05 + 1e-12;
-    x->setRange(x0 - px, x1 + px);
-    y->setRange(y0 - py, y1 + py);
+    // A margin around the points, not below zero: QEP and every index are >= 0.
+    const auto range = [](QValueAxis* axis, double lo, double hi) {
+      const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(lo) * 0.05 + 1e-12;
+      axis->setRange(lo >= 0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad);
+    };
+    range(x, x0, x1);
+    range(y, y0, y1);
   }
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
-  m_paretoSeries->attachAxis(x);
-  m_paretoSeries->attachAxis(y);
+  for (QScatterSeries* series : {m_paretoSeries, m_paretoSelected}) {
+    series->attachAxis(x);
+    series->attachAxis(y);
+  }
   if (m_selectedPareto >= static_cast<int>(front.size())) m_selectedPareto = -1;
+  highlightParetoPoint();
+}
+
+void DesignPanel::highlightParetoPoint() {
+  const auto points = m_paretoSeries->points();
+  if (m_selectedPareto >= 0 && m_selectedPareto < points.size())
+    m_paretoSelected->replace(QList<QPointF>{points[m_selectedPareto]});
+  else
+    m_paretoSelected->clear();
+}
+
+std::optional<QPointF> DesignPanel::highlightedParetoPoint() const {
+  if (m_paretoSelected->count() == 0) return std::nullopt;
+  return m_paretoSelected->at(0);
 }
 
 int DesignPanel::paretoPoints() const {
@@ -537,6 +805,7 @@ int DesignPanel::paretoPoints() const {
 void DesignPanel::selectParetoPoint(int i) {
   if (i < 0 || i >= static_cast<int>(m_front.size())) return;
   m_selectedPareto = i;
+  highlightParetoPoint();
   const ParetoPoint& p = m_front[static_cast<std::size_t>(i)];
   QStringList values;
   values << tr("QEP %1").arg(p.evaluation.qep, 0, 'g', 3)
@@ -602,6 +871,8 @@ bool DesignPanel::startRun() {
   }
   m_firstGeneration = 0;
   m_stored.reset();
+  m_runIndex = -1; // recorded as a new run after the project's others
+  m_runs->clearSelection();
   m_recorded = false;
   m_selectedPareto = -1;
   m_add->setText(tr("Add Best Design to Project"));
@@ -682,11 +953,11 @@ void DesignPanel::recordRun() {
   DesignRun run = m_controller.snapshot();
   if (run.history.empty()) return;
   if (m_stored && !m_stored->resultRobot.empty()) run.resultRobot = m_stored->resultRobot;
-  m_doc->setDesign(run, tr("Record Design Run"));
-  if (!m_controller.running()) {
-    m_stored = run;
-    m_recorded = true;
-  }
+  // The panel knows the run as the project will hold it before the project tells it.
+  if (m_runIndex < 0) m_runIndex = static_cast<int>(m_doc->designs().size());
+  m_stored = run;
+  m_doc->setDesign(m_runIndex, run, tr("Record Design Run"));
+  if (!m_controller.running()) m_recorded = true;
 }
 
 bool DesignPanel::addBestDesign() {
@@ -703,11 +974,13 @@ bool DesignPanel::addBestDesign() {
   r.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
                   " from '" + best->name + "' (seed " + std::to_string(run.settings.seed) + ")";
   if (m_selectedPareto < 0) run.resultRobot = name;
-  if (run.history.empty())
+  if (run.history.empty()) {
     m_doc->addRobot(r, tr("Add Designed Robot"));
-  else
-    m_doc->addRobotAndDesign(r, run, tr("Add Designed Robot"));
-  if (!m_controller.running() && !run.history.empty()) m_stored = run;
+  } else {
+    if (m_runIndex < 0) m_runIndex = static_cast<int>(m_doc->designs().size());
+    if (!m_controller.running()) m_stored = run;
+    m_doc->addRobotAndDesign(r, m_runIndex, run, tr("Add Designed Robot"));
+  }
   emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(name)));
   return true;
 }
@@ -739,6 +1012,10 @@ void DesignPanel::updateButtons() {
            m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices})
     w->setEnabled(!running);
   m_generations->setEnabled(!running);
+  const QList<int> chosen = selectedRuns();
+  m_compareRuns->setEnabled(!chosen.isEmpty());
+  m_deleteRun->setEnabled(!chosen.isEmpty() && !(running && chosen.contains(m_runIndex)));
+  m_runs->setEnabled(true);
 }
 
 bool DesignPanel::exportPlot(const QString& path, QString* error) const {

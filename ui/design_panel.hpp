@@ -2,13 +2,15 @@
 // The optimisation workspace: the settings of a design run (algorithm, template, design space,
 // indices), Start / Pause / Stop / Continue, progress, and live plots of the convergence, the
 // best design's indices, the population and (NSGA-II) the Pareto front. The run itself is a
-// DesignController's; its settings, history and best design go into the project's "design"
-// section, from which a stopped EvoNorm run continues after reopening.
+// DesignController's; its settings, history and best design join the project's design runs
+// (the "designs" section), from which a stopped EvoNorm run continues after reopening. The Runs
+// table lists every run of the project: shown, overlaid in the convergence plot, compared, deleted.
 
 #include "ui/design_controller.hpp"
 #include "ui/units.hpp"
 
 #include <QElapsedTimer>
+#include <QPointF>
 #include <QWidget>
 
 #include <array>
@@ -22,6 +24,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableView;
+class QTableWidget;
 class QTabWidget;
 QT_BEGIN_NAMESPACE
 class QChartView;
@@ -58,8 +61,22 @@ public:
   void stopRun();
   /// Adds the best design as a new robot "<template>-designed" (undoable) and records the run.
   bool addBestDesign();
-  /// Writes the current or last run into the project's "design" section (undoable).
+  /// Writes the current or last run into the project's design runs (undoable): a new run is
+  /// added after the others, a continued one replaces the run it continues.
   void recordRun();
+  /// The project's run the panel shows and Continue continues (an index of designs()), or -1.
+  int shownRun() const { return m_runIndex; }
+  /// Shows run `index` of the project: its settings, plots and Pareto front. Not during a run.
+  bool showRun(int index);
+  /// Removes run `index` from the project (undoable); the designed robot stays.
+  bool deleteRun(int index);
+  /// Brings these runs' designed robots, with their templates, into the Comparison dock; a run
+  /// whose best design is not a robot of the project yet gets it added (undoable).
+  void compareRuns(const QList<int>& runs);
+  /// Draws these runs' best fitness in the convergence plot, dashed, over the shown run's.
+  void setOverlaidRuns(const QList<int>& runs);
+  QList<int> overlaidRuns() const { return m_overlaid; }
+  QTableWidget* runsTable() const { return m_runs; }
   /// If a run is active: asks whether to stop it (unless `ask` is false), stops it, waits and
   /// records it. False when the user chose to keep it running.
   bool finishBeforeClosing(bool ask = true);
@@ -73,6 +90,8 @@ public:
   int paretoPoints() const;
   /// Selects Pareto point i as if clicked (shows it in 3D; "Add" then adds it).
   void selectParetoPoint(int i);
+  /// Where the selected Pareto point is drawn highlighted (nullopt: none is selected).
+  std::optional<QPointF> highlightedParetoPoint() const;
   DesignSpaceModel* designSpaceModel() const { return m_spaceModel; }
   /// Lengths and angles of the design space table in the Edit menu's units.
   void setUnits(const Units& units);
@@ -85,6 +104,8 @@ signals:
   void designToShow(const ms::Robot& robot);
   void runningChanged(bool running);
   void message(const QString& text); ///< for the log
+  /// These robots are to be compared (the Comparison dock ticks them and comes to the front).
+  void compareRobots(const QStringList& names);
 
 private slots:
   void showRejected(const QString& reason);
@@ -94,9 +115,15 @@ private:
   void fillTemplates();
   void fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen);
   void loadFromProject();
+  void fillRuns();
+  void onDesignsChanged();
+  void resetPlots(int generations);
+  void drawOverlays();
+  QList<int> selectedRuns() const;
   void clearPlots();
   void appendReports(const QVector<GenerationReport>& batch);
   void updatePareto(const std::vector<ParetoPoint>& front);
+  void highlightParetoPoint();
   void syncVisiblePlots();
   void onFinished(bool stopped);
   void updateButtons();
@@ -106,7 +133,10 @@ private:
 
   ProjectDocument* m_doc;
   DesignController m_controller;
-  std::optional<DesignRun> m_stored; ///< the project's run (for Continue and the plots)
+  std::optional<DesignRun> m_stored; ///< the project's run shown (for Continue and the plots)
+  int m_runIndex = -1;               ///< its index in the project's runs (-1: none, or new)
+  QList<int> m_overlaid;             ///< runs whose convergence is drawn over it
+  bool m_fillingRuns = false;
   std::vector<ParetoPoint> m_front;
   int m_selectedPareto = -1;
   QElapsedTimer m_sinceShown;
@@ -126,6 +156,9 @@ private:
   IndexWeightsModel* m_indexModel = nullptr;
   QTableView* m_space = nullptr;
   QTableView* m_indices = nullptr;
+  QTableWidget* m_runs = nullptr;
+  QPushButton* m_deleteRun = nullptr;
+  QPushButton* m_compareRuns = nullptr;
   // run
   QPushButton* m_start = nullptr;
   QPushButton* m_pause = nullptr;
@@ -140,9 +173,11 @@ private:
   std::unique_ptr<LivePlot> m_convergence;
   std::array<std::unique_ptr<LivePlot>, 6> m_indexPlots;
   std::unique_ptr<LivePlot> m_populationPlot;
-  int m_plotted = 0; ///< generations received into the plots
+  int m_plotted = 0;   ///< generations received into the plots
+  int m_plotTotal = 0; ///< generations the plots span for the shown run
   QChartView* m_paretoView = nullptr;
   QScatterSeries* m_paretoSeries = nullptr;
+  QScatterSeries* m_paretoSelected = nullptr;
   QComboBox* m_paretoX = nullptr;
   QComboBox* m_paretoY = nullptr;
   QLabel* m_paretoInfo = nullptr;

@@ -1,6 +1,7 @@
 #include "ui/live_plot.hpp"
 
 #include <QPainter>
+#include <QPen>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
@@ -39,9 +40,45 @@ LivePlot::LivePlot(const QString& title, const QStringList& names, bool withLog,
     s->attachAxis(linear);
     series.push_back(s);
   }
+  fixedSeries = series.size();
   data.resize(series.size());
   consumed.assign(series.size(), 0);
   reset(1);
+}
+
+std::size_t LivePlot::addExtraSeries(const QString& name) {
+  auto* s = new QLineSeries;
+  s->setName(name);
+  view->chart()->addSeries(s);
+  QPen pen = s->pen();
+  pen.setStyle(Qt::DashLine);
+  pen.setWidthF(1.5);
+  s->setPen(pen);
+  s->attachAxis(x);
+  s->attachAxis(linear);
+  series.push_back(s);
+  data.emplace_back();
+  consumed.push_back(0);
+  view->chart()->legend()->setVisible(true);
+  return series.size() - 1;
+}
+
+void LivePlot::removeExtraSeries() {
+  while (series.size() > fixedSeries) {
+    view->chart()->removeSeries(series.back());
+    delete series.back();
+    series.pop_back();
+    data.pop_back();
+    consumed.pop_back();
+  }
+  view->chart()->legend()->setVisible(fixedSeries > 1);
+  // The y range is that of the remaining points.
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  consumed.assign(series.size(), 0);
+  for (QLineSeries* s : series)
+    s->clear();
+  sync();
 }
 
 void LivePlot::reset(int generations) {

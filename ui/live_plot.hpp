@@ -37,6 +37,13 @@ public:
   /// hold log10 of the values on the same linear axis, labelled as powers of ten (Qt's own
   /// logarithmic axis lost lines of values near 1e-12 in long runs); values <= 0 are not shown.
   void setLog(bool on);
+  /// A further series after the fixed ones (drawn dashed, e.g. an earlier run for comparison);
+  /// returns its index for add(). reset() keeps it, emptied; removeExtraSeries() drops them all.
+  std::size_t addExtraSeries(const QString& name);
+  void removeExtraSeries();
+  /// Series made by the constructor (the extra ones follow them).
+  std::size_t fixedSeries = 0;
+
   /// Points recorded in the first series.
   int size() const { return data.empty() ? 0 : static_cast<int>(data.front().size()); }
 

@@ -179,7 +179,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
     a->removeRobot->setEnabled(m_doc.robot() != nullptr);
     a->duplicateRobot->setEnabled(m_doc.robot() != nullptr);
     scheduleAnalysis();
-    m_view->resetCamera();
+    // Framed once the analysis shows the new robot: framing now would fit the previous one.
+    m_fitAfterAnalysis = true;
+    rememberCurrentRobot();
+    updateGhost(); // a design overlay belongs to its template robot only
   });
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
     m_fitAfterAnalysis = true;
@@ -517,6 +520,13 @@ void MainWindow::buildDocks() {
   connect(&m_overlay, &DesignOverlay::poseReady, this,
           [this](const Robot& design, const Eigen::VectorXd& q) { m_view->setGhostRobot(design, q); });
   connect(&m_overlay, &DesignOverlay::cleared, this, [this] { m_view->clearGhostRobot(); });
+  connect(m_designPanel, &DesignPanel::compareRobots, this,
+          [this, comparisonDock](const QStringList& names) {
+            m_comparison->setChosenRobots(names);
+            comparisonDock->show();
+            comparisonDock->raise();
+            log(tr("Comparing %1").arg(names.join(QStringLiteral(", "))));
+          });
   tabifyDockWidget(logDock, designDock);
   tabifyDockWidget(designDock, comparisonDock);
   designDock->raise();
@@ -540,7 +550,11 @@ void MainWindow::updateGhost() {
   const Eigen::VectorXd* start = nullptr;
   if (r && w < static_cast<int>(r->analysis.waypoints.size()))
     start = &r->analysis.waypoints[static_cast<std::size_t>(w)].q;
-  m_overlay.update(a->showDesign->isChecked(), &task.waypoints[static_cast<std::size_t>(w)], start);
+  // The design is drawn over the robot it was designed from (its template), not over others.
+  const bool own = m_overlay.design() && m_overlay.design()->name == robot->name &&
+                   m_overlay.design()->dof() == robot->dof();
+  m_overlay.update(a->showDesign->isChecked() && own,
+                   &task.waypoints[static_cast<std::size_t>(w)], start);
 }
 
 bool MainWindow::importUrdf(const QString& path) {
@@ -689,10 +703,24 @@ void MainWindow::newProject() {
   m_doc.reset(std::move(p), QString());
 }
 
+namespace {
+
+/// One name per file, however it was named (relative, through "..", a symbolic link).
+QString canonical(const QString& path) {
+  const QFileInfo info(path);
+  const QString c = info.canonicalFilePath();
+  return c.isEmpty() ? info.absoluteFilePath() : c;
+}
+
+} // namespace
+
 bool MainWindow::openFile(const QString& path) {
   // The menus ask first (maybeSave); any other way here still never leaves a run behind that
   // would write into the next project.
   m_designPanel->finishBeforeClosing(false);
+  // Read before loading: loading shows the first robot, and that is remembered at once.
+  const QString shown =
+      QSettings().value("currentRobots").toMap().value(canonical(path)).toString();
   try {
     m_doc.load(path);
   } catch (const std::exception& e) {
@@ -700,7 +728,12 @@ bool MainWindow::openFile(const QString& path) {
     log(tr("Open failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
+  const auto& robots = m_doc.project().robots;
+  for (int i = 0; i < static_cast<int>(robots.size()); ++i)
+    if (QString::fromStdString(robots[static_cast<std::size_t>(i)].name) == shown)
+      m_doc.setCurrentRobot(i);
   addRecent(path);
+  rememberCurrentRobot();
   log(tr("Opened %1").arg(path));
   return true;
 }
@@ -737,6 +770,7 @@ bool MainWindow::saveTo(const QString& path) {
   }
   QFile::remove(autosavePath());
   addRecent(path);
+  rememberCurrentRobot();
   log(tr("Saved %1").arg(path));
   return true;
 }
@@ -828,15 +862,23 @@ void MainWindow::addPreset(const QString& resource) {
   }
 }
 
+void MainWindow::rememberCurrentRobot() {
+  const Robot* robot = m_doc.robot();
+  if (m_doc.filePath().isEmpty() || !robot) return;
+  // The robot each recent file showed last, so that reopening it shows that robot again.
+  QSettings s;
+  QVariantMap chosen = s.value("currentRobots").toMap();
+  chosen[canonical(m_doc.filePath())] = QString::fromStdString(robot->name);
+  const QStringList recent = s.value("recentFiles").toStringList();
+  for (auto it = chosen.begin(); it != chosen.end();)
+    it = recent.contains(it.key()) || it.key() == canonical(m_doc.filePath()) ? std::next(it)
+                                                                              : chosen.erase(it);
+  s.setValue("currentRobots", chosen);
+}
+
 void MainWindow::addRecent(const QString& path) {
   QSettings s;
   QStringList recent = s.value("recentFiles").toStringList();
-  // One entry per file, however it was named (relative, through "..", a symbolic link).
-  const auto canonical = [](const QString& p) {
-    const QFileInfo info(p);
-    const QString c = info.canonicalFilePath();
-    return c.isEmpty() ? info.absoluteFilePath() : c;
-  };
   const QString file = canonical(path);
   recent.erase(std::remove_if(recent.begin(), recent.end(),
                               [&](const QString& r) { return canonical(r) == file; }),

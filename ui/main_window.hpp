@@ -109,6 +109,7 @@ private:
   void setUnits(const Units& units);
   void setLanguage(const QString& code);
   void addRecent(const QString& path);
+  void rememberCurrentRobot();
   void updateRecentMenu();
   void updateGhost();
 

@@ -49,17 +49,17 @@ private:
   int m_currentBefore, m_currentAfter;
 };
 
-class DesignCommand : public QUndoCommand {
+class DesignsCommand : public QUndoCommand {
 public:
-  DesignCommand(ProjectDocument* doc, std::optional<DesignRun> before,
-                std::optional<DesignRun> after, const QString& text)
+  DesignsCommand(ProjectDocument* doc, std::vector<DesignRun> before, std::vector<DesignRun> after,
+                 const QString& text)
       : QUndoCommand(text), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)) {}
-  void undo() override { m_doc->setDesignDirect(m_before); }
-  void redo() override { m_doc->setDesignDirect(m_after); }
+  void undo() override { m_doc->setDesignsDirect(m_before); }
+  void redo() override { m_doc->setDesignsDirect(m_after); }
 
 private:
   ProjectDocument* m_doc;
-  std::optional<DesignRun> m_before, m_after;
+  std::vector<DesignRun> m_before, m_after;
 };
 
 } // namespace
@@ -155,20 +155,32 @@ void ProjectDocument::removeRobot(int index, const QString& text) {
       new RobotListCommand(this, m_project.robots, m_current, std::move(after), current, text));
 }
 
-void ProjectDocument::setDesign(const std::optional<DesignRun>& run, const QString& text) {
-  m_undo.push(new DesignCommand(this, m_project.design, run, text));
+void ProjectDocument::setDesign(int index, const DesignRun& run, const QString& text) {
+  std::vector<DesignRun> after = m_project.designs;
+  if (index >= 0 && index < static_cast<int>(after.size()))
+    after[static_cast<std::size_t>(index)] = run;
+  else
+    after.push_back(run);
+  m_undo.push(new DesignsCommand(this, m_project.designs, std::move(after), text));
 }
 
-void ProjectDocument::addRobotAndDesign(const Robot& robot, const DesignRun& run,
+void ProjectDocument::removeDesign(int index, const QString& text) {
+  if (index < 0 || index >= static_cast<int>(m_project.designs.size())) return;
+  std::vector<DesignRun> after = m_project.designs;
+  after.erase(after.begin() + index);
+  m_undo.push(new DesignsCommand(this, m_project.designs, std::move(after), text));
+}
+
+void ProjectDocument::addRobotAndDesign(const Robot& robot, int index, const DesignRun& run,
                                         const QString& text) {
   m_undo.beginMacro(text);
   addRobot(robot, text);
-  setDesign(run, text);
+  setDesign(index, run, text);
   m_undo.endMacro();
 }
 
-void ProjectDocument::setDesignDirect(const std::optional<DesignRun>& run) {
-  m_project.design = run;
+void ProjectDocument::setDesignsDirect(const std::vector<DesignRun>& runs) {
+  m_project.designs = runs;
   emit designChanged();
 }
 

@@ -47,24 +47,26 @@ public:
   void editTask(const Task& after, const QString& text);
   void addRobot(const Robot& robot, const QString& text);
   void removeRobot(int index, const QString& text);
-  /// The project's design run (its "design" section), or nullopt.
-  const std::optional<DesignRun>& design() const { return m_project.design; }
-  /// Sets (or, with nullopt, removes) the design run, undoably.
-  void setDesign(const std::optional<DesignRun>& run, const QString& text);
-  /// Adds a robot and sets the design run in one undo step.
-  void addRobotAndDesign(const Robot& robot, const DesignRun& run, const QString& text);
+  /// The project's design runs, oldest first (its "designs" section).
+  const std::vector<DesignRun>& designs() const { return m_project.designs; }
+  /// Replaces run `index`, or appends `run` when `index` is not a run's (e.g. -1), undoably.
+  void setDesign(int index, const DesignRun& run, const QString& text);
+  /// Removes run `index`, undoably (nothing when there is no such run).
+  void removeDesign(int index, const QString& text);
+  /// Adds a robot and sets run `index` (as setDesign) in one undo step.
+  void addRobotAndDesign(const Robot& robot, int index, const DesignRun& run, const QString& text);
 
   // Used by the undo commands only.
   void setRobotDirect(int index, const Robot& robot);
   void setTaskDirect(const Task& task);
   void setRobotsDirect(const std::vector<Robot>& robots, int current);
-  void setDesignDirect(const std::optional<DesignRun>& run);
+  void setDesignsDirect(const std::vector<DesignRun>& runs);
 
 signals:
   void robotChanged(int index); ///< one robot's parameters changed
   void robotsChanged();         ///< robots added, removed or renamed; current may have moved
   void taskChanged();
-  void designChanged(); ///< the design run changed
+  void designChanged(); ///< a design run was added, changed or removed
   void currentRobotChanged(int index);
   void projectReset();
   void filePathChanged(const QString& path);

@@ -375,10 +375,18 @@ Project parseProject(const std::string& text, const std::string& sourceName) {
       }
     }
     if (root.has("task")) project.task = readTask(root.key("task"));
-    if (root.has("design")) project.design = io::readDesignRun(root.key("design"));
+    if (root.has("design") && root.has("designs"))
+      root.key("design").fail("a project holds its runs in \"designs\" or its one run in "
+                              "\"design\", not both");
+    if (root.has("design")) project.designs.push_back(io::readDesignRun(root.key("design")));
+    if (root.has("designs")) {
+      const Node runs = root.key("designs");
+      for (std::size_t i = 0, n = runs.arraySize(); i < n; ++i)
+        project.designs.push_back(io::readDesignRun(runs.at(i)));
+    }
     for (auto it = doc.begin(); it != doc.end(); ++it)
       if (it.key() != "format" && it.key() != "schema_version" && it.key() != "robots" &&
-          it.key() != "task" && it.key() != "design")
+          it.key() != "task" && it.key() != "design" && it.key() != "designs")
         project.extra[it.key()] = it.value().dump();
     return project;
   } catch (const ProjectError& e) {
@@ -407,9 +415,14 @@ std::string serializeProject(const Project& project) {
   doc["robots"] = std::move(robots);
   if (!project.task.name.empty() || !project.task.waypoints.empty())
     doc["task"] = taskJson(project.task);
-  if (project.design) doc["design"] = io::designRunJson(*project.design);
+  if (!project.designs.empty()) {
+    json runs = json::array();
+    for (const DesignRun& run : project.designs)
+      runs.push_back(io::designRunJson(run));
+    doc["designs"] = std::move(runs);
+  }
   for (const auto& [key, value] : project.extra)
-    if (key != "design") doc[key] = json::parse(value);
+    if (key != "design" && key != "designs") doc[key] = json::parse(value);
   return doc.dump(2) + "\n";
 }
 

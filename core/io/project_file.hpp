@@ -16,7 +16,8 @@
 ///                 "constrain": ["x", "y", "z", ...], "tolerance": m,
 ///                 "orientation_tolerance": rad } ] } }
 ///
-///       "design": { ... } }   (the design run: io/design_json.hpp, docs/project-file.md)
+///       "designs": [ { ... } ] }   (the design runs, oldest first: io/design_json.hpp,
+///                                   docs/project-file.md; older files hold one run as "design")
 ///
 /// Unknown keys inside robots, joints, links, the task, waypoints and the design section are
 /// errors (a typo must not be ignored); unknown top-level keys are kept and written back, so
@@ -41,9 +42,10 @@ inline constexpr int kProjectSchemaVersion = 1;
 struct Project {
   std::vector<Robot> robots;
   Task task;
-  /// The design run (its settings, and its result once it has run): the "design" section,
-  /// read as strictly as the rest (io/design_json.hpp).
-  std::optional<DesignRun> design;
+  /// The design runs, oldest first (each its settings, and its result once it has run): the
+  /// "designs" section, read as strictly as the rest (io/design_json.hpp). A file of an earlier
+  /// version holds at most one run as its "design" section, read as the only run.
+  std::vector<DesignRun> designs;
   /// Top-level keys this version does not know, as JSON text, written back on save.
   std::map<std::string, std::string> extra;
 

@@ -216,7 +216,7 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
   const ms::Project p = ms::loadProject(file);
   ASSERT_EQ(p.robots.size(), 4u);
   EXPECT_EQ(p.robots.back().name, "angular-3dof-designed");
-  const auto design = nlohmann::json::parse(ms::designRunToJson(p.design.value()));
+  const auto design = nlohmann::json::parse(ms::designRunToJson(p.designs.back()));
   EXPECT_EQ(design["history"].size(), 3u);
   EXPECT_EQ(design["template"], "angular-3dof");
   EXPECT_EQ(design["best_design"].size(), 9u);
@@ -233,13 +233,14 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
               "'",
           true);
   ASSERT_EQ(r.status, 0) << r.out;
-  const auto resumed = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(more).design.value()));
-  const auto straight = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(once).design.value()));
+  const auto resumed = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(more).designs.back()));
+  const auto straight = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(once).designs.back()));
   ASSERT_EQ(resumed["history"].size(), 5u);
   for (std::size_t g = 0; g < 5; ++g)
     EXPECT_EQ(resumed["history"][g]["best_fitness"], straight["history"][g]["best_fitness"]) << g;
   EXPECT_EQ(resumed["best_design"], straight["best_design"]);
   EXPECT_EQ(ms::loadProject(more).robots.size(), 4u); // the earlier result was replaced
+  EXPECT_EQ(ms::loadProject(more).designs.size(), 1u); // and so was the run it continued
   r = run("design '" + more + "' --resume --generations 5 -o /tmp/never.json", true);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("not more than"), std::string::npos) << r.out;
@@ -262,7 +263,7 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
                  true);
   ASSERT_EQ(r.status, 0) << r.out;
   const ms::Project p = ms::loadProject(file);
-  const auto design = nlohmann::json::parse(ms::designRunToJson(p.design.value()));
+  const auto design = nlohmann::json::parse(ms::designRunToJson(p.designs.back()));
   ASSERT_EQ(design["parameters"].size(), 3u);
   EXPECT_EQ(design["parameters"][0]["name"], "a2");
   EXPECT_EQ(design["parameters"][1]["name"], "a3");
@@ -287,7 +288,10 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
   r = run("design '" + file + "' --robot angular-3dof --generations 1 --force -o '" + again + "'",
           true);
   ASSERT_EQ(r.status, 0) << r.out;
-  const auto next = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(again).design.value()));
+  const ms::Project both = ms::loadProject(again);
+  ASSERT_EQ(both.designs.size(), 2u); // the earlier run is kept, the new one follows it
+  EXPECT_EQ(ms::designRunToJson(both.designs.front()), ms::designRunToJson(p.designs.back()));
+  const auto next = nlohmann::json::parse(ms::designRunToJson(both.designs.back()));
   EXPECT_EQ(next["parameters"], design["parameters"]);
   EXPECT_EQ(next["population"], 8);
   EXPECT_EQ(next["generations"], 1);
@@ -323,6 +327,12 @@ TEST(Cli, ExitStatusesAreTheDocumentedOnes) {
   EXPECT_EQ(run("--help").status, 0);
 }
 
+TEST(Cli, VersionIsTheProjectVersion) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, std::string("manipulator-cli ") + MS_VERSION + "\n");
+}
+
 TEST(Cli, ResumeNeverDeletesTheTemplate) {
   const std::string dir = ::testing::TempDir() + "/ms-resume-template";
   std::filesystem::create_directories(dir);
@@ -333,15 +343,15 @@ TEST(Cli, ResumeNeverDeletesTheTemplate) {
   ASSERT_EQ(r.status, 0) << r.out;
   // A design section whose result names the template (hand-edited, or a careless tool).
   ms::Project p = ms::loadProject(first);
-  ASSERT_TRUE(p.design.has_value());
-  p.design->resultRobot = "angular-3dof";
+  ASSERT_FALSE(p.designs.empty());
+  p.designs.back().resultRobot = "angular-3dof";
   ms::saveProject(p, edited);
   r = run("design '" + edited + "' --resume --generations 3 --threads 1 --force -o '" + out + "'",
           true);
   ASSERT_EQ(r.status, 0) << r.out;
   const ms::Project after = ms::loadProject(out);
   EXPECT_NO_THROW(after.robot("angular-3dof"));
-  EXPECT_EQ(after.design->history.size(), 3u);
+  EXPECT_EQ(after.designs.back().history.size(), 3u);
   std::filesystem::remove_all(dir);
 }
 
@@ -366,10 +376,10 @@ TEST(CliFaults, SigtermAndSighupStopADesignRunAndWriteItsResult) {
     EXPECT_NE(r.out.find("status=0"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("stopped;"), std::string::npos) << r.out;
     const ms::Project p = ms::loadProject(out);
-    ASSERT_TRUE(p.design.has_value());
-    EXPECT_TRUE(p.design->stopped);
-    EXPECT_GE(p.design->history.size(), 1u);
-    EXPECT_NO_THROW(p.robot(p.design->resultRobot));
+    ASSERT_FALSE(p.designs.empty());
+    EXPECT_TRUE(p.designs.back().stopped);
+    EXPECT_GE(p.designs.back().history.size(), 1u);
+    EXPECT_NO_THROW(p.robot(p.designs.back().resultRobot));
   }
   std::filesystem::remove_all(dir);
 }
@@ -390,8 +400,8 @@ TEST(CliFaults, TwoRunsToOneNewFileNeverReplaceEachOther) {
   EXPECT_NE(aWon, bWon) << r.out; // exactly one wins
   EXPECT_NE(r.out.find("exists"), std::string::npos) << r.out; // the other says why
   const ms::Project p = ms::loadProject(out);
-  ASSERT_TRUE(p.design.has_value());
-  EXPECT_EQ(p.design->settings.seed, aWon ? 1u : 2u); // the winner's result is the file
+  ASSERT_FALSE(p.designs.empty());
+  EXPECT_EQ(p.designs.back().settings.seed, aWon ? 1u : 2u); // the winner's result is the file
   std::filesystem::remove_all(dir);
 }
 

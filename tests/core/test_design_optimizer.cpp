@@ -390,7 +390,7 @@ TEST(DesignRun, BundledDesignResultsAreTheirRunsBestDesigns) {
                            "examples/designs/thesis-tube-designed.json"}) {
     SCOPED_TRACE(file);
     const Project p = loadProject(resource(file));
-    const DesignRun run = p.design.value();
+    const DesignRun run = p.designs.back();
     const Robot& templ = p.robot(run.settings.templateRobot);
     const DesignSpace space = run.settings.space(templ);
     ASSERT_TRUE(space.problems().empty());

@@ -431,10 +431,10 @@ TEST(DesignJson, AProjectWithABadDesignSectionIsRefusedWithTheFileAndPath) {
   text = readText(resource("examples/thesis-plate.json"));
   text = text.substr(0, text.rfind('}')) + R"(, "design": {"template": "angular-3dof"}})";
   const Project p = parseProject(text, "plate.json");
-  ASSERT_TRUE(p.design.has_value());
-  EXPECT_EQ(p.design->settings.templateRobot, "angular-3dof");
+  ASSERT_FALSE(p.designs.empty());
+  EXPECT_EQ(p.designs.back().settings.templateRobot, "angular-3dof");
   EXPECT_TRUE(p.extra.empty());
-  EXPECT_TRUE(parseProject(serializeProject(p)).design.has_value());
+  EXPECT_EQ(parseProject(serializeProject(p)).designs.size(), 1u);
 }
 
 } // namespace
@@ -544,6 +544,46 @@ TEST(DesignHistory, ALongRunKeepsABoundedHistoryAndContinuesExactly) {
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].code, ProblemCode::BadCheckpoint);
   EXPECT_EQ(problems[0].path, "checkpoint.history[5].generation");
+}
+
+} // namespace
+} // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+TEST(DesignJson, AProjectKeepsEveryRunInOrderAndReadsTheOlderSingleSection) {
+  const std::string plate = readText(resource("examples/thesis-plate.json"));
+  const std::string open = plate.substr(0, plate.rfind('}'));
+  const Project p = parseProject(
+      open + R"(, "designs": [{"template": "angular-3dof", "seed": 7},
+                              {"template": "angular-3dof", "algorithm": "nsga2", "seed": 8}]})",
+      "plate.json");
+  ASSERT_EQ(p.designs.size(), 2u);
+  EXPECT_EQ(p.designs[0].settings.seed, 7u);
+  EXPECT_EQ(p.designs[1].settings.algorithm, Algorithm::Nsga2);
+  EXPECT_TRUE(p.extra.empty());
+  const Project again = parseProject(serializeProject(p));
+  ASSERT_EQ(again.designs.size(), 2u);
+  EXPECT_EQ(again.designs[0].settings.seed, 7u);
+  EXPECT_EQ(again.designs[1].settings.seed, 8u);
+  EXPECT_EQ(serializeProject(again).find("\"design\":"), std::string::npos);
+
+  // A bad value is named by its run's index.
+  try {
+    parseProject(open + R"(, "designs": [{"template": "a"}, {"template": "a", "population": 1}]})",
+                 "plate.json");
+    FAIL() << "the bad second run was accepted";
+  } catch (const ProjectError& e) {
+    EXPECT_EQ(e.path(), "designs[1].population");
+  }
+  // Both forms at once are ambiguous, not merged.
+  try {
+    parseProject(open + R"(, "design": {"template": "a"}, "designs": []})", "plate.json");
+    FAIL() << "design and designs together were accepted";
+  } catch (const ProjectError& e) {
+    EXPECT_EQ(e.path(), "design");
+  }
 }
 
 } // namespace

@@ -29,6 +29,11 @@
 #include <QSpinBox>
 #include <QAbstractItemModelTester>
 #include <QTableView>
+#include <QTableWidget>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -103,8 +108,8 @@ private slots:
     QCOMPARE(finished.at(0).at(0).toBool(), true);
     QVERIFY(!panel->controller()->running());
     // The stopped run is in the project, and its best design can join it as a robot.
-    QVERIFY(w.document()->design().has_value());
-    const DesignRun recorded = *w.document()->design();
+    QCOMPARE(w.document()->designs().size(), std::size_t(1));
+    const DesignRun recorded = w.document()->designs().back();
     QVERIFY(recorded.checkpoint.has_value());
     QCOMPARE(static_cast<int>(recorded.history.size()), panel->plottedGenerations());
     QVERIFY(panel->addBestDesign());
@@ -209,14 +214,22 @@ private slots:
     QVERIFY(panel->startRun());
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
     QCOMPARE(panel->plottedGenerations(), 6);
-    const DesignRun run = *w.document()->design();
+    const DesignRun run = w.document()->designs().back();
     QVERIFY(!run.pareto.empty());
     QCOMPARE(panel->paretoPoints(), static_cast<int>(run.pareto.size()));
-    // Clicking a point shows that design; adding adds exactly it.
+    // The axes start at zero at the lowest: QEP and the indices are never negative.
+    auto* chart = panel->findChild<QChartView*>("designParetoView")->chart();
+    for (QAbstractAxis* axis : chart->axes())
+      QVERIFY(qobject_cast<QValueAxis*>(axis)->min() >= 0.0);
+    // Clicking a point shows that design, drawn highlighted; adding adds exactly it.
     const int last = static_cast<int>(run.pareto.size()) - 1;
+    QVERIFY(!panel->highlightedParetoPoint());
     QSignalSpy shown(panel, &DesignPanel::designToShow);
     panel->selectParetoPoint(last);
     QCOMPARE(shown.count(), 1);
+    QCOMPARE(panel->highlightedParetoPoint().value(),
+             QPointF(run.pareto[static_cast<std::size_t>(last)].evaluation.qep,
+                     run.pareto[static_cast<std::size_t>(last)].evaluation.indices[0]));
     QVERIFY(panel->addBestDesign());
     const auto& robots = w.document()->project().robots;
     const DesignSpace space = run.settings.space(robots.front());
@@ -230,6 +243,83 @@ private slots:
     QVERIFY(svg.readAll().contains("<svg"));
     QVERIFY(QImage(dir.filePath("convergence.png")).width() > 100);
     w.document()->undoStack()->setClean();
+  }
+
+  void everyRunIsKeptListedComparedAndDeletable() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DesignPanel* panel = w.designPanel();
+    const std::size_t robotsBefore = w.document()->project().robots.size();
+    QCOMPARE(w.document()->designs().size(), std::size_t(0));
+    // An EvoNorm run, then an NSGA-II run: both stay in the project, in that order.
+    QSignalSpy finished(panel->controller(), &DesignController::finished);
+    for (Algorithm algorithm : {Algorithm::EvoNorm, Algorithm::Nsga2}) {
+      prepareRun(panel, 12, algorithm == Algorithm::EvoNorm ? 5 : 7, 1);
+      DesignSettings s = panel->settings();
+      s.algorithm = algorithm;
+      panel->setSettings(s);
+      const qsizetype before = finished.count();
+      QVERIFY(panel->startRun());
+      QTRY_VERIFY_WITH_TIMEOUT(finished.count() == before + 1, 30000);
+    }
+    const auto& runs = w.document()->designs();
+    QCOMPARE(runs.size(), std::size_t(2));
+    QCOMPARE(runs[0].settings.algorithm, Algorithm::EvoNorm);
+    QCOMPARE(runs[1].settings.algorithm, Algorithm::Nsga2);
+    QCOMPARE(generationsRun(runs[0].history), 5);
+    QCOMPARE(panel->shownRun(), 1);
+    QTableWidget* table = panel->runsTable();
+    QCOMPARE(table->rowCount(), 2);
+    QCOMPARE(table->item(0, 1)->text(), QString::fromLatin1(algorithmTitle(Algorithm::EvoNorm).data()));
+    // Showing the first run brings back its settings and its curve; Continue applies to it.
+    QVERIFY(panel->showRun(0));
+    QCOMPARE(panel->shownRun(), 0);
+    QCOMPARE(panel->plottedGenerations(), 5);
+    QCOMPARE(panel->findChild<QComboBox*>("designAlgorithm")->currentData().toInt(),
+             static_cast<int>(Algorithm::EvoNorm));
+    QVERIFY(panel->findChild<QPushButton*>("designContinue")->isEnabled());
+    // The other run's convergence is drawn over it, and taken away again.
+    auto* chart = panel->findChild<QChartView*>("designConvergence")->chart();
+    const int seriesBefore = static_cast<int>(chart->series().size());
+    table->item(1, 0)->setCheckState(Qt::Checked);
+    QCOMPARE(panel->overlaidRuns(), QList<int>{1});
+    QCOMPARE(static_cast<int>(chart->series().size()), seriesBefore + 1);
+    auto* overlay = qobject_cast<QLineSeries*>(chart->series().back());
+    QVERIFY(overlay && overlay->count() > 0);
+    QCOMPARE(overlay->pen().style(), Qt::DashLine);
+    table->item(1, 0)->setCheckState(Qt::Unchecked);
+    QCOMPARE(static_cast<int>(chart->series().size()), seriesBefore);
+    // Comparing both adds each run's designed robot and ticks them with the template.
+    QSignalSpy compared(panel, &DesignPanel::compareRobots);
+    panel->compareRuns({0, 1});
+    QCOMPARE(compared.count(), 1);
+    const QStringList names = compared.at(0).at(0).toStringList();
+    QCOMPARE(w.document()->project().robots.size(), robotsBefore + 2);
+    QVERIFY(names.contains("angular-3dof"));
+    for (const DesignRun& run : w.document()->designs()) {
+      QVERIFY(!run.resultRobot.empty());
+      QVERIFY(names.contains(QString::fromStdString(run.resultRobot)));
+    }
+    QCOMPARE(w.comparisonView()->chosenRobots().size(), names.size());
+    // Deleting a run keeps the other and its robot; undo brings it back.
+    QVERIFY(panel->deleteRun(0));
+    QCOMPARE(w.document()->designs().size(), std::size_t(1));
+    QCOMPARE(w.document()->designs()[0].settings.algorithm, Algorithm::Nsga2);
+    QCOMPARE(w.document()->project().robots.size(), robotsBefore + 2);
+    QCOMPARE(table->rowCount(), 1);
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->designs().size(), std::size_t(2));
+    QCOMPARE(table->rowCount(), 2);
+    // Saved and reopened, both runs are there.
+    QTemporaryDir dir;
+    const QString file = dir.filePath("runs.json");
+    QVERIFY(w.saveTo(file));
+    QCOMPARE(loadProject(file.toStdString()).designs.size(), std::size_t(2));
+    QVERIFY(w.openFile(file));
+    QCOMPARE(panel->runsTable()->rowCount(), 2);
+    QCOMPARE(panel->shownRun(), 1);
   }
 
   void theDesignSpaceTableReadsWhatItShowsInTheUsersLocale() {
@@ -327,16 +417,16 @@ private slots:
       QVERIFY2(panel->startRun(), name.constData());
       QTRY_VERIFY_WITH_TIMEOUT(panel->controller()->hasRun(), 10000);
       const QString next = resource("examples/thesis-tube.json");
-      const std::optional<DesignRun> before = loadProject(next.toStdString()).design;
+      const std::vector<DesignRun> before = loadProject(next.toStdString()).designs;
       {
         QVERIFY(w.openFile(next));
         QVERIFY(!panel->controller()->running());
         QTest::qWait(300); // a late signal of the old run would arrive now
-        const std::optional<DesignRun>& after = w.document()->design();
-        QCOMPARE(after.has_value(), before.has_value());
-        if (after) {
-          QCOMPARE(after->settings.templateRobot, before->settings.templateRobot);
-          QCOMPARE(after->history.size(), before->history.size());
+        const std::vector<DesignRun>& after = w.document()->designs();
+        QCOMPARE(after.size(), before.size());
+        for (std::size_t i = 0; i < after.size(); ++i) {
+          QCOMPARE(after[i].settings.templateRobot, before[i].settings.templateRobot);
+          QCOMPARE(after[i].history.size(), before[i].history.size());
         }
         QVERIFY2(!w.document()->isModified(), name.constData());
       }
@@ -475,7 +565,7 @@ private slots:
       QVERIFY(panel->startRun());
       QTRY_VERIFY_WITH_TIMEOUT(panel->plottedGenerations() >= 20, 20000);
       QVERIFY(w.saveTo(file)); // during the run
-      const DesignRun run = loadProject(file.toStdString()).design.value();
+      const DesignRun run = loadProject(file.toStdString()).designs.back();
       QVERIFY(run.checkpoint.has_value());
       saved = static_cast<int>(run.history.size());
       QCOMPARE(static_cast<int>(run.checkpoint->history.size()), saved);
