@@ -575,6 +575,21 @@ void RobotView::resetCamera() {
   d->requestRender();
 }
 
+QRectF RobotView::sceneBoundsInView() const {
+  double b[6];
+  d->renderer->ComputeVisiblePropBounds(b);
+  if (b[0] > b[1]) return {};
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    d->renderer->SetWorldPoint(b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0);
+    d->renderer->WorldToView();
+    double v[3];
+    d->renderer->GetViewPoint(v);
+    x0 = std::min(x0, v[0]), x1 = std::max(x1, v[0]), y0 = std::min(y0, v[1]), y1 = std::max(y1, v[1]);
+  }
+  return QRectF(QPointF(x0, y0), QPointF(x1, y1));
+}
+
 void RobotView::beforeRender() {
   d->renderer->ResetCameraClippingRange();
 }

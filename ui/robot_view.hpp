@@ -7,6 +7,7 @@
 /// Before the QApplication is constructed, call RobotView::setDefaultSurfaceFormat() (or set an
 /// equivalent QSurfaceFormat yourself): VTK needs an OpenGL 3.2 core profile context.
 
+#include <QRectF>
 #include "model/robot.hpp"
 #include "model/task.hpp"
 
@@ -51,6 +52,9 @@ public:
   bool ellipsoidVisible() const;
   /// Fits everything into the view, looking at the scene from the front right and above.
   void resetCamera();
+  /// Where the scene's bounding box (robot, design, task) falls in the view, in normalised view
+  /// coordinates: [-1, 1] on both axes is the visible area; empty when nothing is drawn.
+  QRectF sceneBoundsInView() const;
 
 protected:
   void beforeRender() override;

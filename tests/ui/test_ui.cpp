@@ -5,6 +5,7 @@
 
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_runner.hpp"
+#include "ui/design_panel.hpp"
 #include "ui/file_dialogs.hpp"
 #include "ui/live_plot.hpp"
 #include "ui/main_window.hpp"
@@ -427,6 +428,65 @@ private slots:
     QCOMPARE(w.analysisModel()->result()->robot.joints[1].a, 2.5);
     w.document()->undoStack()->setClean(); // no unsaved-changes prompt on close
     w.close();
+  }
+
+  void switchingRobotsFramesTheNewOneAndKeepsTheDesignOverItsTemplate() {
+    // The plate project with a copy of its first robot five times as large, and the same
+    // number of joints (a new number of joints always refitted the view).
+    Project p = loadProject(resource("examples/thesis-plate.json").toStdString());
+    Robot big = p.robots.front();
+    big.name = "angular-3dof-large";
+    for (Joint& j : big.joints)
+      j.a *= 5, j.d *= 5;
+    for (Link& l : big.links)
+      l.com *= 5;
+    p.robots.insert(p.robots.begin() + 1, big);
+    QTemporaryDir dir;
+    const QString file = dir.filePath("two-sizes.json");
+    saveProject(p, file.toStdString());
+    {
+      MainWindow w;
+      w.resize(1280, 860);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QSignalSpy shown(&w, &MainWindow::analysisShown);
+      QVERIFY(w.openFile(file));
+      QVERIFY(shown.wait(20000));
+      // Framed: inside the view, centred, and filling it on one axis (up to the fit's margin).
+      const auto inside = [&w] {
+        const QRectF r = w.view()->sceneBoundsInView();
+        return !r.isEmpty() && r.left() >= -1.0 && r.right() <= 1.0 && r.top() >= -1.0 &&
+               r.bottom() <= 1.0 && std::abs(r.center().x()) < 0.1 &&
+               std::abs(r.center().y()) < 0.1 && std::max(r.width(), r.height()) > 1.6;
+      };
+      QVERIFY(inside());
+      // A design of the first robot is drawn over it...
+      Robot design = p.robots.front();
+      design.joints[1].a *= 1.1;
+      emit w.designPanel()->designToShow(design);
+      QTRY_VERIFY_WITH_TIMEOUT(w.view()->hasGhostRobot(), 10000);
+      // ...and not over the large robot, which is framed whole once it is shown.
+      shown.clear();
+      w.document()->setCurrentRobot(1);
+      QVERIFY(shown.wait(20000));
+      QTRY_VERIFY_WITH_TIMEOUT(!w.view()->hasGhostRobot(), 5000);
+      QVERIFY2(inside(), qPrintable(QString("%1 %2 %3 %4")
+                                        .arg(w.view()->sceneBoundsInView().left())
+                                        .arg(w.view()->sceneBoundsInView().right())
+                                        .arg(w.view()->sceneBoundsInView().top())
+                                        .arg(w.view()->sceneBoundsInView().bottom())));
+      shown.clear();
+      w.document()->setCurrentRobot(0);
+      QVERIFY(shown.wait(20000));
+      QTRY_VERIFY_WITH_TIMEOUT(w.view()->hasGhostRobot(), 10000);
+      w.document()->setCurrentRobot(1);
+      w.close();
+    }
+    // Reopened, the project shows the robot it showed last.
+    MainWindow again;
+    QVERIFY(again.openFile(file));
+    QCOMPARE(again.document()->currentRobot(), 1);
+    again.close();
   }
 
   void noQt5LibraryIsLoaded() {
