@@ -206,12 +206,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
   restoreGeometry(s.value("window/geometry").toByteArray());
   restoreState(s.value("window/state").toByteArray());
   if (!s.contains("window/geometry")) {
-    // The default size, within the screen (a 1366x768 laptop gets a window that fits it).
+    // The default size: most of a large screen, all of a small one (a 1366x768 laptop).
     QSize size(1400, 900);
-    if (const QScreen* screen = QGuiApplication::primaryScreen())
-      size = size.boundedTo(screen->availableGeometry().size());
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+      const QSize available = screen->availableGeometry().size();
+      size = available.width() > 1400 && available.height() > 900 ? available * 0.9 : available;
+    }
     resize(size);
   }
+  if (!s.contains("window/state")) restoreDefaultLayout();
   newProject();
 }
 
@@ -319,7 +322,7 @@ void MainWindow::buildActions() {
   a->resetCamera = make(tr("Reset &Camera"));
   connect(a->resetCamera, &QAction::triggered, m_view, &RobotView::resetCamera);
   a->restoreLayout = make(tr("Restore Default &Layout"));
-  connect(a->restoreLayout, &QAction::triggered, this, [this] { restoreState(m_defaultState); });
+  connect(a->restoreLayout, &QAction::triggered, this, &MainWindow::restoreDefaultLayout);
   a->animate = make(tr("&Animate Through Waypoints"));
   a->animate->setCheckable(true);
   connect(a->animate, &QAction::toggled, this,
@@ -483,11 +486,14 @@ void MainWindow::buildDocks() {
   rowButtons(m_waypointModel, m_waypointTable, tb);
   auto* importCsv = new QPushButton(tr("Import CSV…"));
   auto* exportCsv = new QPushButton(tr("Export CSV…"));
-  tb->addWidget(importCsv);
-  tb->addWidget(exportCsv);
+  auto* csv = new QHBoxLayout; // a row of its own, so that the dock is as narrow as the others
+  csv->addWidget(importCsv);
+  csv->addWidget(exportCsv);
+  csv->addStretch();
   connect(importCsv, &QPushButton::clicked, this, &MainWindow::importWaypoints);
   connect(exportCsv, &QPushButton::clicked, this, &MainWindow::exportWaypoints);
   tl->addLayout(tb);
+  tl->addLayout(csv);
   dock(tr("Task (waypoints)"), "dockTask", taskPane, Qt::RightDockWidgetArea);
 
   // Analysis: status, waypoint slider, per-waypoint table, plot of one index.
@@ -534,6 +540,27 @@ void MainWindow::buildDocks() {
     m_overlay.setDesign(std::nullopt);
     updateGhost();
   });
+}
+
+void MainWindow::restoreDefaultLayout() {
+  restoreState(m_defaultState);
+  // The docks in proportion to the window, not to what their content asks for (the
+  // Optimisation dock's content asks for half the height of a 1080-line screen): the robot's
+  // tables on the left and the task's on the right each about a quarter of the width, the bottom
+  // docks a third of the height (less on a small screen), the tables above shared so that each
+  // shows several rows.
+  const auto dockNamed = [this](const char* name) { return findChild<QDockWidget*>(name); };
+  QDockWidget* robot = dockNamed("dockRobot");
+  QDockWidget* dynamics = dockNamed("dockDynamics");
+  QDockWidget* task = dockNamed("dockTask");
+  QDockWidget* analysis = dockNamed("dockAnalysis");
+  QDockWidget* design = dockNamed("dockOptimisation");
+  const int w = width(), h = height();
+  const int bottom = h * (h < 900 ? 30 : 34) / 100, top = h - bottom;
+  resizeDocks({robot, task}, {w * 27 / 100, w * 30 / 100}, Qt::Horizontal);
+  resizeDocks({design}, {bottom}, Qt::Vertical);
+  resizeDocks({robot, dynamics}, {top * 52 / 100, top * 48 / 100}, Qt::Vertical);
+  resizeDocks({task, analysis}, {top * 45 / 100, top * 55 / 100}, Qt::Vertical);
 }
 
 void MainWindow::updateGhost() {

@@ -59,6 +59,9 @@ public:
   bool openFile(const QString& path);
   /// Saves to path; on failure shows why (the previous file is untouched).
   bool saveTo(const QString& path);
+  /// The docks where they start, sized in proportion to the window (View > Restore Default
+  /// Layout; also the first layout when no layout was saved).
+  void restoreDefaultLayout();
   /// Adds the serial chain of a URDF file as a new robot; on failure shows why.
   bool importUrdf(const QString& path);
   /// Writes the current robot as URDF (atomically); on failure shows why.

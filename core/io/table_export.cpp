@@ -194,7 +194,9 @@ std::string comparisonTable(const Comparison& c, TableFormat format) {
           r.push_back({csv ? "" : "unreached"});
         } else {
           const double v = a.waypoints[w].indices.value(index);
-          r.push_back({csv && std::isnan(v) ? "" : formatNumber(v), c.best[w][k][i]});
+          // CSV: an empty cell is a waypoint not reached, NaN an index undefined where it is
+          // (both read as missing by spreadsheets and data tools, and told apart).
+          r.push_back({csv && std::isnan(v) ? "NaN" : formatNumber(v), c.best[w][k][i]});
         }
       }
       rows.push_back(std::move(r));

@@ -129,7 +129,8 @@ TEST(Comparison, MarksTheKnownBestCells) {
   const std::string csv = comparisonTable(c, TableFormat::Csv);
   EXPECT_NE(csv.find("Waypoint,Index,Better,A,B,C,D,best\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find("1,CN,lower,2,3,2,,A;C\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("1,DM,higher,,0.5,0.1,,B\n"), std::string::npos) << csv;
+  // Undefined (A's DM) and not reached (D) are different cells.
+  EXPECT_NE(csv.find("1,DM,higher,NaN,0.5,0.1,,B\n"), std::string::npos) << csv;
 
   const std::string text = comparisonTable(c, TableFormat::Text);
   EXPECT_NE(text.find("4 *"), std::string::npos) << text;

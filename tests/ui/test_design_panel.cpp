@@ -37,8 +37,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QTranslator>
 
 #include <cmath>
+#include <limits>
 
 using namespace ms;
 using namespace ms::ui;
@@ -68,6 +70,8 @@ TaskAnalysis fake(const std::string& name, IkStatus status, double cn, double km
 class DesignPanelTest : public QObject {
   Q_OBJECT
 private slots:
+  void init() { ms::ui::test::forgetShownRobots(); }
+
   void initTestCase() {
     QCoreApplication::setOrganizationName("ManipulatorStudioTest");
     QCoreApplication::setApplicationName("manipulator-studio-design-test");
@@ -549,6 +553,29 @@ private slots:
     QFile f(md);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QVERIFY(f.readAll().contains("| mean | CN | lower |"));
+  }
+
+  void theComparisonSpeaksSpanishAndUsesDecimalCommas() {
+    QTranslator translator;
+    QVERIFY(translator.load(QLocale(QLocale::Spanish), "manipulator-studio", "_", ":/i18n"));
+    QCoreApplication::installTranslator(&translator);
+    QLocale::setDefault(QLocale(QLocale::Spanish, QLocale::Spain));
+    ComparisonModel model;
+    model.setAnalyses({ms::test::fakeAnalysis("A", IkStatus::Converged, 2.5, 1.0,
+                                              std::numeric_limits<double>::quiet_NaN()),
+                       fake("D", IkStatus::Unreachable, 1.0, 9.0)});
+    const int a = ComparisonModel::FirstRobot, d = a + 1;
+    const int cn = 0, dm = 4;
+    const QString shownCn = model.data(model.index(cn, a), Qt::DisplayRole).toString();
+    const QString shownDm = model.data(model.index(dm, a), Qt::DisplayRole).toString();
+    const QString shownD = model.data(model.index(cn, d), Qt::DisplayRole).toString();
+    const QString mean = model.data(model.index(6, ComparisonModel::WaypointColumn), Qt::DisplayRole).toString();
+    QLocale::setDefault(QLocale::c());
+    QCoreApplication::removeTranslator(&translator);
+    QCOMPARE(shownCn, QStringLiteral("2,5"));
+    QCOMPARE(shownDm, QStringLiteral("indefinido"));
+    QVERIFY2(shownD != QStringLiteral("unreachable") && !shownD.isEmpty(), qPrintable(shownD));
+    QVERIFY2(mean != QStringLiteral("mean"), qPrintable(mean));
   }
 
   void aRunSavedMidwayContinuesAfterReopening() {

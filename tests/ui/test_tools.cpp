@@ -3,6 +3,7 @@
 // message and nothing changes, and the symbolic model is generated in the background (the UI
 // stays responsive), shown, exported and cancellable.
 
+#include "ui/analysis_model.hpp"
 #include "ui/main_window.hpp"
 #ifdef MS_HAVE_URDF
 #include "ui/urdf_import_dialog.hpp"
@@ -28,6 +29,8 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QHeaderView>
+#include <QTableView>
 #include <QTimer>
 
 using namespace ms;
@@ -39,6 +42,8 @@ using ms::ui::test::resource;
 class ToolsTest : public QObject {
   Q_OBJECT
 private slots:
+  void init() { ms::ui::test::forgetShownRobots(); }
+
   void initTestCase() {
     QCoreApplication::setOrganizationName("ManipulatorStudioTest");
     QCoreApplication::setApplicationName("manipulator-studio-tools-test");
@@ -176,6 +181,42 @@ private slots:
     QTRY_COMPARE_WITH_TIMEOUT(number->text(), QString("1 of 5"), 10000);
     w.grab().save(QDir::temp().filePath("ms-window-1280x720.png"));
     w.document()->undoStack()->setClean();
+  }
+
+  void theDefaultLayoutShowsFiveRowsOfEachTableAt1920x1080() {
+    // The first layout (and View > Restore Default Layout) at the two sizes of the README's
+    // screenshots: at 1920x1080 each table of the robot and the task shows five rows or more.
+    for (const QSize size : {QSize(1920, 1080), QSize(1366, 768)}) {
+      MainWindow w;
+      QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+      w.resize(size);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      w.restoreDefaultLayout();
+      QTest::qWait(300);
+      QCOMPARE(w.size(), size);
+      for (const char* name : {"dockRobot", "dockDynamics", "dockTask", "dockAnalysis"}) {
+        auto* dock = w.findChild<QDockWidget*>(name);
+        QVERIFY(dock);
+        auto* table = dock->findChild<QTableView*>();
+        QVERIFY(table);
+        const int shown = table->viewport()->visibleRegion().boundingRect().height() /
+                          table->verticalHeader()->defaultSectionSize();
+        if (size.height() >= 1080)
+          QVERIFY2(shown >= 5, qPrintable(QString("%1: %2 rows").arg(name).arg(shown)));
+        else
+          QVERIFY2(shown >= 3, qPrintable(QString("%1: %2 rows").arg(name).arg(shown)));
+      }
+      if (const QByteArray dir = qgetenv("MS_SCREENSHOT_DIR"); !dir.isEmpty()) {
+        QTRY_VERIFY_WITH_TIMEOUT(w.analysisModel()->rowCount() == 5, 20000);
+        QTest::qWait(500);
+        w.grab().save(QString("%1/main-window-%2x%3.png")
+                          .arg(QString::fromLocal8Bit(dir))
+                          .arg(size.width())
+                          .arg(size.height()));
+      }
+      w.document()->undoStack()->setClean();
+    }
   }
 
   void theSymbolicModelIsMadeInTheBackground() {

@@ -74,6 +74,8 @@ Robot editFirstJoint(MainWindow& w) {
 class UiTest : public QObject {
   Q_OBJECT
 private slots:
+  void init() { ms::ui::test::forgetShownRobots(); }
+
   void initTestCase() {
     QCoreApplication::setOrganizationName("ManipulatorStudioTest");
     QCoreApplication::setApplicationName("manipulator-studio-test");

@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QMessageBox>
+#include <QSettings>
 #include <QPushButton>
 #include <QString>
 #include <QTimer>
@@ -10,6 +11,12 @@
 #include <functional>
 
 namespace ms::ui::test {
+
+/// Before each test: the window reopens a project on the robot it showed last (a setting), so a
+/// test that switched robots in a bundled project would decide which robot the next test sees.
+inline void forgetShownRobots() {
+  QSettings().remove("currentRobots");
+}
 
 inline QString resource(const char* relative) {
   return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
