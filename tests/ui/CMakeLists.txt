@@ -11,7 +11,8 @@ set_tests_properties(ms_ui_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_robot_view.cpp)
   add_executable(ms_robot_view_tests test_robot_view.cpp)
   target_link_libraries(ms_robot_view_tests PRIVATE ms_ui Qt6::Test ms_warnings)
-  target_compile_definitions(ms_robot_view_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+  target_compile_definitions(ms_robot_view_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
+                             MS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ms_robot_view_tests COMMAND ms_robot_view_tests)
   set_tests_properties(ms_robot_view_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")

@@ -7,6 +7,7 @@
 
 #include <QStandardPaths>
 #include <QApplication>
+#include <QDir>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTest>
@@ -84,6 +85,20 @@ QPointF toolCentroid(const QImage& image, int* count) {
   return *count > 0 ? QPointF(sx / *count, sy / *count) : QPointF(-1.0, -1.0);
 }
 
+// The share of pixels that differ from the reference by more than anti-aliasing and the
+// rasteriser's rounding do (a colour distance of 48 of 765).
+double differingShare(const QImage& image, const QImage& reference) {
+  if (image.size() != reference.size()) return 1.0;
+  long differing = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      differing += colourDistance(image.pixel(x, y), reference.pixel(x, y)) > 48 ? 1 : 0;
+  return static_cast<double>(differing) / (static_cast<double>(image.width()) * image.height());
+}
+
+// A render matches its reference when fewer than this share of its pixels differ.
+constexpr double kReferenceTolerance = 0.004;
+
 } // namespace
 
 class TestRobotView : public QObject {
@@ -110,6 +125,7 @@ private slots:
   void changingTheRobotRebuildsTheScene();
   void mouseOrbitsAndWheelZooms();
   void survivesANewContext();
+  void matchesTheReferenceRenders();
 
 private:
   QImage render();
@@ -286,4 +302,52 @@ void TestRobotView::survivesANewContext() {
 }
 
 QTEST_MAIN(TestRobotView)
+void TestRobotView::matchesTheReferenceRenders() {
+  // Reference renders in tests/ui/baselines, made on this project's machines (Debian 12's Mesa
+  // under Xvfb) with MS_UPDATE_BASELINES=1. Each case is also drawn with the second joint
+  // moved by 0.1 rad, and that misplaced link must fail the same comparison.
+  const QString folder = QStringLiteral(MS_SOURCE_DIR "/tests/ui/baselines/");
+  const bool update = qEnvironmentVariableIsSet("MS_UPDATE_BASELINES");
+  ms::Robot design = m_puma;
+  design.joints[1].a *= 1.25; // a longer upper arm, drawn translucent over the robot
+  struct Case {
+    const char* name;
+    bool ellipsoid, ghost;
+  };
+  for (const Case& c : {Case{"puma560-frames", false, false}, Case{"puma560-ellipsoid", true, false},
+                        Case{"puma560-design-overlay", false, true}}) {
+    const auto draw = [&](const Eigen::VectorXd& q) {
+      m_view->setRobot(m_puma, q);
+      m_view->setEllipsoidVisible(c.ellipsoid);
+      if (c.ghost)
+        m_view->setGhostRobot(design, q);
+      else
+        m_view->clearGhostRobot();
+      m_view->resetCamera();
+      return render();
+    };
+    const QImage image = draw(m_q);
+    const QString file = folder + c.name + ".png";
+    if (update) {
+      QVERIFY2(image.save(file), qPrintable(file));
+      qInfo("wrote %s", qPrintable(file));
+      continue;
+    }
+    const QImage reference = QImage(file).convertToFormat(QImage::Format_RGB32);
+    QVERIFY2(!reference.isNull(), qPrintable(file + " is missing (MS_UPDATE_BASELINES=1 makes it)"));
+    const double share = differingShare(image, reference);
+    Eigen::VectorXd moved = m_q;
+    moved(1) += 0.1;
+    const double misplaced = differingShare(draw(moved), reference);
+    qInfo("%s: %.4f%% of the pixels differ; %.2f%% with the upper arm moved by 0.1 rad", c.name,
+          100 * share, 100 * misplaced);
+    if (share >= kReferenceTolerance)
+      image.save(QDir::temp().filePath(QString(c.name) + "-actual.png"));
+    QVERIFY2(share < kReferenceTolerance, c.name);
+    QVERIFY2(misplaced >= kReferenceTolerance, c.name);
+  }
+  m_view->setEllipsoidVisible(false);
+  m_view->clearGhostRobot();
+}
+
 #include "test_robot_view.moc"
