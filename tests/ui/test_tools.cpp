@@ -207,6 +207,14 @@ private slots:
         else
           QVERIFY2(shown >= 3, qPrintable(QString("%1: %2 rows").arg(name).arg(shown)));
       }
+      // The divider between the Task and Analysis docks moves (their content does not hold it).
+      auto* task = w.findChild<QDockWidget*>("dockTask");
+      auto* analysis = w.findChild<QDockWidget*>("dockAnalysis");
+      const int taskBefore = task->height();
+      w.resizeDocks({task, analysis}, {taskBefore - 60, analysis->height() + 60}, Qt::Vertical);
+      QTRY_VERIFY(std::abs(task->height() - (taskBefore - 60)) <= 6);
+      w.restoreDefaultLayout();
+      QTRY_VERIFY(std::abs(task->height() - taskBefore) <= 6);
       if (const QByteArray dir = qgetenv("MS_SCREENSHOT_DIR"); !dir.isEmpty()) {
         QTRY_VERIFY_WITH_TIMEOUT(w.analysisModel()->rowCount() == 5, 20000);
         QTest::qWait(500);
