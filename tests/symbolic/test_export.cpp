@@ -292,7 +292,7 @@ TEST(Export, ConstantsThatAreNotShortDecimalsPrintWithTheirShortestDigits) {
   GiNaC::parser reader(table, true);
   const auto px = text.find("\npx = ") + 1;
   ASSERT_NE(px, 0u) << text;
-  const std::string line = text.substr(px + 6, text.find('\n', px) - px - 6);
+  const std::string line = text.substr(px + 5, text.find('\n', px) - px - 5); // after "px = "
   GiNaC::exmap at;
   for (const symbolic::InputGroup& g : fk.inputs)
     for (std::size_t k = 0; k < g.symbols.size(); ++k)
@@ -300,7 +300,7 @@ TEST(Export, ConstantsThatAreNotShortDecimalsPrintWithTheirShortestDigits) {
   const double parsed = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(reader(line).subs(at))).to_double();
   const double model = GiNaC::ex_to<GiNaC::numeric>(
                            GiNaC::evalf(fk.outputs[1].value(0, 0).subs(at))).to_double();
-  EXPECT_NEAR(parsed, model, 1e-15 * (1.0 + std::abs(model)));
+  EXPECT_NEAR(parsed, model, 1e-15 * (1.0 + std::abs(model))) << line;
 }
 
 } // namespace
