@@ -13,6 +13,7 @@ add_library(ms_core STATIC
   dynamics/dynamics.cpp
   indices/indices.cpp
   ik/ik_solver.cpp
+  ik/closed_form_ik.cpp
   ik/evonorm_ik.cpp
   analysis/task_analysis.cpp
   design/design_space.cpp

@@ -19,6 +19,7 @@ if(MS_BUILD_TESTS)
     core/test_thesis_cases.cpp
     core/test_against_kdl.cpp
     core/test_ik.cpp
+    core/test_closed_form_ik.cpp
     core/test_evonorm.cpp
     core/test_task_analysis.cpp
     core/test_design_optimizer.cpp

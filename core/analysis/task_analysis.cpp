@@ -1,5 +1,6 @@
 #include "analysis/task_analysis.hpp"
 
+#include "ik/closed_form_ik.hpp"
 #include "ik/evonorm_ik.hpp"
 #include "model/validation.hpp"
 
@@ -75,6 +76,7 @@ TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOpt
 
   TaskAnalysis out;
   out.robot = robot.name;
+  out.ikFamily = detectIkFamily(robot).description();
   const std::size_t W = task.waypoints.size();
 
   // 1. IK at every waypoint, warm-started from the previous waypoint's first solution.
@@ -126,6 +128,8 @@ TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOpt
     a.status = r.status;
     a.rows = wp.constrained;
     a.solutionsFound = static_cast<int>(r.solutions.size());
+    a.closedForm = r.closedForm;
+    out.closedFormCount += r.closedForm ? 1 : 0;
     if (r.solutions.empty()) {
       a.q = r.best.q;
       a.positionError = r.best.positionError;

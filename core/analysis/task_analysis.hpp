@@ -51,6 +51,7 @@ struct WaypointAnalysis {
   double orientationError = 0.0; ///< [rad]
   Eigen::Isometry3d reached = Eigen::Isometry3d::Identity();
   int solutionsFound = 0;
+  bool closedForm = false; ///< solved in closed form (every branch), else numerically
   ComponentMask rows;  ///< task rows of the indices (the waypoint's constraints)
   IndexValues indices; ///< at q (also for unreached waypoints, at the closest pose)
 };
@@ -69,6 +70,10 @@ struct TaskAnalysis {
   bool lengthAutomatic = false;
   std::array<IndexSummary, 6> summary; ///< in kAllIndices order
   int reachedCount = 0;
+  /// The arm's closed-form IK family ("" when none; ik/closed_form_ik.hpp), and the waypoints
+  /// solved with it.
+  std::string ikFamily;
+  int closedFormCount = 0;
 };
 
 /// Analyses one robot on the task. Throws ValidationError for an invalid robot or task.

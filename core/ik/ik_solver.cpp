@@ -1,11 +1,14 @@
 #include "ik/ik_solver.hpp"
 
+#include "ik/closed_form_ik.hpp"
+
 #include "kinematics/pose_error.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,13 +59,56 @@ struct IkSolver::Attempt {
 };
 
 IkSolver::IkSolver(IkOptions options) : m_options(options), m_rng(options.seed) {
-  m_result.solutions.reserve(static_cast<std::size_t>(std::max(options.maxSolutions, 1)));
+  m_result.solutions.reserve(static_cast<std::size_t>(std::max(options.maxSolutions, 8)));
+  m_closed.reserve(8);
 }
 
 void IkSolver::setOptions(const IkOptions& options) {
   m_options = options;
   m_rng.seed(options.seed);
-  m_result.solutions.reserve(static_cast<std::size_t>(std::max(options.maxSolutions, 1)));
+  m_result.solutions.reserve(static_cast<std::size_t>(std::max(options.maxSolutions, 8)));
+}
+
+bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
+                                 std::span<const JointVector> starts) {
+  IkResult& r = m_result;
+  const IkFamily family = detectIkFamily(robot);
+  if (!closedFormApplies(family, robot, target)) return false;
+  const JointVector none;
+  const JointVector& near = !starts.empty() && starts.front().size() == robot.dof()
+                                ? starts.front()
+                                : none;
+  if (solveClosedForm(family, robot, target, near, m_closed) == 0) return false;
+  // Nearest the start first: a path keeps its branch, and "first" means the nearest.
+  if (near.size() == robot.dof()) {
+    const auto distance = [&](const JointVector& q) {
+      double sum = 0.0;
+      for (int i = 0; i < robot.dof(); ++i) {
+        double d = q(i) - near(i);
+        if (robot.joints[static_cast<std::size_t>(i)].isRevolute())
+          d = std::remainder(d, 2.0 * std::numbers::pi);
+        sum += d * d;
+      }
+      return sum;
+    };
+    std::sort(m_closed.begin(), m_closed.end(),
+              [&](const ClosedFormSolution& a, const ClosedFormSolution& b) {
+                return distance(a.q) < distance(b.q);
+              });
+  }
+  const int keep = m_options.enumerate ? static_cast<int>(m_closed.size()) : 1;
+  for (int k = 0; k < keep; ++k) {
+    const ClosedFormSolution& c = m_closed[static_cast<std::size_t>(k)];
+    forwardKinematics(robot, c.q, m_kin[0]);
+    const PoseError e = poseError(m_kin[0].tool, target);
+    r.solutions.push_back({c.q, e.position, e.orientation, 0, c.singular});
+  }
+  r.status = IkStatus::Converged;
+  r.best = r.solutions.front();
+  r.closedForm = true;
+  forwardKinematics(robot, r.best.q, m_kin[0]);
+  r.reached = m_kin[0].tool;
+  return true;
 }
 
 IkSolver::Rows IkSolver::rowsFor(const Waypoint& target) const {
@@ -280,6 +326,16 @@ const IkResult& IkSolver::solve(const Robot& robot, const Waypoint& target,
   r.solutions.clear();
   r.starts = 0;
   r.iterations = 0;
+  r.closedForm = false;
+  for (std::size_t k = 0; k < starts.size(); ++k)
+    if (starts[k].size() != robot.dof())
+      throw std::invalid_argument("IkSolver::solve: start " + std::to_string(k) + " has " +
+                                  std::to_string(starts[k].size()) + " values; robot '" +
+                                  robot.name + "' has " + std::to_string(robot.dof()) + " joints");
+  // Every branch exactly where the structure allows it; the numeric solver otherwise, and for
+  // a target the closed form does not reach (it reports the closest pose and why).
+  if (m_options.closedForm && m_options.respectLimits && solveInClosedForm(robot, target, starts))
+    return r;
   const Rows rows = rowsFor(target);
   Attempt a, best;
   bool haveBest = false;
@@ -288,10 +344,6 @@ const IkResult& IkSolver::solve(const Robot& robot, const Waypoint& target,
   for (int k = 0; k < total; ++k) {
     if (k < static_cast<int>(starts.size())) {
       q = starts[k];
-      if (q.size() != robot.dof())
-        throw std::invalid_argument("IkSolver::solve: start " + std::to_string(k) + " has " +
-                                    std::to_string(q.size()) + " values; robot '" + robot.name +
-                                    "' has " + std::to_string(robot.dof()) + " joints");
     } else {
       randomStart(robot, q);
     }
@@ -304,7 +356,7 @@ const IkResult& IkSolver::solve(const Robot& robot, const Waypoint& target,
       for (const IkSolution& s : r.solutions)
         known = known || sameSolution(robot, s.q, a.q, m_options.distinctTolerance);
       if (!known && static_cast<int>(r.solutions.size()) < std::max(m_options.maxSolutions, 1))
-        r.solutions.push_back({a.q, a.positionError, a.orientationError, a.iterations});
+        r.solutions.push_back({a.q, a.positionError, a.orientationError, a.iterations, false});
       if (!m_options.enumerate || static_cast<int>(r.solutions.size()) >= m_options.maxSolutions)
         break;
     } else if (!haveBest || a.cost < best.cost) {

@@ -19,6 +19,7 @@
 /// - JointLimit: stationary only because joints sit at limits that block the descent.
 /// - Singular: the solver stalled at a rank-deficient Jacobian away from a stationary point.
 
+#include "ik/closed_form_ik.hpp"
 #include "kinematics/jacobian.hpp"
 #include "kinematics/pose_error.hpp"
 #include "model/task.hpp"
@@ -46,6 +47,9 @@ struct IkOptions {
   bool respectLimits = true;
   /// Refine converged solutions to 1e-6 of the tolerance (up to 4 more iterations).
   bool polish = true;
+  /// Solve in closed form where the arm's family and the waypoint's rows allow it
+  /// (ik/closed_form_ik.hpp): every branch, exactly; false forces the numeric solver.
+  bool closedForm = true;
 };
 
 struct IkSolution {
@@ -53,6 +57,7 @@ struct IkSolution {
   double positionError = 0.0;    ///< [m]
   double orientationError = 0.0; ///< [rad]
   int iterations = 0;
+  bool singular = false; ///< closed form: a degenerate branch (stretched arm, aligned wrist axes)
 };
 
 struct IkResult {
@@ -65,6 +70,9 @@ struct IkResult {
   Eigen::Isometry3d reached = Eigen::Isometry3d::Identity();
   int starts = 0;     ///< starts tried
   int iterations = 0; ///< LM iterations over all starts
+  /// Solved in closed form: `solutions` are every branch within the limits, the one nearest the
+  /// first start first (all of them only when enumerating).
+  bool closedForm = false;
 };
 
 /// Holds the workspace of the solver; reuse one per thread. solve() does not allocate once the
@@ -106,6 +114,8 @@ private:
   void randomStart(const Robot& robot, JointVector& q);
   void clampToLimits(const Robot& robot, JointVector& q) const;
   void normalise(const Robot& robot, JointVector& q) const;
+  bool solveInClosedForm(const Robot& robot, const Waypoint& target,
+                         std::span<const JointVector> starts);
 
   IkOptions m_options;
   bool m_limitsActive = true; ///< whether the current phase of attempt() enforces joint limits
@@ -113,6 +123,7 @@ private:
   std::mt19937_64 m_rng;
   KinematicsData m_kin[2];
   Jacobian m_J;
+  std::vector<ClosedFormSolution> m_closed;
 };
 
 } // namespace ms

@@ -8,6 +8,14 @@
 namespace ms::test {
 namespace {
 
+/// The numeric solver that these tests test (closed forms: test_closed_form_ik.cpp).
+IkOptions levenbergMarquardt() {
+  IkOptions o;
+  o.closedForm = false;
+  return o;
+}
+
+
 JointVector randomWithinLimits(const Robot& r, std::mt19937_64& rng) {
   JointVector q(r.dof());
   for (int i = 0; i < r.dof(); ++i) {
@@ -34,7 +42,7 @@ class RoundTrip : public ::testing::TestWithParam<const char*> {};
 TEST_P(RoundTrip, FkIkFkOnRandomReachableFullPoses) {
   const Robot robot = loadPreset(GetParam());
   std::mt19937_64 rng(71);
-  IkOptions options;
+  IkOptions options = levenbergMarquardt();
   options.restarts = 50;
   IkSolver solver(options);
   constexpr int kTargets = 400;
@@ -65,7 +73,7 @@ TEST(Ik, PositionOnlyPlateTaskWithThreeDofAndScara) {
   const Project p = loadProject(resource("examples/thesis-plate.json"));
   for (const char* name : {"angular-3dof", "scara-4dof", "angular-6dof"}) {
     const Robot& robot = p.robot(name);
-    IkSolver solver;
+    IkSolver solver(levenbergMarquardt());
     for (std::size_t w = 0; w < p.task.waypoints.size(); ++w) {
       const IkResult& r = solver.solve(robot, p.task.waypoints[w], {});
       EXPECT_EQ(r.status, IkStatus::Converged) << name << " waypoint " << w + 1;
@@ -78,7 +86,7 @@ TEST(Ik, PositionOnlyPlateTaskWithThreeDofAndScara) {
 TEST(Ik, TargetsOutsideTheWorkspaceAreUnreachableWithTheClosestPose) {
   const Robot robot = loadPreset("thesis-a-angular-3dof.json"); // reach 6 m from the origin
   std::mt19937_64 rng(72);
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   for (int k = 0; k < 100; ++k) {
     const Eigen::Vector3d dir =
         Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized();
@@ -99,7 +107,7 @@ TEST(Ik, TargetsJustBeyondReachAreNotReachedAndJustWithinAre) {
   // tolerance band counts as reached. A residual accepted at 10 tolerances would pass the first.
   const Robot robot = loadPreset("thesis-a-angular-3dof.json");
   std::mt19937_64 rng(9);
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   for (int k = 0; k < 20; ++k) {
     const Eigen::Vector3d dir =
         Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -0.5, 0.5))
@@ -130,7 +138,7 @@ Waypoint planarTarget(double x, double y) {
 
 TEST(Ik, TargetAtTheSingularStretchedPoseGivesAClearStatusAndNoNaN) {
   const Robot robot = planar2R(1.0, 1.0);
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   for (double tol : {1e-3, 1e-9}) {
     Waypoint target = planarTarget(2.0, 0.0);
     target.tolerance = tol;
@@ -149,7 +157,7 @@ TEST(Ik, TargetAtTheSingularStretchedPoseGivesAClearStatusAndNoNaN) {
 
 TEST(Ik, EnumerationFindsElbowUpAndElbowDown) {
   const Robot robot = planar2R(1.0, 0.8);
-  IkOptions o;
+  IkOptions o = levenbergMarquardt();
   o.enumerate = true;
   o.restarts = 30;
   IkSolver solver(o);
@@ -170,7 +178,7 @@ TEST(Ik, JointLimitThatBlocksTheTargetIsReported) {
   robot.joints[0].upper = 0.2;
   robot.joints[1].lower = -0.1;
   robot.joints[1].upper = 0.1;
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   const IkResult& r =
       solver.solve(robot, planarTarget(0.0, 2.0), {}); // straight up: needs q1 = 90 deg
   EXPECT_EQ(r.status, IkStatus::JointLimit) << ikStatusName(r.status);
@@ -180,7 +188,7 @@ TEST(Ik, JointLimitThatBlocksTheTargetIsReported) {
 TEST(Ik, WarmStartAtTheSolutionConvergesAtOnce) {
   const Robot robot = loadPreset("puma560.json");
   std::mt19937_64 rng(73);
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   for (int k = 0; k < 20; ++k) {
     const JointVector q = randomWithinLimits(robot, rng);
     const Waypoint target = poseOf(toolPose(robot, q), 1e-6);
@@ -196,7 +204,7 @@ TEST(Ik, PartialOrientationConstraint) {
   // SCARA: position and yaw only (it cannot tilt its tool).
   const Robot robot = loadPreset("thesis-b-scara.json");
   std::mt19937_64 rng(74);
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   for (int k = 0; k < 50; ++k) {
     JointVector q(4);
     q << uniform(rng, -M_PI, M_PI), uniform(rng, -M_PI, M_PI), uniform(rng, -M_PI, M_PI),
@@ -213,7 +221,7 @@ TEST(Ik, PartialOrientationConstraint) {
 
 TEST(Ik, WrongSizeOfStartIsRefused) {
   const Robot robot = planar2R(1, 1);
-  IkSolver solver;
+  IkSolver solver(levenbergMarquardt());
   const JointVector starts[] = {JointVector::Zero(3)};
   EXPECT_THROW(solver.solve(robot, planarTarget(1, 1), starts), std::invalid_argument);
 }

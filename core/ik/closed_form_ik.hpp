@@ -1,0 +1,83 @@
+#pragma once
+/// \file
+/// Closed-form inverse kinematics for the common arm families: every solution of a waypoint,
+/// exactly, from the geometry of the joint axes.
+///
+/// The robot is read as a product of exponentials: at q = 0 every joint has a world axis
+/// (direction w_i and a point r_i, from forwardKinematics) and turns (or slides) by sign_i q_i
+/// about it, so that T(q) = exp(xi_1 s_1 q_1) ... exp(xi_n s_n q_n) T(0) in either DH
+/// convention, with the base, the offsets and the tool in T(0). The solvers are the Paden-Kahan
+/// subproblems: a rotation taking a point to a point (1), two rotations about intersecting axes
+/// (2), a rotation taking a point to a given distance from another (3).
+///
+/// Families, recognised on the axes at q = 0 (the relations hold at every q), with lines
+/// "parallel" when their directions' cross product is below 1e-9 and "intersecting" when they
+/// are not parallel and pass within 1e-9 of the robot's size of each other:
+/// - positioning, three joints that carry a point p to a target:
+///   - Elbow: revolute 1, 2, 3 with axes 2 and 3 parallel and axis 1 not (Puma-, FANUC-, KUKA-
+///     like arms with any offsets; the thesis' angular arms). Joint 1 from the plane in which
+///     joints 2 and 3 move, then joint 3 from the distance to axis 2, then joint 2: up to 4.
+///   - Shoulder: revolute 1, 2 with intersecting axes, then a revolute joint whose axis does not
+///     pass through that point, or a prismatic one (Stanford-like): joint 3 from the distance to
+///     the shoulder point, then joints 1 and 2 (subproblem 2): up to 4.
+///   - Scara: revolute 1, 2 with parallel axes, then a prismatic joint along them: the stroke
+///     from the height, then a planar two-link arm: up to 2.
+/// - Spherical wrist: six joints, the last three revolute with axes that meet in one point (the
+///   wrist centre; Pieper), the first three a positioning family for that point: up to 4 x 2
+///   solutions.
+///
+/// A waypoint is solved in closed form when its rows fit: a full pose for a six-joint arm with a
+/// spherical wrist; a position (x, y, z) for a three-joint positioning arm (the tool point), or
+/// for a six-joint arm with a spherical wrist whose tool point is the wrist centre (the wrist's
+/// joints then keep the values of the start, as they do not move the point). Any other case
+/// (other rows, a redundant arm such as a 6-joint arm on positions with a tool offset, another
+/// structure) has no finite solution set here and is left to the numeric solver.
+///
+/// Every solution is checked by forward kinematics (to 1e-9 of the robot's size and 1e-9 rad),
+/// revolute values are shifted by whole turns into the joint limits (the representative nearest
+/// the start), and solutions outside the limits are dropped. A degenerate subproblem (a double
+/// root: the arm stretched, a wrist axis aligned with another, the wrist centre on the first
+/// axis) gives its one solution, marked singular, never NaN.
+
+#include "model/robot.hpp"
+#include "model/task.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ms {
+
+enum class PositioningFamily { None, Elbow, Shoulder, Scara };
+
+/// What detectIkFamily() found; cheap to compute (one forward kinematics at q = 0).
+struct IkFamily {
+  PositioningFamily positioning = PositioningFamily::None; ///< of the first three joints
+  bool sphericalWrist = false; ///< six joints, the last three revolute meeting in a point
+  /// Axes at q = 0 in the world, and each joint's sign.
+  std::array<Eigen::Vector3d, kMaxJoints> axis{}, point{};
+  std::array<double, kMaxJoints> sign{};
+  Eigen::Isometry3d home = Eigen::Isometry3d::Identity(); ///< tool pose at q = 0
+  Eigen::Vector3d wristCentre = Eigen::Vector3d::Zero();  ///< at q = 0 (sphericalWrist)
+  double scale = 1.0;                                     ///< robot size for tolerances [m]
+
+  /// "elbow arm with a spherical wrist", "shoulder arm (Stanford-like)", "" when none.
+  std::string description() const;
+};
+
+IkFamily detectIkFamily(const Robot& robot);
+
+/// True when `target` is solved in closed form for this robot (see the file comment).
+bool closedFormApplies(const IkFamily& family, const Robot& robot, const Waypoint& target);
+
+struct ClosedFormSolution {
+  JointVector q;
+  bool singular = false; ///< a degenerate subproblem gave it (a double root or a free joint)
+};
+
+/// Every solution of `target` within the joint limits, in no particular order (at most 8);
+/// `start` (dim dof, or empty) chooses the turn of each revolute value and the wrist joints of
+/// a position-only waypoint. Only when closedFormApplies(); returns the number found.
+int solveClosedForm(const IkFamily& family, const Robot& robot, const Waypoint& target,
+                    const JointVector& start, std::vector<ClosedFormSolution>& out);
+
+} // namespace ms
