@@ -70,6 +70,9 @@ json analysisJson(const TaskAnalysis& a, const Task& task) {
   out["characteristic_length_source"] =
       !a.lengthNeeded ? "unused" : (a.lengthAutomatic ? "auto" : "user");
   out["reached"] = a.reachedCount;
+  out["ik_solver"] = {{"family", a.ikFamily},
+                      {"closed_form_waypoints", a.closedFormCount},
+                      {"summary", describeIkSolver(a)}};
   json wps = json::array();
   for (std::size_t w = 0; w < a.waypoints.size(); ++w) {
     const WaypointAnalysis& x = a.waypoints[w];
@@ -81,6 +84,7 @@ json analysisJson(const TaskAnalysis& a, const Task& task) {
                    {"reached_position", vectorJson(x.reached.translation())},
                    {"reached_rpy", vectorJson(rpyFromRotation(x.reached.linear()))},
                    {"solutions_found", x.solutionsFound},
+                   {"closed_form", x.closedForm},
                    {"rows", x.rows.toString()},
                    {"indices", indicesJson(x.indices)},
                    {"flags",
@@ -123,7 +127,8 @@ int runAnalyze(const Options& o) {
   const TableFormat format = tableFormatFromName(o.format);
   if (format == TableFormat::Text) {
     std::cout << describe(r) << "\ntask '" << l.project.task.name << "': " << a.reachedCount
-              << " of " << a.waypoints.size() << " waypoints reached\ncharacteristic length L: "
+              << " of " << a.waypoints.size() << " waypoints reached\n"
+              << describeIkSolver(a) << "\ncharacteristic length L: "
               << (!a.lengthNeeded ? std::string("not needed")
                                   : text(a.characteristicLength) + " m (" +
                                         (a.lengthAutomatic ? "auto" : "user") + ")")

@@ -421,6 +421,22 @@
         <source>%1 of %2</source>
         <translation>%1 de %2</translation>
     </message>
+    <message>
+        <source>IK in closed form, every branch (%1).</source>
+        <translation>Cinemática inversa en forma cerrada, todas las ramas (%1).</translation>
+    </message>
+    <message>
+        <source>IK in closed form at %1 of %2 waypoints (%3), numeric at the others.</source>
+        <translation>Cinemática inversa en forma cerrada en %1 de %2 puntos de paso (%3), numérica en los demás.</translation>
+    </message>
+    <message>
+        <source>Numeric IK: these waypoints&apos; rows have no finite solution set for this arm (redundant).</source>
+        <translation>Cinemática inversa numérica: las filas de estos puntos de paso no tienen un conjunto finito de soluciones para este brazo (redundante).</translation>
+    </message>
+    <message>
+        <source>Numeric IK (no closed form for this structure).</source>
+        <translation>Cinemática inversa numérica (no hay forma cerrada para esta estructura).</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::ComparisonModel</name>

@@ -86,6 +86,19 @@ QString AnalysisPanel::showResult(const std::shared_ptr<const AnalysisResult>& r
                        .arg(ta.waypoints.size());
     if (ta.lengthNeeded)
       text += ' ' + tr("Characteristic length L = %1 m.").arg(ta.characteristicLength, 0, 'g', 4);
+    const int n = static_cast<int>(ta.waypoints.size());
+    if (ta.closedFormCount == n)
+      text += ' ' + tr("IK in closed form, every branch (%1).").arg(QString::fromStdString(ta.ikFamily));
+    else if (ta.closedFormCount > 0)
+      text += ' ' + tr("IK in closed form at %1 of %2 waypoints (%3), numeric at the others.")
+                        .arg(ta.closedFormCount)
+                        .arg(n)
+                        .arg(QString::fromStdString(ta.ikFamily));
+    else if (!ta.ikFamily.empty())
+      text += ' ' + tr("Numeric IK: these waypoints' rows have no finite solution set for this "
+                       "arm (redundant).");
+    else
+      text += ' ' + tr("Numeric IK (no closed form for this structure).");
     int singular = 0;
     for (const WaypointAnalysis& w : ta.waypoints)
       singular += w.indices.flags.jacobianSingular;

@@ -175,6 +175,19 @@ TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOpt
   return out;
 }
 
+std::string describeIkSolver(const TaskAnalysis& a) {
+  const int n = static_cast<int>(a.waypoints.size());
+  if (n > 0 && a.closedFormCount == n)
+    return "IK in closed form (" + a.ikFamily + ") at every waypoint, every branch";
+  if (a.closedFormCount > 0)
+    return "IK in closed form (" + a.ikFamily + ") at " + std::to_string(a.closedFormCount) +
+           " of " + std::to_string(n) + " waypoints, numeric at the others";
+  if (!a.ikFamily.empty())
+    return "numeric IK: the " + a.ikFamily +
+           " has no finite solution set for these waypoints' rows (redundant, or other rows)";
+  return "numeric IK: no closed form for this structure";
+}
+
 Comparison compareAnalyses(std::span<const TaskAnalysis> analyses) {
   Comparison c;
   if (analyses.empty()) return c;

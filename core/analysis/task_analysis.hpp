@@ -76,6 +76,11 @@ struct TaskAnalysis {
   int closedFormCount = 0;
 };
 
+/// Which IK solver the analysis used, as a sentence: "IK in closed form (elbow arm ...) at every
+/// waypoint, every branch", "numeric IK: ... has no finite solution set for these waypoints'
+/// rows (redundant)", "numeric IK: no closed form for this structure", or both counts.
+std::string describeIkSolver(const TaskAnalysis& analysis);
+
 /// Analyses one robot on the task. Throws ValidationError for an invalid robot or task.
 TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOptions& options = {});
 

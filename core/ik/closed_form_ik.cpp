@@ -38,7 +38,9 @@ struct Branches {
 };
 
 Vector3d rotated(const Vector3d& w, const Vector3d& r, double angle, const Vector3d& x) {
-  return Eigen::AngleAxisd(angle, w) * (x - r) + r;
+  const Vector3d v = x - r;
+  const double c = std::cos(angle), s = std::sin(angle);
+  return r + c * v + s * w.cross(v) + (1.0 - c) * w.dot(v) * w; // Rodrigues
 }
 
 /// The rigid motion of joint i by phi (rotation about, or translation along, its home axis).
@@ -325,7 +327,8 @@ IkFamily detectIkFamily(const Robot& robot) {
   const int n = robot.dof();
   if (n != 3 && n != 6) return f;
   KinematicsData kin;
-  forwardKinematics(robot, JointVector::Zero(n), kin);
+  const JointVector zero = JointVector::Zero(n); // a vector, not an expression: no allocation
+  forwardKinematics(robot, zero, kin);
   f.home = kin.tool;
   f.scale = 1.0 + robot.tool.translation().norm();
   for (int i = 0; i < n; ++i) {
@@ -369,7 +372,7 @@ bool closedFormApplies(const IkFamily& f, const Robot& robot, const Waypoint& ta
 }
 
 int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& target,
-                    const JointVector& start, std::vector<ClosedFormSolution>& out) {
+                    const JointVector& start, std::vector<ClosedFormSolution>& out, int most) {
   out.clear(); // the caller reserves 8: no allocation here
   if (!closedFormApplies(f, robot, target)) return 0;
   const int n = robot.dof();
@@ -386,37 +389,92 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
   const Vector3d point = n == 6 ? f.wristCentre : f.home.translation();
   const Vector3d where = pose ? Vector3d(homeToGoal * f.wristCentre) : target.position;
 
-  Branches arms, branches;
+  Branches arms;
   position(f, robot, point, where, startPhi, arms);
-  for (const Motion& arm : arms) {
-    if (!pose) {
-      Motion m = arm;
-      for (int i = 3; i < n; ++i) // the wrist keeps the start's values
-        m.phi[i] = start.size() == n ? f.sign[i] * start(i) : 0.0;
-      branches.push_back(m);
-      continue;
+  const bool haveStart = start.size() == n;
+  const auto distanceTo = [&](const JointVector& v, int joints) {
+    double d = 0.0;
+    for (int i = 0; i < joints; ++i) {
+      const double e = robot.joints[static_cast<std::size_t>(i)].isRevolute()
+                           ? std::remainder(v(i) - start(i), 2.0 * pi)
+                           : v(i) - start(i);
+      d += e * e;
     }
-    const Eigen::Isometry3d e123 = jointMotion(f, robot, 0, arm.phi[0]) *
-                                   jointMotion(f, robot, 1, arm.phi[1]) *
-                                   jointMotion(f, robot, 2, arm.phi[2]);
-    wrist(f, robot, e123.inverse() * homeToGoal, arm, branches);
-  }
+    return d;
+  };
+  // Insertion sort of at most 8 indices by a key.
+  const auto sortBy = [](std::array<int, 8>& order, const std::array<double, 8>& key, int count) {
+    for (int i = 1; i < count; ++i)
+      for (int j = i; j > 0 && key[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])] <
+                                   key[static_cast<std::size_t>(order[static_cast<std::size_t>(j - 1)])];
+           --j)
+        std::swap(order[static_cast<std::size_t>(j)], order[static_cast<std::size_t>(j - 1)]);
+  };
 
-  // Checked by forward kinematics, within the limits, distinct.
+  // The arms nearest the start first: when only the nearest solution is wanted, the wrist of
+  // the nearest arm is usually all that is computed.
+  std::array<int, 8> armOrder{};
+  std::array<double, 8> armDistance{};
+  for (int a = 0; a < arms.size; ++a) {
+    armOrder[static_cast<std::size_t>(a)] = a;
+    if (!haveStart) continue;
+    JointVector v(3);
+    for (int i = 0; i < 3; ++i)
+      v(i) = arms.items[static_cast<std::size_t>(a)].phi[static_cast<std::size_t>(i)] / f.sign[i];
+    armDistance[static_cast<std::size_t>(a)] = distanceTo(v, 3);
+  }
+  sortBy(armOrder, armDistance, arms.size);
+
   Waypoint exact = target;
   exact.tolerance = kVerify * f.scale;
   exact.orientationTolerance = kVerify;
   KinematicsData kin;
-  JointVector q;
-  for (const Motion& m : branches) {
-    if (!jointValues(f, robot, m, start, q)) continue;
-    forwardKinematics(robot, q, kin);
-    if (!poseError(kin.tool, exact).within(exact)) continue;
-    const bool seen = std::any_of(out.begin(), out.end(), [&](const ClosedFormSolution& s) {
-      return IkSolver::sameSolution(robot, s.q, q, 1e-9);
-    });
-    if (!seen) out.push_back({q, m.singular});
+  std::array<JointVector, 8> q;
+  std::array<double, 8> distance{};
+  std::array<int, 8> order{};
+  std::array<bool, 8> singular{};
+  for (int a = 0; a < arms.size && static_cast<int>(out.size()) < most; ++a) {
+    const Motion& arm = arms.items[static_cast<std::size_t>(armOrder[static_cast<std::size_t>(a)])];
+    Branches branches;
+    if (!pose) {
+      Motion m = arm;
+      for (int i = 3; i < n; ++i) // the wrist keeps the start's values
+        m.phi[static_cast<std::size_t>(i)] = haveStart ? f.sign[i] * start(i) : 0.0;
+      branches.push_back(m);
+    } else {
+      const Eigen::Isometry3d e123 = jointMotion(f, robot, 0, arm.phi[0]) *
+                                     jointMotion(f, robot, 1, arm.phi[1]) *
+                                     jointMotion(f, robot, 2, arm.phi[2]);
+      wrist(f, robot, e123.inverse() * homeToGoal, arm, branches);
+    }
+    // Within the limits, nearest the start first, each checked by forward kinematics, distinct.
+    int candidates = 0;
+    for (const Motion& m : branches) {
+      JointVector& v = q[static_cast<std::size_t>(candidates)];
+      if (!jointValues(f, robot, m, start, v)) continue;
+      distance[static_cast<std::size_t>(candidates)] = haveStart ? distanceTo(v, n) : 0.0;
+      order[static_cast<std::size_t>(candidates)] = candidates;
+      singular[static_cast<std::size_t>(candidates)] = m.singular;
+      ++candidates;
+    }
+    sortBy(order, distance, candidates);
+    for (int k = 0; k < candidates && static_cast<int>(out.size()) < most; ++k) {
+      const std::size_t c = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const ClosedFormSolution& s) {
+        return IkSolver::sameSolution(robot, s.q, q[c], 1e-9);
+      });
+      if (seen) continue;
+      forwardKinematics(robot, q[c], kin);
+      const PoseError e = poseError(kin.tool, target);
+      if (!(e.position <= exact.tolerance && e.orientation <= exact.orientationTolerance)) continue;
+      out.push_back({q[c], singular[c], e.position, e.orientation});
+    }
   }
+  // All of them nearest the start first (each arm's came in its own order).
+  if (haveStart)
+    for (std::size_t i = 1; i < out.size(); ++i) // insertion sort: no allocation
+      for (std::size_t j = i; j > 0 && distanceTo(out[j].q, n) < distanceTo(out[j - 1].q, n); --j)
+        std::swap(out[j], out[j - 1]);
   return static_cast<int>(out.size());
 }
 

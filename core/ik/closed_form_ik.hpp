@@ -72,12 +72,15 @@ bool closedFormApplies(const IkFamily& family, const Robot& robot, const Waypoin
 struct ClosedFormSolution {
   JointVector q;
   bool singular = false; ///< a degenerate subproblem gave it (a double root or a free joint)
+  double positionError = 0.0, orientationError = 0.0; ///< of its forward kinematics [m], [rad]
 };
 
-/// Every solution of `target` within the joint limits, in no particular order (at most 8);
-/// `start` (dim dof, or empty) chooses the turn of each revolute value and the wrist joints of
-/// a position-only waypoint. Only when closedFormApplies(); returns the number found.
+/// The solutions of `target` within the joint limits (every one: at most 8), the nearest
+/// `start` first when it is given (dim dof, or empty); `start` also chooses the turn of each
+/// revolute value and the wrist joints of a position-only waypoint. With `most` < 8 only the
+/// `most` nearest are checked and returned (a design run needs one). Only when
+/// closedFormApplies(); returns the number found. `out` should have room for 8 (no allocation).
 int solveClosedForm(const IkFamily& family, const Robot& robot, const Waypoint& target,
-                    const JointVector& start, std::vector<ClosedFormSolution>& out);
+                    const JointVector& start, std::vector<ClosedFormSolution>& out, int most = 8);
 
 } // namespace ms

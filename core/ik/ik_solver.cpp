@@ -78,31 +78,11 @@ bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
   const JointVector& near = !starts.empty() && starts.front().size() == robot.dof()
                                 ? starts.front()
                                 : none;
-  if (solveClosedForm(family, robot, target, near, m_closed) == 0) return false;
-  // Nearest the start first: a path keeps its branch, and "first" means the nearest.
-  if (near.size() == robot.dof()) {
-    const auto distance = [&](const JointVector& q) {
-      double sum = 0.0;
-      for (int i = 0; i < robot.dof(); ++i) {
-        double d = q(i) - near(i);
-        if (robot.joints[static_cast<std::size_t>(i)].isRevolute())
-          d = std::remainder(d, 2.0 * std::numbers::pi);
-        sum += d * d;
-      }
-      return sum;
-    };
-    std::sort(m_closed.begin(), m_closed.end(),
-              [&](const ClosedFormSolution& a, const ClosedFormSolution& b) {
-                return distance(a.q) < distance(b.q);
-              });
-  }
-  const int keep = m_options.enumerate ? static_cast<int>(m_closed.size()) : 1;
-  for (int k = 0; k < keep; ++k) {
-    const ClosedFormSolution& c = m_closed[static_cast<std::size_t>(k)];
-    forwardKinematics(robot, c.q, m_kin[0]);
-    const PoseError e = poseError(m_kin[0].tool, target);
-    r.solutions.push_back({c.q, e.position, e.orientation, 0, c.singular});
-  }
+  // Every branch when enumerating, else the one nearest the start (the others unchecked).
+  if (solveClosedForm(family, robot, target, near, m_closed, m_options.enumerate ? 8 : 1) == 0)
+    return false;
+  for (const ClosedFormSolution& c : m_closed)
+    r.solutions.push_back({c.q, c.positionError, c.orientationError, 0, c.singular});
   r.status = IkStatus::Converged;
   r.best = r.solutions.front();
   r.closedForm = true;

@@ -5,6 +5,7 @@
 #include "dynamics/dynamics.hpp"
 #include "indices/indices.hpp"
 #include "io/project_file.hpp"
+#include "kdl_indices.hpp"
 #include "kdl_oracle.hpp"
 #include "kinematics/jacobian.hpp"
 
@@ -159,7 +160,7 @@ void kdlMass(benchmark::State& s, const Case* c) {
     benchmark::DoNotOptimize(M.data.data());
   }
 }
-// The same six indices computed the usual way on KDL's J and M with dynamic Eigen matrices.
+// The same six indices computed the usual way on KDL's J and M (kdl_indices.hpp).
 void kdlIndices(benchmark::State& s, const Case* c, int rows) {
   KDL::ChainJntToJacSolver jac(c->chain);
   KDL::ChainDynParam dp(c->chain, KDL::Vector(0, 0, -9.81));
@@ -168,25 +169,8 @@ void kdlIndices(benchmark::State& s, const Case* c, int rows) {
   KDL::Jacobian J(n);
   KDL::JntSpaceInertiaMatrix M(n);
   std::size_t k = 0;
-  for (auto _ : s) {
-    const KDL::JntArray& q = qs[k++ & 63];
-    jac.JntToJac(q, J);
-    dp.JntToMass(q, M);
-    Eigen::MatrixXd Jt = J.data.topRows(rows);
-    if (rows == 6) Jt.topRows(3) /= 0.5;
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jt);
-    const Eigen::VectorXd sv = svd.singularValues();
-    const double cn = sv(0) / sv(sv.size() - 1);
-    const double km = sv.prod();
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(M.data);
-    const Eigen::MatrixXd JMinv = ldlt.solve(Jt.transpose()).transpose();
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd2(JMinv);
-    const double dm = svd2.singularValues().prod();
-    const double sc = M.data.squaredNorm() / M.data.trace();
-    const Eigen::MatrixXd E = (M.data - sc * Eigen::MatrixXd::Identity(n, n)) / sc;
-    const double di = 0.5 * E.triangularView<Eigen::Upper>().toDenseMatrix().squaredNorm();
-    benchmark::DoNotOptimize(cn + km + 1 / km + sv(sv.size() - 1) + dm + di);
-  }
+  for (auto _ : s)
+    benchmark::DoNotOptimize(bench::kdlSixIndices(jac, dp, qs[k++ & 63], rows, J, M));
 }
 
 void kdlIndicesPose(benchmark::State& s, const Case* c) {

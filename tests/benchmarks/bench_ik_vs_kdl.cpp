@@ -1,9 +1,14 @@
 // Inverse kinematics against KDL's ChainIkSolverPos_LMA on the same random reachable full-pose
 // targets of the Puma 560: success rate, median and 95th-percentile time, cold start (a fixed
-// initial guess) and warm start (from a nearby solution). Not part of pass/fail.
+// initial guess) and warm start (from a nearby solution), for our closed form (every branch),
+// our Levenberg-Marquardt and KDL's LMA; then one (candidate, waypoint) evaluation of a design
+// run, warm IK plus the six indices, against the same pipeline on KDL (LMA IK, KDL Jacobian
+// and mass matrix, Eigen SVD). Not part of pass/fail.
 
 #include "ik/ik_solver.hpp"
+#include "indices/indices.hpp"
 #include "io/project_file.hpp"
+#include "kdl_indices.hpp"
 #include "kdl_oracle.hpp"
 
 #include <benchmark/benchmark.h>
@@ -107,9 +112,24 @@ Eigen::Matrix<double, 6, 1> kdlWeights() {
   return Eigen::Matrix<double, 6, 1>::Ones();
 }
 
-void BM_OursCold(benchmark::State& st) {
+/// Our numeric solver alone (no closed form), without restarts.
+IkOptions numeric() {
   IkOptions o;
   o.restarts = 0;
+  o.closedForm = false;
+  return o;
+}
+
+void BM_ClosedForm(benchmark::State& st) {
+  IkSolver solver; // the closed form; all branches found, the nearest the start returned
+  int k = 0;
+  for (auto _ : st) {
+    const int i = k++ % kTargets;
+    benchmark::DoNotOptimize(oursSolve(solver, i, setup().nearby[i]).data());
+  }
+}
+void BM_OursCold(benchmark::State& st) {
+  IkOptions o = numeric();
   IkSolver solver(o);
   int k = 0;
   for (auto _ : st)
@@ -122,8 +142,7 @@ void BM_KdlCold(benchmark::State& st) {
     benchmark::DoNotOptimize(kdlSolve(solver, k++ % kTargets, JointVector::Zero(6)).data());
 }
 void BM_OursWarm(benchmark::State& st) {
-  IkOptions o;
-  o.restarts = 0;
+  IkOptions o = numeric();
   IkSolver solver(o);
   int k = 0;
   for (auto _ : st) {
@@ -139,10 +158,53 @@ void BM_KdlWarm(benchmark::State& st) {
     benchmark::DoNotOptimize(kdlSolve(solver, i, setup().nearby[i]).data());
   }
 }
+/// One (candidate, waypoint) evaluation: warm IK, then the six indices on the full pose rows.
+void BM_EvaluationClosedForm(benchmark::State& st) {
+  IkSolver solver;
+  IndexData data;
+  int k = 0;
+  for (auto _ : st) {
+    const int i = k++ % kTargets;
+    const JointVector q = oursSolve(solver, i, setup().nearby[i]);
+    benchmark::DoNotOptimize(
+        evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn);
+  }
+}
+void BM_EvaluationNumeric(benchmark::State& st) {
+  IkSolver solver(numeric());
+  IndexData data;
+  int k = 0;
+  for (auto _ : st) {
+    const int i = k++ % kTargets;
+    const JointVector q = oursSolve(solver, i, setup().nearby[i]);
+    benchmark::DoNotOptimize(
+        evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn);
+  }
+}
+void BM_EvaluationKdl(benchmark::State& st);
+BENCHMARK(BM_ClosedForm);
 BENCHMARK(BM_OursCold);
 BENCHMARK(BM_KdlCold);
 BENCHMARK(BM_OursWarm);
 BENCHMARK(BM_KdlWarm);
+BENCHMARK(BM_EvaluationClosedForm);
+BENCHMARK(BM_EvaluationNumeric);
+BENCHMARK(BM_EvaluationKdl);
+
+void BM_EvaluationKdl(benchmark::State& st) {
+  KDL::ChainIkSolverPos_LMA solver(setup().chain, kdlWeights(), kTol, 500);
+  KDL::ChainJntToJacSolver jac(setup().chain);
+  KDL::ChainDynParam dynamics(setup().chain, KDL::Vector(0, 0, -9.81));
+  KDL::Jacobian J(6);
+  KDL::JntSpaceInertiaMatrix M(6);
+  KDL::JntArray q(6);
+  int k = 0;
+  for (auto _ : st) {
+    const int i = k++ % kTargets;
+    q.data = kdlSolve(solver, i, setup().nearby[i]);
+    benchmark::DoNotOptimize(bench::kdlSixIndices(jac, dynamics, q, 6, J, M));
+  }
+}
 
 } // namespace
 
@@ -151,9 +213,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 
-  IkOptions noRestarts;
-  noRestarts.restarts = 0;
-  IkOptions withRestarts;
+  IkOptions noRestarts = numeric();
+  IkOptions withRestarts = numeric();
   withRestarts.restarts = 20;
   IkOptions free = noRestarts;
   free.respectLimits = false;
@@ -161,6 +222,7 @@ int main(int argc, char** argv) {
   IkOptions unpolished = noRestarts;
   unpolished.polish = false;
   IkSolver ours(noRestarts), oursRestarts(withRestarts), oursFree(free), oursUnpolished(unpolished);
+  IkSolver closed;
   KDL::ChainIkSolverPos_LMA kdl(setup().chain, kdlWeights(), kTol, 500);
 
   std::printf("\nPuma 560, %d random reachable full poses, tolerance %g m and %g rad, one thread\n",
@@ -177,21 +239,67 @@ int main(int argc, char** argv) {
     const char* mode = warm ? "warm" : "cold";
     std::printf("-- %s start (%s)\n", mode,
                 warm ? "from the true solution + U(-0.05, 0.05) rad" : "from q = 0");
+    const double c = row("ours, closed form", measure(warm, [&](int k, const JointVector& q0) {
+                           return oursSolve(closed, k, q0);
+                         }));
     const double a =
-        row("ours, no restarts",
+        row("ours, LM, no restarts",
             measure(warm, [&](int k, const JointVector& q0) { return oursSolve(ours, k, q0); }));
-    row("ours, up to 20 restarts", measure(warm, [&](int k, const JointVector& q0) {
+    row("ours, LM, up to 20 restarts", measure(warm, [&](int k, const JointVector& q0) {
           return oursSolve(oursRestarts, k, q0);
         }));
-    row("ours, no limits, 500 iterations",
+    row("ours, LM, no limits, 500 iterations",
         measure(warm, [&](int k, const JointVector& q0) { return oursSolve(oursFree, k, q0); }));
-    row("ours, no polishing", measure(warm, [&](int k, const JointVector& q0) {
+    row("ours, LM, no polishing", measure(warm, [&](int k, const JointVector& q0) {
           return oursSolve(oursUnpolished, k, q0);
         }));
     const double b =
         row("KDL ChainIkSolverPos_LMA",
             measure(warm, [&](int k, const JointVector& q0) { return kdlSolve(kdl, k, q0); }));
-    std::printf("median KDL / ours (no restarts): %.1fx\n", b / a);
+    std::printf("median KDL / ours LM (no restarts): %.1fx; KDL / closed form: %.1fx; LM / "
+                "closed form: %.1fx\n",
+                b / a, b / c, a / c);
   }
+
+  // One (candidate, waypoint) evaluation of a design run, as BM_Evaluation*: the mean over the
+  // 1000 targets, best of three passes (each pass in one timed loop).
+  const auto perEvaluation = [](auto&& evaluate) {
+    double best = 1e300;
+    for (int pass = 0; pass < 3; ++pass) {
+      const auto t0 = std::chrono::steady_clock::now();
+      double sink = 0.0;
+      for (int k = 0; k < kTargets; ++k)
+        sink += evaluate(k);
+      const auto t1 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(sink);
+      best = std::min(best, std::chrono::duration<double, std::micro>(t1 - t0).count() / kTargets);
+    }
+    return best;
+  };
+  IndexData data;
+  const auto oursEvaluation = [&](IkSolver& solver) {
+    return [&](int k) {
+      const JointVector q = oursSolve(solver, k, setup().nearby[k]);
+      return evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn;
+    };
+  };
+  KDL::ChainJntToJacSolver jac(setup().chain);
+  KDL::ChainDynParam dynamics(setup().chain, KDL::Vector(0, 0, -9.81));
+  KDL::Jacobian J(6);
+  KDL::JntSpaceInertiaMatrix M(6);
+  KDL::JntArray qk(6);
+  const double tClosed = perEvaluation(oursEvaluation(closed));
+  const double tNumeric = perEvaluation(oursEvaluation(ours));
+  const double tKdl = perEvaluation([&](int k) {
+    qk.data = kdlSolve(kdl, k, setup().nearby[k]);
+    return bench::kdlSixIndices(jac, dynamics, qk, 6, J, M);
+  });
+  std::printf("\n(candidate, waypoint) evaluation, warm IK + six indices, full pose, mean per "
+              "evaluation\n");
+  std::printf("%-44s %10.2f us\n", "ours, closed form", tClosed);
+  std::printf("%-44s %10.2f us\n", "ours, LM", tNumeric);
+  std::printf("%-44s %10.2f us\n", "KDL (LMA, Jacobian, mass matrix, Eigen SVD)", tKdl);
+  std::printf("KDL / closed form: %.1fx; KDL / LM: %.1fx; LM / closed form: %.1fx\n",
+              tKdl / tClosed, tKdl / tNumeric, tNumeric / tClosed);
   return 0;
 }

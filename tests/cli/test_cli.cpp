@@ -144,6 +144,27 @@ TEST(Cli, IndicesFullPoseUsesAutomaticLength) {
     EXPECT_LE(cn, ms::evaluateIndices(robot, data, q, {ms::ComponentMask::fullPose(), f * L}).cn);
 }
 
+TEST(Cli, AnalyzeSaysWhichIkSolverItUsed) {
+  // The 3-DOF arm solves the plate's positions in closed form; the 6-DOF arm with a tool
+  // offset is redundant on positions and solves them numerically.
+  Result r = run("analyze " + kPlate + " --robot angular-3dof --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ik_solver"]["closed_form_waypoints"], 5);
+  EXPECT_EQ(j["waypoints"][0]["closed_form"], true);
+  EXPECT_EQ(j["waypoints"][0]["solutions_found"], 4); // elbow up and down, front and back
+  r = run("analyze " + kPlate + " --robot angular-6dof --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ik_solver"]["closed_form_waypoints"], 0);
+  EXPECT_EQ(j["waypoints"][0]["closed_form"], false);
+  EXPECT_EQ(j["ik_solver"]["summary"].get<std::string>().rfind("numeric IK", 0), 0u);
+  r = run("analyze " + kPlate + " --robot angular-3dof");
+  EXPECT_NE(r.out.find("IK in closed form (elbow arm (axes 2 and 3 parallel)) at every waypoint"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(Cli, AnalyzeJsonReachesEveryPlateWaypoint) {
   const Result r = run("analyze " + kPlate + " --robot scara-4dof --json");
   ASSERT_EQ(r.status, 0) << r.out;

@@ -4,6 +4,7 @@
 // allocations. Under AddressSanitizer, which owns malloc itself, the counting test is skipped.
 
 #include "dynamics/dynamics.hpp"
+#include "ik/ik_solver.hpp"
 #include "indices/indices.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/jacobian.hpp"
@@ -85,6 +86,19 @@ TEST(NoAllocation, HotPathsDoNotAllocate) {
     Jacobian J;
     Vector6d wrench = Vector6d::Constant(1.0);
     volatile double sink = 0.0;
+    // IK at the pose of q and at its position: in closed form where the family allows it
+    // (Puma, Stanford, the 3-DOF arm), numerically otherwise; solved once before counting.
+    IkOptions ikOptions;
+    ikOptions.enumerate = true;
+    IkSolver solver(ikOptions);
+    Waypoint pose, place;
+    const Eigen::Isometry3d X = toolPose(robot, q);
+    pose.position = place.position = X.translation();
+    pose.rpy = rpyFromRotation(X.linear());
+    pose.constrained = ComponentMask::fullPose();
+    const JointVector starts[] = {q};
+    for (const Waypoint* w : {&pose, &place})
+      sink = sink + solver.solve(robot, *w, starts).best.q(0);
 
     const long before = g_allocations.load();
     for (int repeat = 0; repeat < 3; ++repeat) {
@@ -96,6 +110,8 @@ TEST(NoAllocation, HotPathsDoNotAllocate) {
       sink = sink + gravityTorques(robot, data->dyn, q)(0);
       for (ComponentMask rows : {ComponentMask::position(), ComponentMask::fullPose()})
         sink = sink + evaluateIndices(robot, *data, q, {rows, 0.5}).cn;
+      for (const Waypoint* w : {&pose, &place})
+        sink = sink + solver.solve(robot, *w, starts).best.q(0);
     }
     EXPECT_EQ(g_allocations.load() - before, 0);
     EXPECT_TRUE(std::isfinite(sink));
