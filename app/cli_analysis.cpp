@@ -23,6 +23,7 @@ AnalysisOptions analysisOptions(const Options& o, const Robot* robot) {
     throw std::invalid_argument("--method must be lm or evonorm, not '" + o.method + "'");
   if (o.restarts < 0) throw std::invalid_argument("--restarts must not be negative");
   a.ik.restarts = o.restarts;
+  a.ik.closedForm = !o.numericIk;
   a.ik.seed = o.seed;
   a.evonorm.seed = o.seed;
   if (o.choose == "best")
@@ -210,6 +211,8 @@ void addAnalysis(CLI::App* cmd, Options& o) {
                   "closest, or an index name");
   cmd->add_option("--method", o.method,
                   "IK method: lm (Levenberg-Marquardt, default) or evonorm (as the thesis)");
+  cmd->add_flag("--numeric-ik", o.numericIk,
+                "solve IK numerically even where the arm has a closed form");
   cmd->add_option("--restarts", o.restarts, "random IK restarts per waypoint (default 24)")
       ->check(CLI::Range(0, 10000));
   cmd->add_option("--seed", o.seed, "seed of the random restarts (default 1)")

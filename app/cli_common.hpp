@@ -29,6 +29,7 @@ struct Options {
   std::string format = "text"; // analyze, compare
   std::string choose = "best"; // analyze, compare
   std::string method = "lm";   // analyze, compare
+  bool numericIk = false;      // analyze, compare: no closed-form IK
   std::string out;             // compare: output file
   int restarts = 24;
   std::uint64_t seed = 1;

@@ -1545,6 +1545,14 @@ No se escribió ningún archivo.</translation>
         <source>Comparing %1</source>
         <translation>Comparando %1</translation>
     </message>
+    <message>
+        <source>&amp;Closed-Form IK Where Possible</source>
+        <translation>Cinemática inversa en forma &amp;cerrada si es posible</translation>
+    </message>
+    <message>
+        <source>Solve IK in closed form, every branch, for the arm families that have one; off: always numerically</source>
+        <translation>Resolver la cinemática inversa en forma cerrada, todas las ramas, para las familias de brazos que la tienen; desactivado: siempre numéricamente</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::SymbolicDialog</name>

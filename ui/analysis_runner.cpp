@@ -1,4 +1,5 @@
 #include "ui/analysis_runner.hpp"
+#include "ui/analysis_settings.hpp"
 
 #include <QtConcurrent/QtConcurrent>
 
@@ -40,9 +41,11 @@ void AnalysisRunner::launch() {
   job->robot = m_pendingRobot;
   job->task = m_pendingTask;
   emit started();
-  m_watcher.setFuture(QtConcurrent::run([job]() -> std::shared_ptr<const AnalysisResult> {
+  const AnalysisOptions options = windowAnalysisOptions();
+  m_watcher.setFuture(QtConcurrent::run([job, options]() -> std::shared_ptr<const AnalysisResult> {
     try {
-      if (!job->task.waypoints.empty()) job->analysis = analyzeTask(job->robot, job->task);
+      if (!job->task.waypoints.empty())
+        job->analysis = analyzeTask(job->robot, job->task, options);
     } catch (const std::exception& e) {
       job->error = QString::fromStdString(e.what());
     }

@@ -4,6 +4,7 @@
 #include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "ui/analysis_model.hpp"
+#include "ui/analysis_settings.hpp"
 #include "ui/units.hpp"
 #include "ui/project_document.hpp"
 
@@ -235,11 +236,12 @@ void ComparisonView::refresh() {
     return;
   }
   m_status->setText(tr("Analysing %n robot(s)…", nullptr, static_cast<int>(robots.size())));
-  m_watcher.setFuture(QtConcurrent::run([robots, task] {
+  const AnalysisOptions options = windowAnalysisOptions();
+  m_watcher.setFuture(QtConcurrent::run([robots, task, options] {
     auto out = std::make_shared<ComparisonResult>();
     for (const Robot& r : robots) {
       try {
-        out->analyses.push_back(analyzeTask(r, task));
+        out->analyses.push_back(analyzeTask(r, task, options));
       } catch (const std::exception& e) {
         out->error = QObject::tr("robot '%1': %2")
                          .arg(QString::fromStdString(r.name), QString::fromStdString(e.what()));

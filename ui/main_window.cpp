@@ -3,6 +3,7 @@
 
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_panel.hpp"
+#include "ui/analysis_settings.hpp"
 #include "ui/comparison_view.hpp"
 #include "ui/design_panel.hpp"
 #ifdef MS_HAVE_SYMBOLIC
@@ -69,7 +70,7 @@ struct MainWindow::Actions {
   QAction *newProject, *open, *save, *saveAs, *revert, *exportPng, *quit;
   QAction *importUrdf, *exportUrdf, *symbolic;
   QAction *undo, *redo, *degrees, *millimetres;
-  QAction *removeRobot, *duplicateRobot;
+  QAction *removeRobot, *duplicateRobot, *closedFormIk;
   QAction *frames, *ellipsoid, *resetCamera, *restoreLayout, *animate, *showDesign;
   QAction *langSystem, *langEnglish, *langSpanish;
 };
@@ -321,6 +322,17 @@ void MainWindow::buildActions() {
   connect(a->ellipsoid, &QAction::toggled, m_view, &RobotView::setEllipsoidVisible);
   a->resetCamera = make(tr("Reset &Camera"));
   connect(a->resetCamera, &QAction::triggered, m_view, &RobotView::resetCamera);
+  a->closedFormIk = make(tr("&Closed-Form IK Where Possible"));
+  a->closedFormIk->setObjectName("actionClosedFormIk");
+  a->closedFormIk->setCheckable(true);
+  a->closedFormIk->setChecked(closedFormIkChosen());
+  a->closedFormIk->setToolTip(tr("Solve IK in closed form, every branch, for the arm families "
+                                 "that have one; off: always numerically"));
+  connect(a->closedFormIk, &QAction::toggled, this, [this](bool on) {
+    chooseClosedFormIk(on);
+    scheduleAnalysis();
+    m_comparison->refresh();
+  });
   a->restoreLayout = make(tr("Restore Default &Layout"));
   connect(a->restoreLayout, &QAction::triggered, this, &MainWindow::restoreDefaultLayout);
   a->animate = make(tr("&Animate Through Waypoints"));
@@ -376,6 +388,7 @@ void MainWindow::buildMenus() {
   robot->addAction(a->duplicateRobot);
   robot->addAction(a->removeRobot);
   robot->addSeparator();
+  robot->addAction(a->closedFormIk);
   robot->addAction(a->symbolic);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));

@@ -159,6 +159,9 @@ TEST(Cli, AnalyzeSaysWhichIkSolverItUsed) {
   EXPECT_EQ(j["ik_solver"]["closed_form_waypoints"], 0);
   EXPECT_EQ(j["waypoints"][0]["closed_form"], false);
   EXPECT_EQ(j["ik_solver"]["summary"].get<std::string>().rfind("numeric IK", 0), 0u);
+  r = run("analyze " + kPlate + " --robot angular-3dof --numeric-ik --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["ik_solver"]["closed_form_waypoints"], 0);
   r = run("analyze " + kPlate + " --robot angular-3dof");
   EXPECT_NE(r.out.find("IK in closed form (elbow arm (axes 2 and 3 parallel)) at every waypoint"),
             std::string::npos)

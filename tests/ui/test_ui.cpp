@@ -18,6 +18,7 @@
 #include "io/project_file.hpp"
 
 #include <QAbstractItemModelTester>
+#include <QAction>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -489,6 +490,24 @@ private slots:
     QVERIFY(again.openFile(file));
     QCOMPARE(again.document()->currentRobot(), 1);
     again.close();
+  }
+
+  void closedFormIkCanBeTurnedOff() {
+    MainWindow w;
+    QSignalSpy shown(&w, &MainWindow::analysisShown);
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    QVERIFY(shown.wait(20000));
+    auto* action = w.findChild<QAction*>("actionClosedFormIk");
+    QVERIFY(action && action->isChecked());
+    QCOMPARE(w.analysisModel()->result()->analysis.closedFormCount, 5); // the 3-DOF arm
+    shown.clear();
+    action->setChecked(false);
+    QVERIFY(shown.wait(20000));
+    QCOMPARE(w.analysisModel()->result()->analysis.closedFormCount, 0);
+    QCOMPARE(w.analysisModel()->result()->analysis.reachedCount, 5);
+    action->setChecked(true); // the setting is kept: leave it as it was
+    QVERIFY(QSettings().value("analysis/closedFormIk").toBool());
+    w.close();
   }
 
   void noQt5LibraryIsLoaded() {
