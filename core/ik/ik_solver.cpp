@@ -78,9 +78,10 @@ bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
   const JointVector& near = !starts.empty() && starts.front().size() == robot.dof()
                                 ? starts.front()
                                 : none;
-  // Every branch when enumerating, else the one nearest the start (the others unchecked).
-  if (solveClosedForm(family, robot, target, near, m_closed, m_options.enumerate ? 8 : 1) == 0)
-    return false;
+  // Every branch when enumerating (up to maxSolutions), else the one nearest the start (the
+  // others unchecked).
+  const int most = m_options.enumerate ? std::clamp(m_options.maxSolutions, 1, 8) : 1;
+  if (solveClosedForm(family, robot, target, near, m_closed, most) == 0) return false;
   for (const ClosedFormSolution& c : m_closed)
     r.solutions.push_back({c.q, c.positionError, c.orientationError, 0, c.singular});
   r.status = IkStatus::Converged;
