@@ -72,13 +72,7 @@ void LivePlot::removeExtraSeries() {
     consumed.pop_back();
   }
   view->chart()->legend()->setVisible(fixedSeries > 1);
-  // The y range is that of the remaining points.
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
-  consumed.assign(series.size(), 0);
-  for (QLineSeries* s : series)
-    s->clear();
-  sync();
+  redraw(); // the y range is that of the remaining points
 }
 
 void LivePlot::reset(int generations) {
@@ -143,7 +137,10 @@ void LivePlot::setLog(bool on) {
     linear->setLabelFormat("%.3g");
     linear->setTickType(QValueAxis::TicksFixed);
   }
-  // Rebuild the shown points under the new rule.
+  redraw(); // the shown points under the new rule
+}
+
+void LivePlot::redraw() {
   lo = std::numeric_limits<double>::infinity();
   hi = -lo;
   consumed.assign(series.size(), 0);

@@ -60,6 +60,8 @@ public:
 
 private:
   bool shows(const QPointF& p) const;
+  /// Clears the drawn points and the y range and draws every recorded point again.
+  void redraw();
   void fitY();
 };
 

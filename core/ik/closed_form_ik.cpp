@@ -467,7 +467,7 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
       forwardKinematics(robot, q[c], kin);
       const PoseError e = poseError(kin.tool, target);
       if (!(e.position <= exact.tolerance && e.orientation <= exact.orientationTolerance)) continue;
-      out.push_back({q[c], singular[c], e.position, e.orientation});
+      out.push_back({q[c], singular[c], e.position, e.orientation, kin.tool});
     }
   }
   // All of them nearest the start first (each arm's came in its own order).

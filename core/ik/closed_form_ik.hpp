@@ -73,6 +73,7 @@ struct ClosedFormSolution {
   JointVector q;
   bool singular = false; ///< a degenerate subproblem gave it (a double root or a free joint)
   double positionError = 0.0, orientationError = 0.0; ///< of its forward kinematics [m], [rad]
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity(); ///< its tool pose
 };
 
 /// The solutions of `target` within the joint limits (every one: at most 8), the nearest

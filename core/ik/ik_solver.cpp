@@ -87,8 +87,7 @@ bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
   r.status = IkStatus::Converged;
   r.best = r.solutions.front();
   r.closedForm = true;
-  forwardKinematics(robot, r.best.q, m_kin[0]);
-  r.reached = m_kin[0].tool;
+  r.reached = m_closed.front().tool; // its forward kinematics checked it
   return true;
 }
 

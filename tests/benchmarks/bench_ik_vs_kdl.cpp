@@ -159,27 +159,22 @@ void BM_KdlWarm(benchmark::State& st) {
   }
 }
 /// One (candidate, waypoint) evaluation: warm IK, then the six indices on the full pose rows.
-void BM_EvaluationClosedForm(benchmark::State& st) {
-  IkSolver solver;
+double oursEvaluate(IkSolver& solver, IndexData& data, int k) {
+  const JointVector q = oursSolve(solver, k, setup().nearby[k]);
+  return evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn;
+}
+void oursEvaluation(benchmark::State& st, const IkOptions& options) {
+  IkSolver solver(options);
   IndexData data;
   int k = 0;
-  for (auto _ : st) {
-    const int i = k++ % kTargets;
-    const JointVector q = oursSolve(solver, i, setup().nearby[i]);
-    benchmark::DoNotOptimize(
-        evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn);
-  }
+  for (auto _ : st)
+    benchmark::DoNotOptimize(oursEvaluate(solver, data, k++ % kTargets));
+}
+void BM_EvaluationClosedForm(benchmark::State& st) {
+  oursEvaluation(st, IkOptions{});
 }
 void BM_EvaluationNumeric(benchmark::State& st) {
-  IkSolver solver(numeric());
-  IndexData data;
-  int k = 0;
-  for (auto _ : st) {
-    const int i = k++ % kTargets;
-    const JointVector q = oursSolve(solver, i, setup().nearby[i]);
-    benchmark::DoNotOptimize(
-        evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn);
-  }
+  oursEvaluation(st, numeric());
 }
 void BM_EvaluationKdl(benchmark::State& st);
 BENCHMARK(BM_ClosedForm);
@@ -277,19 +272,16 @@ int main(int argc, char** argv) {
     return best;
   };
   IndexData data;
-  const auto oursEvaluation = [&](IkSolver& solver) {
-    return [&](int k) {
-      const JointVector q = oursSolve(solver, k, setup().nearby[k]);
-      return evaluateIndices(setup().robot, data, q, {ComponentMask::fullPose(), 0.5}).cn;
-    };
+  const auto evaluationWith = [&](IkSolver& solver) {
+    return [&](int k) { return oursEvaluate(solver, data, k); };
   };
   KDL::ChainJntToJacSolver jac(setup().chain);
   KDL::ChainDynParam dynamics(setup().chain, KDL::Vector(0, 0, -9.81));
   KDL::Jacobian J(6);
   KDL::JntSpaceInertiaMatrix M(6);
   KDL::JntArray qk(6);
-  const double tClosed = perEvaluation(oursEvaluation(closed));
-  const double tNumeric = perEvaluation(oursEvaluation(ours));
+  const double tClosed = perEvaluation(evaluationWith(closed));
+  const double tNumeric = perEvaluation(evaluationWith(ours));
   const double tKdl = perEvaluation([&](int k) {
     qk.data = kdlSolve(kdl, k, setup().nearby[k]);
     return bench::kdlSixIndices(jac, dynamics, qk, 6, J, M);
