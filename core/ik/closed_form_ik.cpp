@@ -2,6 +2,7 @@
 
 #include "ik/ik_solver.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "kinematics/jacobian.hpp"
 #include "kinematics/pose_error.hpp"
 
 #include <algorithm>
@@ -16,9 +17,17 @@ using std::numbers::pi;
 
 constexpr double kParallel = 1e-9;  ///< |w_i x w_j| below this: parallel axes
 constexpr double kDistance = 1e-9;  ///< of the robot's size: lines meet, a point is on a line
-constexpr double kVerify = 1e-9;    ///< of the robot's size [m] and [rad]: FK check of a solution
-/// A cosine within this of +-1 is a double root (the two branches 1e-5 rad apart or closer).
-constexpr double kDoubleRoot = 1e-10;
+constexpr double kVerify = 1e-10;   ///< of the robot's size [m] and [rad]: FK check of a solution
+/// A cosine within this of +-1 is a double root, taken as exactly 0 or pi (within a few
+/// rounding errors; the two roots closer than about 4e-8 rad).
+constexpr double kDoubleRoot = 1e-15;
+/// Within this of +-1 the two roots (closer than about 1.4e-6 rad) are both kept and marked
+/// singular: the configuration is next to a singular one.
+constexpr double kNearDoubleRoot = 1e-12;
+/// A solution whose forward kinematics misses by less than this (of the robot's size, [rad])
+/// is refined by Newton steps: a branch next to a singular configuration, whose root the
+/// subproblems give only to about the square root of the rounding error.
+constexpr double kPolish = 1e-5;
 
 /// A joint motion of one branch: the angle or stroke about the joint's home axis.
 struct Motion {
@@ -95,12 +104,15 @@ int cosSinRoots(double a, double b, double c, double tolerance, double out[2], b
   double ratio = c / r;
   if (std::abs(ratio) > 1.0 + 1e-12) return 0;
   ratio = std::clamp(ratio, -1.0, 1.0);
-  const double base = std::atan2(b, a), half = std::acos(ratio);
-  out[0] = base + half;
+  const double base = std::atan2(b, a);
   if (1.0 - std::abs(ratio) < kDoubleRoot) {
+    out[0] = base + (ratio > 0.0 ? 0.0 : pi);
     singular = true;
     return 1;
   }
+  const double half = std::acos(ratio);
+  out[0] = base + half;
+  if (1.0 - std::abs(ratio) < kNearDoubleRoot) singular = true;
   out[1] = base - half;
   return 2;
 }
@@ -119,12 +131,14 @@ int rotationsToDistance(const Vector3d& w, const Vector3d& r, const Vector3d& p,
   double c = (nu * nu + nv * nv - d2) / (2.0 * nu * nv);
   if (std::abs(c) > 1.0 + 1e-9) return 0;
   c = std::clamp(c, -1.0, 1.0);
-  const double half = std::acos(c);
-  out[0] = theta0 + half;
   if (1.0 - std::abs(c) < kDoubleRoot) {
+    out[0] = theta0 + (c > 0.0 ? 0.0 : pi);
     singular = true;
     return 1;
   }
+  const double half = std::acos(c);
+  out[0] = theta0 + half;
+  if (1.0 - std::abs(c) < kNearDoubleRoot) singular = true;
   out[1] = theta0 - half;
   return 2;
 }
@@ -140,13 +154,12 @@ int twoRotations(const Vector3d& w1, const Vector3d& w2, const Vector3d& r, cons
   const Vector3d n = w1.cross(w2);
   double g2 = (u.squaredNorm() - alpha * alpha - beta * beta - 2.0 * alpha * beta * a12) /
               n.squaredNorm();
-  const double tiny = 1e-12 * (scale * scale);
-  if (g2 < -tiny) return 0;
-  const int count = g2 > tiny ? 2 : 1;
-  if (count == 1) {
-    singular = true;
-    g2 = 0.0;
-  }
+  // g2 is a difference of squares of the size of |u|^2: its rounding is about 1e-16 |u|^2.
+  const double exact = 1e-15 * (scale * scale), near = 1e-12 * (scale * scale);
+  if (g2 < -near) return 0;
+  if (g2 < near) singular = true; // the two solutions closer than about 1e-6 of the size
+  const int count = g2 > exact ? 2 : 1;
+  if (count == 1) g2 = 0.0;
   const double g = std::sqrt(g2);
   for (int k = 0; k < count; ++k) {
     const Vector3d z = alpha * w1 + beta * w2 + (k == 0 ? g : -g) * n + r;
@@ -158,6 +171,48 @@ int twoRotations(const Vector3d& w1, const Vector3d& w2, const Vector3d& r, cons
   return count;
 }
 
+/// Rotations about the parallel axes i then j (i before j in the chain) that carry u to v, as
+/// a planar two-link arm: joint j from the distance to axis i (subproblem 3), then joint i
+/// (subproblem 1). Returns 0, 1 (singular: the arm stretched or folded) or 2 pairs.
+int planarTwoLink(const IkFamily& f, int i, int j, const Vector3d& u, const Vector3d& v,
+                  double ti[2], double tj[2], bool& singular) {
+  const Vector3d &wi = f.axis[i], &ri = f.point[i];
+  const Vector3d onAxisI = ri + wi * wi.dot(u - ri);
+  const Vector3d d = v - ri;
+  const double delta = (d - wi * wi.dot(d)).norm();
+  const int n = rotationsToDistance(f.axis[j], f.point[j], u, onAxisI, delta, f.scale, tj, singular);
+  for (int k = 0; k < n; ++k) {
+    const Vector3d uj = rotated(f.axis[j], f.point[j], tj[k], u);
+    bool free = false;
+    ti[k] = rotationTaking(wi, ri, uj, v, f.scale, free);
+    if (free) singular = true; // u carried onto axis i: joint i is free
+  }
+  return n;
+}
+
+/// Joint 0's turns that bring x into the plane, normal to `normal`, in which the home point p
+/// moves under the joints after it (parallel axes along `normal`): a cos + b sin = c. With x
+/// on axis 0 the joint is free: `free` (the start's value, singular).
+int turnsIntoPlane(const IkFamily& f, const Vector3d& normal, const Vector3d& p, const Vector3d& x,
+                   double free, double phi[2], bool& singular) {
+  const double s = f.scale;
+  const Vector3d &w1 = f.axis[0], &r1 = f.point[0];
+  const Vector3d v = x - r1, vpar = w1 * w1.dot(v), vperp = v - vpar;
+  const double a = normal.dot(vperp), b = normal.dot(w1.cross(vperp));
+  const double c = normal.dot(p - r1) - normal.dot(vpar);
+  if (std::hypot(a, b) < kDistance * s) { // x on axis 0: joint 0 is free
+    if (std::abs(c) > kDistance * s) return 0;
+    phi[0] = free;
+    singular = true;
+    return 1;
+  }
+  double psi[2];
+  const int n = cosSinRoots(a, b, c, kDistance * s, psi, singular);
+  for (int k = 0; k < n; ++k)
+    phi[k] = -psi[k];
+  return n;
+}
+
 /// The branches of joints 0, 1, 2 that carry the home point p to x (up to 4).
 void position(const IkFamily& f, const Robot& robot, const Vector3d& p, const Vector3d& x,
               const std::array<double, 3>& startPhi, Branches& out) {
@@ -165,35 +220,18 @@ void position(const IkFamily& f, const Robot& robot, const Vector3d& p, const Ve
   switch (f.positioning) {
   case PositioningFamily::Elbow: {
     // Joints 2 and 3 move in planes normal to w2: joint 1 must bring x into p's plane.
-    const Vector3d &w1 = f.axis[0], &r1 = f.point[0], &w2 = f.axis[1], &r2 = f.point[1];
-    const Vector3d v = x - r1, vpar = w1 * w1.dot(v), vperp = v - vpar;
-    const double a = w2.dot(vperp), b = w2.dot(w1.cross(vperp));
-    const double c = w2.dot(p - r1) - w2.dot(vpar);
-    double psi[2];
+    double phi1[2];
     bool sing1 = false;
-    int n1 = cosSinRoots(a, b, c, kDistance * s, psi, sing1);
-    if (std::hypot(a, b) < kDistance * s) { // x on axis 1: joint 1 is free
-      if (std::abs(c) > kDistance * s) return;
-      psi[0] = -startPhi[0];
-      n1 = 1;
-      sing1 = true;
-    }
+    const int n1 = turnsIntoPlane(f, f.axis[1], p, x, startPhi[0], phi1, sing1);
     for (int i = 0; i < n1; ++i) {
-      const double phi1 = -psi[i];
-      const Vector3d xl = rotated(w1, r1, -phi1, x); // x seen before joint 1 turns
-      const Vector3d onAxis2 = r2 + w2 * w2.dot(p - r2);
-      const Vector3d d = xl - r2;
-      const double delta = (d - w2 * w2.dot(d)).norm();
-      double phi3[2];
-      bool sing3 = false;
-      const int n3 = rotationsToDistance(f.axis[2], f.point[2], p, onAxis2, delta, s, phi3, sing3);
-      for (int k = 0; k < n3; ++k) {
-        const Vector3d p3 = rotated(f.axis[2], f.point[2], phi3[k], p);
-        bool free = false;
-        const double phi2 = rotationTaking(w2, r2, p3, xl, s, free);
+      const Vector3d xl = rotated(f.axis[0], f.point[0], -phi1[i], x); // x before joint 1 turns
+      double phi2[2], phi3[2];
+      bool sing = sing1;
+      const int n = planarTwoLink(f, 1, 2, p, xl, phi2, phi3, sing);
+      for (int k = 0; k < n; ++k) {
         Motion m;
-        m.phi[0] = phi1, m.phi[1] = phi2, m.phi[2] = phi3[k];
-        m.singular = sing1 || sing3 || free;
+        m.phi[0] = phi1[i], m.phi[1] = phi2[k], m.phi[2] = phi3[k];
+        m.singular = sing;
         out.push_back(m);
       }
     }
@@ -237,23 +275,14 @@ void position(const IkFamily& f, const Robot& robot, const Vector3d& p, const Ve
     break;
   }
   case PositioningFamily::Scara: {
-    const Vector3d &w1 = f.axis[0], &r1 = f.point[0];
-    const double along = w1.dot(f.axis[2]);
-    const double t = w1.dot(x - p) / along;
-    const Vector3d p3 = p + t * f.axis[2];
-    const Vector3d onAxis1 = r1 + w1 * w1.dot(p3 - r1);
-    const Vector3d d = x - r1;
-    const double delta = (d - w1 * w1.dot(d)).norm();
-    double phi2[2];
-    bool sing2 = false;
-    const int n2 = rotationsToDistance(f.axis[1], f.point[1], p3, onAxis1, delta, s, phi2, sing2);
-    for (int k = 0; k < n2; ++k) {
-      const Vector3d p2 = rotated(f.axis[1], f.point[1], phi2[k], p3);
-      bool free = false;
-      const double phi1 = rotationTaking(w1, r1, p2, x, s, free);
+    const double t = f.axis[0].dot(x - p) / f.axis[0].dot(f.axis[2]);
+    double phi1[2], phi2[2];
+    bool sing = false;
+    const int n = planarTwoLink(f, 0, 1, p + t * f.axis[2], x, phi1, phi2, sing);
+    for (int k = 0; k < n; ++k) {
       Motion m;
-      m.phi[0] = phi1, m.phi[1] = phi2[k], m.phi[2] = t;
-      m.singular = sing2 || free;
+      m.phi[0] = phi1[k], m.phi[1] = phi2[k], m.phi[2] = t;
+      m.singular = sing;
       out.push_back(m);
     }
     break;
@@ -287,6 +316,187 @@ void wrist(const IkFamily& f, const Robot& robot, const Eigen::Isometry3d& G, co
   }
 }
 
+/// The joints of a Parallel arm: its turns in chain order and its stroke (or -1).
+struct ParallelJoints {
+  std::array<int, 3> turn{};
+  int turns = 0;
+  int stroke = -1;
+};
+
+ParallelJoints parallelJoints(const Robot& robot) {
+  ParallelJoints j;
+  for (int i = 0; i < robot.dof(); ++i) {
+    if (robot.joints[static_cast<std::size_t>(i)].isRevolute()) {
+      if (j.turns == 3) return {};
+      j.turn[static_cast<std::size_t>(j.turns++)] = i;
+    } else {
+      if (j.stroke >= 0) return {};
+      j.stroke = i;
+    }
+  }
+  return j;
+}
+
+/// The world axis (0, 1, 2) the Parallel arm's axes are along, or -1 for oblique axes.
+int parallelWorldAxis(const IkFamily& f, const ParallelJoints& j) {
+  const Vector3d& w = f.axis[j.turn[0]];
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(w(c)) > 1.0 - kParallel) return c;
+  return -1;
+}
+
+/// Every branch of a Parallel arm (planar, SCARA-like; see the file comment).
+void parallelArm(const IkFamily& f, const Robot& robot, const Waypoint& target,
+                 const std::array<double, kMaxJoints>& startPhi, Branches& out) {
+  const ParallelJoints j = parallelJoints(robot);
+  const Vector3d& w = f.axis[j.turn[0]];
+  const int along = parallelWorldAxis(f, j);
+  const bool heightGiven =
+      along < 0 || target.constrained.has(static_cast<ComponentMask::Component>(along));
+  const Vector3d p = f.home.translation();
+  // The stroke first: turns about the axes do not change the height along them.
+  double t = 0.0;
+  if (j.stroke >= 0)
+    t = heightGiven ? w.dot(target.position - p) / w.dot(f.axis[j.stroke])
+                    : startPhi[static_cast<std::size_t>(j.stroke)];
+  const Vector3d shift = j.stroke >= 0 ? Vector3d(t * f.axis[j.stroke]) : Vector3d::Zero();
+  // The target at the height the tool point moves in (an unconstrained height is not a miss).
+  Vector3d x = target.position;
+  if (!heightGiven) x += w * w.dot(p + shift - x);
+  const int last = j.turn[static_cast<std::size_t>(j.turns - 1)];
+  double total = 0.0; // the sum of the turns, when the yaw gives it
+  Vector3d u = p + shift, v = x;
+  const bool yaw = j.turns == 3 && target.constrained.anyOrientation();
+  if (yaw) {
+    // Turns about axes along +-z add to the yaw: R = Rz(+-sum) R_home.
+    const double sigma = w(2) > 0.0 ? 1.0 : -1.0;
+    total = sigma * ((*target.rpy)(2) - rpyFromRotation(f.home.linear())(2));
+    // The last turning axis is fixed by its own turn: place a point of it.
+    Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+    goal.linear() = Eigen::AngleAxisd(total, w).toRotationMatrix() * f.home.linear();
+    goal.translation() = x;
+    Eigen::Isometry3d strokeBack = Eigen::Isometry3d::Identity();
+    strokeBack.translation() = -shift;
+    u = f.point[last];
+    v = goal * f.home.inverse() * strokeBack * u;
+  }
+  double t0[2], t1[2];
+  bool sing = false;
+  const int n = planarTwoLink(f, j.turn[0], j.turn[1], u, v, t0, t1, sing);
+  for (int k = 0; k < n; ++k) {
+    Motion m;
+    m.phi[static_cast<std::size_t>(j.turn[0])] = t0[k];
+    m.phi[static_cast<std::size_t>(j.turn[1])] = t1[k];
+    if (j.turns == 3)
+      m.phi[static_cast<std::size_t>(last)] = yaw ? total - t0[k] - t1[k] : startPhi[static_cast<std::size_t>(last)];
+    if (j.stroke >= 0) m.phi[static_cast<std::size_t>(j.stroke)] = t;
+    m.singular = sing;
+    out.push_back(m);
+  }
+}
+
+/// Every branch of a UR-like arm for the motion H = T_goal T_home^-1 (see the file comment).
+void urArm(const IkFamily& f, const Robot& robot, const Eigen::Isometry3d& H,
+           const std::array<double, kMaxJoints>& startPhi, Branches& out) {
+  const double s = f.scale;
+  const Vector3d& w = f.axis[1]; // the parallel axes 2 to 4
+  const Vector3d &w5 = f.axis[4], &w6 = f.axis[5];
+  const Vector3d& c = f.wristCentre; // axes 5 and 6 meet here
+  double phi1[2];
+  bool sing1 = false;
+  const int n1 = turnsIntoPlane(f, w, c, H * c, startPhi[0], phi1, sing1);
+  for (int a = 0; a < n1; ++a) {
+    const Eigen::Isometry3d Q = jointMotion(f, robot, 0, phi1[a]).inverse() * H; // e2 ... e6
+    // w . R5(phi5) w6 = w . (R_Q w6): the angle between axis 6 and the parallel axes.
+    const Vector3d v = w6;
+    const double h = w.dot(Q.linear() * w6);
+    const double wv = w5.dot(v), ww = w.dot(w5);
+    const double ca = w.dot(v) - wv * ww, sb = w.dot(w5.cross(v));
+    double phi5[2];
+    bool sing5 = sing1;
+    int n5 = cosSinRoots(ca, sb, h - wv * ww, 1e-12, phi5, sing5);
+    for (int b = 0; b < n5; ++b) {
+      // Joint 6 turns R5^T w onto R_Q^T w (both about axis 6).
+      const Eigen::Matrix3d R5 = Eigen::AngleAxisd(phi5[b], w5).toRotationMatrix();
+      bool free = false;
+      double phi6 = rotationTaking(w6, Vector3d::Zero(), Q.linear().transpose() * w,
+                                   R5.transpose() * w, 1.0, free);
+      bool sing = sing5;
+      if (free) { // axis 6 along the parallel axes: joints 2-4 and 6 share one turn
+        phi6 = startPhi[5];
+        sing = true;
+      }
+      const Eigen::Isometry3d P = Q * (jointMotion(f, robot, 4, phi5[b]) *
+                                       jointMotion(f, robot, 5, phi6)).inverse(); // e2 e3 e4
+      // Joints 2 and 3 carry a point of axis 4 to where P puts it; joint 4 turns the rest.
+      const Vector3d& r4 = f.point[3];
+      double phi2[2], phi3[2];
+      const int n23 = planarTwoLink(f, 1, 2, r4, P * r4, phi2, phi3, sing);
+      Vector3d off = w.cross(Vector3d::UnitX());
+      if (off.norm() < 0.5) off = w.cross(Vector3d::UnitY());
+      const Vector3d x4 = r4 + off.normalized();
+      for (int k = 0; k < n23; ++k) {
+        const Eigen::Isometry3d e23 = jointMotion(f, robot, 1, phi2[k]) * jointMotion(f, robot, 2, phi3[k]);
+        bool free4 = false;
+        const double phi4 = rotationTaking(w, r4, x4, e23.inverse() * (P * x4), s, free4);
+        Motion m;
+        m.phi[0] = phi1[a], m.phi[1] = phi2[k], m.phi[2] = phi3[k], m.phi[3] = phi4;
+        m.phi[4] = phi5[b], m.phi[5] = phi6;
+        m.singular = sing;
+        out.push_back(m);
+      }
+    }
+  }
+}
+
+bool withinLimits(const Robot& robot, const JointVector& q) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& j = robot.joints[static_cast<std::size_t>(i)];
+    if (!(q(i) >= j.lower && q(i) <= j.upper)) return false;
+  }
+  return true;
+}
+
+/// Levenberg-Marquardt steps on a full pose, the rotation weighted by the robot's size:
+/// a step is taken only when it lowers the error, the damping grows tenfold when it does not
+/// (the Jacobian is nearly singular here). At most eight trials; `kin` holds the forward
+/// kinematics of the final q.
+void polish(const Robot& robot, const Waypoint& target, double scale, JointVector& q,
+            KinematicsData& kin) {
+  const Eigen::Matrix3d goal = rotationFromRpy(*target.rpy);
+  const auto error = [&](const KinematicsData& k, Eigen::Matrix<double, 6, 1>& e) {
+    e.head<3>() = target.position - k.tool.translation();
+    const Eigen::AngleAxisd aa(goal * k.tool.linear().transpose());
+    e.tail<3>() = scale * aa.angle() * aa.axis();
+    return e.squaredNorm();
+  };
+  Jacobian J;
+  KinematicsData trial;
+  Eigen::Matrix<double, 6, 1> e, et;
+  double cost = error(kin, e), lambda = 1e-12;
+  for (int it = 0; it < 8 && cost > 0.0; ++it) {
+    geometricJacobian(robot, kin, J);
+    J.bottomRows<3>() *= scale;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints> A;
+    A.resize(q.size(), q.size());
+    A.noalias() = J.transpose() * J;
+    const double top = A.diagonal().maxCoeff();
+    A.diagonal().array() += lambda * top;
+    const JointVector g = J.transpose() * e;
+    const JointVector step = A.ldlt().solve(g);
+    const JointVector next = q + step;
+    if (!next.allFinite()) return;
+    forwardKinematics(robot, next, trial);
+    const double c = error(trial, et);
+    if (c < cost) {
+      q = next, kin = trial, e = et, cost = c;
+      lambda = std::max(lambda * 0.1, 1e-15);
+    } else {
+      lambda *= 100.0;
+    }
+  }
+}
+
 /// q from a branch's motions: revolute values by whole turns into the limits, nearest the
 /// start; false when a value cannot be within the limits.
 bool jointValues(const IkFamily& f, const Robot& robot, const Motion& m, const JointVector& start,
@@ -312,6 +522,10 @@ bool jointValues(const IkFamily& f, const Robot& robot, const Motion& m, const J
 } // namespace
 
 std::string IkFamily::description() const {
+  if (parallel)
+    return withStroke ? "SCARA-like arm (parallel axes, a stroke along them)"
+                      : "planar arm (parallel axes)";
+  if (urLike) return "UR-like arm (axes 2 to 4 parallel, axes 5 and 6 meet)";
   std::string arm;
   switch (positioning) {
   case PositioningFamily::Elbow: arm = "elbow arm (axes 2 and 3 parallel)"; break;
@@ -325,7 +539,7 @@ std::string IkFamily::description() const {
 IkFamily detectIkFamily(const Robot& robot) {
   IkFamily f;
   const int n = robot.dof();
-  if (n != 3 && n != 6) return f;
+  if (n < 2 || n == 5 || n > 6) return f;
   KinematicsData kin;
   const JointVector zero = JointVector::Zero(n); // a vector, not an expression: no allocation
   forwardKinematics(robot, zero, kin);
@@ -339,6 +553,21 @@ IkFamily detectIkFamily(const Robot& robot) {
     f.scale += std::abs(j.a) + std::abs(j.d) + (j.isRevolute() ? 0.0 : std::abs(j.offset));
   }
   const auto revolute = [&](int i) { return robot.joints[static_cast<std::size_t>(i)].isRevolute(); };
+  // Parallel lines that are not the same line.
+  const auto distinct = [&](int i, int j) {
+    return parallel(f, i, j) &&
+           (f.point[j] - f.point[i]).cross(f.axis[i]).norm() > kDistance * f.scale;
+  };
+  if (n <= 4) {
+    const ParallelJoints j = parallelJoints(robot);
+    bool ok = j.turns >= 2 && j.turns + (j.stroke >= 0 ? 1 : 0) == n;
+    for (int k = 1; ok && k < j.turns; ++k)
+      ok = distinct(j.turn[static_cast<std::size_t>(k - 1)], j.turn[static_cast<std::size_t>(k)]);
+    if (ok && j.stroke >= 0) ok = parallel(f, j.turn[0], j.stroke);
+    f.parallel = ok;
+    f.withStroke = ok && j.stroke >= 0;
+    if (n != 3 || ok) return f;
+  }
   Vector3d at;
   if (revolute(0) && revolute(1)) {
     if (revolute(2)) {
@@ -357,11 +586,33 @@ IkFamily detectIkFamily(const Robot& robot) {
     f.sphericalWrist = true;
     f.wristCentre = at;
   }
-  if (n == 6 && !f.sphericalWrist) f.positioning = PositioningFamily::None;
+  if (n == 6 && !f.sphericalWrist) {
+    f.positioning = PositioningFamily::None;
+    bool all = true;
+    for (int i = 0; i < 6; ++i)
+      all = all && revolute(i);
+    if (all && distinct(1, 2) && distinct(2, 3) && !parallel(f, 0, 1) && !parallel(f, 1, 4) &&
+        meet(f, 4, 5, at)) {
+      f.urLike = true;
+      f.wristCentre = at;
+    }
+  }
   return f;
 }
 
 bool closedFormApplies(const IkFamily& f, const Robot& robot, const Waypoint& target) {
+  if (f.parallel) {
+    const ParallelJoints j = parallelJoints(robot);
+    const int along = parallelWorldAxis(f, j);
+    for (int c = 0; c < 3; ++c) // the position across the axes is given
+      if (c != along && !target.constrained.has(static_cast<ComponentMask::Component>(c)))
+        return false;
+    if (!target.constrained.anyOrientation()) // no turn left free, or the free one keeps the point
+      return j.turns == 2 || onAxis(f, j.turn[2], f.home.translation());
+    return j.turns == 3 && along == 2 && target.rpy.has_value() &&
+           target.constrained.has(ComponentMask::Yaw);
+  }
+  if (f.urLike) return target.constrained == ComponentMask::fullPose() && target.rpy.has_value();
   if (f.positioning == PositioningFamily::None) return false;
   if (target.constrained == ComponentMask::fullPose())
     return f.sphericalWrist && target.rpy.has_value();
@@ -376,22 +627,17 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
   out.clear(); // the caller reserves 8: no allocation here
   if (!closedFormApplies(f, robot, target)) return 0;
   const int n = robot.dof();
+  const bool haveStart = start.size() == n;
   const bool pose = target.constrained == ComponentMask::fullPose();
-  std::array<double, 3> startPhi{};
-  for (int i = 0; i < 3; ++i)
-    startPhi[static_cast<std::size_t>(i)] = start.size() == n ? f.sign[i] * start(i) : 0.0;
+  std::array<double, kMaxJoints> startPhi{};
+  for (int i = 0; i < n; ++i)
+    startPhi[static_cast<std::size_t>(i)] = haveStart ? f.sign[i] * start(i) : 0.0;
 
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
   goal.translation() = target.position;
   if (pose) goal.linear() = rotationFromRpy(*target.rpy);
-  // The point the first three joints place: the tool point, or the wrist centre.
   const Eigen::Isometry3d homeToGoal = goal * f.home.inverse();
-  const Vector3d point = n == 6 ? f.wristCentre : f.home.translation();
-  const Vector3d where = pose ? Vector3d(homeToGoal * f.wristCentre) : target.position;
 
-  Branches arms;
-  position(f, robot, point, where, startPhi, arms);
-  const bool haveStart = start.size() == n;
   const auto distanceTo = [&](const JointVector& v, int joints) {
     double d = 0.0;
     for (int i = 0; i < joints; ++i) {
@@ -411,20 +657,6 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
         std::swap(order[static_cast<std::size_t>(j)], order[static_cast<std::size_t>(j - 1)]);
   };
 
-  // The arms nearest the start first: when only the nearest solution is wanted, the wrist of
-  // the nearest arm is usually all that is computed.
-  std::array<int, 8> armOrder{};
-  std::array<double, 8> armDistance{};
-  for (int a = 0; a < arms.size; ++a) {
-    armOrder[static_cast<std::size_t>(a)] = a;
-    if (!haveStart) continue;
-    JointVector v(3);
-    for (int i = 0; i < 3; ++i)
-      v(i) = arms.items[static_cast<std::size_t>(a)].phi[static_cast<std::size_t>(i)] / f.sign[i];
-    armDistance[static_cast<std::size_t>(a)] = distanceTo(v, 3);
-  }
-  sortBy(armOrder, armDistance, arms.size);
-
   Waypoint exact = target;
   exact.tolerance = kVerify * f.scale;
   exact.orientationTolerance = kVerify;
@@ -433,21 +665,9 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
   std::array<double, 8> distance{};
   std::array<int, 8> order{};
   std::array<bool, 8> singular{};
-  for (int a = 0; a < arms.size && static_cast<int>(out.size()) < most; ++a) {
-    const Motion& arm = arms.items[static_cast<std::size_t>(armOrder[static_cast<std::size_t>(a)])];
-    Branches branches;
-    if (!pose) {
-      Motion m = arm;
-      for (int i = 3; i < n; ++i) // the wrist keeps the start's values
-        m.phi[static_cast<std::size_t>(i)] = haveStart ? f.sign[i] * start(i) : 0.0;
-      branches.push_back(m);
-    } else {
-      const Eigen::Isometry3d e123 = jointMotion(f, robot, 0, arm.phi[0]) *
-                                     jointMotion(f, robot, 1, arm.phi[1]) *
-                                     jointMotion(f, robot, 2, arm.phi[2]);
-      wrist(f, robot, e123.inverse() * homeToGoal, arm, branches);
-    }
-    // Within the limits, nearest the start first, each checked by forward kinematics, distinct.
+  // Keeps the branches within the limits, nearest the start first, each checked by forward
+  // kinematics, distinct from those already kept.
+  const auto keep = [&](const Branches& branches) {
     int candidates = 0;
     for (const Motion& m : branches) {
       JointVector& v = q[static_cast<std::size_t>(candidates)];
@@ -465,12 +685,62 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
       });
       if (seen) continue;
       forwardKinematics(robot, q[c], kin);
-      const PoseError e = poseError(kin.tool, target);
+      PoseError e = poseError(kin.tool, target);
+      if (pose && !(e.position <= exact.tolerance && e.orientation <= exact.orientationTolerance) &&
+          e.position <= kPolish * f.scale && e.orientation <= kPolish) {
+        polish(robot, target, f.scale, q[c], kin); // next to a singular configuration
+        e = poseError(kin.tool, target);
+        if (!withinLimits(robot, q[c])) continue;
+      }
       if (!(e.position <= exact.tolerance && e.orientation <= exact.orientationTolerance)) continue;
       out.push_back({q[c], singular[c], e.position, e.orientation, kin.tool});
     }
+  };
+
+  if (f.parallel || f.urLike) {
+    Branches all;
+    if (f.parallel)
+      parallelArm(f, robot, target, startPhi, all);
+    else
+      urArm(f, robot, homeToGoal, startPhi, all);
+    keep(all);
+  } else {
+    // The point the first three joints place: the tool point, or the wrist centre.
+    const Vector3d point = n == 6 ? f.wristCentre : f.home.translation();
+    const Vector3d where = pose ? Vector3d(homeToGoal * f.wristCentre) : target.position;
+    Branches arms;
+    position(f, robot, point, where, {startPhi[0], startPhi[1], startPhi[2]}, arms);
+    // The arms nearest the start first: when only the nearest solution is wanted, the wrist of
+    // the nearest arm is usually all that is computed.
+    std::array<int, 8> armOrder{};
+    std::array<double, 8> armDistance{};
+    for (int a = 0; a < arms.size; ++a) {
+      armOrder[static_cast<std::size_t>(a)] = a;
+      if (!haveStart) continue;
+      JointVector v(3);
+      for (int i = 0; i < 3; ++i)
+        v(i) = arms.items[static_cast<std::size_t>(a)].phi[static_cast<std::size_t>(i)] / f.sign[i];
+      armDistance[static_cast<std::size_t>(a)] = distanceTo(v, 3);
+    }
+    sortBy(armOrder, armDistance, arms.size);
+    for (int a = 0; a < arms.size && static_cast<int>(out.size()) < most; ++a) {
+      const Motion& arm = arms.items[static_cast<std::size_t>(armOrder[static_cast<std::size_t>(a)])];
+      Branches branches;
+      if (!pose) {
+        Motion m = arm;
+        for (int i = 3; i < n; ++i) // the wrist keeps the start's values
+          m.phi[static_cast<std::size_t>(i)] = startPhi[static_cast<std::size_t>(i)];
+        branches.push_back(m);
+      } else {
+        const Eigen::Isometry3d e123 = jointMotion(f, robot, 0, arm.phi[0]) *
+                                       jointMotion(f, robot, 1, arm.phi[1]) *
+                                       jointMotion(f, robot, 2, arm.phi[2]);
+        wrist(f, robot, e123.inverse() * homeToGoal, arm, branches);
+      }
+      keep(branches);
+    }
   }
-  // All of them nearest the start first (each arm's came in its own order).
+  // All of them nearest the start first (each group came in its own order).
   if (haveStart)
     for (std::size_t i = 1; i < out.size(); ++i) // insertion sort: no allocation
       for (std::size_t j = i; j > 0 && distanceTo(out[j].q, n) < distanceTo(out[j - 1].q, n); --j)

@@ -20,18 +20,28 @@ namespace {
 
 using std::numbers::pi;
 
-/// The waypoint at the tool pose of q: its full pose, or its position.
-Waypoint targetAt(const Robot& robot, const JointVector& q, bool pose) {
+/// The waypoint at the tool pose of q, constraining `rows`.
+Waypoint targetAt(const Robot& robot, const JointVector& q, ComponentMask rows) {
   const Eigen::Isometry3d T = toolPose(robot, q);
   Waypoint w;
   w.position = T.translation();
-  if (pose) {
-    w.rpy = rpyFromRotation(T.linear());
-    w.constrained = ComponentMask::fullPose();
-  }
+  w.constrained = rows;
+  if (rows.anyOrientation()) w.rpy = rpyFromRotation(T.linear());
   w.tolerance = 1e-6;
   w.orientationTolerance = 1e-6;
   return w;
+}
+
+/// Its full pose, or its position.
+Waypoint targetAt(const Robot& robot, const JointVector& q, bool pose) {
+  return targetAt(robot, q, pose ? ComponentMask::fullPose() : ComponentMask::position());
+}
+
+/// x, y, z and the yaw (a SCARA's rows).
+ComponentMask positionAndYaw() {
+  ComponentMask m = ComponentMask::position();
+  m.set(ComponentMask::Yaw);
+  return m;
 }
 
 JointVector randomWithinLimits(std::mt19937_64& rng, const Robot& robot) {
@@ -49,9 +59,10 @@ struct Tally {
   int poses = 0, solutions = 0, found = 0, singular = 0;
 };
 
-/// Solves `count` random reachable targets; every solution reaches its target to 1e-10 of the
-/// robot's size and the joint values that made it are among the solutions.
-Tally checkRandomTargets(const Robot& robot, bool pose, int count, std::uint64_t seed) {
+/// Solves `count` random reachable targets constraining `rows`; every solution reaches its
+/// target to 1e-10 of the robot's size and the joint values that made it are among the
+/// solutions (a joint that does not move the constrained rows keeps the start: start from q).
+Tally checkRandomTargets(const Robot& robot, ComponentMask rows, int count, std::uint64_t seed) {
   const IkFamily family = detectIkFamily(robot);
   std::mt19937_64 rng(seed);
   std::vector<ClosedFormSolution> solutions;
@@ -59,9 +70,9 @@ Tally checkRandomTargets(const Robot& robot, bool pose, int count, std::uint64_t
   Tally t;
   for (int k = 0; k < count; ++k) {
     const JointVector q = randomWithinLimits(rng, robot);
-    const Waypoint target = targetAt(robot, q, pose);
+    const bool pose = rows == ComponentMask::fullPose();
+    const Waypoint target = targetAt(robot, q, rows);
     EXPECT_TRUE(closedFormApplies(family, robot, target)) << robot.name;
-    // The wrist of a position-only waypoint keeps the start's values: start from q.
     const int n = solveClosedForm(family, robot, target, pose ? JointVector() : q, solutions);
     ++t.poses;
     t.solutions += n;
@@ -73,6 +84,9 @@ Tally checkRandomTargets(const Robot& robot, bool pose, int count, std::uint64_t
           << robot.name << " pose " << k;
       if (pose) {
         EXPECT_LT((got.linear() - want.linear()).cwiseAbs().maxCoeff(), 1e-10);
+      } else if (rows.anyOrientation()) {
+        EXPECT_LT(std::abs(std::remainder(rpyFromRotation(got.linear())(2) -
+                                          rpyFromRotation(want.linear())(2), 2 * pi)), 1e-10);
       }
       EXPECT_TRUE(s.q.allFinite());
       for (int i = 0; i < robot.dof(); ++i) {
@@ -89,6 +103,11 @@ Tally checkRandomTargets(const Robot& robot, bool pose, int count, std::uint64_t
   return t;
 }
 
+Tally checkRandomTargets(const Robot& robot, bool pose, int count, std::uint64_t seed) {
+  return checkRandomTargets(robot, pose ? ComponentMask::fullPose() : ComponentMask::position(),
+                            count, seed);
+}
+
 TEST(ClosedFormIk, PresetsAreRecognised) {
   EXPECT_EQ(detectIkFamily(loadPreset("puma560.json")).description(),
             "elbow arm (axes 2 and 3 parallel) with a spherical wrist");
@@ -96,10 +115,14 @@ TEST(ClosedFormIk, PresetsAreRecognised) {
             "shoulder arm (axes 1 and 2 meet) with a spherical wrist");
   EXPECT_EQ(detectIkFamily(loadPreset("thesis-a-angular-3dof.json")).positioning,
             PositioningFamily::Elbow);
-  // Three parallel axes (UR-like) and four-joint SCARAs are not families of this solver yet.
-  EXPECT_EQ(detectIkFamily(loadPreset("ur5.json")).positioning, PositioningFamily::None);
-  EXPECT_EQ(detectIkFamily(loadPreset("thesis-b-scara.json")).positioning,
-            PositioningFamily::None);
+  EXPECT_EQ(detectIkFamily(loadPreset("ur5.json")).description(),
+            "UR-like arm (axes 2 to 4 parallel, axes 5 and 6 meet)");
+  EXPECT_EQ(detectIkFamily(loadPreset("thesis-b-scara.json")).description(),
+            "SCARA-like arm (parallel axes, a stroke along them)");
+  // The FANUC as the thesis models it has its wrist axes 0.64 m and 0.1 m apart (a4, a5): no
+  // family; so has the thesis' generated tube welder.
+  EXPECT_FALSE(detectIkFamily(loadPreset("thesis-d-fanuc.json")).any());
+  EXPECT_FALSE(detectIkFamily(loadPreset("thesis-d-star.json")).any());
 }
 
 TEST(ClosedFormIk, PresetsReachEveryRandomPoseWithEveryBranch) {
@@ -109,7 +132,9 @@ TEST(ClosedFormIk, PresetsReachEveryRandomPoseWithEveryBranch) {
     int fewest, most; // branches per pose over the sample
   };
   for (const Case& c : {Case{"puma560.json", true, 1, 8}, Case{"stanford.json", true, 1, 8},
-                        Case{"thesis-a-angular-3dof.json", false, 1, 4}}) {
+                        Case{"ur5.json", true, 1, 8},
+                        Case{"thesis-a-angular-3dof.json", false, 1, 4},
+                        Case{"thesis-b-scara.json", false, 1, 2}}) {
     SCOPED_TRACE(c.file);
     const Robot robot = loadPreset(c.file);
     const Tally t = checkRandomTargets(robot, c.pose, 1000, 7);
@@ -187,7 +212,7 @@ TEST(ClosedFormIk, RandomTablesOfEachFamilyInBothConventions) {
       bool wrist;
     } cases[] = {{&elbow, PositioningFamily::Elbow, false},
                  {&shoulder, PositioningFamily::Shoulder, false},
-                 {&scara, PositioningFamily::Scara, false},
+                 {&scara, PositioningFamily::None, false},
                  {&six, trial % 2 ? PositioningFamily::Shoulder : PositioningFamily::Elbow, true}};
     for (const auto& c : cases) {
       const Robot& robot = c.arm->robot;
@@ -195,6 +220,8 @@ TEST(ClosedFormIk, RandomTablesOfEachFamilyInBothConventions) {
       const IkFamily f = detectIkFamily(robot);
       ASSERT_EQ(f.positioning, c.family);
       ASSERT_EQ(f.sphericalWrist, c.wrist);
+      // A three-joint SCARA is of the Parallel family (planar and SCARA-like arms).
+      ASSERT_EQ(f.parallel, c.family == PositioningFamily::None);
       const Tally t = checkRandomTargets(robot, c.wrist, 25, 100 + trial);
       EXPECT_EQ(t.found, t.poses);
       ++built;
@@ -203,18 +230,106 @@ TEST(ClosedFormIk, RandomTablesOfEachFamilyInBothConventions) {
   EXPECT_EQ(built, 160);
 }
 
+/// Base and first twist such that the axes of a table whose twists are 0 run along +z or -z:
+/// the yaw is then the sum of the turns (with the sign).
+void axesAlongZ(std::mt19937_64& rng, Robot& robot, bool down) {
+  robot.base.linear() = Eigen::AngleAxisd(uniform(rng, -pi, pi), Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(down ? pi : 0.0, Eigen::Vector3d::UnitX())
+                            .toRotationMatrix();
+  if (robot.convention == DhConvention::Modified) robot.joints[0].alpha = 0.0;
+}
+
+TEST(ClosedFormIk, RandomTablesOfTheParallelAndUrLikeFamilies) {
+  std::mt19937_64 rng(23);
+  const auto R = JointType::Revolute, P = JointType::Prismatic;
+  ComponentMask planeAndYaw; // x, y and the yaw: the height is not constrained
+  planeAndYaw.set(ComponentMask::X);
+  planeAndYaw.set(ComponentMask::Y);
+  planeAndYaw.set(ComponentMask::Yaw);
+  int built = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // Planar two-link arm, axes at any angle: x, y and z.
+    FamilyRobot planar2(rng, 2, {R, R});
+    planar2.twist(0, 0.0);
+    // Planar three-link arm along z: x, y and the yaw.
+    FamilyRobot planar3(rng, 3, {R, R, R});
+    planar3.twist(0, 0.0);
+    planar3.twist(1, 0.0);
+    axesAlongZ(rng, planar3.robot, trial % 2 == 1);
+    // Four-joint SCARA, the stroke anywhere in the chain, axes along +-z: x, y, z and the yaw.
+    std::vector<JointType> types{R, R, R};
+    types.insert(types.begin() + trial % 4, P);
+    FamilyRobot scara(rng, 4, types);
+    for (int k = 0; k < 3; ++k)
+      scara.twist(k, 0.0);
+    axesAlongZ(rng, scara.robot, trial % 3 == 0);
+    // UR-like: axes 2 to 4 parallel, axes 5 and 6 meet, any offsets along the axes.
+    FamilyRobot ur(rng, 6, {R, R, R, R, R, R});
+    ur.twist(0, trial % 2 ? pi / 2 : uniform(rng, 0.3, 2.8));
+    ur.twist(1, 0.0);
+    ur.twist(2, 0.0);
+    ur.twist(3, trial % 2 ? pi / 2 : uniform(rng, 0.3, 2.8));
+    ur.twist(4, trial % 2 ? -pi / 2 : uniform(rng, 0.3, 2.8));
+    ur.length(4, 0.0);
+    const struct {
+      FamilyRobot* arm;
+      ComponentMask rows;
+      const char* family;
+    } cases[] = {{&planar2, ComponentMask::position(), "planar arm (parallel axes)"},
+                 {&planar3, planeAndYaw, "planar arm (parallel axes)"},
+                 {&scara, positionAndYaw(), "SCARA-like arm (parallel axes, a stroke along them)"},
+                 {&ur, ComponentMask::fullPose(), "UR-like arm (axes 2 to 4 parallel, axes 5 and 6 meet)"}};
+    for (const auto& c : cases) {
+      const Robot& robot = c.arm->robot;
+      SCOPED_TRACE("trial " + std::to_string(trial) + " " + c.family +
+                   (c.arm->modified() ? " modified" : " standard"));
+      ASSERT_EQ(detectIkFamily(robot).description(), c.family);
+      const Tally t = checkRandomTargets(robot, c.rows, 25, 300 + trial);
+      EXPECT_EQ(t.found, t.poses);
+      ++built;
+    }
+  }
+  EXPECT_EQ(built, 160);
+}
+
+TEST(ClosedFormIk, TheThesisScaraSolvesItsIkTableInClosedForm) {
+  // ../shared/reference/seed-cases.md, robot B (Table 4.2.7): q = (76.628 deg, 243.6122 deg,
+  // 63.054 deg, 1 m) reaches (3, 1, -1). Joint 3 does not move the tool point: it keeps the
+  // start's value, and joints 1, 2 and 4 come out as the thesis printed them.
+  const Robot b = loadPreset("thesis-b-scara.json");
+  const double deg = pi / 180.0;
+  JointVector thesis(4);
+  thesis << 76.628 * deg, 243.6122 * deg, 63.054 * deg, 1.0;
+  Waypoint w;
+  w.position = {3.0, 1.0, -1.0};
+  std::vector<ClosedFormSolution> out;
+  ASSERT_EQ(solveClosedForm(detectIkFamily(b), b, w, thesis, out), 2);
+  bool printed = false;
+  for (const ClosedFormSolution& s : out) {
+    EXPECT_LT((toolPose(b, s.q).translation() - w.position).norm(), 1e-9);
+    EXPECT_EQ(s.q(2), thesis(2));
+    printed = printed || IkSolver::sameSolution(b, s.q, thesis, 1e-4);
+  }
+  EXPECT_TRUE(printed);
+}
+
 TEST(ClosedFormIk, AGeneralTableIsNoFamily) {
   std::mt19937_64 rng(5);
   RandomRobotOptions o;
   o.minDof = o.maxDof = 6;
   int none = 0;
   for (int k = 0; k < 50; ++k)
-    none += detectIkFamily(randomRobot(rng, o)).positioning == PositioningFamily::None ? 1 : 0;
+    none += detectIkFamily(randomRobot(rng, o)).any() ? 0 : 1;
   EXPECT_EQ(none, 50);
+  // Nor is a general table of two to four joints.
+  o.minDof = 2;
+  o.maxDof = 4;
+  for (int k = 0; k < 50; ++k)
+    EXPECT_FALSE(detectIkFamily(randomRobot(rng, o)).any());
 }
 
 TEST(ClosedFormIk, EveryBranchTheNumericMultiStartFindsIsAClosedFormOne) {
-  for (const char* file : {"puma560.json", "stanford.json"}) {
+  for (const char* file : {"puma560.json", "stanford.json", "ur5.json"}) {
     SCOPED_TRACE(file);
     const Robot robot = loadPreset(file);
     IkOptions numeric;
@@ -274,6 +389,47 @@ TEST(ClosedFormIk, SingularConfigurationsGiveFiniteFlaggedSolutions) {
     flagged = flagged || s.singular;
   }
   EXPECT_TRUE(flagged);
+
+  // UR5 with joint 5 at 0: axis 6 along axes 2 to 4, joints 2-4 and 6 share one turn.
+  const Robot ur5 = loadPreset("ur5.json");
+  JointVector qu(6);
+  qu << 0.3, -1.2, 1.4, -0.5, 0.0, 0.8;
+  const Waypoint urSingular = targetAt(ur5, qu, true);
+  const IkFamily fu = detectIkFamily(ur5);
+  ASSERT_GT(solveClosedForm(fu, ur5, urSingular, qu, out), 0);
+  int marked = 0;
+  for (const ClosedFormSolution& s : out) {
+    EXPECT_TRUE(s.q.allFinite());
+    marked += s.singular ? 1 : 0;
+    EXPECT_LT((toolPose(ur5, s.q).translation() - urSingular.position).norm(), 1e-10);
+  }
+  EXPECT_GE(marked, 1); // the branches of this shoulder; the other shoulder's are regular
+  // Joint 6 keeps the start's value, so the start itself is a solution.
+  EXPECT_TRUE(IkSolver::sameSolution(ur5, out.front().q, qu, 1e-9));
+
+  // Next to the wrist singularities, where the subproblems give the roots to about 1e-8 only:
+  // every solution reaches the pose to 1e-10 (refined by damped Newton steps), the generating
+  // one is among them, and within 1.4e-6 rad the solutions are marked.
+  for (const Robot* arm : {&puma, &ur5}) {
+    for (const double near : {1e-7, 1e-6, 1e-5}) {
+      SCOPED_TRACE(arm->name + " joint 5 at " + std::to_string(near));
+      JointVector qn = arm == &puma ? q : qu;
+      qn(4) = near;
+      const Waypoint target = targetAt(*arm, qn, true);
+      const int n = solveClosedForm(detectIkFamily(*arm), *arm, target, JointVector(), out);
+      EXPECT_GE(n, 2);
+      bool generating = false, anyMarked = false;
+      for (const ClosedFormSolution& s : out) {
+        EXPECT_TRUE(s.q.allFinite());
+        EXPECT_LT((toolPose(*arm, s.q).translation() - target.position).norm(), 1e-10);
+        EXPECT_LE(s.orientationError, 1e-10);
+        generating = generating || IkSolver::sameSolution(*arm, s.q, qn, 1e-7);
+        anyMarked = anyMarked || s.singular;
+      }
+      EXPECT_EQ(anyMarked, near < 1.4e-6);
+      EXPECT_TRUE(generating);
+    }
+  }
 
   // The thesis' 3-DOF arm stretched (q3 = 0): elbow up and down coincide.
   const Robot arm = loadPreset("thesis-a-angular-3dof.json");
@@ -364,6 +520,11 @@ TEST(ClosedFormIk, TheAnalysisSaysWhichSolverItUsed) {
   const TaskAnalysis redundant = analyzeTask(c, plate.task);
   for (const WaypointAnalysis& w : redundant.waypoints)
     EXPECT_FALSE(w.closedForm);
+  // The thesis' SCARA on the same plate: joint 3 does not move the tool point, so every
+  // waypoint is solved in closed form (joint 3 warm-started from waypoint to waypoint).
+  const TaskAnalysis scara = analyzeTask(loadPreset("thesis-b-scara.json"), plate.task);
+  EXPECT_EQ(scara.closedFormCount, static_cast<int>(plate.task.waypoints.size()));
+  EXPECT_EQ(scara.reachedCount, static_cast<int>(plate.task.waypoints.size()));
 }
 
 } // namespace
