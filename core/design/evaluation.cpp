@@ -19,10 +19,17 @@ DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& 
   std::array<int, 6> count{};
   JointVector previous;
   bool havePrevious = false;
+  // Once a waypoint is missed the design carries the miss in its QEP (and in the weighted
+  // fitness it violates the reach constraint): the later waypoints only need their error, and
+  // are solved from the warm start alone. Random restarts there cost most of such a design's
+  // evaluation and rarely change its rank.
+  int restarts = -1; // the solver's own count
   for (const Waypoint& w : task.waypoints) {
-    const IkResult& r = havePrevious
-                            ? solver.solve(robot, w, std::span<const JointVector>(&previous, 1))
-                            : solver.solve(robot, w, {});
+    const IkResult& r =
+        havePrevious ? solver.solve(robot, w, std::span<const JointVector>(&previous, 1), restarts)
+                     : solver.solve(robot, w, {}, restarts);
+    e.ikStarts += r.starts;
+    if (r.status != IkStatus::Converged) restarts = 0;
     const PoseError pe = poseError(r.reached, w);
     e.qep += pe.weightedSquared;
     if (r.best.q.size() == robot.dof()) {

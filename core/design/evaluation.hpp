@@ -15,13 +15,16 @@ struct DesignEvaluation {
   double qep = 0.0;                ///< sum over waypoints of the squared (weighted) residual [m^2]
   int reached = 0;                 ///< waypoints within their tolerances
   std::array<double, 6> indices{}; ///< mean of each index over the reached waypoints (NaN: none)
+  int ikStarts = 0;                ///< numeric IK starts tried over the waypoints (0: closed form)
 };
 
 /// The evaluation of a design that is not a valid robot: QEP infinite, no index defined.
 DesignEvaluation invalidDesignEvaluation();
 
 /// Evaluates one robot on a task (IK with warm starts from waypoint to waypoint); the indices
-/// use the characteristic length L for waypoints that mix translation and rotation rows.
+/// use the characteristic length L for waypoints that mix translation and rotation rows. After
+/// the first missed waypoint the others are solved from the warm start alone (no random
+/// restarts): they only add their error to QEP.
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
                                 IndexData& data, double characteristicLength);
 

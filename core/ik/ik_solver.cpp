@@ -20,6 +20,20 @@ namespace {
 using TaskRowsMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxJoints>;
 using Residual = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;
 
+/// An upper bound of |p_tool - p_base| over every q within the limits: each DH step moves by
+/// hypot(a, d) (d at its largest within the limits for a prismatic joint), then the tool's
+/// offset. Infinite with an unbounded prismatic joint.
+double reachBound(const Robot& robot) {
+  double r = robot.tool.translation().norm();
+  for (const Joint& j : robot.joints) {
+    double d = std::abs(j.d);
+    if (!j.isRevolute())
+      d = std::max(std::abs(dhVariable(j, j.lower)), std::abs(dhVariable(j, j.upper)));
+    r += std::hypot(j.a, d);
+  }
+  return r;
+}
+
 double wrapAngle(double a) {
   a = std::remainder(a, 2.0 * M_PI); // in [-pi, pi]
   return a;
@@ -69,11 +83,20 @@ void IkSolver::setOptions(const IkOptions& options) {
   m_result.solutions.reserve(static_cast<std::size_t>(std::max(options.maxSolutions, 8)));
 }
 
+bool IkSolver::beyondReach(const Robot& robot, const Waypoint& target) {
+  const Eigen::Vector3d d = target.position - robot.base.translation();
+  double d2 = 0.0;
+  for (int c = 0; c < 3; ++c)
+    if (target.constrained.has(static_cast<ComponentMask::Component>(c))) d2 += d(c) * d(c);
+  return std::sqrt(d2) > reachBound(robot) * (1.0 + 1e-12) + target.tolerance;
+}
+
 bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
-                                 std::span<const JointVector> starts) {
+                                 std::span<const JointVector> starts, bool& applies) {
   IkResult& r = m_result;
   const IkFamily family = detectIkFamily(robot);
-  if (!closedFormApplies(family, robot, target)) return false;
+  applies = closedFormApplies(family, robot, target);
+  if (!applies) return false;
   const JointVector none;
   const JointVector& near = !starts.empty() && starts.front().size() == robot.dof()
                                 ? starts.front()
@@ -301,25 +324,34 @@ void IkSolver::attempt(const Robot& robot, const Waypoint& target, const Rows& r
 }
 
 const IkResult& IkSolver::solve(const Robot& robot, const Waypoint& target,
-                                std::span<const JointVector> starts) {
+                                std::span<const JointVector> starts, int restarts) {
   IkResult& r = m_result;
   r.solutions.clear();
   r.starts = 0;
   r.iterations = 0;
   r.closedForm = false;
+  r.beyondReach = false;
   for (std::size_t k = 0; k < starts.size(); ++k)
     if (starts[k].size() != robot.dof())
       throw std::invalid_argument("IkSolver::solve: start " + std::to_string(k) + " has " +
                                   std::to_string(starts[k].size()) + " values; robot '" +
                                   robot.name + "' has " + std::to_string(robot.dof()) + " joints");
+  if (restarts < 0) restarts = m_options.restarts;
   // Every branch exactly where the structure allows it; the numeric solver otherwise, and for
-  // a target the closed form does not reach (it reports the closest pose and why).
-  if (m_options.closedForm && m_options.respectLimits && solveInClosedForm(robot, target, starts))
+  // a target the closed form does not reach (it reports the closest pose and why, and may
+  // still reach it within the waypoint's tolerance: a few restarts then).
+  bool closedFormApplied = false;
+  if (m_options.closedForm && m_options.respectLimits &&
+      solveInClosedForm(robot, target, starts, closedFormApplied))
     return r;
+  if (closedFormApplied) restarts = std::min(restarts, kRestartsAfterClosedForm);
+  // Farther than the arm reaches: restarts cannot help; the starts give the closest pose.
+  r.beyondReach = beyondReach(robot, target);
+  if (r.beyondReach) restarts = 0;
   const Rows rows = rowsFor(target);
   Attempt a, best;
   bool haveBest = false;
-  const int total = static_cast<int>(starts.size()) + m_options.restarts;
+  const int total = std::max(1, static_cast<int>(starts.size()) + restarts);
   JointVector q;
   for (int k = 0; k < total; ++k) {
     if (k < static_cast<int>(starts.size())) {

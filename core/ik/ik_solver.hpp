@@ -73,7 +73,14 @@ struct IkResult {
   /// Solved in closed form: `solutions` are every branch within the limits, the one nearest the
   /// first start first (all of them only when enumerating).
   bool closedForm = false;
+  /// The constrained position lies farther from the base than the arm reaches (a bound from
+  /// its DH lengths, strokes and tool): only the given starts were tried, for the closest pose.
+  bool beyondReach = false;
 };
+
+/// Random restarts the numeric solver still tries after the closed form found no solution
+/// (the target is then unreachable exactly, but may be reached within its tolerance).
+inline constexpr int kRestartsAfterClosedForm = 2;
 
 /// Holds the workspace of the solver; reuse one per thread. solve() does not allocate once the
 /// solver has seen a robot of that size (solutions are kept in reserved storage).
@@ -85,10 +92,16 @@ public:
   void setOptions(const IkOptions& options);
 
   /// Solves for one waypoint: the given starts first (warm starts, in order), then random
-  /// restarts drawn within the joint limits. Returns a reference to the solver's result, valid
-  /// until the next call.
+  /// restarts drawn within the joint limits (`restarts` of them; < 0: the options' count; none
+  /// for a target beyond the arm's reach, at most kRestartsAfterClosedForm when the closed
+  /// form applied and found no solution; at least one start in all). Returns a reference to
+  /// the solver's result, valid until the next call.
   const IkResult& solve(const Robot& robot, const Waypoint& target,
-                        std::span<const JointVector> starts);
+                        std::span<const JointVector> starts, int restarts = -1);
+
+  /// True when the waypoint's constrained position components are farther from the base than
+  /// the arm can reach, by more than the waypoint's tolerance (a necessary test, cheap).
+  static bool beyondReach(const Robot& robot, const Waypoint& target);
 
   /// Reseeds the random restarts (the optimiser gives each evaluation its own stream).
   void reseed(std::uint64_t seed) { m_rng.seed(seed); }
@@ -115,7 +128,7 @@ private:
   void clampToLimits(const Robot& robot, JointVector& q) const;
   void normalise(const Robot& robot, JointVector& q) const;
   bool solveInClosedForm(const Robot& robot, const Waypoint& target,
-                         std::span<const JointVector> starts);
+                         std::span<const JointVector> starts, bool& applies);
 
   IkOptions m_options;
   bool m_limitsActive = true; ///< whether the current phase of attempt() enforces joint limits

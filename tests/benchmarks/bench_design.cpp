@@ -1,5 +1,6 @@
 // The design optimiser on the thesis' 6-DOF plate case (robot C, five waypoints): the time of one
-// design's evaluation and the share of it spent in IK; EvoNorm on 1 and 2 threads; EvoNorm,
+// design's evaluation and the share of it spent in IK; EvoNorm on 1 and 2 threads, on an idle
+// machine and with one core about half busy (a spinning thread: 1 ms on, 1 ms off); EvoNorm,
 // CMA-ES and NSGA-II on the same budget (100 individuals x 500 generations), with the quality
 // each reaches. Prints a summary table at the end.
 // Not part of pass/fail: run `build/release/tests/benchmarks/ms_design_benchmarks`.
@@ -14,7 +15,10 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <atomic>
+#include <chrono>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -114,6 +118,36 @@ void BM_EvoNorm(benchmark::State& st) {
     return optimizeDesign(s, t, o);
   });
 }
+/// Keeps one core about half busy while it lives, as another program on the desktop would.
+class HalfBusyCore {
+public:
+  HalfBusyCore()
+      : m_thread([this] {
+          using clock = std::chrono::steady_clock;
+          while (!m_stop.load(std::memory_order_relaxed)) {
+            const auto until = clock::now() + std::chrono::milliseconds(1);
+            while (clock::now() < until) {
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          }
+        }) {}
+  ~HalfBusyCore() {
+    m_stop = true;
+    m_thread.join();
+  }
+
+private:
+  std::atomic<bool> m_stop{false};
+  std::thread m_thread;
+};
+
+void BM_EvoNormBusy(benchmark::State& st) {
+  const HalfBusyCore busy;
+  runOptimizer(st, "EvoNorm (a core half busy)",
+               [](const DesignSpace& s, const Task& t, const DesignOptions& o) {
+                 return optimizeDesign(s, t, o);
+               });
+}
 void BM_Cmaes(benchmark::State& st) {
   runOptimizer(st, "CMA-ES", [](const DesignSpace& s, const Task& t, const DesignOptions& o) {
     return optimizeDesignCmaes(s, t, o);
@@ -128,6 +162,7 @@ void BM_Nsga2(benchmark::State& st) {
 BENCHMARK(BM_EvaluateDesign)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkOfADesign)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EvoNorm)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EvoNormBusy)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Cmaes)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Nsga2)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -162,14 +197,21 @@ void printSummary() {
     std::printf("EvoNorm 100 x 500: %.2f s on 1 thread, %.2f s on 2 (%.2fx); evaluation alone "
                 "would take %.2f s on 1 thread\n",
                 e1, e2, e1 / e2, evaluate * 50000);
+  const double b1 = sec("BM_EvoNormBusy/1/iterations:1/real_time"),
+               b2 = sec("BM_EvoNormBusy/2/iterations:1/real_time");
+  if (b1 > 0 && b2 > 0)
+    std::printf("the same with one core about half busy: %.2f s on 1 thread, %.2f s on 2 "
+                "(%.2fx)\n",
+                b1, b2, b1 / b2);
   std::printf("\n| algorithm | threads | wall time | best QEP | reached | CN | KM | "
               "score (weighted, all indices) |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& [name, r] : g_result) {
     const std::string algorithm = name.substr(0, name.find('/'));
     const std::string threads = name.substr(name.find('/') + 1);
-    const std::string bench = algorithm == "EvoNorm"  ? "BM_EvoNorm"
-                              : algorithm == "CMA-ES" ? "BM_Cmaes"
-                                                      : "BM_Nsga2";
+    const std::string bench = algorithm == "EvoNorm"   ? "BM_EvoNorm"
+                              : algorithm == "CMA-ES"  ? "BM_Cmaes"
+                              : algorithm == "NSGA-II" ? "BM_Nsga2"
+                                                       : "BM_EvoNormBusy";
     const double s = sec(bench + "/" + threads + "/iterations:1/real_time");
     // NSGA-II has no single best: its front's member of least QEP, and its best score.
     DesignEvaluation best = r.best;

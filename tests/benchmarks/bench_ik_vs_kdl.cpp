@@ -1,5 +1,6 @@
 // Inverse kinematics against KDL's ChainIkSolverPos_LMA on the same random reachable full-pose
-// targets of the Puma 560: success rate, median and 95th-percentile time, cold start (a fixed
+// targets of the Puma 560 and of the UR5 (the Google Benchmark entries use the Puma): success
+// rate, median and 95th-percentile time, cold start (a fixed
 // initial guess) and warm start (from a nearby solution), for our closed form (every branch),
 // our Levenberg-Marquardt and KDL's LMA; then one (candidate, waypoint) evaluation of a design
 // run, warm IK plus the six indices, against the same pipeline on KDL (LMA IK, KDL Jacobian
@@ -33,33 +34,38 @@ struct Setup {
   std::vector<JointVector> truth, nearby;
 };
 
-const Setup& setup() {
-  static const Setup s = [] {
-    Setup x;
-    x.robot = loadProject(std::string(MS_RESOURCE_DIR) + "/robots/puma560.json").robots.at(0);
-    x.chain = test::toKdlChain(x.robot);
-    std::mt19937_64 rng(5);
-    for (int k = 0; k < kTargets; ++k) {
-      JointVector q(6), n(6);
-      for (int i = 0; i < 6; ++i) {
-        const Joint& j = x.robot.joints[i];
-        q(i) = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
-        n(i) = q(i) + std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
-      }
-      const Eigen::Isometry3d X = toolPose(x.robot, q);
-      Waypoint w;
-      w.position = X.translation();
-      w.rpy = rpyFromRotation(X.linear());
-      w.constrained = ComponentMask::fullPose();
-      w.tolerance = kTol;
-      w.orientationTolerance = kTol;
-      x.targets.push_back(w);
-      x.truth.push_back(q);
-      x.nearby.push_back(n);
+const char* const kRobots[] = {"puma560.json", "ur5.json"};
+int g_robot = 0; ///< the robot setup() gives
+
+Setup makeSetup(const char* file) {
+  Setup x;
+  x.robot = loadProject(std::string(MS_RESOURCE_DIR) + "/robots/" + file).robots.at(0);
+  x.chain = test::toKdlChain(x.robot);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < kTargets; ++k) {
+    JointVector q(6), n(6);
+    for (int i = 0; i < 6; ++i) {
+      const Joint& j = x.robot.joints[i];
+      q(i) = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+      n(i) = q(i) + std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
     }
-    return x;
-  }();
-  return s;
+    const Eigen::Isometry3d X = toolPose(x.robot, q);
+    Waypoint w;
+    w.position = X.translation();
+    w.rpy = rpyFromRotation(X.linear());
+    w.constrained = ComponentMask::fullPose();
+    w.tolerance = kTol;
+    w.orientationTolerance = kTol;
+    x.targets.push_back(w);
+    x.truth.push_back(q);
+    x.nearby.push_back(n);
+  }
+  return x;
+}
+
+const Setup& setup() {
+  static const Setup s[] = {makeSetup(kRobots[0]), makeSetup(kRobots[1])};
+  return s[g_robot];
 }
 
 struct Stats {
@@ -201,13 +207,8 @@ void BM_EvaluationKdl(benchmark::State& st) {
   }
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-
+/// The success, timing and ratio tables for the robot setup() gives.
+void summary() {
   IkOptions noRestarts = numeric();
   IkOptions withRestarts = numeric();
   withRestarts.restarts = 20;
@@ -220,8 +221,8 @@ int main(int argc, char** argv) {
   IkSolver closed;
   KDL::ChainIkSolverPos_LMA kdl(setup().chain, kdlWeights(), kTol, 500);
 
-  std::printf("\nPuma 560, %d random reachable full poses, tolerance %g m and %g rad, one thread\n",
-              kTargets, kTol, kTol);
+  std::printf("\n%s, %d random reachable full poses, tolerance %g m and %g rad, one thread\n",
+              setup().robot.name.c_str(), kTargets, kTol, kTol);
   std::printf("%-34s %9s %11s %12s %12s\n", "solver", "success", "in limits", "median [us]",
               "p95 [us]");
   auto row = [](const char* name, const Stats& s) {
@@ -286,12 +287,23 @@ int main(int argc, char** argv) {
     qk.data = kdlSolve(kdl, k, setup().nearby[k]);
     return bench::kdlSixIndices(jac, dynamics, qk, 6, J, M);
   });
-  std::printf("\n(candidate, waypoint) evaluation, warm IK + six indices, full pose, mean per "
-              "evaluation\n");
+  std::printf("\n%s: (candidate, waypoint) evaluation, warm IK + six indices, full pose, mean "
+              "per evaluation\n", setup().robot.name.c_str());
   std::printf("%-44s %10.2f us\n", "ours, closed form", tClosed);
   std::printf("%-44s %10.2f us\n", "ours, LM", tNumeric);
   std::printf("%-44s %10.2f us\n", "KDL (LMA, Jacobian, mass matrix, Eigen SVD)", tKdl);
   std::printf("KDL / closed form: %.1fx; KDL / LM: %.1fx; LM / closed form: %.1fx\n",
               tKdl / tClosed, tKdl / tNumeric, tNumeric / tClosed);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+
+  for (g_robot = 0; g_robot < 2; ++g_robot)
+    summary();
   return 0;
 }

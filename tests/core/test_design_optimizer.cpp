@@ -116,6 +116,31 @@ DesignOptions smallRun(int threads) {
   return o;
 }
 
+TEST(DesignEvaluation, AfterAMissedWaypointTheOthersAreSolvedFromTheWarmStartAlone) {
+  // The thesis' 3-DOF arm with every joint held within [0, 0.01] rad: the plate's waypoints
+  // are within its reach but none is reachable. The first waypoint gets the configured 4
+  // random starts; each later one only its warm start (4 + 4 x 1, not 5 x 4).
+  Robot arm = loadPreset("thesis-a-angular-3dof.json");
+  for (Joint& j : arm.joints) {
+    j.lower = 0.0;
+    j.upper = 0.01;
+  }
+  const Project plate = loadProject(resource("examples/thesis-plate.json"));
+  IkOptions o;
+  o.closedForm = false;
+  o.restarts = 4;
+  IkSolver solver(o);
+  IndexData data;
+  const DesignEvaluation e = evaluateDesign(arm, plate.task, solver, data, 1.0);
+  EXPECT_EQ(e.reached, 0);
+  EXPECT_EQ(e.ikStarts, 4 + 4);
+  EXPECT_TRUE(std::isfinite(e.qep));
+  // Reached waypoints keep the solver's restarts: the free arm reaches all five.
+  const DesignEvaluation free =
+      evaluateDesign(loadPreset("thesis-a-angular-3dof.json"), plate.task, solver, data, 1.0);
+  EXPECT_EQ(free.reached, 5);
+}
+
 TEST(DesignOptimizer, SameSeedSameHistoryOnOneAndTwoThreads) {
   const Project p = plate();
   const DesignSpace s = DesignSpace::thesisDefault(p.robot("angular-3dof"));

@@ -126,6 +126,58 @@ TEST(Ik, TargetsJustBeyondReachAreNotReachedAndJustWithinAre) {
   }
 }
 
+TEST(Ik, ATargetBeyondTheReachBoundSkipsTheRestarts) {
+  // The thesis' arm: the bound (sum of hypot(a, d), tool) is its true reach, 6 m.
+  const Robot robot = loadPreset("thesis-a-angular-3dof.json");
+  IkSolver solver(levenbergMarquardt());
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.6, 0.0, 0.8);
+  Waypoint w;
+  w.tolerance = 1e-3;
+  w.position = (6.0 + 1.01e-3) * dir; // just beyond the bound plus the tolerance
+  EXPECT_TRUE(IkSolver::beyondReach(robot, w));
+  const IkResult& far = solver.solve(robot, w, {});
+  EXPECT_TRUE(far.beyondReach);
+  EXPECT_EQ(far.starts, 1); // one start for the closest pose, no restarts
+  EXPECT_EQ(far.status, IkStatus::Unreachable);
+  EXPECT_NEAR(far.best.positionError, 1.01e-3, 1e-4);
+  w.position = (6.0 + 0.99e-3) * dir; // within the tolerance of the sphere: may be reached
+  EXPECT_FALSE(IkSolver::beyondReach(robot, w));
+  EXPECT_EQ(solver.solve(robot, w, {}).status, IkStatus::Converged);
+  // Only the constrained components count: y and z of a far x.
+  Waypoint partial;
+  partial.position = Eigen::Vector3d(100.0, 0.0, 1.0);
+  partial.constrained = ComponentMask();
+  partial.constrained.set(ComponentMask::Y);
+  partial.constrained.set(ComponentMask::Z);
+  EXPECT_FALSE(IkSolver::beyondReach(robot, partial));
+  // A stroke without limits reaches anywhere; with limits its largest extent counts.
+  Robot scara = loadPreset("thesis-b-scara.json");
+  Waypoint deep;
+  deep.position = Eigen::Vector3d(1.0, 0.0, -50.0);
+  EXPECT_FALSE(IkSolver::beyondReach(scara, deep));
+  scara.joints[3].lower = 0.0;
+  scara.joints[3].upper = 2.0;
+  EXPECT_TRUE(IkSolver::beyondReach(scara, deep));
+}
+
+TEST(Ik, AfterTheClosedFormFindsNoSolutionOnlyAFewRestartsAreTried) {
+  // 1e-4 beyond the 3-DOF arm's reach, tolerance 1e-3: no exact solution, so the closed form
+  // finds none; the numeric solver still reaches it within the tolerance, with at most
+  // kRestartsAfterClosedForm restarts (24 are configured).
+  const Robot robot = loadPreset("thesis-a-angular-3dof.json");
+  IkOptions o;
+  o.restarts = 24;
+  IkSolver solver(o);
+  Waypoint w;
+  w.tolerance = 1e-3;
+  w.position = (6.0 + 1e-4) * Eigen::Vector3d(0.0, 0.6, -0.8);
+  const IkResult& r = solver.solve(robot, w, {});
+  EXPECT_FALSE(r.closedForm);
+  EXPECT_FALSE(r.beyondReach);
+  EXPECT_LE(r.starts, kRestartsAfterClosedForm);
+  EXPECT_EQ(r.status, IkStatus::Converged);
+}
+
 Waypoint planarTarget(double x, double y) {
   Waypoint w;
   w.position = Eigen::Vector3d(x, y, 0);
