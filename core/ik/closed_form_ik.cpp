@@ -395,9 +395,18 @@ void parallelArm(const IkFamily& f, const Robot& robot, const Waypoint& target,
   }
 }
 
-/// Every branch of a UR-like arm for the motion H = T_goal T_home^-1 (see the file comment).
+/// The two roots in the order of their distance to `near` (angles).
+void nearestFirst(double roots[2], int n, double near) {
+  const auto away = [near](double x) { return std::abs(std::remainder(x - near, 2.0 * pi)); };
+  if (n == 2 && away(roots[1]) < away(roots[0])) std::swap(roots[0], roots[1]);
+}
+
+/// The branches of a UR-like arm for the motion H = T_goal T_home^-1 (see the file comment),
+/// in groups of one joint-1 and one joint-5 root (two elbow branches each), the roots nearest
+/// the start's first; `keep(group)` returns false when no more are wanted.
+template <typename Keep>
 void urArm(const IkFamily& f, const Robot& robot, const Eigen::Isometry3d& H,
-           const std::array<double, kMaxJoints>& startPhi, Branches& out) {
+           const std::array<double, kMaxJoints>& startPhi, Keep&& keep) {
   const double s = f.scale;
   const Vector3d& w = f.axis[1]; // the parallel axes 2 to 4
   const Vector3d &w5 = f.axis[4], &w6 = f.axis[5];
@@ -405,6 +414,7 @@ void urArm(const IkFamily& f, const Robot& robot, const Eigen::Isometry3d& H,
   double phi1[2];
   bool sing1 = false;
   const int n1 = turnsIntoPlane(f, w, c, H * c, startPhi[0], phi1, sing1);
+  nearestFirst(phi1, n1, startPhi[0]);
   for (int a = 0; a < n1; ++a) {
     const Eigen::Isometry3d Q = jointMotion(f, robot, 0, phi1[a]).inverse() * H; // e2 ... e6
     // w . R5(phi5) w6 = w . (R_Q w6): the angle between axis 6 and the parallel axes.
@@ -414,8 +424,10 @@ void urArm(const IkFamily& f, const Robot& robot, const Eigen::Isometry3d& H,
     const double ca = w.dot(v) - wv * ww, sb = w.dot(w5.cross(v));
     double phi5[2];
     bool sing5 = sing1;
-    int n5 = cosSinRoots(ca, sb, h - wv * ww, 1e-12, phi5, sing5);
+    const int n5 = cosSinRoots(ca, sb, h - wv * ww, 1e-12, phi5, sing5);
+    nearestFirst(phi5, n5, startPhi[4]);
     for (int b = 0; b < n5; ++b) {
+      Branches out;
       // Joint 6 turns R5^T w onto R_Q^T w (both about axis 6).
       const Eigen::Matrix3d R5 = Eigen::AngleAxisd(phi5[b], w5).toRotationMatrix();
       bool free = false;
@@ -445,6 +457,7 @@ void urArm(const IkFamily& f, const Robot& robot, const Eigen::Isometry3d& H,
         m.singular = sing;
         out.push_back(m);
       }
+      if (!keep(out)) return;
     }
   }
 }
@@ -641,9 +654,9 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
   const auto distanceTo = [&](const JointVector& v, int joints) {
     double d = 0.0;
     for (int i = 0; i < joints; ++i) {
-      const double e = robot.joints[static_cast<std::size_t>(i)].isRevolute()
-                           ? std::remainder(v(i) - start(i), 2.0 * pi)
-                           : v(i) - start(i);
+      double e = v(i) - start(i);
+      if (robot.joints[static_cast<std::size_t>(i)].isRevolute()) // wrapped into [-pi, pi]
+        e -= 2.0 * pi * std::nearbyint(e * (0.5 / pi));
       d += e * e;
     }
     return d;
@@ -697,13 +710,15 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
     }
   };
 
-  if (f.parallel || f.urLike) {
+  if (f.parallel) {
     Branches all;
-    if (f.parallel)
-      parallelArm(f, robot, target, startPhi, all);
-    else
-      urArm(f, robot, homeToGoal, startPhi, all);
+    parallelArm(f, robot, target, startPhi, all);
     keep(all);
+  } else if (f.urLike) {
+    urArm(f, robot, homeToGoal, startPhi, [&](const Branches& group) {
+      keep(group);
+      return static_cast<int>(out.size()) < most;
+    });
   } else {
     // The point the first three joints place: the tool point, or the wrist centre.
     const Vector3d point = n == 6 ? f.wristCentre : f.home.translation();
@@ -741,10 +756,16 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
     }
   }
   // All of them nearest the start first (each group came in its own order).
-  if (haveStart)
+  if (haveStart && out.size() > 1) {
+    std::array<double, 8> d{};
+    for (std::size_t i = 0; i < out.size(); ++i)
+      d[i] = distanceTo(out[i].q, n);
     for (std::size_t i = 1; i < out.size(); ++i) // insertion sort: no allocation
-      for (std::size_t j = i; j > 0 && distanceTo(out[j].q, n) < distanceTo(out[j - 1].q, n); --j)
+      for (std::size_t j = i; j > 0 && d[j] < d[j - 1]; --j) {
         std::swap(out[j], out[j - 1]);
+        std::swap(d[j], d[j - 1]);
+      }
+  }
   return static_cast<int>(out.size());
 }
 

@@ -91,10 +91,30 @@ bool IkSolver::beyondReach(const Robot& robot, const Waypoint& target) {
   return std::sqrt(d2) > reachBound(robot) * (1.0 + 1e-12) + target.tolerance;
 }
 
+const IkFamily& IkSolver::familyOf(const Robot& robot) {
+  // Everything detectIkFamily() reads: the convention, base, tool and each joint's geometry.
+  std::array<double, 7 * kMaxJoints + 33> key;
+  int n = 0;
+  key[static_cast<std::size_t>(n++)] = robot.convention == DhConvention::Standard ? 0.0 : 1.0;
+  for (const Eigen::Isometry3d* T : {&robot.base, &robot.tool})
+    for (int i = 0; i < 16; ++i)
+      key[static_cast<std::size_t>(n++)] = T->matrix().data()[i];
+  for (const Joint& j : robot.joints)
+    for (const double v : {j.isRevolute() ? 0.0 : 1.0, j.theta, j.d, j.a, j.alpha, j.sign, j.offset})
+      key[static_cast<std::size_t>(n++)] = v;
+  if (n != m_familyKeySize ||
+      !std::equal(key.begin(), key.begin() + n, m_familyKey.begin())) {
+    m_family = detectIkFamily(robot);
+    m_familyKey = key;
+    m_familyKeySize = n;
+  }
+  return m_family;
+}
+
 bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
                                  std::span<const JointVector> starts, bool& applies) {
   IkResult& r = m_result;
-  const IkFamily family = detectIkFamily(robot);
+  const IkFamily& family = familyOf(robot);
   applies = closedFormApplies(family, robot, target);
   if (!applies) return false;
   const JointVector none;

@@ -137,6 +137,12 @@ private:
   KinematicsData m_kin[2];
   Jacobian m_J;
   std::vector<ClosedFormSolution> m_closed;
+  /// The family of the robot last solved, and what it was detected from (a design run solves
+  /// every waypoint of one candidate in turn: detection runs once per candidate).
+  IkFamily m_family;
+  std::array<double, 7 * kMaxJoints + 33> m_familyKey{};
+  int m_familyKeySize = -1;
+  const IkFamily& familyOf(const Robot& robot);
 };
 
 } // namespace ms
