@@ -16,6 +16,7 @@ add_library(ms_core STATIC
   ik/closed_form_ik.cpp
   ik/evonorm_ik.cpp
   analysis/task_analysis.cpp
+  workspace/workspace.cpp
   design/design_space.cpp
   design/evaluation.cpp
   design/fitness.cpp
@@ -33,8 +34,9 @@ add_library(ms_core STATIC
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(Pagmo 2.18 REQUIRED)
+find_package(Boost 1.72 REQUIRED) # Boost.Random's Sobol sequence (workspace sampling), headers only
 target_link_libraries(ms_core PUBLIC Eigen3::Eigen Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json Pagmo::pagmo ms_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json Pagmo::pagmo Boost::headers ms_warnings)
 
 # A libFuzzer target for the project-file reader, built only by scripts/fuzz.sh (clang, with
 # -fsanitize=fuzzer-no-link,address,undefined on everything), never in the normal build.

@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config
   # core libraries
-  libeigen3-dev nlohmann-json3-dev libcli11-dev libpagmo-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libpagmo-dev libboost-dev
   # URDF export/import and symbolic models
   liburdfdom-dev libginac-dev
   # tests, oracles and benchmarks

@@ -1,0 +1,476 @@
+#include "workspace/workspace.hpp"
+
+#include "kinematics/forward_kinematics.hpp"
+#include "model/validation.hpp"
+#include "search/worker_pool.hpp"
+
+#include <boost/random/sobol.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace ms {
+namespace {
+
+using std::numbers::pi;
+constexpr long kChunk = 1024;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::int64_t kCellBias = std::int64_t{1} << 20; ///< cell coordinates in [-2^20, 2^20)
+
+/// t(0.975, dof): the 95 % two-sided quantile of Student's t distribution.
+double studentT975(int dof) {
+  static constexpr double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                     2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                     2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                     2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof >= 1 && dof <= 30) return table[dof - 1];
+  return 1.96 + 2.5 / dof; // within 0.002 of the quantile from 31 degrees of freedom on
+}
+
+/// The mean of the replica values and its 95 % interval; NaN if a replica has none.
+Estimate fromReplicas(const std::vector<double>& values) {
+  Estimate e;
+  const int r = static_cast<int>(values.size());
+  if (r < 2) return e;
+  double sum = 0.0;
+  for (double v : values)
+    sum += v;
+  const double mean = sum / r;
+  if (!std::isfinite(mean)) {
+    e.value = mean;
+    return e;
+  }
+  double ss = 0.0;
+  for (double v : values)
+    ss += (v - mean) * (v - mean);
+  e.value = mean;
+  e.halfWidth = studentT975(r - 1) * std::sqrt(ss / (r - 1)) / std::sqrt(static_cast<double>(r));
+  return e;
+}
+
+std::int64_t cellKey(std::int64_t i, std::int64_t j, std::int64_t k) {
+  const auto bias = [](std::int64_t v) { return std::clamp(v, -kCellBias, kCellBias - 1) + kCellBias; };
+  return (bias(i) << 42) | (bias(j) << 21) | bias(k);
+}
+std::array<std::int64_t, 3> cellOf(std::int64_t key) {
+  const std::int64_t mask = (std::int64_t{1} << 21) - 1;
+  return {((key >> 42) & mask) - kCellBias, ((key >> 21) & mask) - kCellBias, (key & mask) - kCellBias};
+}
+
+/// Partial sums of one chunk of one replica.
+struct ChunkSums {
+  std::array<double, kWorkspaceQuantities> sum{};
+  std::array<long, kWorkspaceQuantities> count{};
+  double weight = 0.0, weightedInverseCn = 0.0;
+  long evaluated = 0, inRegion = 0;
+  Eigen::AlignedBox3d bounds;
+  bool done = false;
+};
+
+double parseNumber(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = kNaN;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v))
+    throw std::invalid_argument("region: '" + text + "' is not a number (" + what + ")");
+  return v;
+}
+
+std::vector<double> parseNumbers(const std::string& list, std::size_t count, const std::string& form) {
+  std::vector<double> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ','))
+    out.push_back(parseNumber(item, form));
+  if (out.size() != count)
+    throw std::invalid_argument("region: " + form + " takes " + std::to_string(count) +
+                                " numbers, got " + std::to_string(out.size()));
+  return out;
+}
+
+} // namespace
+
+std::string_view workspaceQuantityName(int k) {
+  static constexpr std::string_view names[] = {"CN", "KM", "FM", "MSV", "DM", "DI", "1/CN"};
+  return k >= 0 && k < kWorkspaceQuantities ? names[k] : "?";
+}
+
+bool WorkspaceRegion::contains(const Eigen::Vector3d& p) const {
+  if (shape == Shape::Sphere) return (p - centre).norm() <= radius;
+  return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all();
+}
+
+std::string WorkspaceRegion::description() const {
+  std::ostringstream s;
+  s.precision(6);
+  if (shape == Shape::Sphere) {
+    s << "sphere at [" << centre.x() << ", " << centre.y() << ", " << centre.z() << "] m, radius "
+      << radius << " m";
+  } else {
+    s << "box [" << lower.x() << ", " << lower.y() << ", " << lower.z() << "] - [" << upper.x()
+      << ", " << upper.y() << ", " << upper.z() << "] m";
+  }
+  return s.str();
+}
+
+WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task) {
+  const std::size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  const std::string rest = colon == std::string::npos ? "" : text.substr(colon + 1);
+  WorkspaceRegion r;
+  if (kind == "box") {
+    const std::vector<double> v = parseNumbers(rest, 6, "box:x0,y0,z0,x1,y1,z1");
+    r.lower = {v[0], v[1], v[2]};
+    r.upper = {v[3], v[4], v[5]};
+    if (!(r.lower.array() < r.upper.array()).all())
+      throw std::invalid_argument("region: the box's first corner must be below its second in "
+                                  "x, y and z");
+  } else if (kind == "sphere") {
+    const std::vector<double> v = parseNumbers(rest, 4, "sphere:x,y,z,r");
+    r.shape = WorkspaceRegion::Shape::Sphere;
+    r.centre = {v[0], v[1], v[2]};
+    r.radius = v[3];
+    if (!(r.radius > 0.0)) throw std::invalid_argument("region: the sphere's radius must be positive");
+  } else if (kind == "task") {
+    if (!task || task->waypoints.empty())
+      throw std::invalid_argument("region: 'task' needs a task with waypoints");
+    Eigen::AlignedBox3d box;
+    for (const Waypoint& w : task->waypoints)
+      box.extend(w.position);
+    const double margin =
+        rest.empty() ? 0.1 * box.diagonal().norm() : parseNumber(rest, "task:margin in m");
+    if (!(margin >= 0.0)) throw std::invalid_argument("region: the margin must not be negative");
+    r.lower = box.min().array() - std::max(margin, 1e-9);
+    r.upper = box.max().array() + std::max(margin, 1e-9);
+  } else {
+    throw std::invalid_argument("region: '" + text +
+                                "' is not box:x0,y0,z0,x1,y1,z1, sphere:x,y,z,r or task[:margin]");
+  }
+  return r;
+}
+
+double workspaceSectionArea(const WorkspaceResult& result, int axis, double coordinate) {
+  if (result.dimensions != 3 || axis < 0 || axis > 2 || !(result.resolution > 0.0)) return 0.0;
+  const std::int64_t layer =
+      static_cast<std::int64_t>(std::floor(coordinate / result.resolution));
+  long count = 0;
+  for (const std::int64_t key : result.cells)
+    count += cellOf(key)[static_cast<std::size_t>(axis)] == layer ? 1 : 0;
+  return static_cast<double>(count) * result.resolution * result.resolution;
+}
+
+WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
+                                 const std::function<void(long, long)>& progress,
+                                 const StopPause* control) {
+  if (const auto problems = validate(robot); !problems.empty())
+    throw std::invalid_argument("workspace: robot '" + robot.name + "' is not valid: " +
+                                problems.front().toString());
+  if (o.replicas < 2) throw std::invalid_argument("workspace: at least 2 replicas are needed");
+  if (o.samples < o.replicas)
+    throw std::invalid_argument("workspace: fewer samples (" + std::to_string(o.samples) +
+                                ") than replicas (" + std::to_string(o.replicas) + ")");
+  if (o.samples > 50'000'000)
+    throw std::invalid_argument("workspace: at most 50,000,000 samples (about 50 bytes each)");
+  if (o.rows.empty()) throw std::invalid_argument("workspace: no rows selected");
+  if (!(o.resolution >= 0.0) || !std::isfinite(o.resolution))
+    throw std::invalid_argument("workspace: the resolution must be positive (or 0: automatic)");
+  const int n = robot.dof();
+  std::array<double, kMaxJoints> lo{}, span{};
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = robot.joints[static_cast<std::size_t>(i)];
+    const bool finite = std::isfinite(j.lower) && std::isfinite(j.upper);
+    if (!finite && !j.isRevolute())
+      throw std::invalid_argument("workspace: joint " + std::to_string(i + 1) + " ('" + j.name +
+                                  "') is prismatic without limits; give it a stroke");
+    lo[static_cast<std::size_t>(i)] = finite ? j.lower : -pi;
+    span[static_cast<std::size_t>(i)] = finite ? j.upper - j.lower : 2.0 * pi;
+  }
+
+  WorkspaceResult out;
+  out.replicas = o.replicas;
+  out.rows = o.rows;
+  const double scale = std::max(lengthScale(robot), 1e-9);
+  out.resolution = o.resolution > 0.0 ? o.resolution : scale / 64.0;
+  const double h = out.resolution;
+
+  // Is the tool point in a plane (a planar arm)? 64 pseudo-random configurations tell.
+  {
+    std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ull);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Eigen::Vector3d> p;
+    KinematicsData kin;
+    JointVector q(n);
+    for (int k = 0; k < 64; ++k) {
+      for (int i = 0; i < n; ++i)
+        q(i) = lo[static_cast<std::size_t>(i)] + unit(rng) * span[static_cast<std::size_t>(i)];
+      forwardKinematics(robot, q, kin);
+      p.push_back(kin.tool.translation());
+    }
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& x : p)
+      mean += x;
+    mean /= static_cast<double>(p.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& x : p)
+      cov += (x - mean) * (x - mean).transpose();
+    cov /= static_cast<double>(p.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    const double tiny = 1e-18 * scale * scale;
+    if (eig.eigenvalues()(0) < tiny && eig.eigenvalues()(1) > tiny) {
+      out.dimensions = 2;
+      out.planeOrigin = mean;
+      out.planeAxes = {eig.eigenvectors().col(2).normalized(), eig.eigenvectors().col(1).normalized()};
+    }
+  }
+
+  // The characteristic length for mixed rows: the given one, or the best over 256 samples.
+  const long perReplica = o.samples / o.replicas;
+  const long chunksPerReplica = (perReplica + kChunk - 1) / kChunk;
+  const long chunks = chunksPerReplica * o.replicas;
+  const long total = perReplica * o.replicas;
+  std::vector<std::array<std::uint64_t, kMaxJoints>> shift(static_cast<std::size_t>(o.replicas));
+  {
+    std::mt19937_64 rng(o.seed);
+    for (auto& s : shift)
+      for (auto& v : s)
+        v = rng();
+  }
+  // The sample `index` of replica `replica` into q (joint values within the ranges).
+  const auto fillChunk = [&](int replica, long first, long count, std::vector<double>& u) {
+    u.resize(static_cast<std::size_t>(count * n));
+    if (o.sequence == SampleSequence::Sobol) {
+      boost::random::sobol gen(static_cast<std::size_t>(n));
+      gen.seed(static_cast<std::uint64_t>(first));
+      for (long k = 0; k < count; ++k)
+        for (int i = 0; i < n; ++i) {
+          const std::uint64_t x = gen() ^ shift[static_cast<std::size_t>(replica)][static_cast<std::size_t>(i)];
+          u[static_cast<std::size_t>(k * n + i)] = static_cast<double>(x >> 11) * 0x1.0p-53;
+        }
+    } else {
+      std::seed_seq seq{o.seed, static_cast<std::uint64_t>(replica), static_cast<std::uint64_t>(first)};
+      std::mt19937_64 rng(seq);
+      for (auto& v : u)
+        v = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    }
+  };
+  const bool mixed = needsCharacteristicLength(o.rows);
+  out.characteristicLength = 1.0;
+  if (mixed) {
+    if (o.characteristicLength > 0.0) {
+      out.characteristicLength = o.characteristicLength;
+    } else {
+      std::vector<double> u;
+      fillChunk(0, 0, 256, u);
+      std::vector<Eigen::VectorXd> qs;
+      for (long k = 0; k < 256; ++k) {
+        Eigen::VectorXd q(n);
+        for (int i = 0; i < n; ++i)
+          q(i) = lo[static_cast<std::size_t>(i)] + u[static_cast<std::size_t>(k * n + i)] * span[static_cast<std::size_t>(i)];
+        qs.push_back(q);
+      }
+      IndexData data;
+      out.characteristicLength = optimalCharacteristicLength(robot, data, qs, o.rows);
+    }
+  }
+  const IndexOptions indexOptions{o.rows, out.characteristicLength};
+
+  // Per-sample storage, by sample index: the quantities (NaN when undefined or outside the
+  // region), the cell key (-1 outside), the point.
+  std::vector<float> values(static_cast<std::size_t>(total * kWorkspaceQuantities));
+  std::vector<std::int64_t> keys(static_cast<std::size_t>(total), -1);
+  std::vector<float> points(o.keepCloud ? static_cast<std::size_t>(total * 3) : 0u);
+  std::vector<ChunkSums> sums(static_cast<std::size_t>(chunks));
+
+  WorkerPool pool(o.threads);
+  std::vector<IndexData> data(static_cast<std::size_t>(pool.size()));
+  std::vector<std::vector<double>> unit(static_cast<std::size_t>(pool.size()));
+  std::atomic<long> done{0};
+  std::mutex progressMutex;
+  std::atomic<long> reported{0};
+  const long step = std::max<long>(total / 100, 1);
+
+  pool.run(static_cast<int>(chunks), [&](int worker, int item) {
+    const int replica = static_cast<int>(item / chunksPerReplica);
+    const long chunk = item % chunksPerReplica;
+    const long first = chunk * kChunk, count = std::min(kChunk, perReplica - first);
+    std::vector<double>& u = unit[static_cast<std::size_t>(worker)];
+    fillChunk(replica, first, count, u);
+    IndexData& d = data[static_cast<std::size_t>(worker)];
+    ChunkSums& s = sums[static_cast<std::size_t>(item)];
+    JointVector q(n);
+    for (long k = 0; k < count; ++k) {
+      for (int i = 0; i < n; ++i)
+        q(i) = lo[static_cast<std::size_t>(i)] + u[static_cast<std::size_t>(k * n + i)] * span[static_cast<std::size_t>(i)];
+      const IndexValues v = evaluateIndices(robot, d, q, indexOptions);
+      const Eigen::Vector3d p = d.dyn.kin.tool.translation();
+      const long index = static_cast<long>(replica) * perReplica + first + k;
+      ++s.evaluated;
+      float* row = values.data() + index * kWorkspaceQuantities;
+      if (o.keepCloud)
+        for (int c = 0; c < 3; ++c)
+          points[static_cast<std::size_t>(index * 3 + c)] = static_cast<float>(p(c));
+      if (o.region && !o.region->contains(p)) {
+        for (int c = 0; c < kWorkspaceQuantities; ++c)
+          row[c] = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
+      ++s.inRegion;
+      s.bounds.extend(p);
+      const std::array<double, kWorkspaceQuantities> x{v.cn, v.km, v.fm, v.msv, v.dm, v.di,
+                                                       v.flags.jacobianSingular ? 0.0 : 1.0 / v.cn};
+      for (int c = 0; c < kWorkspaceQuantities; ++c) {
+        row[c] = static_cast<float>(x[static_cast<std::size_t>(c)]);
+        if (std::isnan(x[static_cast<std::size_t>(c)])) continue;
+        s.sum[static_cast<std::size_t>(c)] += x[static_cast<std::size_t>(c)];
+        ++s.count[static_cast<std::size_t>(c)];
+      }
+      // KM is |det J| for a square task Jacobian, sqrt(det(J J^T)) otherwise.
+      s.weight += v.km;
+      s.weightedInverseCn += v.km * x[6];
+      std::int64_t key;
+      if (out.dimensions == 2) {
+        const Eigen::Vector3d r = p - out.planeOrigin;
+        key = cellKey(static_cast<std::int64_t>(std::floor(out.planeAxes[0].dot(r) / h)),
+                      static_cast<std::int64_t>(std::floor(out.planeAxes[1].dot(r) / h)), 0);
+      } else {
+        key = cellKey(static_cast<std::int64_t>(std::floor(p.x() / h)),
+                      static_cast<std::int64_t>(std::floor(p.y() / h)),
+                      static_cast<std::int64_t>(std::floor(p.z() / h)));
+      }
+      keys[static_cast<std::size_t>(index)] = key;
+    }
+    s.done = true;
+    const long now = done += count;
+    if (progress && now - reported.load() >= step) {
+      const std::lock_guard<std::mutex> lock(progressMutex);
+      if (now - reported.load() >= step) {
+        reported = now;
+        progress(now, total);
+      }
+    }
+  }, control);
+
+  // Combine in a fixed order: the result does not depend on which thread did what.
+  std::vector<std::array<double, kWorkspaceQuantities>> replicaSum(static_cast<std::size_t>(o.replicas));
+  std::vector<std::array<long, kWorkspaceQuantities>> replicaCount(static_cast<std::size_t>(o.replicas));
+  std::vector<double> replicaWeight(static_cast<std::size_t>(o.replicas)),
+      replicaWeighted(static_cast<std::size_t>(o.replicas));
+  std::vector<long> replicaInRegion(static_cast<std::size_t>(o.replicas));
+  for (long c = 0; c < chunks; ++c) {
+    const ChunkSums& s = sums[static_cast<std::size_t>(c)];
+    if (!s.done) {
+      out.complete = false;
+      continue;
+    }
+    const std::size_t r = static_cast<std::size_t>(c / chunksPerReplica);
+    for (int k = 0; k < kWorkspaceQuantities; ++k) {
+      replicaSum[r][static_cast<std::size_t>(k)] += s.sum[static_cast<std::size_t>(k)];
+      replicaCount[r][static_cast<std::size_t>(k)] += s.count[static_cast<std::size_t>(k)];
+    }
+    replicaWeight[r] += s.weight;
+    replicaWeighted[r] += s.weightedInverseCn;
+    replicaInRegion[r] += s.inRegion;
+    out.samples += s.evaluated;
+    out.inRegion += s.inRegion;
+    if (!s.bounds.isEmpty()) out.bounds.extend(s.bounds);
+  }
+  std::vector<double> perReplicaValue(static_cast<std::size_t>(o.replicas));
+  for (int k = 0; k < kWorkspaceQuantities; ++k) {
+    QuantityStatistics& q = out.quantities[static_cast<std::size_t>(k)];
+    for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
+      const long count = replicaCount[r][static_cast<std::size_t>(k)];
+      perReplicaValue[r] = count ? replicaSum[r][static_cast<std::size_t>(k)] / static_cast<double>(count) : kNaN;
+    }
+    q.mean = fromReplicas(perReplicaValue);
+    // Observed minimum, maximum and percentiles over every sample where it is defined.
+    std::vector<float> all;
+    all.reserve(static_cast<std::size_t>(out.inRegion));
+    for (long i = 0; i < total; ++i) {
+      const float v = values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
+      if (!std::isnan(v) && keys[static_cast<std::size_t>(i)] >= 0) all.push_back(v);
+    }
+    q.defined = static_cast<long>(all.size());
+    if (all.empty()) continue;
+    const auto [mn, mx] = std::minmax_element(all.begin(), all.end());
+    q.min = *mn;
+    q.max = *mx;
+    constexpr std::array<double, 5> at{0.05, 0.25, 0.50, 0.75, 0.95};
+    for (std::size_t p = 0; p < at.size(); ++p) {
+      const auto nth = all.begin() + static_cast<long>(at[p] * static_cast<double>(all.size() - 1));
+      std::nth_element(all.begin(), nth, all.end());
+      q.percentiles[p] = *nth;
+    }
+  }
+  for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
+    const long count = replicaCount[r][6];
+    perReplicaValue[r] = count ? replicaSum[r][6] / static_cast<double>(count) : kNaN;
+  }
+  out.gciJoint = fromReplicas(perReplicaValue);
+  for (std::size_t r = 0; r < perReplicaValue.size(); ++r)
+    perReplicaValue[r] = replicaWeight[r] > 0.0 ? replicaWeighted[r] / replicaWeight[r] : kNaN;
+  out.gciVolume = fromReplicas(perReplicaValue);
+  const int taskRows = static_cast<int>(o.rows.anyOrientation() ? 3 : 0) + [&] {
+    int c = 0;
+    for (int i = 0; i < 3; ++i)
+      c += o.rows.has(static_cast<ComponentMask::Component>(i)) ? 1 : 0;
+    return c;
+  }();
+  out.volumeWeighting = taskRows == n ? "|det J| (square task Jacobian)"
+                                      : "sqrt(det(J J^T)) = KM (the task Jacobian is not square: "
+                                        "a weight, not the volume element)";
+
+  // Reachable workspace: the occupied cells, their neighbours.
+  std::vector<std::int64_t> all;
+  all.reserve(static_cast<std::size_t>(out.inRegion));
+  for (const std::int64_t key : keys)
+    if (key >= 0) all.push_back(key);
+  std::sort(all.begin(), all.end());
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i;
+    while (j < all.size() && all[j] == all[i])
+      ++j;
+    out.cells.push_back(all[i]);
+    out.singleSampleCells += j - i == 1 ? 1 : 0;
+    i = j;
+  }
+  out.occupiedCells = static_cast<long>(out.cells.size());
+  const auto occupied = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return std::binary_search(out.cells.begin(), out.cells.end(), cellKey(i, j, k));
+  };
+  for (const std::int64_t key : out.cells) {
+    const auto [i, j, k] = cellOf(key);
+    bool inside = occupied(i - 1, j, k) && occupied(i + 1, j, k) && occupied(i, j - 1, k) &&
+                  occupied(i, j + 1, k);
+    if (out.dimensions == 3) inside = inside && occupied(i, j, k - 1) && occupied(i, j, k + 1);
+    out.interiorCells += inside ? 1 : 0;
+  }
+  const double cell = out.dimensions == 2 ? h * h : h * h * h;
+  out.volumeUpper = static_cast<double>(out.occupiedCells) * cell;
+  out.volumeLower = static_cast<double>(out.interiorCells) * cell;
+  out.volume = 0.5 * (out.volumeLower + out.volumeUpper);
+
+  if (o.keepCloud) {
+    for (long i = 0; i < total; ++i) {
+      if (keys[static_cast<std::size_t>(i)] < 0) continue;
+      for (int c = 0; c < 3; ++c)
+        out.cloud.xyz.push_back(points[static_cast<std::size_t>(i * 3 + c)]);
+      for (int k = 0; k < kWorkspaceQuantities; ++k)
+        out.cloud.values.push_back(values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)]);
+    }
+  }
+  return out;
+}
+
+} // namespace ms

@@ -1,0 +1,157 @@
+#pragma once
+/// \file
+/// Workspace analysis: the robot sampled over its joint space, with every estimate given with a
+/// 95 % confidence interval.
+///
+/// Sampling. Joint values are drawn within the joint limits (a revolute joint without limits
+/// over [-pi, pi); a prismatic joint needs finite limits) from a scrambled Sobol sequence
+/// (Boost.Random's sobol, each replica with its own random digital shift: every coordinate's
+/// 64-bit integer is XORed with a random word, which keeps the sequence's equidistribution) or
+/// from plain pseudo-random numbers. The samples form R replicas of N / R points each; an
+/// estimate is the mean of the R replica estimates and its 95 % interval is
+/// mean +- t(0.975, R - 1) s / sqrt(R), s the replicas' standard deviation (randomised
+/// quasi-Monte Carlo). The result depends on the seed alone, not on the thread count: every
+/// sample has a fixed index, and partial sums are combined in a fixed order.
+///
+/// Global indices. At every sample the six indices (indices/indices.hpp, on the chosen rows,
+/// with the characteristic length L for mixed rows: the given one, or the one that minimises the
+/// mean condition number over the first 256 samples) and 1/CN. Per index: the mean over joint
+/// space with its interval, and the minimum, maximum and 5/25/50/75/95th percentiles over every
+/// sample (observed values, no interval). An undefined value (NaN: DM of a massless arm) is left
+/// out of its index's statistics and counted. The mean of CN itself may not exist (CN grows as
+/// 1/distance to a singularity, whose integral diverges): its median and the GCI are the robust
+/// figures.
+///
+/// GCI (Gosselin and Angeles): the mean of 1/CN over the workspace, weighted two ways:
+/// - joint space: the plain mean over the samples;
+/// - workspace volume: weighted by |det J| when the task Jacobian is square (rows = joints),
+///   the volume element that maps a joint-space cell onto the workspace; otherwise by
+///   sqrt(det(J J^T)) (the kinematic manipulability KM), which is that volume element only for
+///   square Jacobians, and `volumeWeighting` says so. Per replica a ratio sum(w / CN) / sum(w).
+///
+/// Region. Optionally only the samples whose tool point lies in a box or a sphere count, for
+/// the indices, the GCI and the volume.
+///
+/// Reachable workspace. The tool points are binned into cubes of edge h (squares, in the arm's
+/// plane, for an arm whose tool point stays in a plane: an area then). `occupied` cells hold a
+/// sample, `interior` cells also have every face neighbour occupied. The volume (area) estimate
+/// is the mean of the two, and [interior, occupied] h^3 is its resolution interval: with dense
+/// sampling the true volume lies between the cells inside it and the cells that meet it.
+/// `singleSampleCells` counts cells hit once: many of them mean that the sampling is too sparse
+/// for h (the occupied count is then low).
+
+#include "indices/indices.hpp"
+#include "model/robot.hpp"
+#include "model/task.hpp"
+#include "search/run_control.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ms {
+
+enum class SampleSequence { Sobol, Random };
+
+/// A box or a sphere in the base frame.
+struct WorkspaceRegion {
+  enum class Shape { Box, Sphere } shape = Shape::Box;
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero(); ///< box [m]
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(); ///< sphere [m]
+  double radius = 0.0;                              ///< sphere [m]
+
+  bool contains(const Eigen::Vector3d& p) const;
+  /// "box [x0, y0, z0] - [x1, y1, z1] m", "sphere at [x, y, z] m, radius r m".
+  std::string description() const;
+};
+
+/// "box:x0,y0,z0,x1,y1,z1", "sphere:x,y,z,r", or "task" / "task:margin" (the waypoints'
+/// bounding box grown by the margin, 10 % of its diagonal by default; needs `task`).
+/// \throws std::invalid_argument saying what is wrong.
+WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task = nullptr);
+
+struct WorkspaceOptions {
+  long samples = 100000; ///< in all, over the replicas
+  int replicas = 8;      ///< at least 2: the interval needs a spread
+  SampleSequence sequence = SampleSequence::Sobol;
+  ComponentMask rows = ComponentMask::position();
+  double characteristicLength = 0.0; ///< L [m] for mixed rows; 0: the optimal one (see above)
+  std::optional<WorkspaceRegion> region;
+  double resolution = 0.0; ///< cell edge h [m]; 0: lengthScale(robot) / 64
+  std::uint64_t seed = 1;
+  int threads = 0; ///< 0: every hardware thread
+  bool keepCloud = false;
+};
+
+/// An estimate and its 95 % interval, value +- halfWidth.
+struct Estimate {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double halfWidth = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The seven per-sample quantities: the six indices, then 1/CN.
+inline constexpr int kWorkspaceQuantities = 7;
+/// "CN", "KM", "FM", "MSV", "DM", "DI", "1/CN".
+std::string_view workspaceQuantityName(int k);
+
+struct QuantityStatistics {
+  Estimate mean;
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 5> percentiles{}; ///< 5, 25, 50, 75, 95
+  long defined = 0;                    ///< samples where it is defined
+};
+
+/// Sampled points (only when keepCloud): positions, then the seven quantities per point.
+struct WorkspaceCloud {
+  std::vector<float> xyz;    ///< 3 per point [m]
+  std::vector<float> values; ///< kWorkspaceQuantities per point
+  long size() const { return static_cast<long>(xyz.size() / 3); }
+};
+
+struct WorkspaceResult {
+  long samples = 0;  ///< evaluated
+  long inRegion = 0; ///< of them, with the tool point in the region (all without one)
+  int replicas = 0;
+  bool complete = true; ///< false when stopped before every sample was evaluated
+  double characteristicLength = 1.0;
+  ComponentMask rows;
+  std::array<QuantityStatistics, kWorkspaceQuantities> quantities;
+  Estimate gciJoint, gciVolume;
+  std::string volumeWeighting; ///< what weighted gciVolume
+  // Reachable workspace.
+  int dimensions = 3;     ///< 2 for an arm whose tool point stays in a plane
+  double resolution = 0.0; ///< h [m]
+  long occupiedCells = 0, interiorCells = 0, singleSampleCells = 0;
+  double volume = 0.0;      ///< m^3, or m^2 when dimensions == 2
+  double volumeLower = 0.0; ///< interior cells
+  double volumeUpper = 0.0; ///< occupied cells
+  Eigen::AlignedBox3d bounds; ///< of the tool points in the region
+  /// The plane of a planar arm (origin and two orthonormal directions); cells are indexed on it.
+  Eigen::Vector3d planeOrigin = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 2> planeAxes{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+  std::vector<std::int64_t> cells; ///< the occupied cells' keys, sorted
+  WorkspaceCloud cloud;
+};
+
+/// The area [m^2] of the reachable workspace's section at `coordinate` along `axis` (0 x, 1 y,
+/// 2 z) of a spatial result: the occupied cells of that layer times h^2.
+double workspaceSectionArea(const WorkspaceResult& result, int axis, double coordinate);
+
+/// Samples the robot's workspace (see the file comment). `progress(done, total)` is called from
+/// the evaluation threads, at most about every 1 % of the samples; with `control`, stop ends
+/// the analysis within one chunk of 1024 samples per thread (complete = false; the estimates use
+/// the chunks finished, in order).
+/// \throws std::invalid_argument for an invalid robot or options (a prismatic joint without
+/// limits, fewer than 2 replicas or samples than replicas, no rows), with the reason.
+WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& options,
+                                 const std::function<void(long done, long total)>& progress = {},
+                                 const StopPause* control = nullptr);
+
+} // namespace ms

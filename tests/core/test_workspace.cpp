@@ -1,0 +1,244 @@
+// Workspace analysis (workspace/workspace.hpp) against closed forms.
+//
+// Planar 2R arm, link lengths l1 and l2, both joints unlimited. The tool point covers the
+// annulus |l1 - l2| <= r <= l1 + l2 (joint 2 sets r^2 = l1^2 + l2^2 + 2 l1 l2 cos q2, joint 1
+// turns it), whose area is pi ((l1 + l2)^2 - (l1 - l2)^2) = 4 pi l1 l2.
+//
+// Its position Jacobian is a rotation by q1 times a matrix of q2 alone, so the indices depend
+// on q2 only: J^T J = [[l1^2 + l2^2 + 2 l1 l2 c2, l2^2 + l1 l2 c2], [l2^2 + l1 l2 c2, l2^2]],
+// trace t = l1^2 + 2 l2^2 + 2 l1 l2 c2 and determinant (l1 l2 s2)^2, so
+// sigma_{1,2}^2 = (t +- sqrt(t^2 - 4 (l1 l2 s2)^2)) / 2 and 1/CN = sigma_2 / sigma_1. The GCI
+// over joint space is (1/2pi) integral over q2 of 1/CN; weighted by the workspace's volume
+// element |det J| = l1 l2 |s2| it is integral |s2| / CN dq2 / integral |s2| dq2. Both integrands
+// are even in q2 and smooth on [0, pi]: Simpson's rule there.
+//
+// Spatial elbow arm (the thesis' robot A with the last link shortened to 2 m): the shoulder is
+// at the origin, joint 1 turns about z, joints 2 and 3 form a planar 3 m + 2 m arm; the tool
+// point covers the shell 1 <= r <= 5, of volume 4/3 pi (5^3 - 1^3).
+
+#include "workspace/workspace.hpp"
+
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <numbers>
+
+namespace ms::test {
+namespace {
+
+using std::numbers::pi;
+
+ComponentMask planeRows() {
+  ComponentMask m;
+  m.set(ComponentMask::X);
+  m.set(ComponentMask::Y);
+  return m;
+}
+
+/// 1/CN of the planar 2R arm at q2 (the derivation above).
+double inverseCn2R(double l1, double l2, double q2) {
+  const double t = l1 * l1 + 2 * l2 * l2 + 2 * l1 * l2 * std::cos(q2);
+  const double det = std::pow(l1 * l2 * std::sin(q2), 2);
+  const double root = std::sqrt(std::max(t * t - 4 * det, 0.0));
+  const double s1 = std::sqrt((t + root) / 2), s2 = std::sqrt(std::max((t - root) / 2, 0.0));
+  return s2 / s1;
+}
+
+/// Simpson's rule of f over [a, b] with `n` (even) intervals.
+template <typename F> double simpson(F f, double a, double b, int n) {
+  const double h = (b - a) / n;
+  double s = f(a) + f(b);
+  for (int i = 1; i < n; ++i)
+    s += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
+  return s * h / 3.0;
+}
+
+TEST(Workspace, PlanarTwoLinkAreaIsTheAnnulus) {
+  const double l1 = 1.0, l2 = 0.6;
+  WorkspaceOptions o;
+  o.rows = planeRows();
+  o.samples = 200000;
+  o.resolution = (l1 + l2) / 100;
+  const WorkspaceResult r = analyzeWorkspace(planar2R(l1, l2), o);
+  EXPECT_EQ(r.dimensions, 2);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.samples, 200000);
+  const double exact = 4 * pi * l1 * l2;
+  EXPECT_LE(r.volumeLower, exact);
+  EXPECT_GE(r.volumeUpper, exact);
+  EXPECT_NEAR(r.volume, exact, 0.02 * exact);
+  // The bounding box is the outer circle's.
+  EXPECT_NEAR(r.bounds.max().x(), l1 + l2, 1e-3);
+  EXPECT_NEAR(r.bounds.min().y(), -(l1 + l2), 1e-3);
+}
+
+TEST(Workspace, PlanarTwoLinkGciMatchesTheQuadratureWithinItsInterval) {
+  const double l1 = 1.0, l2 = 0.6;
+  const double joint = simpson([&](double q) { return inverseCn2R(l1, l2, q); }, 0, pi, 20000) / pi;
+  const double volume =
+      simpson([&](double q) { return std::sin(q) * inverseCn2R(l1, l2, q); }, 0, pi, 20000) / 2.0;
+  WorkspaceOptions o;
+  o.rows = planeRows();
+  o.samples = 8 * 16384;
+  const WorkspaceResult r = analyzeWorkspace(planar2R(l1, l2), o);
+  EXPECT_NEAR(r.gciJoint.value, joint, r.gciJoint.halfWidth);
+  EXPECT_NEAR(r.gciVolume.value, volume, r.gciVolume.halfWidth);
+  // The intervals are tight enough to say something.
+  EXPECT_LT(r.gciJoint.halfWidth, 1e-3 * joint);
+  EXPECT_LT(r.gciVolume.halfWidth, 1e-3 * volume);
+  EXPECT_EQ(r.volumeWeighting, "|det J| (square task Jacobian)");
+  // 1/CN's mean is the joint-space GCI; the median of CN is 1 over 1/CN's median.
+  EXPECT_EQ(r.quantities[6].mean.value, r.gciJoint.value);
+  EXPECT_NEAR(r.quantities[0].percentiles[2] * r.quantities[6].percentiles[2], 1.0, 1e-3);
+  EXPECT_GE(r.quantities[6].min, 0.0);
+  EXPECT_LE(r.quantities[6].max, 1.0);
+}
+
+TEST(Workspace, TheIntervalShrinksAsOneOverRootNWithRandomReplicas) {
+  const Robot arm = planar2R(1.0, 0.6);
+  WorkspaceOptions o;
+  o.rows = planeRows();
+  o.sequence = SampleSequence::Random;
+  o.replicas = 32;
+  o.samples = 32 * 1024;
+  const double small = analyzeWorkspace(arm, o).gciJoint.halfWidth;
+  o.samples *= 16;
+  const WorkspaceResult large = analyzeWorkspace(arm, o);
+  // 16 times the samples: a quarter of the width, within the spread of 32-replica estimates.
+  EXPECT_GT(small / large.gciJoint.halfWidth, 2.5);
+  EXPECT_LT(small / large.gciJoint.halfWidth, 6.5);
+  // Scrambled Sobol points do better than random ones on the same budget.
+  o.sequence = SampleSequence::Sobol;
+  EXPECT_LT(analyzeWorkspace(arm, o).gciJoint.halfWidth, large.gciJoint.halfWidth);
+}
+
+TEST(Workspace, SpatialElbowArmCoversTheSphericalShell) {
+  Robot arm = loadPreset("thesis-a-angular-3dof.json");
+  arm.joints[2].a = 2.0; // links of 3 m and 2 m: the shell 1 <= r <= 5
+  WorkspaceOptions o;
+  o.samples = 400000;
+  o.resolution = 0.4;
+  const WorkspaceResult r = analyzeWorkspace(arm, o);
+  EXPECT_EQ(r.dimensions, 3);
+  const double exact = 4.0 / 3.0 * pi * (125.0 - 1.0);
+  EXPECT_LE(r.volumeLower, exact);
+  EXPECT_GE(r.volumeUpper, exact);
+  // The midpoint of [interior, occupied] cells is 6 % high at this coarse resolution (h is a
+  // 25th of the diameter; the planar case at a 200th is within 2 %): the interval is the error.
+  EXPECT_NEAR(r.volume, exact, 0.08 * exact);
+  // The section through the centre is the annulus between the radii 1 and 5 (24 pi), within
+  // the cells' resolution; a section at z = 4.8 is a small disc (radius 1.4: 2 pi).
+  EXPECT_NEAR(workspaceSectionArea(r, 2, 0.01), 24 * pi, 0.15 * 24 * pi);
+  EXPECT_LT(workspaceSectionArea(r, 2, 4.8), workspaceSectionArea(r, 2, 0.01) / 4);
+}
+
+TEST(Workspace, TheSameSeedGivesTheSameResultOnOneAndTwoThreads) {
+  const Robot puma = loadPreset("puma560.json");
+  WorkspaceOptions o;
+  o.samples = 20000;
+  o.rows = ComponentMask::fullPose();
+  o.threads = 1;
+  const WorkspaceResult a = analyzeWorkspace(puma, o);
+  o.threads = 2;
+  const WorkspaceResult b = analyzeWorkspace(puma, o);
+  EXPECT_EQ(a.characteristicLength, b.characteristicLength);
+  EXPECT_EQ(a.gciJoint.value, b.gciJoint.value);
+  EXPECT_EQ(a.gciJoint.halfWidth, b.gciJoint.halfWidth);
+  EXPECT_EQ(a.gciVolume.value, b.gciVolume.value);
+  EXPECT_EQ(a.volume, b.volume);
+  for (int k = 0; k < kWorkspaceQuantities; ++k) {
+    EXPECT_EQ(a.quantities[static_cast<std::size_t>(k)].mean.value,
+              b.quantities[static_cast<std::size_t>(k)].mean.value);
+    EXPECT_EQ(a.quantities[static_cast<std::size_t>(k)].percentiles,
+              b.quantities[static_cast<std::size_t>(k)].percentiles);
+  }
+  // A six-joint arm on the full pose: square, |det J| weighting; a characteristic length was
+  // chosen.
+  EXPECT_EQ(a.volumeWeighting, "|det J| (square task Jacobian)");
+  EXPECT_GT(a.characteristicLength, 0.0);
+  // Another seed gives another estimate, within the intervals (at the same L: the chosen L
+  // comes from the seed's first samples).
+  o.characteristicLength = a.characteristicLength;
+  o.seed = 2;
+  const WorkspaceResult c = analyzeWorkspace(puma, o);
+  EXPECT_NE(c.gciJoint.value, a.gciJoint.value);
+  EXPECT_NEAR(c.gciJoint.value, a.gciJoint.value, 3 * (a.gciJoint.halfWidth + c.gciJoint.halfWidth));
+}
+
+TEST(Workspace, ARegionKeepsOnlyItsSamples) {
+  const double l1 = 1.0, l2 = 0.6;
+  WorkspaceOptions o;
+  o.rows = planeRows();
+  o.samples = 200000;
+  o.resolution = (l1 + l2) / 100;
+  o.region = parseWorkspaceRegion("box:0,-2,-1,2,2,1"); // the half plane x >= 0
+  const WorkspaceResult r = analyzeWorkspace(planar2R(l1, l2), o);
+  EXPECT_NEAR(static_cast<double>(r.inRegion) / static_cast<double>(r.samples), 0.5, 0.01);
+  EXPECT_NEAR(r.volume, 2 * pi * l1 * l2, 0.03 * 2 * pi * l1 * l2);
+  EXPECT_GE(r.bounds.min().x(), 0.0);
+  // By symmetry (q1 uniform) the GCI over the half is the GCI over the whole.
+  WorkspaceOptions whole = o;
+  whole.region.reset();
+  const WorkspaceResult w = analyzeWorkspace(planar2R(l1, l2), whole);
+  EXPECT_NEAR(r.gciJoint.value, w.gciJoint.value, 2 * (r.gciJoint.halfWidth + w.gciJoint.halfWidth));
+}
+
+TEST(Workspace, StopEndsTheAnalysisEarly) {
+  const Robot puma = loadPreset("puma560.json");
+  WorkspaceOptions o;
+  o.samples = 2'000'000; // seconds of work
+  o.threads = 2;
+  StopPause control;
+  long seen = 0;
+  const WorkspaceResult r = analyzeWorkspace(
+      puma, o,
+      [&](long done, long total) {
+        seen = done;
+        EXPECT_EQ(total, 2'000'000);
+        control.stop = true;
+      },
+      &control);
+  EXPECT_FALSE(r.complete);
+  EXPECT_GT(seen, 0);
+  EXPECT_LT(r.samples, 200'000); // one progress step (1 %) plus the chunks in flight
+  EXPECT_GT(r.samples, 0);
+}
+
+TEST(Workspace, BadInputIsRefusedWithTheReason) {
+  Robot slider = planar2R(1.0, 1.0);
+  slider.joints[1].type = JointType::Prismatic;
+  WorkspaceOptions o;
+  o.samples = 1000;
+  try {
+    analyzeWorkspace(slider, o);
+    ADD_FAILURE() << "a stroke without limits was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("prismatic without limits"), std::string::npos);
+  }
+  o.replicas = 1;
+  EXPECT_THROW(analyzeWorkspace(planar2R(1, 1), o), std::invalid_argument);
+  o.replicas = 8;
+  o.samples = 4;
+  EXPECT_THROW(analyzeWorkspace(planar2R(1, 1), o), std::invalid_argument);
+
+  for (const char* bad : {"cube:1,2,3", "box:1,2,3", "box:0,0,0,1,1,x", "box:1,0,0,0,1,1",
+                          "sphere:0,0,0,-1", "task"})
+    EXPECT_THROW(parseWorkspaceRegion(bad), std::invalid_argument) << bad;
+  const WorkspaceRegion s = parseWorkspaceRegion("sphere:1,2,3,0.5");
+  EXPECT_TRUE(s.contains(Eigen::Vector3d(1.2, 2, 3)));
+  EXPECT_FALSE(s.contains(Eigen::Vector3d(1.6, 2, 3)));
+  Task t;
+  Waypoint a, b;
+  a.position = {0, 0, 0};
+  b.position = {1, 0, 0};
+  t.waypoints = {a, b};
+  const WorkspaceRegion around = parseWorkspaceRegion("task:0.2", &t);
+  EXPECT_TRUE(around.contains(Eigen::Vector3d(1.1, 0.1, -0.1)));
+  EXPECT_FALSE(around.contains(Eigen::Vector3d(1.3, 0, 0)));
+}
+
+} // namespace
+} // namespace ms::test
