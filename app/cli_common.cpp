@@ -132,4 +132,21 @@ nlohmann::json header(const Robot& r, const char* verb) {
   return nlohmann::json{{"verb", verb}, {"robot", r.name}, {"dof", r.dof()}};
 }
 
+ComponentMask parseRows(const std::string& text) {
+  if (text == "position") return ComponentMask::position();
+  if (text == "pose") return ComponentMask::fullPose();
+  ComponentMask mask;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto c = componentFromName(item);
+    if (!c)
+      throw std::invalid_argument("--rows: '" + item +
+                                  "' is not position, pose or one of x, y, z, roll, pitch, yaw");
+    mask.set(*c);
+  }
+  if (mask.empty()) throw std::invalid_argument("--rows selects no component");
+  return mask;
+}
+
 } // namespace ms::cli

@@ -65,6 +65,8 @@ inline const CLI::Validator kNotNegative(
     },
     "NON-NEGATIVE");
 
+/// --rows: "position", "pose" or a list of x, y, z, roll, pitch, yaw.
+ComponentMask parseRows(const std::string& text);
 /// Comma-separated finite numbers; `option` names the option in errors.
 std::vector<double> parseList(const std::string& text, const char* option);
 /// Comma-separated words, empty ones dropped.
@@ -109,5 +111,6 @@ std::string describe(const Robot& r);
 void addModelCommands(CLI::App& app, Options& o);    // fk, jacobian, dynamics, indices
 void addAnalysisCommands(CLI::App& app, Options& o); // analyze, compare
 void addDesignCommand(CLI::App& app, Options& o);    // design
+void addWorkspaceCommand(CLI::App& app, Options& o); // workspace
 
 } // namespace ms::cli

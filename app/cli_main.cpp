@@ -9,6 +9,8 @@
 //   manipulator-cli analyze  PROJECT [--robot ...] [--format text|csv|md|tex] [--choose ...]
 //   manipulator-cli compare  PROJECT [--robots a,b] [--format text|csv|md|tex] [--json] [-o FILE]
 //   manipulator-cli design   PROJECT [--robot ...] [--algorithm ...] -o RESULT.json [--resume]
+//   manipulator-cli workspace PROJECT [--robot ...] [--samples N] [--rows ...] [--region ...]
+//                            [--seed S] [--threads T] [--json] [-o CLOUD.csv|.vtp [--force]]
 //   manipulator-cli symbolic PROJECT --robot NAME --what fk|jacobian|mass|gravity|tau
 //                            --format latex|c|text [--symbolic-constants] [-o FILE [--force]]
 //   manipulator-cli export-urdf PROJECT [--robot ...] -o ROBOT.urdf [--force]
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   addModelCommands(app, o);
   addAnalysisCommands(app, o);
   addDesignCommand(app, o);
+  addWorkspaceCommand(app, o);
 #ifdef MS_HAVE_SYMBOLIC
   addSymbolicCommand(app);
 #endif

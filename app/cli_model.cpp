@@ -156,23 +156,6 @@ int runDynamics(const Options& o) {
   return 0;
 }
 
-ComponentMask parseRows(const std::string& text) {
-  if (text == "position") return ComponentMask::position();
-  if (text == "pose") return ComponentMask::fullPose();
-  ComponentMask mask;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto c = componentFromName(item);
-    if (!c)
-      throw std::invalid_argument("--rows: '" + item +
-                                  "' is not position, pose or one of x, y, z, roll, pitch, yaw");
-    mask.set(*c);
-  }
-  if (mask.empty()) throw std::invalid_argument("--rows selects no component");
-  return mask;
-}
-
 int runIndices(const Options& o) {
   const Loaded l = load(o);
   const Robot& r = *l.robot;

@@ -202,8 +202,6 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
   out.replicas = o.replicas;
   out.rows = o.rows;
   const double scale = std::max(lengthScale(robot), 1e-9);
-  out.resolution = o.resolution > 0.0 ? o.resolution : scale / 64.0;
-  const double h = out.resolution;
 
   // Is the tool point in a plane (a planar arm)? 64 pseudo-random configurations tell.
   {
@@ -233,7 +231,24 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       out.planeOrigin = mean;
       out.planeAxes = {eig.eigenvectors().col(2).normalized(), eig.eigenvectors().col(1).normalized()};
     }
+    // The default cell: about 20 samples per cell over the box of these points, within
+    // [size / 256, size / 16].
+    Eigen::AlignedBox3d box;
+    for (const auto& x : p) {
+      const Eigen::Vector3d r = x - mean;
+      box.extend(out.dimensions == 2
+                     ? Eigen::Vector3d(out.planeAxes[0].dot(r), out.planeAxes[1].dot(r), 0.0)
+                     : r);
+    }
+    double measure = 1.0;
+    for (int c = 0; c < out.dimensions; ++c)
+      measure *= std::max(box.sizes()(c), scale / 256.0);
+    const double automatic = std::clamp(
+        std::pow(measure * 20.0 / static_cast<double>(o.samples), 1.0 / out.dimensions),
+        scale / 256.0, scale / 16.0);
+    out.resolution = o.resolution > 0.0 ? o.resolution : automatic;
   }
+  const double h = out.resolution;
 
   // The characteristic length for mixed rows: the given one, or the best over 256 samples.
   const long perReplica = o.samples / o.replicas;

@@ -83,7 +83,9 @@ struct WorkspaceOptions {
   ComponentMask rows = ComponentMask::position();
   double characteristicLength = 0.0; ///< L [m] for mixed rows; 0: the optimal one (see above)
   std::optional<WorkspaceRegion> region;
-  double resolution = 0.0; ///< cell edge h [m]; 0: lengthScale(robot) / 64
+  /// Cell edge h [m]; 0: about 20 samples per cell over the box of 64 sampled tool points,
+  /// within [size / 256, size / 16] (size: lengthScale(robot)).
+  double resolution = 0.0;
   std::uint64_t seed = 1;
   int threads = 0; ///< 0: every hardware thread
   bool keepCloud = false;

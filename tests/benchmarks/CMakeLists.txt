@@ -12,3 +12,7 @@ target_compile_definitions(ms_ik_benchmarks PRIVATE MS_RESOURCE_DIR="${MS_RESOUR
 add_executable(ms_design_benchmarks bench_design.cpp)
 target_link_libraries(ms_design_benchmarks PRIVATE ms_core benchmark::benchmark ms_warnings)
 target_compile_definitions(ms_design_benchmarks PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+
+add_executable(ms_workspace_benchmarks bench_workspace.cpp)
+target_link_libraries(ms_workspace_benchmarks PRIVATE ms_core benchmark::benchmark ms_warnings)
+target_compile_definitions(ms_workspace_benchmarks PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include "io/design_json.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "workspace/workspace.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -732,6 +733,68 @@ TEST(Cli, SymbolicErrorsNameTheProblem) {
   r = run("symbolic " + kPuma, true); // a command-line error, reported by CLI11
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("--what is required"), std::string::npos) << r.out;
+}
+
+TEST(Cli, WorkspaceJsonEqualsTheCore) {
+  const Result r = run("workspace " + kPuma + " --samples 20000 --seed 3 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ms::WorkspaceOptions o;
+  o.samples = 20000;
+  o.seed = 3;
+  const ms::WorkspaceResult core =
+      ms::analyzeWorkspace(ms::loadProject(MS_RESOURCE_DIR "/robots/puma560.json").robots.at(0), o);
+  EXPECT_EQ(j.at("verb"), "workspace");
+  EXPECT_EQ(j.at("samples"), 20000);
+  EXPECT_EQ(j.at("gci").at("joint_space").at("value").get<double>(), core.gciJoint.value);
+  EXPECT_EQ(j.at("gci").at("joint_space").at("half_width").get<double>(), core.gciJoint.halfWidth);
+  EXPECT_EQ(j.at("gci").at("workspace_volume").at("value").get<double>(), core.gciVolume.value);
+  EXPECT_EQ(j.at("reachable").at("volume").get<double>(), core.volume);
+  EXPECT_EQ(j.at("reachable").at("unit"), "m^3");
+  EXPECT_EQ(j.at("quantities").at("MSV").at("percentiles").at("50").get<double>(),
+            core.quantities[3].percentiles[2]);
+}
+
+TEST(Cli, WorkspaceCloudToCsvAndVtpNeverOverwritesWithoutForce) {
+  const std::string csv = ::testing::TempDir() + "/ms-workspace.csv";
+  const std::string vtp = ::testing::TempDir() + "/ms-workspace.vtp";
+  std::remove(csv.c_str());
+  std::remove(vtp.c_str());
+  Result r = run("workspace " + kPlate + " --robot angular-3dof --samples 1000 --region task -o '" +
+                 csv + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("region: box"), std::string::npos) << r.out;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "x,y,z,CN,KM,FM,MSV,DM,DI,inverse_CN");
+  int rows = 0;
+  while (std::getline(in, line))
+    ++rows;
+  EXPECT_GT(rows, 0);
+  EXPECT_LT(rows, 1000); // only the samples in the region around the plate
+  r = run("workspace " + kPlate + " --robot angular-3dof --samples 1000 -o '" + csv + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("exists; pass --force to replace it"), std::string::npos) << r.out;
+  r = run("workspace " + kPlate + " --robot angular-3dof --samples 1000 -o '" + vtp + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream v(vtp);
+  const std::string xml((std::istreambuf_iterator<char>(v)), std::istreambuf_iterator<char>());
+  EXPECT_NE(xml.find("<Piece NumberOfPoints=\"1000\" NumberOfVerts=\"1000\""), std::string::npos);
+  EXPECT_NE(xml.find("Name=\"inverse_CN\""), std::string::npos);
+  std::remove(csv.c_str());
+  std::remove(vtp.c_str());
+}
+
+TEST(Cli, WorkspaceErrorsNameTheProblem) {
+  Result r = run("workspace " + kPuma + " --region cube:1", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("is not box:"), std::string::npos) << r.out;
+  r = run("workspace " + kPuma + " --samples 100 -o cloud.txt", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(".csv or .vtp"), std::string::npos) << r.out;
+  r = run("workspace " + kPuma + " --replicas 1", true);
+  EXPECT_EQ(r.status, 2) << r.out; // a command-line error
 }
 
 } // namespace
