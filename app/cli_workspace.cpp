@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace ms::cli {
@@ -24,7 +25,47 @@ struct WorkspaceCli {
   std::string region;
   std::string sequence = "sobol";
   double resolution = 0.0;
+  std::string dexterous;
 };
+
+/// --dexterous: "yaw:N" (N yaw angles of a full turn, rows x, y, yaw), "cone:x,y,z,angle,N"
+/// (the tool's z axis in the cone of half-angle `angle` degrees about (x, y, z): the axis and N
+/// rim directions, full pose) or "rpy:r,p,y[;r,p,y...]" in degrees (full pose).
+DexterityOptions parseDexterity(const std::string& spec) {
+  DexterityOptions d;
+  const std::size_t colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  const std::string rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  if (kind == "yaw") {
+    const std::vector<double> v = parseList(rest, "--dexterous yaw:N");
+    if (v.size() != 1 || !(v[0] >= 1.0) || v[0] != std::floor(v[0]) || v[0] > 3600)
+      throw std::invalid_argument("--dexterous yaw:N takes a whole number of angles, 1 to 3600");
+    d.orientations = planarOrientations(static_cast<int>(v[0]));
+    d.rows = ComponentMask::position();
+    d.rows.set(ComponentMask::Yaw);
+  } else if (kind == "cone") {
+    const std::vector<double> v = parseList(rest, "--dexterous cone:x,y,z,angle,N");
+    if (v.size() != 5 || v[4] < 0 || v[4] != std::floor(v[4]) || v[4] > 3600)
+      throw std::invalid_argument("--dexterous cone:x,y,z,angle,N: an axis, a half-angle in "
+                                  "degrees and a whole number of rim directions");
+    d.orientations = coneOrientations({v[0], v[1], v[2]}, v[3] * kDeg, static_cast<int>(v[4]));
+  } else if (kind == "rpy") {
+    std::stringstream in(rest);
+    std::string one;
+    while (std::getline(in, one, ';')) {
+      const std::vector<double> v = parseList(one, "--dexterous rpy:r,p,y;...");
+      if (v.size() != 3)
+        throw std::invalid_argument("--dexterous rpy: each orientation is roll,pitch,yaw in degrees");
+      d.orientations.emplace_back(v[0] * kDeg, v[1] * kDeg, v[2] * kDeg);
+    }
+    if (d.orientations.empty())
+      throw std::invalid_argument("--dexterous rpy: give at least one roll,pitch,yaw");
+  } else {
+    throw std::invalid_argument("--dexterous '" + spec +
+                                "' is not yaw:N, cone:x,y,z,angle,N or rpy:r,p,y;...");
+  }
+  return d;
+}
 
 std::string interval(const Estimate& e) {
   if (!std::isfinite(e.value) || !std::isfinite(e.halfWidth)) return text(e.value);
@@ -138,9 +179,16 @@ int runWorkspace(const Options& o, const WorkspaceCli& w) {
     opt.characteristicLength = v[0];
   }
   if (!w.region.empty()) opt.region = parseWorkspaceRegion(w.region, &l.project.task);
+  std::optional<DexterityOptions> dexterity;
+  if (!w.dexterous.empty()) {
+    dexterity = parseDexterity(w.dexterous);
+    dexterity->threads = o.threads;
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const WorkspaceResult r = analyzeWorkspace(*l.robot, opt);
+  std::optional<DexterityResult> dex;
+  if (dexterity) dex = dexterousWorkspace(*l.robot, r, *dexterity);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.out.empty())
     writeFileAtomically(o.out, extension == ".csv" ? cloudCsv(r.cloud) : cloudVtp(r.cloud),
@@ -184,6 +232,17 @@ int runWorkspace(const Options& o, const WorkspaceCli& w) {
                         {"single_sample_cells", r.singleSampleCells},
                         {"bounds_min", r.inRegion ? vectorJson(r.bounds.min()) : json(nullptr)},
                         {"bounds_max", r.inRegion ? vectorJson(r.bounds.max()) : json(nullptr)}};
+    if (dex)
+      out["dexterous"] = {{"orientations", dexterity->orientations.size()},
+                          {"rows", dexterity->rows.toString()},
+                          {"volume", dex->volume},
+                          {"volume_low", dex->volumeLower},
+                          {"volume_high", dex->volumeUpper},
+                          {"unit", unit},
+                          {"cells", dex->dexterousCells},
+                          {"tested_cells", dex->testedCells},
+                          {"closed_form_solves", dex->closedFormSolves},
+                          {"numeric_solves", dex->numericSolves}};
     out["seconds"] = seconds;
     out["cloud"] = o.out.empty() ? json(nullptr) : json(o.out);
     std::cout << out.dump(2) << '\n';
@@ -222,6 +281,14 @@ int runWorkspace(const Options& o, const WorkspaceCli& w) {
               << text(workspaceSectionArea(r, 1, c.y())) << " m^2, z = " << text(c.z()) << ": "
               << text(workspaceSectionArea(r, 2, c.z())) << " m^2\n";
   }
+  if (dex)
+    std::cout << "dexterous " << (r.dimensions == 2 ? "area" : "volume") << " ("
+              << dexterity->orientations.size() << " orientations, rows "
+              << dexterity->rows.toString() << "): " << text(dex->volume) << ' ' << unit
+              << ", interval [" << text(dex->volumeLower) << ", " << text(dex->volumeUpper)
+              << "] (" << dex->dexterousCells << " of " << dex->testedCells << " cells; IK "
+              << dex->closedFormSolves << " in closed form, " << dex->numericSolves
+              << " numeric)\n";
   if (r.singleSampleCells * 5 > r.occupiedCells)
     std::cout << "note: more than a fifth of the cells hold one sample: the sampling is sparse "
                  "for this resolution (more --samples or a coarser --resolution)\n";
@@ -254,6 +321,10 @@ void addWorkspaceCommand(CLI::App& app, Options& o) {
                   "cell edge in metres for the reachable volume (default: the robot's size / 64)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sequence", w.sequence, "sobol (scrambled, default) or random");
+  cmd->add_option("--dexterous", w.dexterous,
+                  "also the dexterous workspace: yaw:N (a planar arm's full turn in N steps), "
+                  "cone:x,y,z,angle,N (tool z axis in a cone, degrees) or rpy:r,p,y;... "
+                  "(degrees)");
   cmd->add_option("--seed", o.seed, "seed of the replicas' scrambling (default 1)")
       ->check(kNotNegative);
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")

@@ -21,7 +21,7 @@ declare -A allowed=(
   [io]="model kinematics dynamics indices search ik analysis design"
   [urdf]="model kinematics dynamics io"
   [symbolic]="model kinematics io"
-  [workspace]="model kinematics dynamics indices search"
+  [workspace]="model kinematics dynamics indices search ik"
 )
 
 graph=0

@@ -130,6 +130,7 @@ bool IkSolver::solveInClosedForm(const Robot& robot, const Waypoint& target,
   r.status = IkStatus::Converged;
   r.best = r.solutions.front();
   r.closedForm = true;
+  r.closedFormApplies = true;
   r.reached = m_closed.front().tool; // its forward kinematics checked it
   return true;
 }
@@ -350,6 +351,7 @@ const IkResult& IkSolver::solve(const Robot& robot, const Waypoint& target,
   r.starts = 0;
   r.iterations = 0;
   r.closedForm = false;
+  r.closedFormApplies = false;
   r.beyondReach = false;
   for (std::size_t k = 0; k < starts.size(); ++k)
     if (starts[k].size() != robot.dof())
@@ -364,6 +366,13 @@ const IkResult& IkSolver::solve(const Robot& robot, const Waypoint& target,
   if (m_options.closedForm && m_options.respectLimits &&
       solveInClosedForm(robot, target, starts, closedFormApplied))
     return r;
+  r.closedFormApplies = closedFormApplied;
+  if (closedFormApplied && !m_options.numericAfterClosedForm) {
+    r.status = IkStatus::Unreachable;
+    r.best = {};
+    r.reached = Eigen::Isometry3d::Identity();
+    return r;
+  }
   if (closedFormApplied) restarts = std::min(restarts, kRestartsAfterClosedForm);
   // Farther than the arm reaches: restarts cannot help; the starts give the closest pose.
   r.beyondReach = beyondReach(robot, target);

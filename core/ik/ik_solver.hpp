@@ -50,6 +50,10 @@ struct IkOptions {
   /// Solve in closed form where the arm's family and the waypoint's rows allow it
   /// (ik/closed_form_ik.hpp): every branch, exactly; false forces the numeric solver.
   bool closedForm = true;
+  /// When the closed form applies and finds no solution, still search numerically (the target
+  /// may be within its tolerance of the reachable set, and the closest pose is reported); false
+  /// reports Unreachable at once, without a pose (a membership test such as dexterity).
+  bool numericAfterClosedForm = true;
 };
 
 struct IkSolution {
@@ -73,6 +77,9 @@ struct IkResult {
   /// Solved in closed form: `solutions` are every branch within the limits, the one nearest the
   /// first start first (all of them only when enumerating).
   bool closedForm = false;
+  /// The closed form applied to this arm and waypoint: `closedForm`, or it proved that no exact
+  /// solution lies within the limits.
+  bool closedFormApplies = false;
   /// The constrained position lies farther from the base than the arm reaches (a bound from
   /// its DH lengths, strokes and tool): only the given starts were tried, for the closest pose.
   bool beyondReach = false;

@@ -1,5 +1,6 @@
 #include "workspace/workspace.hpp"
 
+#include "ik/ik_solver.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "model/validation.hpp"
 #include "search/worker_pool.hpp"
@@ -485,6 +486,153 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
         out.cloud.values.push_back(values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)]);
     }
   }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> planarOrientations(int count) {
+  if (count < 1) throw std::invalid_argument("planarOrientations: at least one orientation");
+  std::vector<Eigen::Vector3d> out;
+  for (int k = 0; k < count; ++k)
+    out.emplace_back(0.0, 0.0, -pi + 2.0 * pi * k / count);
+  return out;
+}
+
+std::vector<Eigen::Vector3d> coneOrientations(const Eigen::Vector3d& axis, double angle, int count) {
+  if (!(axis.norm() > 0.0) || !(angle >= 0.0) || angle > pi || count < 0)
+    throw std::invalid_argument("coneOrientations: a nonzero axis, a half-angle in [0, pi] and a "
+                                "count of rim directions >= 0");
+  const Eigen::Vector3d a = axis.normalized();
+  Eigen::Vector3d u = a.cross(Eigen::Vector3d::UnitX());
+  if (u.norm() < 0.5) u = a.cross(Eigen::Vector3d::UnitY());
+  u.normalize();
+  const Eigen::Vector3d v = a.cross(u);
+  std::vector<Eigen::Vector3d> out;
+  const auto add = [&](const Eigen::Vector3d& d) {
+    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d);
+    out.push_back(rpyFromRotation(turn.toRotationMatrix()));
+  };
+  add(a);
+  for (int k = 0; k < count; ++k) {
+    const double phi = 2.0 * pi * k / count;
+    add(std::cos(angle) * a + std::sin(angle) * (std::cos(phi) * u + std::sin(phi) * v));
+  }
+  return out;
+}
+
+Eigen::Vector3d workspaceCellCentre(const WorkspaceResult& r, std::int64_t key) {
+  const auto [i, j, k] = cellOf(key);
+  const double h = r.resolution;
+  if (r.dimensions == 2)
+    return r.planeOrigin + (static_cast<double>(i) + 0.5) * h * r.planeAxes[0] +
+           (static_cast<double>(j) + 0.5) * h * r.planeAxes[1];
+  return {(static_cast<double>(i) + 0.5) * h, (static_cast<double>(j) + 0.5) * h,
+          (static_cast<double>(k) + 0.5) * h};
+}
+
+DexterityResult dexterousWorkspace(const Robot& robot, const WorkspaceResult& reachable,
+                                   const DexterityOptions& o,
+                                   const std::function<void(long, long)>& progress,
+                                   const StopPause* control) {
+  if (o.orientations.empty())
+    throw std::invalid_argument("dexterous workspace: no orientations to test");
+  if (!o.rows.anyPosition())
+    throw std::invalid_argument("dexterous workspace: the rows constrain no position");
+  if (!(o.tolerance > 0.0)) throw std::invalid_argument("dexterous workspace: tolerance must be positive");
+  const double scale = std::max(lengthScale(robot), 1e-9);
+  const long cells = static_cast<long>(reachable.cells.size());
+  constexpr long kCells = 16; // cells per work item
+  const long items = (cells + kCells - 1) / kCells;
+  std::vector<unsigned char> dexterous(static_cast<std::size_t>(cells), 0);
+  std::vector<unsigned char> tested(static_cast<std::size_t>(cells), 0);
+  IkOptions ik;
+  ik.restarts = o.restarts;
+  ik.numericAfterClosedForm = false; // a closed form without a solution is the answer
+  WorkerPool pool(o.threads);
+  std::vector<IkSolver> solvers(static_cast<std::size_t>(pool.size()), IkSolver(ik));
+  std::atomic<long> closed{0}, numeric{0}, done{0}, reported{0};
+  std::mutex progressMutex;
+  const long step = std::max<long>(cells / 100, 1);
+  const bool finished = pool.run(static_cast<int>(items), [&](int worker, int item) {
+    IkSolver& solver = solvers[static_cast<std::size_t>(worker)];
+    long closedHere = 0, numericHere = 0;
+    const long first = item * kCells, last = std::min(cells, first + kCells);
+    for (long c = first; c < last; ++c) {
+      Waypoint w;
+      w.position = workspaceCellCentre(reachable, reachable.cells[static_cast<std::size_t>(c)]);
+      w.constrained = o.rows;
+      w.tolerance = o.tolerance * scale;
+      w.orientationTolerance = o.tolerance;
+      JointVector previous;
+      bool all = true;
+      for (const Eigen::Vector3d& rpy : o.orientations) {
+        w.rpy = rpy;
+        const IkResult& r = previous.size() == robot.dof()
+                                ? solver.solve(robot, w, std::span<const JointVector>(&previous, 1))
+                                : solver.solve(robot, w, {});
+        (r.closedFormApplies ? closedHere : numericHere) += 1;
+        if (r.status != IkStatus::Converged) {
+          all = false;
+          break;
+        }
+        previous = r.best.q;
+      }
+      dexterous[static_cast<std::size_t>(c)] = all ? 1 : 0;
+      tested[static_cast<std::size_t>(c)] = 1;
+    }
+    closed += closedHere;
+    numeric += numericHere;
+    const long now = done += last - first;
+    if (progress && now - reported.load() >= step) {
+      const std::lock_guard<std::mutex> lock(progressMutex);
+      if (now - reported.load() >= step) {
+        reported = now;
+        progress(now, cells);
+      }
+    }
+  }, control);
+
+  DexterityResult out;
+  out.complete = finished;
+  out.closedFormSolves = closed;
+  out.numericSolves = numeric;
+  for (long c = 0; c < cells; ++c) {
+    out.testedCells += tested[static_cast<std::size_t>(c)];
+    if (dexterous[static_cast<std::size_t>(c)])
+      out.cells.push_back(reachable.cells[static_cast<std::size_t>(c)]); // sorted, as the input
+  }
+  out.dexterousCells = static_cast<long>(out.cells.size());
+  const auto isDexterous = [&](std::int64_t key) {
+    return std::binary_search(out.cells.begin(), out.cells.end(), key);
+  };
+  const auto neighbours = [&](std::int64_t key) {
+    const auto [i, j, k] = cellOf(key);
+    std::array<std::int64_t, 6> n{cellKey(i - 1, j, k), cellKey(i + 1, j, k), cellKey(i, j - 1, k),
+                                  cellKey(i, j + 1, k), cellKey(i, j, k - 1), cellKey(i, j, k + 1)};
+    return n;
+  };
+  const int faces = reachable.dimensions == 2 ? 4 : 6;
+  for (long c = 0; c < cells; ++c) {
+    if (!tested[static_cast<std::size_t>(c)]) continue;
+    const std::int64_t key = reachable.cells[static_cast<std::size_t>(c)];
+    const auto n = neighbours(key);
+    if (dexterous[static_cast<std::size_t>(c)]) {
+      bool inside = true;
+      for (int f = 0; f < faces; ++f)
+        inside = inside && isDexterous(n[static_cast<std::size_t>(f)]);
+      out.erodedCells += inside ? 1 : 0;
+      ++out.dilatedCells;
+    } else {
+      bool next = false;
+      for (int f = 0; f < faces; ++f)
+        next = next || isDexterous(n[static_cast<std::size_t>(f)]);
+      out.dilatedCells += next ? 1 : 0;
+    }
+  }
+  const double h = reachable.resolution;
+  const double cell = reachable.dimensions == 2 ? h * h : h * h * h;
+  out.volume = static_cast<double>(out.dexterousCells) * cell;
+  out.volumeLower = static_cast<double>(out.erodedCells) * cell;
+  out.volumeUpper = static_cast<double>(out.dilatedCells) * cell;
   return out;
 }
 

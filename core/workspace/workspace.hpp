@@ -142,6 +142,50 @@ struct WorkspaceResult {
   WorkspaceCloud cloud;
 };
 
+/// The dexterous workspace: the cells of a reachable workspace whose centre the tool reaches in
+/// every orientation of a set (by IK, closed form where the arm's family allows it).
+struct DexterityOptions {
+  std::vector<Eigen::Vector3d> orientations; ///< roll, pitch, yaw [rad] each
+  /// The rows each IK constrains: the position components and the angles that matter (x, y, yaw
+  /// for a planar arm along z; the full pose for a spatial one). Default: the full pose.
+  ComponentMask rows = ComponentMask::fullPose();
+  double tolerance = 1e-6;            ///< of the robot's size [m] and [rad]
+  int restarts = 8;                   ///< numeric IK restarts per orientation (no closed form)
+  int threads = 0;
+};
+
+/// Yaw angles 0, 2 pi / count, ...: the orientation set of a planar arm's full turn.
+std::vector<Eigen::Vector3d> planarOrientations(int count);
+/// Orientations whose tool z axis lies in the cone of half-angle `angle` about `axis`: the
+/// axis itself and `count` directions on the cone's rim, each with the rotation that takes z
+/// there by the shortest way (the roll about the tool axis is not varied: a subset of the cone's
+/// orientations, so the dexterous set found is a superset of the cone's).
+std::vector<Eigen::Vector3d> coneOrientations(const Eigen::Vector3d& axis, double angle, int count);
+
+struct DexterityResult {
+  long testedCells = 0, dexterousCells = 0;
+  long erodedCells = 0;  ///< dexterous cells whose face neighbours are all dexterous
+  long dilatedCells = 0; ///< dexterous cells and the tested cells next to one
+  double volume = 0.0;   ///< dexterous cells h^d [m^3, or m^2 for a planar arm]
+  double volumeLower = 0.0, volumeUpper = 0.0; ///< eroded and dilated cells h^d
+  /// IK calls answered by the closed form (a solution, or the proof that there is none) and by
+  /// the numeric solver.
+  long closedFormSolves = 0, numericSolves = 0;
+  bool complete = true;
+  std::vector<std::int64_t> cells; ///< the dexterous cells' keys, sorted
+};
+
+/// Tests every occupied cell of `reachable` (see DexterityOptions); progress and stop as
+/// analyzeWorkspace().
+/// 	hrows std::invalid_argument without orientations or with rows that constrain no position.
+DexterityResult dexterousWorkspace(const Robot& robot, const WorkspaceResult& reachable,
+                                   const DexterityOptions& options,
+                                   const std::function<void(long done, long total)>& progress = {},
+                                   const StopPause* control = nullptr);
+
+/// The centre of a cell of `result` in the base frame.
+Eigen::Vector3d workspaceCellCentre(const WorkspaceResult& result, std::int64_t key);
+
 /// The area [m^2] of the reachable workspace's section at `coordinate` along `axis` (0 x, 1 y,
 /// 2 z) of a spatial result: the occupied cells of that layer times h^2.
 double workspaceSectionArea(const WorkspaceResult& result, int axis, double coordinate);

@@ -753,6 +753,20 @@ TEST(Cli, WorkspaceJsonEqualsTheCore) {
   EXPECT_EQ(j.at("reachable").at("unit"), "m^3");
   EXPECT_EQ(j.at("quantities").at("MSV").at("percentiles").at("50").get<double>(),
             core.quantities[3].percentiles[2]);
+  EXPECT_EQ(j.count("dexterous"), 0u);
+  // The dexterous volume with the tool pointing down, +-30 degrees: the core's, in closed form.
+  const Result d = run("workspace " + kPuma + " --samples 20000 --seed 3 --json --dexterous "
+                       "cone:0,0,-1,30,6");
+  ASSERT_EQ(d.status, 0) << d.out;
+  const nlohmann::json dj = nlohmann::json::parse(d.out).at("dexterous");
+  ms::DexterityOptions dopt;
+  dopt.orientations = ms::coneOrientations({0, 0, -1}, 30 * 3.14159265358979323846 / 180, 6);
+  const ms::DexterityResult dcore = ms::dexterousWorkspace(
+      ms::loadProject(MS_RESOURCE_DIR "/robots/puma560.json").robots.at(0), core, dopt);
+  EXPECT_EQ(dj.at("volume").get<double>(), dcore.volume);
+  EXPECT_EQ(dj.at("orientations"), 7);
+  EXPECT_EQ(dj.at("numeric_solves"), 0);
+  EXPECT_LT(dcore.volume, core.volume);
 }
 
 TEST(Cli, WorkspaceCloudToCsvAndVtpNeverOverwritesWithoutForce) {
@@ -793,6 +807,11 @@ TEST(Cli, WorkspaceErrorsNameTheProblem) {
   r = run("workspace " + kPuma + " --samples 100 -o cloud.txt", true);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find(".csv or .vtp"), std::string::npos) << r.out;
+  r = run("workspace " + kPuma + " --samples 100 --dexterous yaw:0", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("yaw:N takes a whole number"), std::string::npos) << r.out;
+  r = run("workspace " + kPuma + " --samples 100 --dexterous tilt:3", true);
+  EXPECT_NE(r.out.find("is not yaw:N, cone:"), std::string::npos) << r.out;
   r = run("workspace " + kPuma + " --replicas 1", true);
   EXPECT_EQ(r.status, 2) << r.out; // a command-line error
 }

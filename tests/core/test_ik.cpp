@@ -176,6 +176,18 @@ TEST(Ik, AfterTheClosedFormFindsNoSolutionOnlyAFewRestartsAreTried) {
   EXPECT_FALSE(r.beyondReach);
   EXPECT_LE(r.starts, kRestartsAfterClosedForm);
   EXPECT_EQ(r.status, IkStatus::Converged);
+  EXPECT_TRUE(r.closedFormApplies);
+  // A membership test asks the closed form alone: unreachable at once, no numeric start.
+  o.numericAfterClosedForm = false;
+  IkSolver exact(o);
+  const IkResult& e = exact.solve(robot, w, {});
+  EXPECT_EQ(e.status, IkStatus::Unreachable);
+  EXPECT_EQ(e.starts, 0);
+  EXPECT_TRUE(e.closedFormApplies);
+  EXPECT_FALSE(e.closedForm);
+  // Within reach it still solves in closed form.
+  w.position = (6.0 - 1e-4) * Eigen::Vector3d(0.0, 0.6, -0.8);
+  EXPECT_TRUE(exact.solve(robot, w, {}).closedForm);
 }
 
 Waypoint planarTarget(double x, double y) {

@@ -12,6 +12,12 @@
 // element |det J| = l1 l2 |s2| it is integral |s2| / CN dq2 / integral |s2| dq2. Both integrands
 // are even in q2 and smooth on [0, pi]: Simpson's rule there.
 //
+// Planar 3R arm, lengths l1, l2, l3: a point p is dexterous (reached with every orientation of
+// the last link) when the circle of radius l3 about p, where the wrist must then be, lies in
+// the 2R annulus |l1 - l2| <= r <= l1 + l2: |p| + l3 <= l1 + l2 and ||p| - l3| >= |l1 - l2|.
+// With (1, 0.5, 0.2) that is the annulus 0.7 <= |p| <= 1.3 (area 1.2 pi); with (1, 1, 0.5) the
+// disc |p| <= 1.5 (area 2.25 pi).
+//
 // Spatial elbow arm (the thesis' robot A with the last link shortened to 2 m): the shoulder is
 // at the origin, joint 1 turns about z, joints 2 and 3 form a planar 3 m + 2 m arm; the tool
 // point covers the shell 1 <= r <= 5, of volume 4/3 pi (5^3 - 1^3).
@@ -112,6 +118,74 @@ TEST(Workspace, TheIntervalShrinksAsOneOverRootNWithRandomReplicas) {
   // Scrambled Sobol points do better than random ones on the same budget.
   o.sequence = SampleSequence::Sobol;
   EXPECT_LT(analyzeWorkspace(arm, o).gciJoint.halfWidth, large.gciJoint.halfWidth);
+}
+
+Robot planar3R(double l1, double l2, double l3) {
+  Robot r = planar2R(l1, l2);
+  Joint j;
+  j.a = l3;
+  r.joints.push_back(j);
+  r.links.push_back(Link{});
+  r.name = "planar-3r";
+  return r;
+}
+
+TEST(Workspace, PlanarThreeLinkDexterousAreaIsTheAnnulusOrTheDisc) {
+  struct Case {
+    double l1, l2, l3, inner, outer;
+  };
+  for (const Case& c : {Case{1.0, 0.5, 0.2, 0.7, 1.3}, Case{1.0, 1.0, 0.5, 0.0, 1.5}}) {
+    SCOPED_TRACE(std::to_string(c.l1) + ", " + std::to_string(c.l2) + ", " + std::to_string(c.l3));
+    const Robot arm = planar3R(c.l1, c.l2, c.l3);
+    WorkspaceOptions o;
+    o.rows = planeRows();
+    o.samples = 400000;
+    o.resolution = 0.02;
+    const WorkspaceResult reach = analyzeWorkspace(arm, o);
+    ASSERT_EQ(reach.dimensions, 2);
+    DexterityOptions d;
+    d.orientations = planarOrientations(36);
+    d.rows = planeRows();
+    d.rows.set(ComponentMask::Yaw);
+    const DexterityResult dex = dexterousWorkspace(arm, reach, d);
+    EXPECT_TRUE(dex.complete);
+    EXPECT_EQ(dex.testedCells, reach.occupiedCells);
+    EXPECT_EQ(dex.numericSolves, 0); // x, y, yaw of a planar 3R arm: closed form
+    const double exact = pi * (c.outer * c.outer - c.inner * c.inner);
+    EXPECT_LE(dex.volumeLower, exact);
+    EXPECT_GE(dex.volumeUpper, exact);
+    EXPECT_NEAR(dex.volume, exact, 0.03 * exact);
+    // Every dexterous cell centre is in the closed-form region (within a cell and the 36
+    // orientations' spacing, l3 (1 - cos 5 deg)).
+    for (const std::int64_t key : dex.cells) {
+      const double r = workspaceCellCentre(reach, key).norm();
+      EXPECT_LE(r, c.outer + 0.03);
+      EXPECT_GE(r, c.inner - 0.03);
+    }
+  }
+}
+
+TEST(Workspace, ASpatialArmsDexterousSetLiesInItsReachableSet) {
+  const Robot puma = loadPreset("puma560.json");
+  WorkspaceOptions o;
+  o.samples = 100000;
+  o.resolution = 0.12;
+  const WorkspaceResult reach = analyzeWorkspace(puma, o);
+  DexterityOptions d;
+  d.orientations = coneOrientations(Eigen::Vector3d(0, 0, -1), 0.5, 6); // tool down, +-29 deg
+  const DexterityResult dex = dexterousWorkspace(puma, reach, d);
+  EXPECT_EQ(d.orientations.size(), 7u);
+  EXPECT_GT(dex.dexterousCells, 0);
+  EXPECT_LT(dex.dexterousCells, reach.occupiedCells);
+  EXPECT_GT(dex.closedFormSolves, 0); // the Puma's full pose: closed form
+  EXPECT_EQ(dex.numericSolves, 0);
+  for (const std::int64_t key : dex.cells)
+    EXPECT_TRUE(std::binary_search(reach.cells.begin(), reach.cells.end(), key));
+  EXPECT_LE(dex.volumeLower, dex.volume);
+  EXPECT_LE(dex.volume, dex.volumeUpper);
+  // Every cone orientation points the tool's z axis within the cone.
+  for (const Eigen::Vector3d& rpy : d.orientations)
+    EXPECT_LE(std::acos(-(rotationFromRpy(rpy) * Eigen::Vector3d::UnitZ()).z()), 0.5 + 1e-12);
 }
 
 TEST(Workspace, SpatialElbowArmCoversTheSphericalShell) {
