@@ -26,6 +26,7 @@ struct WorkspaceCli {
   std::string sequence = "sobol";
   double resolution = 0.0;
   std::string dexterous;
+  bool volumeOnly = false;
 };
 
 /// --dexterous: "yaw:N" (N yaw angles of a full turn, rows x, y, yaw), "cone:x,y,z,angle,N"
@@ -167,6 +168,7 @@ int runWorkspace(const Options& o, const WorkspaceCli& w) {
   opt.threads = o.threads;
   opt.resolution = w.resolution;
   opt.keepCloud = !o.out.empty();
+  opt.indices = !w.volumeOnly;
   if (w.sequence == "random")
     opt.sequence = SampleSequence::Random;
   else if (w.sequence != "sobol")
@@ -321,6 +323,8 @@ void addWorkspaceCommand(CLI::App& app, Options& o) {
                   "cell edge in metres for the reachable volume (default: the robot's size / 64)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sequence", w.sequence, "sobol (scrambled, default) or random");
+  cmd->add_flag("--volume-only", w.volumeOnly,
+               "the reachable (and dexterous) workspace alone: no index per sample, faster");
   cmd->add_option("--dexterous", w.dexterous,
                   "also the dexterous workspace: yaw:N (a planar arm's full turn in N steps), "
                   "cone:x,y,z,angle,N (tool z axis in a cone, degrees) or rpy:r,p,y;... "

@@ -281,7 +281,7 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
         v = static_cast<double>(rng() >> 11) * 0x1.0p-53;
     }
   };
-  const bool mixed = needsCharacteristicLength(o.rows);
+  const bool mixed = o.indices && needsCharacteristicLength(o.rows);
   out.characteristicLength = 1.0;
   if (mixed) {
     if (o.characteristicLength > 0.0) {
@@ -329,7 +329,13 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
     for (long k = 0; k < count; ++k) {
       for (int i = 0; i < n; ++i)
         q(i) = lo[static_cast<std::size_t>(i)] + u[static_cast<std::size_t>(k * n + i)] * span[static_cast<std::size_t>(i)];
-      const IndexValues v = evaluateIndices(robot, d, q, indexOptions);
+      IndexValues v;
+      if (o.indices) {
+        v = evaluateIndices(robot, d, q, indexOptions);
+      } else {
+        forwardKinematics(robot, q, d.dyn.kin); // the reachable workspace alone
+        v.cn = v.km = v.fm = v.msv = v.dm = v.di = kNaN;
+      }
       const Eigen::Vector3d p = d.dyn.kin.tool.translation();
       const long index = static_cast<long>(replica) * perReplica + first + k;
       ++s.evaluated;
@@ -344,8 +350,9 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       }
       ++s.inRegion;
       s.bounds.extend(p);
-      const std::array<double, kWorkspaceQuantities> x{v.cn, v.km, v.fm, v.msv, v.dm, v.di,
-                                                       v.flags.jacobianSingular ? 0.0 : 1.0 / v.cn};
+      const std::array<double, kWorkspaceQuantities> x{
+          v.cn, v.km, v.fm, v.msv, v.dm, v.di,
+          !o.indices ? kNaN : v.flags.jacobianSingular ? 0.0 : 1.0 / v.cn};
       for (int c = 0; c < kWorkspaceQuantities; ++c) {
         row[c] = static_cast<float>(x[static_cast<std::size_t>(c)]);
         if (std::isnan(x[static_cast<std::size_t>(c)])) continue;
@@ -353,8 +360,10 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
         ++s.count[static_cast<std::size_t>(c)];
       }
       // KM is |det J| for a square task Jacobian, sqrt(det(J J^T)) otherwise.
-      s.weight += v.km;
-      s.weightedInverseCn += v.km * x[6];
+      if (o.indices) {
+        s.weight += v.km;
+        s.weightedInverseCn += v.km * x[6];
+      }
       std::int64_t key;
       if (out.dimensions == 2) {
         const Eigen::Vector3d r = p - out.planeOrigin;

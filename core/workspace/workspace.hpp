@@ -89,6 +89,8 @@ struct WorkspaceOptions {
   std::uint64_t seed = 1;
   int threads = 0; ///< 0: every hardware thread
   bool keepCloud = false;
+  /// false: the reachable workspace alone (forward kinematics per sample; no index, no GCI).
+  bool indices = true;
 };
 
 /// An estimate and its 95 % interval, value +- halfWidth.

@@ -39,6 +39,18 @@ void BM_Workspace(benchmark::State& st) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
+/// The reachable workspace alone (forward kinematics per sample).
+void BM_WorkspaceVolumeOnly(benchmark::State& st) {
+  WorkspaceOptions o;
+  o.samples = kSamples;
+  o.threads = static_cast<int>(st.range(0));
+  o.indices = false;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(analyzeWorkspace(puma(), o).volume);
+  st.counters["samples/s"] = benchmark::Counter(static_cast<double>(kSamples),
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
 /// The same number of samples through the plain calls: FK, J, an SVD of the position rows.
 void BM_NaiveLoop(benchmark::State& st) {
   const Robot& r = puma();
@@ -64,6 +76,7 @@ void BM_NaiveLoop(benchmark::State& st) {
 }
 
 BENCHMARK(BM_Workspace)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WorkspaceVolumeOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NaiveLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 class Collector : public benchmark::ConsoleReporter {
@@ -91,5 +104,10 @@ int main(int argc, char** argv) {
               "samples/s on 1 thread: the analysis on 1 thread is %.2fx its rate with all six "
               "indices, the volume and the percentiles\n",
               kSamples, one, two, one > 0 ? two / one : 0.0, naive, naive > 0 ? one / naive : 0.0);
+  const double v1 = g_rate["BM_WorkspaceVolumeOnly/1/real_time"],
+               v2 = g_rate["BM_WorkspaceVolumeOnly/2/real_time"];
+  std::printf("reachable workspace alone (FK per sample): %.0f samples/s on 1 thread, %.0f on 2 "
+              "(%.2fx); %.1fx the naive loop's rate on 2 threads\n",
+              v1, v2, v1 > 0 ? v2 / v1 : 0.0, naive > 0 ? v2 / naive : 0.0);
   return 0;
 }

@@ -188,6 +188,20 @@ TEST(Workspace, ASpatialArmsDexterousSetLiesInItsReachableSet) {
     EXPECT_LE(std::acos(-(rotationFromRpy(rpy) * Eigen::Vector3d::UnitZ()).z()), 0.5 + 1e-12);
 }
 
+TEST(Workspace, TheVolumeAloneEqualsTheFullAnalysisVolume) {
+  // Forward kinematics alone gives the same cells as the analysis with the indices.
+  Robot arm = loadPreset("thesis-a-angular-3dof.json");
+  WorkspaceOptions o;
+  o.samples = 50000;
+  const WorkspaceResult full = analyzeWorkspace(arm, o);
+  o.indices = false;
+  const WorkspaceResult alone = analyzeWorkspace(arm, o);
+  EXPECT_EQ(alone.cells, full.cells);
+  EXPECT_EQ(alone.volume, full.volume);
+  EXPECT_TRUE(std::isnan(alone.gciJoint.value));
+  EXPECT_EQ(alone.quantities[0].defined, 0);
+}
+
 TEST(Workspace, SpatialElbowArmCoversTheSphericalShell) {
   Robot arm = loadPreset("thesis-a-angular-3dof.json");
   arm.joints[2].a = 2.0; // links of 3 m and 2 m: the shell 1 <= r <= 5
