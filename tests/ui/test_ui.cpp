@@ -390,9 +390,17 @@ private slots:
     QSignalSpy spy(&runner, &AnalysisRunner::finished);
     Robot edited = p.robots[0];
     edited.joints[1].a = 0.1; // reach 3.1 m: waypoints 1 and 5 (3.32 m away) are out of reach
+    // The plate's waypoints 4000 times over (closed-form IK solves each in microseconds: the
+    // last request must outlast the check that the work is still going on).
+    Task many;
+    for (int k = 0; k < 4000; ++k)
+      for (Waypoint w : p.task.waypoints) {
+        w.position.z() += 1e-6 * k;
+        many.waypoints.push_back(w);
+      }
     runner.request(p.robots[0], p.task);
     runner.request(p.robots[1], p.task);
-    runner.request(edited, p.task);
+    runner.request(edited, many);
     QVERIFY(runner.busy()); // request() returned at once; the work is on another thread
     QVERIFY(spy.wait(20000));
     QTest::qWait(200);
@@ -400,7 +408,8 @@ private slots:
     const auto result = spy.first().at(0).value<std::shared_ptr<const AnalysisResult>>();
     QCOMPARE(result->generation, runner.latest());
     QCOMPARE(result->robot.joints[1].a, 0.1);
-    QVERIFY(result->analysis.reachedCount < 5);
+    QCOMPARE(result->analysis.waypoints.size(), many.waypoints.size());
+    QVERIFY(result->analysis.reachedCount < static_cast<int>(many.waypoints.size()));
   }
 
   void mainWindowShowsTheRobotAndItsAnalysis() {
