@@ -66,6 +66,24 @@ std::array<std::int64_t, 3> cellOf(std::int64_t key) {
   return {((key >> 42) & mask) - kCellBias, ((key >> 21) & mask) - kCellBias, (key & mask) - kCellBias};
 }
 
+/// The face neighbours of a cell: the 4 in its plane first, then the 2 along the third axis
+/// (a planar result uses the first 4).
+std::array<std::int64_t, 6> faceNeighbours(std::int64_t key) {
+  const auto [i, j, k] = cellOf(key);
+  return {cellKey(i - 1, j, k), cellKey(i + 1, j, k), cellKey(i, j - 1, k),
+          cellKey(i, j + 1, k), cellKey(i, j, k - 1), cellKey(i, j, k + 1)};
+}
+
+/// True when every face neighbour of `key` (4 of them for a planar result, else 6) is in the
+/// sorted `cells`.
+bool allNeighboursIn(const std::vector<std::int64_t>& cells, std::int64_t key, int dimensions) {
+  const auto n = faceNeighbours(key);
+  for (int f = 0; f < (dimensions == 2 ? 4 : 6); ++f)
+    if (!std::binary_search(cells.begin(), cells.end(), n[static_cast<std::size_t>(f)]))
+      return false;
+  return true;
+}
+
 /// Partial sums of one chunk of one replica.
 struct ChunkSums {
   std::array<double, kWorkspaceQuantities> sum{};
@@ -74,6 +92,29 @@ struct ChunkSums {
   long evaluated = 0, inRegion = 0;
   Eigen::AlignedBox3d bounds;
   bool done = false;
+};
+
+/// Reports progress(done, total) from the evaluation threads at most about every 1 % of
+/// `total`, one report at a time.
+class ProgressThrottle {
+public:
+  ProgressThrottle(const std::function<void(long, long)>& progress, long total)
+      : m_progress(progress), m_total(total), m_step(std::max<long>(total / 100, 1)) {}
+  /// `count` more items are done.
+  void add(long count) {
+    const long now = m_done += count;
+    if (!m_progress || now - m_reported.load() < m_step) return;
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    if (now - m_reported.load() < m_step) return;
+    m_reported = now;
+    m_progress(now, m_total);
+  }
+
+private:
+  const std::function<void(long, long)>& m_progress;
+  const long m_total, m_step;
+  std::atomic<long> m_done{0}, m_reported{0};
+  std::mutex m_mutex;
 };
 
 double parseNumber(const std::string& text, const std::string& what) {
@@ -312,10 +353,7 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
   WorkerPool pool(o.threads);
   std::vector<IndexData> data(static_cast<std::size_t>(pool.size()));
   std::vector<std::vector<double>> unit(static_cast<std::size_t>(pool.size()));
-  std::atomic<long> done{0};
-  std::mutex progressMutex;
-  std::atomic<long> reported{0};
-  const long step = std::max<long>(total / 100, 1);
+  ProgressThrottle report(progress, total);
 
   pool.run(static_cast<int>(chunks), [&](int worker, int item) {
     const int replica = static_cast<int>(item / chunksPerReplica);
@@ -377,14 +415,7 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       keys[static_cast<std::size_t>(index)] = key;
     }
     s.done = true;
-    const long now = done += count;
-    if (progress && now - reported.load() >= step) {
-      const std::lock_guard<std::mutex> lock(progressMutex);
-      if (now - reported.load() >= step) {
-        reported = now;
-        progress(now, total);
-      }
-    }
+    report.add(count);
   }, control);
 
   // Combine in a fixed order: the result does not depend on which thread did what.
@@ -471,16 +502,8 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
     i = j;
   }
   out.occupiedCells = static_cast<long>(out.cells.size());
-  const auto occupied = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
-    return std::binary_search(out.cells.begin(), out.cells.end(), cellKey(i, j, k));
-  };
-  for (const std::int64_t key : out.cells) {
-    const auto [i, j, k] = cellOf(key);
-    bool inside = occupied(i - 1, j, k) && occupied(i + 1, j, k) && occupied(i, j - 1, k) &&
-                  occupied(i, j + 1, k);
-    if (out.dimensions == 3) inside = inside && occupied(i, j, k - 1) && occupied(i, j, k + 1);
-    out.interiorCells += inside ? 1 : 0;
-  }
+  for (const std::int64_t key : out.cells)
+    out.interiorCells += allNeighboursIn(out.cells, key, out.dimensions) ? 1 : 0;
   const double cell = out.dimensions == 2 ? h * h : h * h * h;
   out.volumeUpper = static_cast<double>(out.occupiedCells) * cell;
   out.volumeLower = static_cast<double>(out.interiorCells) * cell;
@@ -558,9 +581,8 @@ DexterityResult dexterousWorkspace(const Robot& robot, const WorkspaceResult& re
   ik.numericAfterClosedForm = false; // a closed form without a solution is the answer
   WorkerPool pool(o.threads);
   std::vector<IkSolver> solvers(static_cast<std::size_t>(pool.size()), IkSolver(ik));
-  std::atomic<long> closed{0}, numeric{0}, done{0}, reported{0};
-  std::mutex progressMutex;
-  const long step = std::max<long>(cells / 100, 1);
+  std::atomic<long> closed{0}, numeric{0};
+  ProgressThrottle report(progress, cells);
   const bool finished = pool.run(static_cast<int>(items), [&](int worker, int item) {
     IkSolver& solver = solvers[static_cast<std::size_t>(worker)];
     long closedHere = 0, numericHere = 0;
@@ -590,14 +612,7 @@ DexterityResult dexterousWorkspace(const Robot& robot, const WorkspaceResult& re
     }
     closed += closedHere;
     numeric += numericHere;
-    const long now = done += last - first;
-    if (progress && now - reported.load() >= step) {
-      const std::lock_guard<std::mutex> lock(progressMutex);
-      if (now - reported.load() >= step) {
-        reported = now;
-        progress(now, cells);
-      }
-    }
+    report.add(last - first);
   }, control);
 
   DexterityResult out;
@@ -610,32 +625,20 @@ DexterityResult dexterousWorkspace(const Robot& robot, const WorkspaceResult& re
       out.cells.push_back(reachable.cells[static_cast<std::size_t>(c)]); // sorted, as the input
   }
   out.dexterousCells = static_cast<long>(out.cells.size());
-  const auto isDexterous = [&](std::int64_t key) {
-    return std::binary_search(out.cells.begin(), out.cells.end(), key);
-  };
-  const auto neighbours = [&](std::int64_t key) {
-    const auto [i, j, k] = cellOf(key);
-    std::array<std::int64_t, 6> n{cellKey(i - 1, j, k), cellKey(i + 1, j, k), cellKey(i, j - 1, k),
-                                  cellKey(i, j + 1, k), cellKey(i, j, k - 1), cellKey(i, j, k + 1)};
-    return n;
-  };
   const int faces = reachable.dimensions == 2 ? 4 : 6;
   for (long c = 0; c < cells; ++c) {
     if (!tested[static_cast<std::size_t>(c)]) continue;
     const std::int64_t key = reachable.cells[static_cast<std::size_t>(c)];
-    const auto n = neighbours(key);
     if (dexterous[static_cast<std::size_t>(c)]) {
-      bool inside = true;
-      for (int f = 0; f < faces; ++f)
-        inside = inside && isDexterous(n[static_cast<std::size_t>(f)]);
-      out.erodedCells += inside ? 1 : 0;
+      out.erodedCells += allNeighboursIn(out.cells, key, reachable.dimensions) ? 1 : 0;
       ++out.dilatedCells;
-    } else {
-      bool next = false;
-      for (int f = 0; f < faces; ++f)
-        next = next || isDexterous(n[static_cast<std::size_t>(f)]);
-      out.dilatedCells += next ? 1 : 0;
+      continue;
     }
+    const auto n = faceNeighbours(key);
+    bool next = false;
+    for (int f = 0; f < faces && !next; ++f)
+      next = std::binary_search(out.cells.begin(), out.cells.end(), n[static_cast<std::size_t>(f)]);
+    out.dilatedCells += next ? 1 : 0;
   }
   const double h = reachable.resolution;
   const double cell = reachable.dimensions == 2 ? h * h : h * h * h;
