@@ -5,6 +5,7 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 
+#include "io/workspace_export.hpp"
 #include "workspace/workspace.hpp"
 
 #include <chrono>
@@ -80,80 +81,6 @@ json estimateJson(const Estimate& e) {
           {"high", number(e.value + e.halfWidth)}};
 }
 
-/// The cloud as CSV: x, y, z, then the seven quantities.
-std::string cloudCsv(const WorkspaceCloud& c) {
-  std::ostringstream s;
-  s.precision(9);
-  s << "x,y,z";
-  for (int k = 0; k < kWorkspaceQuantities; ++k)
-    s << ',' << (k == 6 ? std::string("inverse_CN") : std::string(workspaceQuantityName(k)));
-  s << '\n';
-  for (long i = 0; i < c.size(); ++i) {
-    s << c.xyz[static_cast<std::size_t>(3 * i)] << ',' << c.xyz[static_cast<std::size_t>(3 * i + 1)]
-      << ',' << c.xyz[static_cast<std::size_t>(3 * i + 2)];
-    for (int k = 0; k < kWorkspaceQuantities; ++k) {
-      const float v = c.values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
-      s << ',';
-      if (std::isfinite(v))
-        s << v;
-      else if (std::isnan(v))
-        s << "nan";
-      else
-        s << (v > 0 ? "inf" : "-inf");
-    }
-    s << '\n';
-  }
-  return s.str();
-}
-
-/// The cloud as VTK XML PolyData (ASCII): one vertex per point, a point-data array per
-/// quantity. VTK's ASCII reader does not take inf or nan: those are written as the largest
-/// float (inf) and 0 (nan), and an "undefined" array marks the points where a quantity was
-/// either.
-std::string cloudVtp(const WorkspaceCloud& c) {
-  const long n = c.size();
-  std::ostringstream s;
-  s.precision(9);
-  s << "<?xml version=\"1.0\"?>\n"
-       "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-       "  <PolyData>\n"
-    << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
-    << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-       "      <Points>\n"
-       "        <DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (long i = 0; i < 3 * n; ++i)
-    s << c.xyz[static_cast<std::size_t>(i)] << (i % 3 == 2 ? '\n' : ' ');
-  s << "        </DataArray>\n      </Points>\n      <PointData>\n";
-  std::vector<unsigned char> undefined(static_cast<std::size_t>(n), 0);
-  for (int k = 0; k < kWorkspaceQuantities; ++k) {
-    s << "        <DataArray type=\"Float32\" Name=\""
-      << (k == 6 ? std::string("inverse_CN") : std::string(workspaceQuantityName(k)))
-      << "\" format=\"ascii\">\n";
-    for (long i = 0; i < n; ++i) {
-      float v = c.values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
-      if (!std::isfinite(v)) {
-        undefined[static_cast<std::size_t>(i)] = 1;
-        v = std::isnan(v) ? 0.0f : std::numeric_limits<float>::max();
-      }
-      s << v << '\n';
-    }
-    s << "        </DataArray>\n";
-  }
-  s << "        <DataArray type=\"UInt8\" Name=\"undefined\" format=\"ascii\">\n";
-  for (long i = 0; i < n; ++i)
-    s << static_cast<int>(undefined[static_cast<std::size_t>(i)]) << '\n';
-  s << "        </DataArray>\n      </PointData>\n      <Verts>\n"
-       "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (long i = 0; i < n; ++i)
-    s << i << '\n';
-  s << "        </DataArray>\n"
-       "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (long i = 1; i <= n; ++i)
-    s << i << '\n';
-  s << "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  return s.str();
-}
-
 int runWorkspace(const Options& o, const WorkspaceCli& w) {
   const std::string extension =
       o.out.empty() ? "" : std::filesystem::path(o.out).extension().string();
@@ -180,7 +107,11 @@ int runWorkspace(const Options& o, const WorkspaceCli& w) {
       throw std::invalid_argument("--length must be a positive length in metres or 'auto'");
     opt.characteristicLength = v[0];
   }
-  if (!w.region.empty()) opt.region = parseWorkspaceRegion(w.region, &l.project.task);
+  // The project's task region by default; "none" samples the whole workspace.
+  if (w.region.empty())
+    opt.region = l.project.task.region;
+  else if (w.region != "none")
+    opt.region = parseWorkspaceRegion(w.region, &l.project.task);
   std::optional<DexterityOptions> dexterity;
   if (!w.dexterous.empty()) {
     dexterity = parseDexterity(w.dexterous);
@@ -193,7 +124,7 @@ int runWorkspace(const Options& o, const WorkspaceCli& w) {
   if (dexterity) dex = dexterousWorkspace(*l.robot, r, *dexterity);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.out.empty())
-    writeFileAtomically(o.out, extension == ".csv" ? cloudCsv(r.cloud) : cloudVtp(r.cloud),
+    writeFileAtomically(o.out, extension == ".csv" ? workspaceCloudCsv(r.cloud) : workspaceCloudVtp(r.cloud),
                         outputMode(o.overwrite));
 
   const char* unit = r.dimensions == 2 ? "m^2" : "m^3";
@@ -317,8 +248,9 @@ void addWorkspaceCommand(CLI::App& app, Options& o) {
   cmd->add_option("--length", o.length,
                   "characteristic length L in metres for mixed rows, or auto (default)");
   cmd->add_option("--region", w.region,
-                  "only samples in box:x0,y0,z0,x1,y1,z1, sphere:x,y,z,r or task[:margin] "
-                  "(the waypoints' box grown by the margin, default 10 % of its diagonal)");
+                  "only samples in box:x0,y0,z0,x1,y1,z1, sphere:x,y,z,r, task[:margin] "
+                  "(the waypoints' box grown by the margin, default 10 % of its diagonal), "
+                  "project (the task's region: the default when it has one) or none");
   cmd->add_option("--resolution", w.resolution,
                   "cell edge in metres for the reachable volume (default: the robot's size / 64)")
       ->check(CLI::NonNegativeNumber);

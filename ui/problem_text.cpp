@@ -98,6 +98,10 @@ QString problemText(const Problem& p) {
   case ProblemCode::NoSuchJoint:
     why = QCoreApplication::translate("Problem", "there is no joint %1").arg(v(0));
     break;
+  case ProblemCode::RegionCorners:
+    why = QCoreApplication::translate(
+        "Problem", "the box's max corner must be above its min corner in x, y and z");
+    break;
   case ProblemCode::BoundsOrder:
     why = QCoreApplication::translate("Problem",
                                       "the bounds %1 and %2 must be finite with lower <= upper")

@@ -203,8 +203,30 @@ Waypoint readWaypoint(const Node& node) {
   return w;
 }
 
+/// {"shape": "box", "min": [..], "max": [..]} or {"shape": "sphere", "centre": [..], "radius": r}.
+WorkspaceRegion readRegion(const Node& node) {
+  WorkspaceRegion r;
+  const std::string shape = node.stringOr("shape", "");
+  if (shape == "box") {
+    node.requireObject({"shape", "min", "max"});
+    if (!node.has("min") || !node.has("max")) node.fail("a box region needs \"min\" and \"max\"");
+    r.lower = node.key("min").vector3();
+    r.upper = node.key("max").vector3();
+  } else if (shape == "sphere") {
+    node.requireObject({"shape", "centre", "radius"});
+    if (!node.has("centre") || !node.has("radius"))
+      node.fail("a sphere region needs \"centre\" and \"radius\"");
+    r.shape = WorkspaceRegion::Shape::Sphere;
+    r.centre = node.key("centre").vector3();
+    r.radius = node.key("radius").number();
+  } else {
+    node.fail("a region's \"shape\" must be \"box\" or \"sphere\"");
+  }
+  return r;
+}
+
 Task readTask(const Node& node) {
-  node.requireObject({"name", "waypoints"});
+  node.requireObject({"name", "waypoints", "region"});
   Task t;
   t.name = node.stringOr("name", "");
   if (node.has("waypoints")) {
@@ -212,6 +234,7 @@ Task readTask(const Node& node) {
     for (std::size_t i = 0, n = wps.arraySize(); i < n; ++i)
       t.waypoints.push_back(readWaypoint(wps.at(i)));
   }
+  if (node.has("region")) t.region = readRegion(node.key("region"));
   rethrowProblems(validate(t), node);
   return t;
 }
@@ -320,7 +343,12 @@ json taskJson(const Task& t) {
     if (w.rpy) o["orientation_tolerance"] = w.orientationTolerance;
     wps.push_back(std::move(o));
   }
-  return json{{"name", t.name}, {"waypoints", std::move(wps)}};
+  json out{{"name", t.name}, {"waypoints", std::move(wps)}};
+  if (const auto& r = t.region)
+    out["region"] = r->shape == WorkspaceRegion::Shape::Box
+                        ? json{{"shape", "box"}, {"min", vec(r->lower)}, {"max", vec(r->upper)}}
+                        : json{{"shape", "sphere"}, {"centre", vec(r->centre)}, {"radius", r->radius}};
+  return out;
 }
 
 } // namespace

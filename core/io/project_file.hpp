@@ -14,7 +14,9 @@
 ///                                   "inertia": {"ixx","iyy","izz","ixy","ixz","iyz"} } ] } ],
 ///       "task": { "name": ..., "waypoints": [ { "position": [x, y, z], "rpy": [r, p, y],
 ///                 "constrain": ["x", "y", "z", ...], "tolerance": m,
-///                 "orientation_tolerance": rad } ] } }
+///                 "orientation_tolerance": rad } ],
+///                 "region": {"shape": "box", "min": [..], "max": [..]} |
+///                           {"shape": "sphere", "centre": [..], "radius": r} (optional) } }
 ///
 ///       "designs": [ { ... } ] }   (the design runs, oldest first: io/design_json.hpp,
 ///                                   docs/project-file.md; older files hold one run as "design")

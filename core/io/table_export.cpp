@@ -54,8 +54,9 @@ std::string escapeMarkdown(const std::string& s) {
 
 /// Renders header + rows in a format. `groupBreaks` are row indices before which LaTeX puts a
 /// \midrule and text a blank line; `alignLeft` are the leading text columns.
+/// Without `bests` no cell is marked: CSV has no "best" column, text no footnote.
 std::string render(const Row& header, const std::vector<Row>& rows, TableFormat format,
-                   int alignLeft, const std::vector<std::size_t>& groupBreaks) {
+                   int alignLeft, const std::vector<std::size_t>& groupBreaks, bool bests = true) {
   std::ostringstream out;
   auto isBreak = [&](std::size_t i) {
     return std::find(groupBreaks.begin(), groupBreaks.end(), i) != groupBreaks.end();
@@ -63,12 +64,13 @@ std::string render(const Row& header, const std::vector<Row>& rows, TableFormat 
   switch (format) {
   case TableFormat::Csv: {
     auto line = [&](const Row& r, bool head) {
-      std::string bests;
+      std::string best;
       for (std::size_t c = 0; c < r.size(); ++c) {
         out << (c ? "," : "") << escapeCsv(r[c].text);
-        if (r[c].best) bests += (bests.empty() ? "" : ";") + header[c].text;
+        if (r[c].best) best += (best.empty() ? "" : ";") + header[c].text;
       }
-      out << "," << (head ? std::string("best") : escapeCsv(bests)) << "\n";
+      if (bests) out << "," << (head ? std::string("best") : escapeCsv(best));
+      out << "\n";
     };
     line(header, true);
     for (const Row& r : rows)
@@ -137,7 +139,7 @@ std::string render(const Row& header, const std::vector<Row>& rows, TableFormat 
       if (i > 0 && isBreak(i)) out << "\n";
       line(rows[i], false);
     }
-    out << "(* best of the robots on that row)\n";
+    if (bests) out << "(* best of the robots on that row)\n";
     break;
   }
   }
@@ -161,6 +163,21 @@ std::string formatNumber(double v, int digits) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
   const std::string out(buf, r.ptr);
   return out == "-0" ? "0" : out;
+}
+
+std::string plainTable(const std::vector<std::string>& header,
+                       const std::vector<std::vector<std::string>>& rows, TableFormat format,
+                       int alignLeft) {
+  const auto row = [](const std::vector<std::string>& texts) {
+    Row r;
+    for (const std::string& t : texts)
+      r.push_back({t});
+    return r;
+  };
+  std::vector<Row> body;
+  for (const auto& r : rows)
+    body.push_back(row(r));
+  return render(row(header), body, format, alignLeft, {}, false);
 }
 
 TableFormat tableFormatFromName(const std::string& name) {

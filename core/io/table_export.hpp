@@ -11,6 +11,7 @@
 #include "analysis/task_analysis.hpp"
 
 #include <string>
+#include <vector>
 
 namespace ms {
 
@@ -24,6 +25,12 @@ std::string comparisonTable(const Comparison& comparison, TableFormat format);
 /// Per-waypoint table of one analysis: status, residuals, q, and the six indices.
 std::string analysisTable(const Robot& robot, const TaskAnalysis& analysis, TableFormat format,
                           bool degrees);
+
+/// A table of texts with nothing marked best, in any format; the first `alignLeft` columns are
+/// left-aligned (text, Markdown, LaTeX), the others right-aligned.
+std::string plainTable(const std::vector<std::string>& header,
+                       const std::vector<std::vector<std::string>>& rows, TableFormat format,
+                       int alignLeft = 1);
 
 /// A number as the tables print it: 6 significant digits, "inf", "undefined".
 std::string formatNumber(double value, int digits = 6);

@@ -54,9 +54,25 @@ struct Waypoint {
   double orientationTolerance = 1e-2; ///< orientation tolerance [rad]
 };
 
+/// A box or a sphere in the base frame: the task region of workspace analyses
+/// (workspace/workspace.hpp) and of the GCI in design runs.
+struct WorkspaceRegion {
+  enum class Shape { Box, Sphere } shape = Shape::Box;
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero(); ///< box [m]
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(); ///< sphere [m]
+  double radius = 0.0;                              ///< sphere [m]
+
+  bool contains(const Eigen::Vector3d& p) const;
+  /// "box [x0, y0, z0] - [x1, y1, z1] m", "sphere at [x, y, z] m, radius r m".
+  std::string description() const;
+};
+
 struct Task {
   std::string name;
   std::vector<Waypoint> waypoints;
+  /// Where the task happens, when given: workspace analyses and the GCI of design runs count
+  /// only the samples whose tool point lies in it.
+  std::optional<WorkspaceRegion> region;
 };
 
 } // namespace ms

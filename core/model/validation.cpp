@@ -297,6 +297,19 @@ std::vector<Problem> validate(const Task& task) {
         w.orientationTolerance <= 0.0)
       check.add(p + ".orientation_tolerance", ProblemCode::NotPositive, "must be positive");
   }
+  if (const auto& r = task.region) {
+    if (r->shape == WorkspaceRegion::Shape::Box) {
+      if (check.within("region.min", r->lower, kMaxLength, "m") &&
+          check.within("region.max", r->upper, kMaxLength, "m") &&
+          !(r->lower.array() < r->upper.array()).all())
+        check.add("region.max", ProblemCode::RegionCorners,
+                  "the box's max corner must be above its min corner in x, y and z");
+    } else {
+      check.within("region.centre", r->centre, kMaxLength, "m");
+      if (check.within("region.radius", r->radius, kMaxLength, "m") && r->radius <= 0.0)
+        check.add("region.radius", ProblemCode::NotPositive, "must be positive");
+    }
+  }
   return out;
 }
 

@@ -49,6 +49,7 @@ enum class ProblemCode {
   BadCheckpoint,     ///< a checkpoint that does not belong to the run it would continue
   Negative,          ///< values: the value (must not be negative)
   TooManyShapes,     ///< values: shapes, the most allowed
+  RegionCorners,     ///< a box region whose max corner is not above its min corner
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

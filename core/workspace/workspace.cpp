@@ -149,24 +149,6 @@ std::string_view workspaceQuantityName(int k) {
   return k >= 0 && k < kWorkspaceQuantities ? names[k] : "?";
 }
 
-bool WorkspaceRegion::contains(const Eigen::Vector3d& p) const {
-  if (shape == Shape::Sphere) return (p - centre).norm() <= radius;
-  return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all();
-}
-
-std::string WorkspaceRegion::description() const {
-  std::ostringstream s;
-  s.precision(6);
-  if (shape == Shape::Sphere) {
-    s << "sphere at [" << centre.x() << ", " << centre.y() << ", " << centre.z() << "] m, radius "
-      << radius << " m";
-  } else {
-    s << "box [" << lower.x() << ", " << lower.y() << ", " << lower.z() << "] - [" << upper.x()
-      << ", " << upper.y() << ", " << upper.z() << "] m";
-  }
-  return s.str();
-}
-
 WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task) {
   const std::size_t colon = text.find(':');
   const std::string kind = text.substr(0, colon);
@@ -185,6 +167,10 @@ WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task) 
     r.centre = {v[0], v[1], v[2]};
     r.radius = v[3];
     if (!(r.radius > 0.0)) throw std::invalid_argument("region: the sphere's radius must be positive");
+  } else if (kind == "project" && rest.empty()) {
+    if (!task || !task->region)
+      throw std::invalid_argument("region: 'project' needs a task with a region");
+    r = *task->region;
   } else if (kind == "task") {
     if (!task || task->waypoints.empty())
       throw std::invalid_argument("region: 'task' needs a task with waypoints");
@@ -198,9 +184,20 @@ WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task) 
     r.upper = box.max().array() + std::max(margin, 1e-9);
   } else {
     throw std::invalid_argument("region: '" + text +
-                                "' is not box:x0,y0,z0,x1,y1,z1, sphere:x,y,z,r or task[:margin]");
+                                "' is not box:x0,y0,z0,x1,y1,z1, sphere:x,y,z,r, task[:margin] or project");
   }
   return r;
+}
+
+std::string regionSpec(const WorkspaceRegion& r) {
+  std::ostringstream s;
+  s.precision(17);
+  if (r.shape == WorkspaceRegion::Shape::Sphere)
+    s << "sphere:" << r.centre.x() << ',' << r.centre.y() << ',' << r.centre.z() << ',' << r.radius;
+  else
+    s << "box:" << r.lower.x() << ',' << r.lower.y() << ',' << r.lower.z() << ',' << r.upper.x()
+      << ',' << r.upper.y() << ',' << r.upper.z();
+  return s.str();
 }
 
 double workspaceSectionArea(const WorkspaceResult& result, int axis, double coordinate) {
@@ -215,7 +212,8 @@ double workspaceSectionArea(const WorkspaceResult& result, int axis, double coor
 
 WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
                                  const std::function<void(long, long)>& progress,
-                                 const StopPause* control) {
+                                 const StopPause* control,
+                                 const std::function<void(const WorkspaceResult&)>& snapshot) {
   if (const auto problems = validate(robot); !problems.empty())
     throw std::invalid_argument("workspace: robot '" + robot.name + "' is not valid: " +
                                 problems.front().toString());
@@ -355,9 +353,11 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
   std::vector<std::vector<double>> unit(static_cast<std::size_t>(pool.size()));
   ProgressThrottle report(progress, total);
 
-  pool.run(static_cast<int>(chunks), [&](int worker, int item) {
-    const int replica = static_cast<int>(item / chunksPerReplica);
-    const long chunk = item % chunksPerReplica;
+  // Items run chunk-major (item = chunk * replicas + replica): every prefix of the items holds
+  // about as many samples of each replica, so a snapshot's intervals mean something.
+  const auto sample = [&](int worker, int item) {
+    const int replica = static_cast<int>(item % o.replicas);
+    const long chunk = item / o.replicas;
     const long first = chunk * kChunk, count = std::min(kChunk, perReplica - first);
     std::vector<double>& u = unit[static_cast<std::size_t>(worker)];
     fillChunk(replica, first, count, u);
@@ -416,109 +416,132 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
     }
     s.done = true;
     report.add(count);
-  }, control);
+  };
 
-  // Combine in a fixed order: the result does not depend on which thread did what.
-  std::vector<std::array<double, kWorkspaceQuantities>> replicaSum(static_cast<std::size_t>(o.replicas));
-  std::vector<std::array<long, kWorkspaceQuantities>> replicaCount(static_cast<std::size_t>(o.replicas));
-  std::vector<double> replicaWeight(static_cast<std::size_t>(o.replicas)),
-      replicaWeighted(static_cast<std::size_t>(o.replicas));
-  std::vector<long> replicaInRegion(static_cast<std::size_t>(o.replicas));
-  for (long c = 0; c < chunks; ++c) {
-    const ChunkSums& s = sums[static_cast<std::size_t>(c)];
-    if (!s.done) {
-      out.complete = false;
-      continue;
+  // Combine in a fixed order: the result does not depend on which thread did what. Chunks not
+  // sampled (stopped, or beyond a snapshot) are left out.
+  const auto combine = [&, header = out]() {
+    WorkspaceResult res = header;
+    std::vector<std::array<double, kWorkspaceQuantities>> replicaSum(static_cast<std::size_t>(o.replicas));
+    std::vector<std::array<long, kWorkspaceQuantities>> replicaCount(static_cast<std::size_t>(o.replicas));
+    std::vector<double> replicaWeight(static_cast<std::size_t>(o.replicas)),
+        replicaWeighted(static_cast<std::size_t>(o.replicas));
+    std::vector<long> replicaInRegion(static_cast<std::size_t>(o.replicas));
+    for (long c = 0; c < chunks; ++c) {
+      const ChunkSums& s = sums[static_cast<std::size_t>(c)];
+      if (!s.done) {
+        res.complete = false;
+        continue;
+      }
+      const std::size_t r = static_cast<std::size_t>(c % o.replicas);
+      for (int k = 0; k < kWorkspaceQuantities; ++k) {
+        replicaSum[r][static_cast<std::size_t>(k)] += s.sum[static_cast<std::size_t>(k)];
+        replicaCount[r][static_cast<std::size_t>(k)] += s.count[static_cast<std::size_t>(k)];
+      }
+      replicaWeight[r] += s.weight;
+      replicaWeighted[r] += s.weightedInverseCn;
+      replicaInRegion[r] += s.inRegion;
+      res.samples += s.evaluated;
+      res.inRegion += s.inRegion;
+      if (!s.bounds.isEmpty()) res.bounds.extend(s.bounds);
     }
-    const std::size_t r = static_cast<std::size_t>(c / chunksPerReplica);
+    std::vector<double> perReplicaValue(static_cast<std::size_t>(o.replicas));
     for (int k = 0; k < kWorkspaceQuantities; ++k) {
-      replicaSum[r][static_cast<std::size_t>(k)] += s.sum[static_cast<std::size_t>(k)];
-      replicaCount[r][static_cast<std::size_t>(k)] += s.count[static_cast<std::size_t>(k)];
+      QuantityStatistics& q = res.quantities[static_cast<std::size_t>(k)];
+      for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
+        const long count = replicaCount[r][static_cast<std::size_t>(k)];
+        perReplicaValue[r] = count ? replicaSum[r][static_cast<std::size_t>(k)] / static_cast<double>(count) : kNaN;
+      }
+      q.mean = fromReplicas(perReplicaValue);
+      // Observed minimum, maximum and percentiles over every sample where it is defined.
+      std::vector<float> all;
+      all.reserve(static_cast<std::size_t>(res.inRegion));
+      for (long i = 0; i < total; ++i) {
+        const float v = values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
+        if (!std::isnan(v) && keys[static_cast<std::size_t>(i)] >= 0) all.push_back(v);
+      }
+      q.defined = static_cast<long>(all.size());
+      if (all.empty()) continue;
+      const auto [mn, mx] = std::minmax_element(all.begin(), all.end());
+      q.min = *mn;
+      q.max = *mx;
+      constexpr std::array<double, 5> at{0.05, 0.25, 0.50, 0.75, 0.95};
+      for (std::size_t p = 0; p < at.size(); ++p) {
+        const auto nth = all.begin() + static_cast<long>(at[p] * static_cast<double>(all.size() - 1));
+        std::nth_element(all.begin(), nth, all.end());
+        q.percentiles[p] = *nth;
+      }
     }
-    replicaWeight[r] += s.weight;
-    replicaWeighted[r] += s.weightedInverseCn;
-    replicaInRegion[r] += s.inRegion;
-    out.samples += s.evaluated;
-    out.inRegion += s.inRegion;
-    if (!s.bounds.isEmpty()) out.bounds.extend(s.bounds);
-  }
-  std::vector<double> perReplicaValue(static_cast<std::size_t>(o.replicas));
-  for (int k = 0; k < kWorkspaceQuantities; ++k) {
-    QuantityStatistics& q = out.quantities[static_cast<std::size_t>(k)];
     for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
-      const long count = replicaCount[r][static_cast<std::size_t>(k)];
-      perReplicaValue[r] = count ? replicaSum[r][static_cast<std::size_t>(k)] / static_cast<double>(count) : kNaN;
+      const long count = replicaCount[r][6];
+      perReplicaValue[r] = count ? replicaSum[r][6] / static_cast<double>(count) : kNaN;
     }
-    q.mean = fromReplicas(perReplicaValue);
-    // Observed minimum, maximum and percentiles over every sample where it is defined.
-    std::vector<float> all;
-    all.reserve(static_cast<std::size_t>(out.inRegion));
-    for (long i = 0; i < total; ++i) {
-      const float v = values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
-      if (!std::isnan(v) && keys[static_cast<std::size_t>(i)] >= 0) all.push_back(v);
-    }
-    q.defined = static_cast<long>(all.size());
-    if (all.empty()) continue;
-    const auto [mn, mx] = std::minmax_element(all.begin(), all.end());
-    q.min = *mn;
-    q.max = *mx;
-    constexpr std::array<double, 5> at{0.05, 0.25, 0.50, 0.75, 0.95};
-    for (std::size_t p = 0; p < at.size(); ++p) {
-      const auto nth = all.begin() + static_cast<long>(at[p] * static_cast<double>(all.size() - 1));
-      std::nth_element(all.begin(), nth, all.end());
-      q.percentiles[p] = *nth;
-    }
-  }
-  for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
-    const long count = replicaCount[r][6];
-    perReplicaValue[r] = count ? replicaSum[r][6] / static_cast<double>(count) : kNaN;
-  }
-  out.gciJoint = fromReplicas(perReplicaValue);
-  for (std::size_t r = 0; r < perReplicaValue.size(); ++r)
-    perReplicaValue[r] = replicaWeight[r] > 0.0 ? replicaWeighted[r] / replicaWeight[r] : kNaN;
-  out.gciVolume = fromReplicas(perReplicaValue);
-  const int taskRows = static_cast<int>(o.rows.anyOrientation() ? 3 : 0) + [&] {
-    int c = 0;
-    for (int i = 0; i < 3; ++i)
-      c += o.rows.has(static_cast<ComponentMask::Component>(i)) ? 1 : 0;
-    return c;
-  }();
-  out.volumeWeighting = taskRows == n ? "|det J| (square task Jacobian)"
-                                      : "sqrt(det(J J^T)) = KM (the task Jacobian is not square: "
-                                        "a weight, not the volume element)";
+    res.gciJoint = fromReplicas(perReplicaValue);
+    for (std::size_t r = 0; r < perReplicaValue.size(); ++r)
+      perReplicaValue[r] = replicaWeight[r] > 0.0 ? replicaWeighted[r] / replicaWeight[r] : kNaN;
+    res.gciVolume = fromReplicas(perReplicaValue);
+    const int taskRows = static_cast<int>(o.rows.anyOrientation() ? 3 : 0) + [&] {
+      int c = 0;
+      for (int i = 0; i < 3; ++i)
+        c += o.rows.has(static_cast<ComponentMask::Component>(i)) ? 1 : 0;
+      return c;
+    }();
+    res.volumeWeighting = taskRows == n ? "|det J| (square task Jacobian)"
+                                        : "sqrt(det(J J^T)) = KM (the task Jacobian is not square: "
+                                          "a weight, not the volume element)";
 
-  // Reachable workspace: the occupied cells, their neighbours.
-  std::vector<std::int64_t> all;
-  all.reserve(static_cast<std::size_t>(out.inRegion));
-  for (const std::int64_t key : keys)
-    if (key >= 0) all.push_back(key);
-  std::sort(all.begin(), all.end());
-  for (std::size_t i = 0; i < all.size();) {
-    std::size_t j = i;
-    while (j < all.size() && all[j] == all[i])
-      ++j;
-    out.cells.push_back(all[i]);
-    out.singleSampleCells += j - i == 1 ? 1 : 0;
-    i = j;
-  }
-  out.occupiedCells = static_cast<long>(out.cells.size());
-  for (const std::int64_t key : out.cells)
-    out.interiorCells += allNeighboursIn(out.cells, key, out.dimensions) ? 1 : 0;
-  const double cell = out.dimensions == 2 ? h * h : h * h * h;
-  out.volumeUpper = static_cast<double>(out.occupiedCells) * cell;
-  out.volumeLower = static_cast<double>(out.interiorCells) * cell;
-  out.volume = 0.5 * (out.volumeLower + out.volumeUpper);
-
-  if (o.keepCloud) {
-    for (long i = 0; i < total; ++i) {
-      if (keys[static_cast<std::size_t>(i)] < 0) continue;
-      for (int c = 0; c < 3; ++c)
-        out.cloud.xyz.push_back(points[static_cast<std::size_t>(i * 3 + c)]);
-      for (int k = 0; k < kWorkspaceQuantities; ++k)
-        out.cloud.values.push_back(values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)]);
+    // Reachable workspace: the occupied cells, their neighbours.
+    std::vector<std::int64_t> all;
+    all.reserve(static_cast<std::size_t>(res.inRegion));
+    for (const std::int64_t key : keys)
+      if (key >= 0) all.push_back(key);
+    std::sort(all.begin(), all.end());
+    for (std::size_t i = 0; i < all.size();) {
+      std::size_t j = i;
+      while (j < all.size() && all[j] == all[i])
+        ++j;
+      res.cells.push_back(all[i]);
+      res.singleSampleCells += j - i == 1 ? 1 : 0;
+      i = j;
     }
+    res.occupiedCells = static_cast<long>(res.cells.size());
+    for (const std::int64_t key : res.cells)
+      res.interiorCells += allNeighboursIn(res.cells, key, res.dimensions) ? 1 : 0;
+    const double cell = res.dimensions == 2 ? h * h : h * h * h;
+    res.volumeUpper = static_cast<double>(res.occupiedCells) * cell;
+    res.volumeLower = static_cast<double>(res.interiorCells) * cell;
+    res.volume = 0.5 * (res.volumeLower + res.volumeUpper);
+
+    if (o.keepCloud) {
+      for (long i = 0; i < total; ++i) {
+        if (keys[static_cast<std::size_t>(i)] < 0) continue;
+        for (int c = 0; c < 3; ++c)
+          res.cloud.xyz.push_back(points[static_cast<std::size_t>(i * 3 + c)]);
+        for (int k = 0; k < kWorkspaceQuantities; ++k)
+          res.cloud.values.push_back(values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)]);
+      }
+    }
+    return res;
+  };
+
+  if (!snapshot) {
+    pool.run(static_cast<int>(chunks), sample, control);
+    return combine();
   }
-  return out;
+  // In rounds: the first about 1/64 of the chunks, doubling up to an eighth, then eighths.
+  long begin = 0;
+  while (begin < chunks) {
+    const long step = std::max({std::min(begin, (chunks + 7) / 8), chunks / 64,
+                                static_cast<long>(pool.size()), 1L});
+    const long end = std::min(chunks, begin + step);
+    const bool finished = pool.run(
+        static_cast<int>(end - begin),
+        [&](int worker, int item) { sample(worker, static_cast<int>(begin) + item); }, control);
+    begin = end;
+    if (!finished || begin == chunks) break;
+    snapshot(combine());
+  }
+  return combine();
 }
 
 std::vector<Eigen::Vector3d> planarOrientations(int count) {

@@ -59,22 +59,13 @@ namespace ms {
 
 enum class SampleSequence { Sobol, Random };
 
-/// A box or a sphere in the base frame.
-struct WorkspaceRegion {
-  enum class Shape { Box, Sphere } shape = Shape::Box;
-  Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero(); ///< box [m]
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero(); ///< sphere [m]
-  double radius = 0.0;                              ///< sphere [m]
-
-  bool contains(const Eigen::Vector3d& p) const;
-  /// "box [x0, y0, z0] - [x1, y1, z1] m", "sphere at [x, y, z] m, radius r m".
-  std::string description() const;
-};
-
 /// "box:x0,y0,z0,x1,y1,z1", "sphere:x,y,z,r", or "task" / "task:margin" (the waypoints'
-/// bounding box grown by the margin, 10 % of its diagonal by default; needs `task`).
+/// bounding box grown by the margin, 10 % of its diagonal by default; needs `task`), or
+/// "project" (the task's own region, Task::region).
 /// \throws std::invalid_argument saying what is wrong.
 WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task = nullptr);
+/// The text parseWorkspaceRegion() reads back into `region` ("box:..." or "sphere:...").
+std::string regionSpec(const WorkspaceRegion& region);
 
 struct WorkspaceOptions {
   long samples = 100000; ///< in all, over the replicas
@@ -195,11 +186,15 @@ double workspaceSectionArea(const WorkspaceResult& result, int axis, double coor
 /// Samples the robot's workspace (see the file comment). `progress(done, total)` is called from
 /// the evaluation threads, at most about every 1 % of the samples; with `control`, stop ends
 /// the analysis within one chunk of 1024 samples per thread (complete = false; the estimates use
-/// the chunks finished, in order).
+/// the chunks finished, in order). With `snapshot`, the samples are taken in rounds (about the
+/// first 1/64, doubling up to an eighth, then eighths) and after every round but the last
+/// snapshot() receives the estimates so far (complete = false), from the calling thread; the
+/// final result is the same as without it.
 /// \throws std::invalid_argument for an invalid robot or options (a prismatic joint without
 /// limits, fewer than 2 replicas or samples than replicas, no rows), with the reason.
 WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& options,
                                  const std::function<void(long done, long total)>& progress = {},
-                                 const StopPause* control = nullptr);
+                                 const StopPause* control = nullptr,
+                                 const std::function<void(const WorkspaceResult&)>& snapshot = {});
 
 } // namespace ms

@@ -800,6 +800,37 @@ TEST(Cli, WorkspaceCloudToCsvAndVtpNeverOverwritesWithoutForce) {
   std::remove(vtp.c_str());
 }
 
+TEST(Cli, WorkspaceUsesTheProjectsTaskRegionUnlessToldNone) {
+  ms::Project p = ms::loadProject(MS_RESOURCE_DIR "/examples/thesis-plate.json");
+  ms::WorkspaceRegion ball;
+  ball.shape = ms::WorkspaceRegion::Shape::Sphere;
+  ball.centre = p.task.waypoints.at(0).position;
+  ball.radius = 0.3;
+  p.task.region = ball;
+  const std::string file = ::testing::TempDir() + "/ms-workspace-region.json";
+  std::remove(file.c_str());
+  ms::saveProject(p, file);
+  const std::string base = "workspace '" + file + "' --robot angular-3dof --samples 2000 --json";
+  Result r = run(base);
+  ASSERT_EQ(r.status, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("region"), ball.description());
+  EXPECT_LT(j.at("in_region").get<long>(), 2000);
+  EXPECT_GT(j.at("in_region").get<long>(), 0);
+  r = run(base + " --region project");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("in_region"), j.at("in_region"));
+  r = run(base + " --region none");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("region").is_null());
+  EXPECT_EQ(j.at("in_region"), 2000);
+  r = run("workspace " + kPuma + " --samples 100 --region project", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("'project' needs a task with a region"), std::string::npos) << r.out;
+  std::remove(file.c_str());
+}
+
 TEST(Cli, WorkspaceErrorsNameTheProblem) {
   Result r = run("workspace " + kPuma + " --region cube:1", true);
   EXPECT_EQ(r.status, 1);

@@ -163,6 +163,47 @@ TEST(ProjectFile, ErrorsNameTheJsonPath) {
                       "task.waypoints[0].tolerance", "positive"));
 }
 
+TEST(ProjectFile, TaskRegionRoundTripsAndIsChecked) {
+  Project p;
+  p.task.name = "boxed";
+  WorkspaceRegion box;
+  box.lower = {-0.5, 0.25, 0.0};
+  box.upper = {0.5, 1.0 / 3.0, 2.0};
+  p.task.region = box;
+  Project q = parseProject(serializeProject(p));
+  ASSERT_TRUE(q.task.region);
+  EXPECT_EQ(q.task.region->shape, WorkspaceRegion::Shape::Box);
+  EXPECT_TRUE(compareMatrices(q.task.region->lower, box.lower, 0.0));
+  EXPECT_TRUE(compareMatrices(q.task.region->upper, box.upper, 0.0));
+  WorkspaceRegion ball;
+  ball.shape = WorkspaceRegion::Shape::Sphere;
+  ball.centre = {0.1, -0.2, 0.3};
+  ball.radius = 0.7;
+  p.task.region = ball;
+  q = parseProject(serializeProject(p));
+  ASSERT_TRUE(q.task.region);
+  EXPECT_EQ(q.task.region->shape, WorkspaceRegion::Shape::Sphere);
+  EXPECT_TRUE(compareMatrices(q.task.region->centre, ball.centre, 0.0));
+  EXPECT_EQ(q.task.region->radius, 0.7);
+  p.task.region.reset();
+  EXPECT_FALSE(parseProject(serializeProject(p)).task.region);
+
+  const auto task = [](const std::string& region) {
+    return R"({"schema_version": 1, "task": {"region": )" + region + "}}";
+  };
+  EXPECT_TRUE(failsAt(task(R"({"shape": "box", "min": [0, 0, 0], "max": [1, 0, 1]})"),
+                      "task.region.max", "above its min corner"));
+  EXPECT_TRUE(failsAt(task(R"({"shape": "box", "min": [0, 0, 0]})"), "task.region",
+                      "needs \"min\" and \"max\""));
+  EXPECT_TRUE(failsAt(task(R"({"shape": "sphere", "centre": [0, 0, 0], "radius": 0})"),
+                      "task.region.radius", "positive"));
+  EXPECT_TRUE(failsAt(task(R"({"shape": "sphere", "centre": [0, 0, 0], "radius": 1, "r": 2})"),
+                      "task.region.r", "unknown key 'r'"));
+  EXPECT_TRUE(failsAt(task(R"({"shape": "cone"})"), "task.region", "\"box\" or \"sphere\""));
+  EXPECT_TRUE(failsAt(task(R"({"shape": "box", "min": [0, 0, 0], "max": [1, 1, 1e9]})"),
+                      "task.region.max[2]", "not a physical"));
+}
+
 TEST(ProjectFile, JointLimitsNamesAndShapesRoundTripAndAreChecked) {
   Robot r = planar2R(1.0, 0.5);
   r.joints[0].upper = 1.5; // the lower side unbounded

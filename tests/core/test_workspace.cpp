@@ -294,6 +294,65 @@ TEST(Workspace, StopEndsTheAnalysisEarly) {
   EXPECT_GT(r.samples, 0);
 }
 
+TEST(Workspace, SnapshotsGrowToTheSameFinalResultAndStopBetweenRounds) {
+  const Robot puma = loadPreset("puma560.json");
+  WorkspaceOptions o;
+  o.samples = 8 * 1024 * 64; // 64 chunks per replica
+  o.threads = 2;
+  o.keepCloud = true;
+  const WorkspaceResult plain = analyzeWorkspace(puma, o);
+  std::vector<WorkspaceResult> seen;
+  const WorkspaceResult r = analyzeWorkspace(puma, o, {}, nullptr,
+                                             [&](const WorkspaceResult& s) { seen.push_back(s); });
+  // The rounds end at 8, 16, 32, 64, 128, 192, ..., 448 of the 512 chunks: 10 snapshots before
+  // the end.
+  ASSERT_EQ(seen.size(), 10u);
+  EXPECT_EQ(seen[0].samples, 8 * 1024);
+  EXPECT_EQ(seen[4].samples, 128 * 1024);
+  EXPECT_EQ(seen[5].samples, 192 * 1024);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_FALSE(seen[i].complete);
+    EXPECT_EQ(seen[i].cloud.size(), seen[i].samples);
+    // Every replica has samples from the first round on: the interval exists.
+    EXPECT_TRUE(std::isfinite(seen[i].gciJoint.halfWidth)) << i;
+    if (i > 0) {
+      EXPECT_GT(seen[i].samples, seen[i - 1].samples);
+    }
+  }
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.samples, plain.samples);
+  EXPECT_EQ(r.gciJoint.value, plain.gciJoint.value);
+  EXPECT_EQ(r.gciJoint.halfWidth, plain.gciJoint.halfWidth);
+  EXPECT_EQ(r.volume, plain.volume);
+  EXPECT_EQ(r.quantities[3].percentiles, plain.quantities[3].percentiles);
+  EXPECT_EQ(r.cloud.xyz, plain.cloud.xyz);
+  // A snapshot holds the first samples of every replica: it equals an analysis of that many
+  // samples (the resolution aside, which follows the number of samples).
+  for (const std::size_t i : {std::size_t{0}, std::size_t{2}, std::size_t{6}}) {
+    WorkspaceOptions fewer = o;
+    fewer.samples = seen[i].samples;
+    const WorkspaceResult f = analyzeWorkspace(puma, fewer);
+    EXPECT_EQ(seen[i].gciJoint.value, f.gciJoint.value) << i;
+    EXPECT_EQ(seen[i].gciJoint.halfWidth, f.gciJoint.halfWidth) << i;
+    EXPECT_EQ(seen[i].quantities[1].mean.value, f.quantities[1].mean.value) << i;
+    EXPECT_EQ(seen[i].quantities[1].percentiles, f.quantities[1].percentiles) << i;
+  }
+
+  // A stop set in a snapshot ends the analysis before the next round starts.
+  StopPause control;
+  long atStop = 0;
+  const WorkspaceResult stopped = analyzeWorkspace(
+      puma, o, {}, &control, [&](const WorkspaceResult& s) {
+        if (s.samples >= 32 * 1024) {
+          atStop = s.samples;
+          control.stop = true;
+        }
+      });
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_EQ(atStop, 32 * 1024);
+  EXPECT_EQ(stopped.samples, atStop);
+}
+
 TEST(Workspace, BadInputIsRefusedWithTheReason) {
   Robot slider = planar2R(1.0, 1.0);
   slider.joints[1].type = JointType::Prismatic;
