@@ -55,7 +55,8 @@ if(MS_BUILD_GUI)
   # Only the listed components: without COMPONENTS, Debian's VTK config pulls in Qt 5.
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms FiltersCore
-    FiltersSources InteractionStyle RenderingCore RenderingOpenGL2 RenderingUI)
+    FiltersSources IOXML InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType
+    RenderingOpenGL2 RenderingUI)
 endif()
 
 add_subdirectory(core)

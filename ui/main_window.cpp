@@ -15,6 +15,7 @@
 #include "ui/urdf_import_dialog.hpp"
 #endif
 #include "ui/robot_view.hpp"
+#include "ui/workspace_panel.hpp"
 #include "ui/table_models.hpp"
 
 #include "ik/ik_solver.hpp"
@@ -546,8 +547,13 @@ void MainWindow::buildDocks() {
             comparisonDock->raise();
             log(tr("Comparing %1").arg(names.join(QStringLiteral(", "))));
           });
+  m_workspacePanel = new WorkspacePanel(&m_doc, m_view, this);
+  connect(m_workspacePanel, &WorkspacePanel::message, this, &MainWindow::log);
+  auto* workspaceDock =
+      dock(tr("Workspace"), "dockWorkspace", m_workspacePanel, Qt::BottomDockWidgetArea);
   tabifyDockWidget(logDock, designDock);
   tabifyDockWidget(designDock, comparisonDock);
+  tabifyDockWidget(comparisonDock, workspaceDock);
   designDock->raise();
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
     m_overlay.setDesign(std::nullopt);

@@ -31,6 +31,7 @@ class AnalysisModel;
 class AnalysisPanel;
 class ComparisonView;
 class DesignPanel;
+class WorkspacePanel;
 class SymbolicDialog;
 class EditableTableModel;
 class IndexPlot;
@@ -54,6 +55,7 @@ public:
   AnalysisRunner* analysisRunner() { return &m_runner; }
   DesignPanel* designPanel() { return m_designPanel; }
   ComparisonView* comparisonView() { return m_comparison; }
+  WorkspacePanel* workspacePanel() { return m_workspacePanel; }
 
   /// Opens a project file; on failure shows why and keeps the current project.
   bool openFile(const QString& path);
@@ -132,6 +134,7 @@ private:
   QPlainTextEdit* m_log = nullptr;
   DesignPanel* m_designPanel = nullptr;
   ComparisonView* m_comparison = nullptr;
+  WorkspacePanel* m_workspacePanel = nullptr;
   DesignOverlay m_overlay; ///< the design drawn over the robot, posed in the background
   QMenu* m_recentMenu = nullptr;
   QMenu* m_presetMenu = nullptr;

@@ -12,20 +12,25 @@
 #include <vtkCommand.h>
 #include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>
+#include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 
 #include <Eigen/SVD>
@@ -256,6 +261,15 @@ struct RobotView::Impl {
   vtkNew<vtkTubeFilter> pathTube;
   vtkNew<vtkPolyDataMapper> pathMapper;
   vtkNew<vtkActor> pathActor;
+  // The sampled workspace: points coloured through the lookup table, with a colour bar.
+  vtkNew<vtkPolyData> cloud;
+  vtkNew<vtkPolyDataMapper> cloudMapper;
+  vtkNew<vtkActor> cloudActor;
+  vtkNew<vtkLookupTable> cloudColours;
+  vtkNew<vtkScalarBarActor> colourBar;
+  long cloudShown = 0;
+  std::array<double, 2> cloudRange{std::numeric_limits<double>::quiet_NaN(),
+                                   std::numeric_limits<double>::quiet_NaN()};
 
   Robot robot;
   Eigen::VectorXd q;
@@ -311,6 +325,34 @@ RobotView::Impl::Impl(RobotView* v) : view(v) {
   renderer->AddActor(pathActor);
 
   ellipsoids.setVisible(false);
+
+  cloudColours->SetHueRange(0.667, 0.0); // blue (low) to red (high)
+  cloudColours->SetNanColor(0.55, 0.55, 0.55, 1.0);
+  cloudColours->SetNumberOfTableValues(256);
+  cloudColours->Build();
+  cloudMapper->SetInputData(cloud);
+  cloudMapper->SetLookupTable(cloudColours);
+  cloudMapper->SetScalarModeToUsePointData();
+  cloudMapper->ScalarVisibilityOn();
+  cloudMapper->UseLookupTableScalarRangeOn();
+  cloudActor->SetMapper(cloudMapper);
+  cloudActor->GetProperty()->SetPointSize(2.0f);
+  cloudActor->GetProperty()->SetLighting(false);
+  cloudActor->VisibilityOff();
+  renderer->AddActor(cloudActor);
+  colourBar->SetLookupTable(cloudColours);
+  colourBar->SetNumberOfLabels(5);
+  colourBar->SetMaximumWidthInPixels(90);
+  colourBar->SetPosition(0.88, 0.08);
+  colourBar->SetWidth(0.1);
+  colourBar->SetHeight(0.6);
+  for (vtkTextProperty* t : {colourBar->GetTitleTextProperty(), colourBar->GetLabelTextProperty()}) {
+    t->SetColor(0.1, 0.1, 0.12);
+    t->ShadowOff();
+    t->ItalicOff();
+  }
+  colourBar->VisibilityOff();
+  renderer->AddViewProp(colourBar);
 }
 
 void RobotView::Impl::fitCamera() {
@@ -547,6 +589,86 @@ void RobotView::setTask(const ms::Task& task) {
   d->task = task;
   d->layoutTask();
   d->requestRender();
+}
+
+void RobotView::setWorkspaceCloud(const ms::WorkspaceCloud& c, const CloudDisplay& display) {
+  const long n = c.size();
+  const int k = std::clamp(display.quantity, 0, kWorkspaceQuantities - 1);
+  const bool section = display.sectionAxis >= 0 && display.sectionAxis <= 2 &&
+                       display.sectionThickness > 0.0;
+  const auto layer = [&](double v) {
+    return static_cast<long long>(std::floor(v / display.sectionThickness));
+  };
+  const long long wanted = section ? layer(display.sectionCoordinate) : 0;
+  std::vector<long> chosen;
+  for (long i = 0; i < n; ++i)
+    if (!section ||
+        layer(c.xyz[static_cast<std::size_t>(3 * i + display.sectionAxis)]) == wanted)
+      chosen.push_back(i);
+  const long stride = std::max<long>(1, (static_cast<long>(chosen.size()) + kMaxCloudPoints - 1) /
+                                            kMaxCloudPoints);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName(std::string(workspaceQuantityName(k)).c_str());
+  std::vector<float> finite;
+  for (std::size_t j = 0; j < chosen.size(); j += static_cast<std::size_t>(stride)) {
+    const long i = chosen[j];
+    const float* p = c.xyz.data() + 3 * i;
+    points->InsertNextPoint(p[0], p[1], p[2]);
+    float v = c.values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
+    if (display.logScale && !(v > 0.0f)) v = std::numeric_limits<float>::quiet_NaN();
+    scalars->InsertNextValue(v);
+    if (std::isfinite(v)) finite.push_back(v);
+  }
+  // The colours span the 2nd to 98th percentile: one huge CN must not wash out the rest.
+  double lo = 0.0, hi = 1.0;
+  if (!finite.empty()) {
+    const auto at = [&](double f) {
+      auto nth = finite.begin() + static_cast<long>(f * static_cast<double>(finite.size() - 1));
+      std::nth_element(finite.begin(), nth, finite.end());
+      return static_cast<double>(*nth);
+    };
+    lo = at(0.02);
+    hi = at(0.98);
+  }
+  if (!(hi > lo)) hi = lo > 0.0 ? 1.001 * lo : lo + 1.0; // one value: a range around it
+  // An infinite value (CN at a singularity) takes the top colour.
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    if (std::isinf(scalars->GetValue(i)))
+      scalars->SetValue(i, static_cast<float>(scalars->GetValue(i) > 0 ? hi : lo));
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    verts->InsertNextCell(1, &i);
+  d->cloud->SetPoints(points);
+  d->cloud->SetVerts(verts);
+  d->cloud->GetPointData()->SetScalars(scalars);
+  d->cloudColours->SetScale(display.logScale ? VTK_SCALE_LOG10 : VTK_SCALE_LINEAR);
+  d->cloudColours->SetTableRange(lo, hi);
+  d->cloudColours->Build();
+  d->colourBar->SetTitle(
+      (std::string(workspaceQuantityName(k)) + (display.logScale ? " (log)" : "")).c_str());
+  d->cloudShown = points->GetNumberOfPoints();
+  d->cloudRange = {lo, hi};
+  d->cloudActor->SetVisibility(d->cloudShown > 0);
+  d->colourBar->SetVisibility(d->cloudShown > 0);
+  d->cloud->Modified();
+  d->requestRender();
+}
+
+void RobotView::clearWorkspaceCloud() {
+  d->cloudShown = 0;
+  d->cloudRange = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  d->cloudActor->VisibilityOff();
+  d->colourBar->VisibilityOff();
+  d->requestRender();
+}
+
+long RobotView::workspacePointsShown() const {
+  return d->cloudShown;
+}
+
+std::array<double, 2> RobotView::workspaceColourRange() const {
+  return d->cloudRange;
 }
 
 void RobotView::setFramesVisible(bool on) {

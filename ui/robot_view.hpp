@@ -10,15 +10,27 @@
 #include <QRectF>
 #include "model/robot.hpp"
 #include "model/task.hpp"
+#include "workspace/workspace.hpp"
 
 #include <Eigen/Core>
 
 #include "ui/vtk_host_widget.hpp"
 
+#include <array>
 #include <memory>
 
 namespace ms {
 namespace ui {
+
+/// How a sampled workspace (workspace/workspace.hpp) is drawn: its points coloured by one
+/// quantity, optionally only one layer of cells (a section).
+struct CloudDisplay {
+  int quantity = 6;        ///< 0 to 6: CN, KM, FM, MSV, DM, DI, 1/CN
+  bool logScale = false;   ///< colours on a log10 scale (non-positive values grey)
+  int sectionAxis = -1;    ///< -1: every point; 0, 1, 2: the layer at sectionCoordinate on x, y, z
+  double sectionCoordinate = 0.0; ///< [m]
+  double sectionThickness = 0.0;  ///< [m]: the layer is the cells floor(c / thickness)
+};
 
 /// Shows a serial robot as cylinders along its DH segments, its joints, tool point, DH frame
 /// triads, the task's waypoints and path, and optionally the velocity manipulability ellipsoid.
@@ -44,6 +56,16 @@ public:
   bool hasGhostRobot() const;
   /// Waypoints as small spheres and the task path as a polyline; an empty task clears them.
   void setTask(const ms::Task& task);
+  /// The sampled workspace as points coloured by a quantity, with a colour bar; at most
+  /// kMaxCloudPoints are drawn (every k-th point of a larger cloud). Undefined values are grey.
+  /// The colours span the 2nd to 98th percentile of the drawn values (beyond: the end colours).
+  void setWorkspaceCloud(const ms::WorkspaceCloud& cloud, const CloudDisplay& display);
+  void clearWorkspaceCloud();
+  static constexpr long kMaxCloudPoints = 300000;
+  /// Points drawn now (0 without a cloud).
+  long workspacePointsShown() const;
+  /// The range the colour bar spans (NaN without a cloud).
+  std::array<double, 2> workspaceColourRange() const;
   /// DH frame triads (x red, y green, z blue), drawn on top of the robot; default on.
   void setFramesVisible(bool on);
   /// Velocity manipulability ellipsoid at the tool point; default off.
