@@ -46,6 +46,8 @@ struct Options {
   bool overwrite = false;
   bool resume = false;
   std::string free, bounds, indices; // design: design space and index set
+  double gciWeight = 1.0;             // design: --gci WEIGHT
+  long gciSamples = 1024;             // design: --gci-samples N
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
 };
 

@@ -51,6 +51,11 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
   if (given("--generations")) s.generations = o.generations;
   if (given("--seed")) s.seed = o.seed;
   if (given("--seeded")) s.seeded = o.seeded;
+  if (given("--gci")) {
+    s.gci.use = o.gciWeight > 0.0;
+    s.gci.weight = o.gciWeight;
+  }
+  if (given("--gci-samples")) s.gci.samples = o.gciSamples;
 
   if (given("--free")) {
     const DesignSpace defaults = DesignSpace::thesisDefault(robot);
@@ -131,7 +136,7 @@ int runDesign(const Options& o) {
     if (o.designCommand->count("--generations") == 0)
       throw std::invalid_argument("--resume needs --generations, the number of generations in all");
     for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
-                               "--free", "--bounds", "--indices"})
+                               "--free", "--bounds", "--indices", "--gci", "--gci-samples"})
       if (o.designCommand->count(option) > 0)
         throw std::invalid_argument(std::string(option) +
                                     " cannot change a resumed run: it keeps its settings");
@@ -201,7 +206,8 @@ int runDesign(const Options& o) {
   saveProject(out, o.out, outputMode(o.overwrite));
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
-            << l.project.task.waypoints.size() << " waypoints reached) after "
+            << l.project.task.waypoints.size() << " waypoints reached"
+            << (run.settings.gci.use ? ", GCI " + text(run.best.gci) : std::string()) << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
   return 0;
 }
@@ -238,6 +244,12 @@ void addDesignCommand(CLI::App& app, Options& o) {
                   "indices in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction "
                   "(default: all six, in the thesis' directions)");
   o.designCommand = des;
+  des->add_option("--gci", o.gciWeight,
+                  "add the GCI over the workspace (or the task's region) with this weight: a "
+                  "term of the weighted fitness, an objective of NSGA-II (0: off)")
+      ->check(CLI::NonNegativeNumber);
+  des->add_option("--gci-samples", o.gciSamples,
+                  "joint-space samples of the GCI per design (default 1024)");
   des->add_option("-o,--out", o.out,
                   "result project: the input plus the designed robot and the run")
       ->required();

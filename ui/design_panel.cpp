@@ -157,9 +157,37 @@ void DesignPanel::buildUi() {
   for (auto* model : {static_cast<QAbstractItemModel*>(m_spaceModel),
                       static_cast<QAbstractItemModel*>(m_indexModel)})
     connect(model, SIGNAL(rejected(QString)), this, SLOT(showRejected(QString)));
+  // The GCI over the workspace (or the task region) as one more term or objective.
+  m_useGci = new QCheckBox(tr("GCI over the workspace"), this);
+  m_useGci->setObjectName("designUseGci");
+  m_useGci->setToolTip(tr("Gosselin and Angeles' global conditioning index (the mean of 1/CN "
+                          "over joint space, in the task region when the task has one): a term "
+                          "of the weighted fitness and an objective of NSGA-II"));
+  m_gciWeight = new QDoubleSpinBox(this);
+  m_gciWeight->setObjectName("designGciWeight");
+  m_gciWeight->setRange(0.0, 1000.0);
+  m_gciWeight->setDecimals(3);
+  m_gciWeight->setValue(1.0);
+  m_gciWeight->setPrefix(tr("weight "));
+  m_gciSamples = new QSpinBox(this);
+  m_gciSamples->setObjectName("designGciSamples");
+  m_gciSamples->setRange(static_cast<int>(kMinGciSamples), 100000);
+  m_gciSamples->setValue(static_cast<int>(GciTerm{}.samples));
+  m_gciSamples->setSuffix(tr(" samples"));
+  m_gciSamples->setToolTip(tr("Joint-space samples per design"));
+  auto* indexPage = new QWidget(this);
+  auto* indexLayout = new QVBoxLayout(indexPage);
+  indexLayout->setContentsMargins(0, 0, 0, 0);
+  indexLayout->addWidget(m_indices, 1);
+  auto* gciRow = new QHBoxLayout;
+  gciRow->addWidget(m_useGci);
+  gciRow->addWidget(m_gciWeight);
+  gciRow->addWidget(m_gciSamples);
+  gciRow->addStretch();
+  indexLayout->addLayout(gciRow);
   auto* tables = new QTabWidget(this);
   tables->addTab(m_space, tr("Design space"));
-  tables->addTab(m_indices, tr("Indices"));
+  tables->addTab(indexPage, tr("Indices"));
 
   // Every run of the project: click to show one, tick to overlay its convergence.
   auto* runsPage = new QWidget(this);
@@ -411,6 +439,9 @@ DesignSettings DesignPanel::settings() const {
   if (s.parameters.empty())
     throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
   m_indexModel->apply(s);
+  s.gci.use = m_useGci->isChecked();
+  s.gci.weight = m_gciWeight->value();
+  s.gci.samples = m_gciSamples->value();
   return s;
 }
 
@@ -428,6 +459,9 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_seeded->setChecked(s.seeded);
   if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters);
   m_indexModel->setSettings(s);
+  m_useGci->setChecked(s.gci.use);
+  m_gciWeight->setValue(s.gci.weight);
+  m_gciSamples->setValue(static_cast<int>(std::min<long>(s.gci.samples, 100000)));
 }
 
 namespace {
@@ -814,6 +848,8 @@ void DesignPanel::selectParetoPoint(int i) {
                 .arg(m_doc->project().task.waypoints.size());
   for (std::size_t k = 0; k < 6; ++k)
     values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
+  if (!std::isnan(p.evaluation.gci))
+    values << QStringLiteral("GCI %1").arg(p.evaluation.gci, 0, 'g', 4);
   m_add->setText(tr("Add the Selected Design to Project"));
   m_paretoInfo->setText(
       tr("Design %1 of the front: %2.").arg(i + 1).arg(values.join(QStringLiteral(", "))));
@@ -1009,7 +1045,8 @@ void DesignPanel::updateButtons() {
   m_add->setEnabled(m_controller.hasRun() || (m_stored && m_stored->bestDesign.size() > 0));
   m_threads->setEnabled(!running);
   for (QWidget* w : std::initializer_list<QWidget*>{
-           m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices})
+           m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
+           m_useGci, m_gciWeight, m_gciSamples})
     w->setEnabled(!running);
   m_generations->setEnabled(!running);
   const QList<int> chosen = selectedRuns();

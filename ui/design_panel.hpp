@@ -19,6 +19,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -152,6 +153,9 @@ private:
   QSpinBox* m_seed = nullptr;
   QSpinBox* m_threads = nullptr;
   QCheckBox* m_seeded = nullptr;
+  QCheckBox* m_useGci = nullptr;
+  QDoubleSpinBox* m_gciWeight = nullptr;
+  QSpinBox* m_gciSamples = nullptr;
   DesignSpaceModel* m_spaceModel = nullptr;
   IndexWeightsModel* m_indexModel = nullptr;
   QTableView* m_space = nullptr;

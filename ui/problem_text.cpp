@@ -98,6 +98,11 @@ QString problemText(const Problem& p) {
   case ProblemCode::NoSuchJoint:
     why = QCoreApplication::translate("Problem", "there is no joint %1").arg(v(0));
     break;
+  case ProblemCode::GciNeedsWeighted:
+    why = QCoreApplication::translate("Problem",
+                                      "the GCI is a term of the weighted fitness and an objective "
+                                      "of NSGA-II; the thesis' fitness (Eq. 3.3.2) has none");
+    break;
   case ProblemCode::RegionCorners:
     why = QCoreApplication::translate(
         "Problem", "the box's max corner must be above its min corner in x, y and z");

@@ -88,9 +88,10 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     w.solver.reseed(
         mix(o.evonorm.seed, static_cast<std::uint64_t>(g), static_cast<std::uint64_t>(i)));
     const Robot robot = space.robotAt((*population)[static_cast<std::size_t>(i)]);
-    evals[static_cast<std::size_t>(i)] = validate(robot).empty()
-                                             ? evaluateDesign(robot, task, w.solver, w.data, L)
-                                             : invalidDesignEvaluation();
+    DesignEvaluation& e = evals[static_cast<std::size_t>(i)];
+    e = validate(robot).empty() ? evaluateDesign(robot, task, w.solver, w.data, L)
+                                : invalidDesignEvaluation();
+    if (o.gci.use && std::isfinite(e.qep)) e.gci = designGci(robot, task, o.gci.samples, L);
   };
 
   while (!evo.done()) {

@@ -54,6 +54,7 @@ DesignOptions DesignSettings::options() const {
   o.useIndex = useIndex;
   o.weights = weights;
   o.directions = directions;
+  o.gci = gci;
   return o;
 }
 
@@ -71,6 +72,27 @@ std::vector<Problem> validate(const DesignSettings& s) {
       out.push_back({"indices[" + std::to_string(k) + "].weight",
                      "the weight must be finite and not negative", ProblemCode::NegativeWeight,
                      {s.weights[k]}});
+  if (s.gci.use) {
+    if (!std::isfinite(s.gci.weight) || s.gci.weight < 0.0)
+      out.push_back({"gci.weight", "the weight must be finite and not negative",
+                     ProblemCode::NegativeWeight, {s.gci.weight}});
+    if (s.gci.samples < kMinGciSamples)
+      out.push_back({"gci.samples",
+                     "is " + std::to_string(s.gci.samples) + "; it must be at least " +
+                         std::to_string(kMinGciSamples),
+                     ProblemCode::TooSmall,
+                     {static_cast<double>(s.gci.samples), static_cast<double>(kMinGciSamples)}});
+    if (s.gci.samples > kMaxGciSamples)
+      out.push_back({"gci.samples",
+                     "is " + std::to_string(s.gci.samples) + "; at most " +
+                         std::to_string(kMaxGciSamples) + " per design",
+                     ProblemCode::TooLarge,
+                     {static_cast<double>(s.gci.samples), static_cast<double>(kMaxGciSamples)}});
+    if (s.fitness == FitnessForm::Thesis && s.algorithm != Algorithm::Nsga2)
+      out.push_back({"gci", "the GCI is a term of the weighted fitness and an objective of "
+                            "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none",
+                     ProblemCode::GciNeedsWeighted, {}});
+  }
   return out;
 }
 

@@ -49,6 +49,7 @@ struct DesignSettings {
   std::array<bool, 6> useIndex = FitnessSettings{}.useIndex;
   std::array<double, 6> weights = FitnessSettings{}.weights;
   std::array<Better, 6> directions = FitnessSettings{}.directions;
+  GciTerm gci; ///< the GCI as a term (weighted fitness, NSGA-II), off by default
 
   /// The design space over `templateRobot` (which the caller looks up).
   DesignSpace space(const Robot& templateRobot) const;
@@ -56,8 +57,13 @@ struct DesignSettings {
   DesignOptions options() const;
 };
 
+/// The GCI's samples per design: enough for a stable mean, few enough to keep a run fast.
+inline constexpr long kMinGciSamples = 64;
+inline constexpr long kMaxGciSamples = 1'000'000;
+
 /// Problems of the settings alone: population below 2, generations below 1, a negative or
-/// non-finite weight; paths "population", "indices[2].weight".
+/// non-finite weight, the GCI with the thesis' fitness (EvoNorm, CMA-ES) or with fewer than 64
+/// or more than 1e6 samples; paths "population", "indices[2].weight", "gci".
 std::vector<Problem> validate(const DesignSettings& settings);
 
 /// Parses a parameter name of DesignParameter::name(), e.g. "a2", "mass3", "com_x1"; throws

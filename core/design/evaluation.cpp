@@ -1,7 +1,9 @@
 #include "design/evaluation.hpp"
 
 #include "kinematics/pose_error.hpp"
+#include "workspace/workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +12,25 @@ namespace ms {
 DesignEvaluation invalidDesignEvaluation() {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   return {std::numeric_limits<double>::infinity(), 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+}
+
+double designGci(const Robot& robot, const Task& task, long samples, double L) {
+  WorkspaceOptions o;
+  o.samples = std::max(samples, 2L);
+  o.replicas = 2;
+  o.seed = 1;
+  o.threads = 1;
+  o.region = task.region;
+  ComponentMask rows;
+  for (const Waypoint& w : task.waypoints)
+    rows = ComponentMask::fromBits(rows.bits() | w.constrained.bits());
+  o.rows = rows.empty() ? ComponentMask::position() : rows;
+  o.characteristicLength = L > 0.0 ? L : 1.0;
+  try {
+    return analyzeWorkspace(robot, o).gciJoint.value;
+  } catch (const std::invalid_argument&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,

@@ -8,6 +8,7 @@
 #include "indices/indices.hpp"
 
 #include <array>
+#include <limits>
 
 namespace ms {
 
@@ -16,6 +17,8 @@ struct DesignEvaluation {
   int reached = 0;                 ///< waypoints within their tolerances
   std::array<double, 6> indices{}; ///< mean of each index over the reached waypoints (NaN: none)
   int ikStarts = 0;                ///< numeric IK starts tried over the waypoints (0: closed form)
+  /// The design's GCI when the run asks for it (designGci()); NaN otherwise.
+  double gci = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The evaluation of a design that is not a valid robot: QEP infinite, no index defined.
@@ -27,5 +30,14 @@ DesignEvaluation invalidDesignEvaluation();
 /// restarts): they only add their error to QEP.
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
                                 IndexData& data, double characteristicLength);
+
+/// Gosselin and Angeles' global conditioning index of a design for a task: the mean of 1/CN over
+/// `samples` joint-space samples (workspace/workspace.hpp: two scrambled Sobol replicas of one
+/// fixed seed, the same for every design, so designs are compared on the same points), on the
+/// rows the task's waypoints constrain (their union) with the characteristic length L, and only
+/// over the samples whose tool point lies in the task's region when it has one. One thread (the
+/// design run parallelises over designs). NaN when no sample lies in the region or the robot
+/// cannot be sampled (a prismatic joint without limits).
+double designGci(const Robot& robot, const Task& task, long samples, double characteristicLength);
 
 } // namespace ms

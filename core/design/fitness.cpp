@@ -42,6 +42,7 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Fitnes
     if (!s.useIndex[k]) continue;
     score += s.weights[k] * indexScore(s.directions[k], e.indices[k]);
   }
+  if (s.gci.use) score += s.gci.weight * indexScore(Better::Higher, e.gci);
   return score;
 }
 
@@ -56,6 +57,7 @@ std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSet
     if (!s.useIndex[k]) continue;
     f.push_back(indexScore(s.directions[k], e.indices[k]));
   }
+  if (s.gci.use) f.push_back(indexScore(Better::Higher, e.gci));
   return f;
 }
 

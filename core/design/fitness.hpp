@@ -16,6 +16,10 @@
 ///   sum_k w_k s_k, s_k = log(v_k) for "lower is better" and -log(v_k) for "higher is better"
 ///   (scale-free; an undefined or non-positive value scores +50).
 /// - NSGA-II's objectives (paretoObjectives): QEP, then s_k of each chosen index.
+/// - The GCI (GciTerm, off by default): a workspace-wide index next to the six waypoint ones.
+///   The weighted fitness adds w_GCI indexScore(Higher, GCI) and NSGA-II gets -log(GCI) as its
+///   last objective. The thesis' form has no GCI term (its MetDisc compares with best-so-far
+///   values of the six indices only), and a run that asks for both is refused.
 
 #include "design/evaluation.hpp"
 #include "model/task.hpp"
@@ -33,6 +37,13 @@ enum class FitnessForm { Thesis, Weighted };
 std::string_view fitnessName(FitnessForm form);
 std::optional<FitnessForm> fitnessFromName(std::string_view name);
 
+/// The GCI of each design (designGci() in design/evaluation.hpp) as a term of the fitness.
+struct GciTerm {
+  bool use = false;
+  double weight = 1.0;
+  long samples = 1024; ///< joint-space samples per design
+};
+
 /// Which indices a fitness uses, their weights and directions (kAllIndices order); the
 /// defaults are the thesis' (all six, weight 1, indexDirection()).
 struct FitnessSettings {
@@ -45,6 +56,7 @@ struct FitnessSettings {
       d[k] = indexDirection(kAllIndices[k]);
     return d;
   }();
+  GciTerm gci;
 };
 
 /// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
@@ -65,7 +77,7 @@ double weightedFitness(const DesignEvaluation& e, const Task& task,
 double indexScore(Better better, double value);
 
 /// Objectives of NSGA-II, all minimised: QEP (1e300 when infinite), then indexScore() of each
-/// chosen index.
+/// chosen index, then indexScore(Higher, GCI) when the GCI is used.
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& settings);
 
 /// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better

@@ -74,7 +74,9 @@ struct Shared {
     const Robot robot = space.robotAt(v);
     if (!validate(robot).empty()) return invalidDesignEvaluation();
     ik.reseed(hashOf(pagmo::vector_double(x, x + size), options.evonorm.seed));
-    return evaluateDesign(robot, task, ik, d, L);
+    DesignEvaluation e = evaluateDesign(robot, task, ik, d, L);
+    if (options.gci.use) e.gci = designGci(robot, task, options.gci.samples, L);
+    return e;
   }
   /// The scalar fitness the options choose (CMA-ES): Eq. 3.3.2 with the best-so-far values,
   /// or the weighted one.
@@ -140,10 +142,7 @@ struct DesignProblem {
   }
   pagmo::vector_double::size_type get_nobj() const {
     if (!s->multiObjective) return 1;
-    std::size_t n = 1;
-    for (bool u : s->options.useIndex)
-      n += u;
-    return n;
+    return paretoObjectives(DesignEvaluation{}, s->options).size(); // the one rule of the count
   }
   std::string get_name() const { return "Manipulator Studio design"; }
 };

@@ -30,14 +30,17 @@ json evaluationJson(const DesignEvaluation& e) {
   json idx = json::object();
   for (std::size_t k = 0; k < 6; ++k)
     idx[std::string(indexName(kAllIndices[k]))] = jsonNumber(e.indices[k]);
-  return {{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
+  json out{{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
+  if (!std::isnan(e.gci)) out["gci"] = jsonNumber(e.gci);
+  return out;
 }
 
 /// Reads evaluationJson()'s object; the indices may also be an array in kAllIndices order, as
 /// checkpoints written before were.
 DesignEvaluation readEvaluation(const Node& node) {
-  node.requireObject({"qep", "reached", "indices"});
+  node.requireObject({"qep", "reached", "indices", "gci"});
   DesignEvaluation e;
+  if (node.has("gci")) e.gci = node.key("gci").numberOrNull(kNaN);
   e.qep = node.need("qep").numberOrNull(kInf);
   e.reached = static_cast<int>(node.need("reached").integer(0, 1 << 30));
   const Node idx = node.need("indices");
@@ -217,6 +220,8 @@ json designRunJson(const DesignRun& r) {
               {"best_design", vec(r.bestDesign)},
               {"history", history},
               {"pareto_front", pareto}};
+  if (s.gci.use)
+    doc["gci"] = {{"use", true}, {"weight", jsonNumber(s.gci.weight)}, {"samples", s.gci.samples}};
   // The checkpoint's reports are the run's history: stored once.
   if (r.checkpoint) doc["checkpoint"] = checkpointJson(*r.checkpoint, false);
   return doc;
@@ -225,7 +230,7 @@ json designRunJson(const DesignRun& r) {
 DesignRun readDesignRun(const Node& node) {
   node.requireObject({"algorithm", "template", "fitness", "population", "generations", "seed",
                       "seeded", "parameters", "indices", "result", "stopped", "best_fitness",
-                      "best", "best_design", "history", "pareto_front", "checkpoint"});
+                      "best", "best_design", "history", "pareto_front", "checkpoint", "gci"});
   DesignRun r;
   DesignSettings& s = r.settings;
   if (node.has("algorithm")) {
@@ -284,6 +289,14 @@ DesignRun readDesignRun(const Node& node) {
         s.directions[k] = *direction;
       }
     }
+  }
+  if (node.has("gci")) {
+    const Node g = node.key("gci");
+    g.requireObject({"use", "weight", "samples"});
+    s.gci.use = g.has("use") ? g.key("use").boolean() : true;
+    s.gci.weight = g.numberOr("weight", 1.0);
+    if (s.gci.weight < 0.0) g.key("weight").fail("the weight must not be negative");
+    if (g.has("samples")) s.gci.samples = g.key("samples").integer(kMinGciSamples, kMaxGciSamples);
   }
   r.resultRobot = node.stringOr("result", "");
   if (node.has("stopped")) r.stopped = node.key("stopped").boolean();

@@ -50,6 +50,7 @@ enum class ProblemCode {
   Negative,          ///< values: the value (must not be negative)
   TooManyShapes,     ///< values: shapes, the most allowed
   RegionCorners,     ///< a box region whose max corner is not above its min corner
+  GciNeedsWeighted,  ///< the GCI asked of the thesis' fitness, which has no GCI term
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -275,6 +276,44 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
   r = run("design " + kPlate + " --robot 0 --population 4 --generations 1 -o '" + file + "'", true);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("--force"), std::string::npos) << r.out;
+  std::remove(file.c_str());
+}
+
+TEST(Cli, DesignWithTheGciAsATermOrAnObjective) {
+  const std::string file = ::testing::TempDir() + "/ms-design-gci.json";
+  std::remove(file.c_str());
+  const std::string base = "design " + kPlate +
+                           " --robot angular-3dof --population 8 --generations 2 --threads 2 "
+                           "--gci 0.5 --gci-samples 256 ";
+  // The thesis' fitness has no GCI term: refused, naming it.
+  Result r = run(base + "-o '" + file + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("gci: the GCI is a term of the weighted fitness"), std::string::npos)
+      << r.out;
+  r = run(base + "--fitness weighted -o '" + file + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find(", GCI "), std::string::npos) << r.out;
+  ms::Project p = ms::loadProject(file);
+  auto design = nlohmann::json::parse(ms::designRunToJson(p.designs.back()));
+  EXPECT_EQ(design["gci"]["weight"], 0.5);
+  EXPECT_EQ(design["gci"]["samples"], 256);
+  const double gci = design["best"]["gci"].get<double>();
+  EXPECT_GT(gci, 0.0);
+  EXPECT_LT(gci, 1.0);
+  // NSGA-II: the GCI is one more objective of every front point.
+  std::remove(file.c_str());
+  r = run(base + "--algorithm nsga2 --indices KM -o '" + file + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  p = ms::loadProject(file);
+  design = nlohmann::json::parse(ms::designRunToJson(p.designs.back()));
+  ASSERT_FALSE(design["pareto_front"].empty());
+  for (const auto& point : design["pareto_front"]) {
+    ASSERT_EQ(point["objectives"].size(), 3u); // QEP, KM, GCI
+    if (point["evaluation"]["gci"].is_number()) {
+      EXPECT_DOUBLE_EQ(point["objectives"][2].get<double>(),
+                       -std::log(point["evaluation"]["gci"].get<double>()));
+    }
+  }
   std::remove(file.c_str());
 }
 

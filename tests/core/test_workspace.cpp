@@ -21,9 +21,17 @@
 // Spatial elbow arm (the thesis' robot A with the last link shortened to 2 m): the shoulder is
 // at the origin, joint 1 turns about z, joints 2 and 3 form a planar 3 m + 2 m arm; the tool
 // point covers the shell 1 <= r <= 5, of volume 4/3 pi (5^3 - 1^3).
+//
+// The GCI in design runs: for the 2R arm with l1 = 1 the joint-space GCI is a function of
+// r = l2 alone, G(r) = (1/pi) integral_0^pi 1/CN(1, r, q2) dq2, which the quadrature gives on a
+// grid; a run whose only fitness term is the GCI must end near its maximum.
 
 #include "workspace/workspace.hpp"
 
+#include "design/design_service.hpp"
+#include "design/evaluation.hpp"
+#include "design/fitness.hpp"
+#include "io/design_json.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -351,6 +359,98 @@ TEST(Workspace, SnapshotsGrowToTheSameFinalResultAndStopBetweenRounds) {
   EXPECT_FALSE(stopped.complete);
   EXPECT_EQ(atStop, 32 * 1024);
   EXPECT_EQ(stopped.samples, atStop);
+}
+
+Task planarTask(const Eigen::Vector3d& point) {
+  Task t;
+  Waypoint w;
+  w.position = point;
+  w.constrained = planeRows();
+  t.waypoints = {w};
+  return t;
+}
+
+TEST(WorkspaceInDesign, TheDesignGciIsTheQuadraturesAndTheFitnessTermsAreExact) {
+  const double l2 = 0.6;
+  const double exact =
+      simpson([&](double q) { return inverseCn2R(1.0, l2, q); }, 0, pi, 20000) / pi;
+  const Task task = planarTask({0.5, 0.5, 0.0});
+  const double g = designGci(planar2R(1.0, l2), task, 16384, 0.0);
+  EXPECT_NEAR(g, exact, 2e-3 * exact);
+  // The task's region counts: a sphere beyond the arm's reach leaves no sample, no GCI.
+  Task far = task;
+  WorkspaceRegion away;
+  away.shape = WorkspaceRegion::Shape::Sphere;
+  away.centre = {10, 0, 0};
+  away.radius = 1;
+  far.region = away;
+  EXPECT_TRUE(std::isnan(designGci(planar2R(1.0, l2), far, 1024, 0.0)));
+
+  // The weighted fitness adds w (-log GCI); NSGA-II gets -log GCI as its last objective.
+  DesignEvaluation e;
+  e.qep = 0.0;
+  e.indices.fill(std::numeric_limits<double>::quiet_NaN());
+  e.gci = 0.5;
+  FitnessSettings s;
+  s.useIndex.fill(false);
+  s.useIndex[1] = true; // KM, undefined here: +50
+  s.gci.use = true;
+  s.gci.weight = 2.0;
+  s.fitness = FitnessForm::Weighted;
+  EXPECT_DOUBLE_EQ(weightedFitness(e, task, s), 50.0 + 2.0 * std::log(2.0));
+  const std::vector<double> f = paretoObjectives(e, s);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_DOUBLE_EQ(f[2], std::log(2.0));
+  s.gci.use = false;
+  EXPECT_DOUBLE_EQ(weightedFitness(e, task, s), 50.0);
+  EXPECT_EQ(paretoObjectives(e, s).size(), 2u);
+}
+
+TEST(WorkspaceInDesign, ARunOnTheGciAloneEndsNearTheQuadraturesBestLength) {
+  // G(r) on a grid: its maximum.
+  double bestR = 0.0, bestG = -1.0;
+  for (double r = 0.3; r <= 1.5 + 1e-9; r += 0.01) {
+    const double g = simpson([&](double q) { return inverseCn2R(1.0, r, q); }, 0, pi, 2000) / pi;
+    if (g > bestG) bestG = g, bestR = r;
+  }
+  ASSERT_GT(bestR, 0.35);
+  ASSERT_LT(bestR, 1.45); // inside the bounds: a true maximum
+  DesignJob job;
+  job.templ = planar2R(1.0, 1.0);
+  job.task = planarTask({0.5, 0.5, 0.0});
+  job.threads = 2;
+  job.settings.templateRobot = job.templ.name;
+  job.settings.fitness = FitnessForm::Weighted;
+  job.settings.useIndex.fill(false);
+  job.settings.gci.use = true;
+  job.settings.gci.samples = 2048;
+  job.settings.population = 16;
+  job.settings.generations = 20;
+  job.settings.seed = 4;
+  job.settings.parameters = {DesignParameter{1, DesignQuantity::A, 0.3, 1.5}};
+  DesignService service(job);
+  const DesignRun run = service.run();
+  ASSERT_EQ(run.bestDesign.size(), 1);
+  EXPECT_NEAR(run.bestDesign(0), bestR, 0.05);
+  EXPECT_NEAR(run.best.gci, bestG, 0.01 * bestG);
+  EXPECT_EQ(run.best.reached, 1);
+
+  // The settings and the best design's GCI survive the project file.
+  const DesignRun back = designRunFromJson(designRunToJson(run));
+  EXPECT_TRUE(back.settings.gci.use);
+  EXPECT_EQ(back.settings.gci.samples, 2048);
+  EXPECT_EQ(back.best.gci, run.best.gci);
+
+  // With the thesis' fitness on EvoNorm there is no GCI term: refused with its path.
+  job.settings.fitness = FitnessForm::Thesis;
+  const std::vector<Problem> problems = validate(job.settings);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "gci");
+  EXPECT_EQ(problems[0].code, ProblemCode::GciNeedsWeighted);
+  job.settings.algorithm = Algorithm::Nsga2; // NSGA-II uses objectives, not the fitness form
+  EXPECT_TRUE(validate(job.settings).empty());
+  job.settings.gci.samples = 10;
+  EXPECT_EQ(validate(job.settings).at(0).path, "gci.samples");
 }
 
 TEST(Workspace, BadInputIsRefusedWithTheReason) {

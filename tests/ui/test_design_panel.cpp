@@ -37,6 +37,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QTranslator>
 
 #include <cmath>
@@ -125,6 +127,42 @@ private slots:
     // Undo removes it again.
     w.document()->undoStack()->undo();
     QCOMPARE(w.document()->project().robots.size(), robotsBefore);
+    w.document()->undoStack()->setClean();
+  }
+
+  void theGciTermIsChosenInThePanelAndRunsWithTheWeightedFitness() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DesignPanel* panel = w.designPanel();
+    prepareRun(panel, 8, 2, 2);
+    auto* use = panel->findChild<QCheckBox*>("designUseGci");
+    auto* weight = panel->findChild<QDoubleSpinBox*>("designGciWeight");
+    auto* samples = panel->findChild<QSpinBox*>("designGciSamples");
+    QVERIFY(use && weight && samples);
+    use->setChecked(true);
+    weight->setValue(0.25);
+    samples->setValue(256);
+    DesignSettings s = panel->settings();
+    QVERIFY(s.gci.use);
+    QCOMPARE(s.gci.weight, 0.25);
+    QCOMPARE(s.gci.samples, 256L);
+    // The thesis' fitness has no GCI term: the run does not start, and says why.
+    QVERIFY(!panel->startRun());
+    s.fitness = FitnessForm::Weighted;
+    panel->setSettings(s);
+    QVERIFY(panel->startRun());
+    QVERIFY(panel->controller()->wait(60000));
+    QTRY_COMPARE_WITH_TIMEOUT(w.document()->designs().size(), std::size_t(1), 5000);
+    const DesignRun& run = w.document()->designs().back();
+    QVERIFY(run.settings.gci.use);
+    QVERIFY2(std::isfinite(run.best.gci) && run.best.gci > 0.0, qPrintable(QString::number(run.best.gci)));
+    // A stored run shows its settings again, the GCI term included.
+    use->setChecked(false);
+    panel->setSettings(run.settings);
+    QVERIFY(use->isChecked());
+    QCOMPARE(samples->value(), 256);
     w.document()->undoStack()->setClean();
   }
 
