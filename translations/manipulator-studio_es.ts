@@ -158,6 +158,14 @@
         <source>shape %1</source>
         <translation>forma %1</translation>
     </message>
+    <message>
+        <source>the GCI is a term of the weighted fitness and an objective of NSGA-II; the thesis&apos; fitness (Eq. 3.3.2) has none</source>
+        <translation>el GCI es un término de la aptitud ponderada y un objetivo de NSGA-II; la aptitud de la tesis (Ec. 3.3.2) no lo tiene</translation>
+    </message>
+    <message>
+        <source>the box&apos;s max corner must be above its min corner in x, y and z</source>
+        <translation>la esquina máxima de la caja debe estar por encima de su esquina mínima en x, y y z</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -939,6 +947,26 @@
         <source>run %1: best fitness</source>
         <translation>ejecución %1: mejor aptitud</translation>
     </message>
+    <message>
+        <source>GCI over the workspace</source>
+        <translation>GCI sobre el espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Gosselin and Angeles&apos; global conditioning index (the mean of 1/CN over joint space, in the task region when the task has one): a term of the weighted fitness and an objective of NSGA-II</source>
+        <translation>Índice de condicionamiento global de Gosselin y Angeles (la media de 1/CN sobre el espacio articular, en la región de la tarea si la tiene): un término de la aptitud ponderada y un objetivo de NSGA-II</translation>
+    </message>
+    <message>
+        <source>weight </source>
+        <translation>peso </translation>
+    </message>
+    <message>
+        <source> samples</source>
+        <translation> muestras</translation>
+    </message>
+    <message>
+        <source>Joint-space samples per design</source>
+        <translation>Muestras del espacio articular por diseño</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::DesignSpaceModel</name>
@@ -1553,6 +1581,10 @@ No se escribió ningún archivo.</translation>
         <source>Solve IK in closed form, every branch, for the arm families that have one; off: always numerically</source>
         <translation>Resolver la cinemática inversa en forma cerrada, todas las ramas, para las familias de brazos que la tienen; desactivado: siempre numéricamente</translation>
     </message>
+    <message>
+        <source>Workspace</source>
+        <translation>Espacio de trabajo</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::SymbolicDialog</name>
@@ -1732,6 +1764,253 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Move waypoint %1</source>
         <translation>Mover el punto de paso %1</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::WorkspacePanel</name>
+    <message>
+        <source>Joint-space samples in all, over the replicas</source>
+        <translation>Muestras del espacio articular en total, entre todas las réplicas</translation>
+    </message>
+    <message>
+        <source>Randomised replicas of the Sobol sequence: their spread gives the 95 % intervals</source>
+        <translation>Réplicas aleatorizadas de la secuencia de Sobol: su dispersión da los intervalos del 95 %</translation>
+    </message>
+    <message>
+        <source>Position (x, y, z)</source>
+        <translation>Posición (x, y, z)</translation>
+    </message>
+    <message>
+        <source>Full pose</source>
+        <translation>Pose completa</translation>
+    </message>
+    <message>
+        <source>Planar (x, y)</source>
+        <translation>Plano (x, y)</translation>
+    </message>
+    <message>
+        <source>Planar with yaw (x, y, yaw)</source>
+        <translation>Plano con guiñada (x, y, guiñada)</translation>
+    </message>
+    <message>
+        <source>The Jacobian rows of the indices, as for the task analysis</source>
+        <translation>Las filas de la jacobiana para los índices, como en el análisis de la tarea</translation>
+    </message>
+    <message>
+        <source>Whole workspace</source>
+        <translation>Todo el espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Task region (project)</source>
+        <translation>Región de la tarea (proyecto)</translation>
+    </message>
+    <message>
+        <source>Around the waypoints (+10 %)</source>
+        <translation>Alrededor de los puntos de paso (+10 %)</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Personalizada</translation>
+    </message>
+    <message>
+        <source>A box by its corners or a sphere by its centre and radius, in metres</source>
+        <translation>Una caja por sus esquinas o una esfera por su centro y radio, en metros</translation>
+    </message>
+    <message>
+        <source>Store as Task Region</source>
+        <translation>Guardar como región de la tarea</translation>
+    </message>
+    <message>
+        <source>Keep the chosen region in the project&apos;s task (undoable): the CLI and design runs use it too</source>
+        <translation>Guardar la región elegida en la tarea del proyecto (se puede deshacer): la CLI y las ejecuciones de diseño también la usan</translation>
+    </message>
+    <message>
+        <source>Remove Task Region</source>
+        <translation>Quitar la región de la tarea</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Iniciar</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Detener</translation>
+    </message>
+    <message>
+        <source>Sampling</source>
+        <translation>Muestreo</translation>
+    </message>
+    <message>
+        <source>Samples:</source>
+        <translation>Muestras:</translation>
+    </message>
+    <message>
+        <source>Replicas:</source>
+        <translation>Réplicas:</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Semilla:</translation>
+    </message>
+    <message>
+        <source>Rows:</source>
+        <translation>Filas:</translation>
+    </message>
+    <message>
+        <source>Region:</source>
+        <translation>Región:</translation>
+    </message>
+    <message>
+        <source>Start samples the robot&apos;s joint space.</source>
+        <translation>Iniciar muestrea el espacio articular del robot.</translation>
+    </message>
+    <message>
+        <source>Mean (95 %)</source>
+        <translation>Media (95 %)</translation>
+    </message>
+    <message>
+        <source>Min</source>
+        <translation>Mín.</translation>
+    </message>
+    <message>
+        <source>Median</source>
+        <translation>Mediana</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>Máx.</translation>
+    </message>
+    <message>
+        <source>GCI (joint space)</source>
+        <translation>GCI (espacio articular)</translation>
+    </message>
+    <message>
+        <source>GCI (volume)</source>
+        <translation>GCI (volumen)</translation>
+    </message>
+    <message>
+        <source>Reachable</source>
+        <translation>Alcanzable</translation>
+    </message>
+    <message>
+        <source>Show in the 3D view</source>
+        <translation>Mostrar en la vista 3D</translation>
+    </message>
+    <message>
+        <source>Log scale</source>
+        <translation>Escala logarítmica</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Ninguna</translation>
+    </message>
+    <message>
+        <source>Export Cloud…</source>
+        <translation>Exportar nube…</translation>
+    </message>
+    <message>
+        <source>Export Table…</source>
+        <translation>Exportar tabla…</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>Visualización</translation>
+    </message>
+    <message>
+        <source>Colour by:</source>
+        <translation>Colorear por:</translation>
+    </message>
+    <message>
+        <source>Section:</source>
+        <translation>Sección:</translation>
+    </message>
+    <message>
+        <source>Export Workspace Cloud</source>
+        <translation>Exportar la nube del espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;VTK PolyData (*.vtp)</source>
+        <translation>CSV (*.csv);;VTK PolyData (*.vtp)</translation>
+    </message>
+    <message>
+        <source>Export Workspace Table</source>
+        <translation>Exportar la tabla del espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
+        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
+    </message>
+    <message>
+        <source>Cannot sample the workspace: %1</source>
+        <translation>No se puede muestrear el espacio de trabajo: %1</translation>
+    </message>
+    <message>
+        <source>Workspace: %1 samples analysed</source>
+        <translation>Espacio de trabajo: %1 muestras analizadas</translation>
+    </message>
+    <message>
+        <source>Workspace: stopped after %1 samples</source>
+        <translation>Espacio de trabajo: detenido tras %1 muestras</translation>
+    </message>
+    <message>
+        <source>The project&apos;s task region: %1</source>
+        <translation>La región de la tarea del proyecto: %1</translation>
+    </message>
+    <message>
+        <source>Set the task region</source>
+        <translation>Fijar la región de la tarea</translation>
+    </message>
+    <message>
+        <source>Task region: %1</source>
+        <translation>Región de la tarea: %1</translation>
+    </message>
+    <message>
+        <source>Task Region</source>
+        <translation>Región de la tarea</translation>
+    </message>
+    <message>
+        <source>Remove the task region</source>
+        <translation>Quitar la región de la tarea</translation>
+    </message>
+    <message>
+        <source>Sampling %1 configurations…</source>
+        <translation>Muestreando %1 configuraciones…</translation>
+    </message>
+    <message>
+        <source>The mean of the interior and the occupied cells; min and max are those two at the resolution %1 m</source>
+        <translation>La media de las celdas interiores y las ocupadas; mín. y máx. son esas dos a la resolución de %1 m</translation>
+    </message>
+    <message>
+        <source>%1 samples (%2 in the region), %3 replicas; the arm is planar: reachable area at a resolution of %4 m, between %5 and %6 %7.</source>
+        <translation>%1 muestras (%2 en la región), %3 réplicas; el brazo es plano: área alcanzable a una resolución de %4 m, entre %5 y %6 %7.</translation>
+    </message>
+    <message>
+        <source>%1 samples (%2 in the region), %3 replicas; reachable volume at a resolution of %4 m, between %5 and %6 %7.</source>
+        <translation>%1 muestras (%2 en la región), %3 réplicas; volumen alcanzable a una resolución de %4 m, entre %5 y %6 %7.</translation>
+    </message>
+    <message>
+        <source>Sampling…</source>
+        <translation>Muestreando…</translation>
+    </message>
+    <message>
+        <source>Stopped early.</source>
+        <translation>Detenido antes de terminar.</translation>
+    </message>
+    <message>
+        <source>More than a fifth of the cells hold one sample: take more samples for this resolution.</source>
+        <translation>Más de una quinta parte de las celdas tienen una sola muestra: tome más muestras para esta resolución.</translation>
+    </message>
+    <message>
+        <source>The arm is planar: its workspace is an area, shown whole.</source>
+        <translation>El brazo es plano: su espacio de trabajo es un área, que se muestra entera.</translation>
+    </message>
+    <message>
+        <source>%1 = %2 m: section area %3 m²</source>
+        <translation>%1 = %2 m: área de la sección %3 m²</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
     </message>
 </context>
 </TS>
