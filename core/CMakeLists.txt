@@ -17,6 +17,7 @@ add_library(ms_core STATIC
   ik/evonorm_ik.cpp
   analysis/task_analysis.cpp
   workspace/workspace.cpp
+  trajectory/trajectory.cpp
   design/design_space.cpp
   design/evaluation.cpp
   design/fitness.cpp

@@ -18,10 +18,11 @@ declare -A allowed=(
   [ik]="model kinematics search"
   [analysis]="model kinematics dynamics indices search ik"
   [design]="model kinematics dynamics indices search ik analysis workspace"
-  [io]="model kinematics dynamics indices search ik analysis design workspace"
+  [io]="model kinematics dynamics indices search ik analysis design workspace trajectory"
   [urdf]="model kinematics dynamics io"
   [symbolic]="model kinematics io"
   [workspace]="model kinematics dynamics indices search ik"
+  [trajectory]="model kinematics dynamics indices search ik analysis"
 )
 
 graph=0

@@ -98,6 +98,11 @@ QString problemText(const Problem& p) {
   case ProblemCode::NoSuchJoint:
     why = QCoreApplication::translate("Problem", "there is no joint %1").arg(v(0));
     break;
+  case ProblemCode::SegmentCount:
+    why = QCoreApplication::translate(
+              "Problem", "has %1 segments; a path through these waypoints needs %2")
+              .arg(v(0), v(1));
+    break;
   case ProblemCode::GciNeedsWeighted:
     why = QCoreApplication::translate("Problem",
                                       "the GCI is a term of the weighted fitness and an objective "

@@ -1,4 +1,5 @@
 #include "io/project_file.hpp"
+#include "trajectory/trajectory.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/design_json_detail.hpp"
@@ -117,6 +118,16 @@ Joint readJoint(const Node& node, std::size_t index) {
   return j;
 }
 
+/// {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"}, each 0 when absent.
+Eigen::Matrix3d readInertia(const Node& in) {
+  in.requireObject({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+  const double ixx = in.numberOr("ixx", 0), iyy = in.numberOr("iyy", 0), izz = in.numberOr("izz", 0);
+  const double ixy = in.numberOr("ixy", 0), ixz = in.numberOr("ixz", 0), iyz = in.numberOr("iyz", 0);
+  Eigen::Matrix3d I;
+  I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+  return I;
+}
+
 Link readLink(const Node& node) {
   node.requireObject({"name", "mass", "com", "inertia", "shapes"});
   Link l;
@@ -124,16 +135,53 @@ Link readLink(const Node& node) {
   if (node.has("shapes")) l.shapes = readShapes(node.key("shapes"));
   l.mass = node.numberOr("mass", 0.0);
   if (node.has("com")) l.com = node.key("com").vector3();
-  if (node.has("inertia")) {
-    const Node in = node.key("inertia");
-    in.requireObject({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
-    const double ixx = in.numberOr("ixx", 0), iyy = in.numberOr("iyy", 0),
-                 izz = in.numberOr("izz", 0);
-    const double ixy = in.numberOr("ixy", 0), ixz = in.numberOr("ixz", 0),
-                 iyz = in.numberOr("iyz", 0);
-    l.inertia << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-  }
+  if (node.has("inertia")) l.inertia = readInertia(node.key("inertia"));
   return l;
+}
+
+/// {"segments": [{"type": "ptp"|"lin"|"circ", "speed", "acceleration", "duration", "quintic",
+/// "via"}], "payload": {"mass", "com", "inertia"}, "start": [q...]}.
+TaskPath readPath(const Node& node) {
+  node.requireObject({"segments", "payload", "start"});
+  TaskPath path;
+  if (node.has("segments")) {
+    const Node list = node.key("segments");
+    for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
+      const Node s = list.at(i);
+      s.requireObject({"type", "speed", "acceleration", "duration", "quintic", "via"});
+      PathSegment seg;
+      const std::string type = s.stringOr("type", "lin");
+      const auto kind = segmentKindFromName(type);
+      if (!kind) s.key("type").fail("must be \"ptp\", \"lin\" or \"circ\", not \"" + type + "\"");
+      seg.kind = *kind;
+      seg.law.speed = s.numberOr("speed", seg.law.speed);
+      seg.law.acceleration = s.numberOr("acceleration", seg.law.acceleration);
+      seg.law.duration = s.numberOr("duration", 0.0);
+      if (s.has("quintic")) seg.law.quintic = s.key("quintic").boolean();
+      if (seg.kind == SegmentKind::Circ) {
+        if (!s.has("via")) s.fail("a \"circ\" segment needs its \"via\" point");
+        seg.via = s.key("via").vector3();
+      } else if (s.has("via")) {
+        s.key("via").fail("only a \"circ\" segment has a via point");
+      }
+      path.segments.push_back(seg);
+    }
+  }
+  if (node.has("payload")) {
+    const Node p = node.key("payload");
+    p.requireObject({"mass", "com", "inertia"});
+    path.payload.mass = p.numberOr("mass", 0.0);
+    if (p.has("com")) path.payload.com = p.key("com").vector3();
+    if (p.has("inertia")) path.payload.inertia = readInertia(p.key("inertia"));
+  }
+  if (node.has("start")) {
+    const Node q = node.key("start");
+    Eigen::VectorXd v(static_cast<Eigen::Index>(q.arraySize()));
+    for (std::size_t i = 0; i < q.arraySize(); ++i)
+      v(static_cast<Eigen::Index>(i)) = q.at(i).number();
+    path.start = v;
+  }
+  return path;
 }
 
 /// Throws a ProjectError for the first validation problem, prefixed with the object's path.
@@ -226,7 +274,7 @@ WorkspaceRegion readRegion(const Node& node) {
 }
 
 Task readTask(const Node& node) {
-  node.requireObject({"name", "waypoints", "region"});
+  node.requireObject({"name", "waypoints", "region", "path"});
   Task t;
   t.name = node.stringOr("name", "");
   if (node.has("waypoints")) {
@@ -235,12 +283,18 @@ Task readTask(const Node& node) {
       t.waypoints.push_back(readWaypoint(wps.at(i)));
   }
   if (node.has("region")) t.region = readRegion(node.key("region"));
+  if (node.has("path")) t.path = readPath(node.key("path"));
   rethrowProblems(validate(t), node);
   return t;
 }
 
 json vec(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
+}
+
+json inertiaJson(const Eigen::Matrix3d& I) {
+  return json{{"ixx", I(0, 0)}, {"iyy", I(1, 1)}, {"izz", I(2, 2)},
+              {"ixy", I(0, 1)}, {"ixz", I(0, 2)}, {"iyz", I(1, 2)}};
 }
 
 json transformJson(const Eigen::Isometry3d& X) {
@@ -314,8 +368,7 @@ json robotJson(const Robot& r) {
     o["com"] = vec(l.com);
     if (!l.inertia.isZero(0.0)) {
       const Eigen::Matrix3d& I = l.inertia;
-      o["inertia"] = json{{"ixx", I(0, 0)}, {"iyy", I(1, 1)}, {"izz", I(2, 2)},
-                          {"ixy", I(0, 1)}, {"ixz", I(0, 2)}, {"iyz", I(1, 2)}};
+      o["inertia"] = inertiaJson(I);
     }
     if (!l.shapes.empty()) o["shapes"] = shapesJson(l.shapes);
     links.push_back(std::move(o));
@@ -344,6 +397,32 @@ json taskJson(const Task& t) {
     wps.push_back(std::move(o));
   }
   json out{{"name", t.name}, {"waypoints", std::move(wps)}};
+  if (const auto& path = t.path) {
+    json segments = json::array();
+    for (const PathSegment& s : path->segments) {
+      json o{{"type", std::string(segmentKindName(s.kind))},
+             {"speed", s.law.speed},
+             {"acceleration", s.law.acceleration}};
+      if (s.law.duration > 0.0) o["duration"] = s.law.duration;
+      if (s.law.quintic) o["quintic"] = true;
+      if (s.kind == SegmentKind::Circ) o["via"] = vec(s.via);
+      segments.push_back(std::move(o));
+    }
+    json p{{"segments", std::move(segments)}};
+    if (path->payload.mass != 0.0 || !path->payload.com.isZero(0.0) ||
+        !path->payload.inertia.isZero(0.0)) {
+      p["payload"] = {{"mass", path->payload.mass},
+                      {"com", vec(path->payload.com)},
+                      {"inertia", inertiaJson(path->payload.inertia)}};
+    }
+    if (path->start) {
+      json q = json::array();
+      for (Eigen::Index i = 0; i < path->start->size(); ++i)
+        q.push_back((*path->start)(i));
+      p["start"] = std::move(q);
+    }
+    out["path"] = std::move(p);
+  }
   if (const auto& r = t.region)
     out["region"] = r->shape == WorkspaceRegion::Shape::Box
                         ? json{{"shape", "box"}, {"min", vec(r->lower)}, {"max", vec(r->upper)}}

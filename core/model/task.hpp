@@ -67,9 +67,52 @@ struct WorkspaceRegion {
   std::string description() const;
 };
 
+/// How the tool moves from one waypoint to the next (trajectory/trajectory.hpp).
+enum class SegmentKind {
+  Ptp,  ///< joint space: every joint from its value at one waypoint to the next, synchronised
+  Lin,  ///< a straight line for the position, the shortest rotation (slerp) for the orientation
+  Circ, ///< a circular arc through `via` for the position, slerp for the orientation
+};
+
+/// The time law of a segment: rest to rest, a trapezoidal speed profile (or a quintic one).
+struct TimeLaw {
+  /// Peak speed and acceleration: along the path [m/s, m/s^2] for LIN and CIRC (along the
+  /// orientation's rotation angle [rad/s, rad/s^2] when the position does not move), of every
+  /// joint [rad/s or m/s, and per s^2] for PTP (each joint also within its velocity limit).
+  double speed = 0.25;
+  double acceleration = 1.0;
+  double duration = 0.0; ///< > 0: the segment takes this long, and speed and acceleration are unused
+  /// The path parameter as the quintic 10 tau^3 - 15 tau^4 + 6 tau^5 (continuous acceleration)
+  /// instead of the trapezoid.
+  bool quintic = false;
+};
+
+struct PathSegment { ///< from waypoint i to waypoint i + 1
+  SegmentKind kind = SegmentKind::Lin;
+  TimeLaw law;
+  Eigen::Vector3d via = Eigen::Vector3d::Zero(); ///< CIRC: a point of the arc between its ends [m]
+};
+
+/// A load the tool carries: a rigid body fixed to the tool frame.
+struct Payload {
+  double mass = 0.0;                                 ///< [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();     ///< in the tool frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero(); ///< about the COM, tool frame axes [kg m^2]
+};
+
+/// The task as a timed path: one segment per pair of consecutive waypoints, and the payload.
+struct TaskPath {
+  std::vector<PathSegment> segments;
+  Payload payload;
+  /// Joint values at the first waypoint (the start branch); unset: the task analysis' choice.
+  std::optional<Eigen::VectorXd> start;
+};
+
 struct Task {
   std::string name;
   std::vector<Waypoint> waypoints;
+  /// The timed path through the waypoints; unset: the waypoints are judged one by one.
+  std::optional<TaskPath> path;
   /// Where the task happens, when given: workspace analyses and the GCI of design runs count
   /// only the samples whose tool point lies in it.
   std::optional<WorkspaceRegion> region;

@@ -297,6 +297,36 @@ std::vector<Problem> validate(const Task& task) {
         w.orientationTolerance <= 0.0)
       check.add(p + ".orientation_tolerance", ProblemCode::NotPositive, "must be positive");
   }
+  if (const auto& path = task.path) {
+    if (!task.waypoints.empty() && path->segments.size() + 1 != task.waypoints.size())
+      check.add("path.segments", ProblemCode::SegmentCount,
+                "has " + std::to_string(path->segments.size()) + " segments for " +
+                    std::to_string(task.waypoints.size()) +
+                    " waypoints; a path needs one per pair of consecutive waypoints",
+                {static_cast<double>(path->segments.size()),
+                 static_cast<double>(task.waypoints.size()) - 1.0});
+    for (std::size_t i = 0; i < path->segments.size(); ++i) {
+      const PathSegment& s = path->segments[i];
+      const std::string p = indexed("path.segments", i);
+      for (const auto& [what, v] : {std::pair{".speed", s.law.speed},
+                                    std::pair{".acceleration", s.law.acceleration}})
+        if (check.within(p + what, v, kMaxLength, s.kind == SegmentKind::Ptp ? "rad or m" : "m") &&
+            !(v > 0.0))
+          check.add(p + what, ProblemCode::NotPositive, "must be positive");
+      if (check.within(p + ".duration", s.law.duration, 1e6, "s") && s.law.duration < 0.0)
+        check.add(p + ".duration", ProblemCode::Negative,
+                  "must not be negative (" + fmt(s.law.duration) + ")", {s.law.duration});
+      if (s.kind == SegmentKind::Circ) check.within(p + ".via", s.via, kMaxLength, "m");
+    }
+    const Payload& load = path->payload;
+    if (check.within("path.payload.mass", load.mass, kMaxMass, "kg") && load.mass < 0.0)
+      check.add("path.payload.mass", ProblemCode::NegativeMass,
+                "is negative (" + fmt(load.mass) + " kg)", {load.mass});
+    check.within("path.payload.com", load.com, kMaxLength, "m");
+    for (Problem& pr : validateInertia(load.inertia, "path.payload.inertia"))
+      out.push_back(std::move(pr));
+    if (path->start) check.within("path.start", *path->start, kMaxLength, "rad or m");
+  }
   if (const auto& r = task.region) {
     if (r->shape == WorkspaceRegion::Shape::Box) {
       if (check.within("region.min", r->lower, kMaxLength, "m") &&

@@ -51,6 +51,7 @@ enum class ProblemCode {
   TooManyShapes,     ///< values: shapes, the most allowed
   RegionCorners,     ///< a box region whose max corner is not above its min corner
   GciNeedsWeighted,  ///< the GCI asked of the thesis' fitness, which has no GCI term
+  SegmentCount,      ///< values: segments, the segments the waypoints need
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

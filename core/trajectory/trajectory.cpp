@@ -1,0 +1,670 @@
+#include "trajectory/trajectory.hpp"
+
+#include "analysis/task_analysis.hpp"
+#include "dynamics/dynamics.hpp"
+#include "model/validation.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace ms {
+namespace {
+
+using std::numbers::pi;
+constexpr long kMaxSamples = 1'000'000;
+const double kQuinticPeakAcceleration = 10.0 / std::sqrt(3.0); // 5.7735
+
+std::string segmentName(int k) {
+  return "segment " + std::to_string(k + 1) + " (waypoints " + std::to_string(k + 1) + " to " +
+         std::to_string(k + 2) + ")";
+}
+
+/// Where the tool is on a LIN or CIRC segment, as a function of the travelled distance s.
+struct SegmentGeometry {
+  SegmentKind kind = SegmentKind::Lin;
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), direction = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), e1 = Eigen::Vector3d::UnitX(),
+                  e2 = Eigen::Vector3d::UnitY();
+  double radius = 0.0;
+  double length = 0.0; ///< of the position's path [m]
+  bool orientation = false;
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double angle = 0.0;
+  double distance = 0.0; ///< the profile's distance: the length, or the angle without one
+
+  double fraction(double s) const { return distance > 0.0 ? s / distance : 1.0; }
+  /// The travelled length of the position at profile distance s.
+  double along(double s) const { return length > 1e-12 ? s : 0.0; }
+  Eigen::Vector3d position(double s) const {
+    const double l = along(s);
+    if (kind == SegmentKind::Circ && radius > 0.0) {
+      const double phi = l / radius;
+      return centre + radius * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    }
+    return p0 + l * direction;
+  }
+  /// Unit tangent of the position's path at s.
+  Eigen::Vector3d tangent(double s) const {
+    if (kind == SegmentKind::Circ && radius > 0.0) {
+      const double phi = along(s) / radius;
+      return -std::sin(phi) * e1 + std::cos(phi) * e2;
+    }
+    return direction;
+  }
+  Eigen::Matrix3d rotation(double s) const {
+    return R0 * Eigen::AngleAxisd(fraction(s) * angle, axis).toRotationMatrix();
+  }
+  /// Linear and angular velocity of the tool at speed sd along the profile.
+  Eigen::Vector3d linearVelocity(double s, double sd) const {
+    return length > 1e-12 ? Eigen::Vector3d(tangent(s) * sd) : Eigen::Vector3d::Zero();
+  }
+  Eigen::Vector3d angularVelocity(double sd) const {
+    return orientation && distance > 0.0 ? Eigen::Vector3d(R0 * axis * (angle * sd / distance))
+                                         : Eigen::Vector3d::Zero();
+  }
+};
+
+/// The components both waypoints constrain (orientation only when both give one).
+ComponentMask commonRows(const Waypoint& a, const Waypoint& b) {
+  ComponentMask m = ComponentMask::fromBits(a.constrained.bits() & b.constrained.bits());
+  if (!a.rpy || !b.rpy)
+    for (auto c : {ComponentMask::Roll, ComponentMask::Pitch, ComponentMask::Yaw})
+      m.set(c, false);
+  return m;
+}
+
+SegmentGeometry geometryOf(const PathSegment& seg, const Waypoint& a, const Waypoint& b, int k) {
+  SegmentGeometry g;
+  g.kind = seg.kind;
+  g.p0 = a.position;
+  const Eigen::Vector3d chord = b.position - a.position;
+  if (seg.kind == SegmentKind::Circ) {
+    const Eigen::Vector3d u = seg.via - a.position, w = chord;
+    const Eigen::Vector3d n = u.cross(w);
+    if (n.norm() <= 1e-9 * std::max(u.norm() * w.norm(), 1e-300))
+      throw std::invalid_argument(segmentName(k) +
+                                  ": a CIRC's via point must not lie on the line of its ends");
+    g.centre = a.position + (u.squaredNorm() * w - w.squaredNorm() * u).cross(n) /
+                                (2.0 * n.squaredNorm());
+    g.radius = (a.position - g.centre).norm();
+    g.e1 = (a.position - g.centre) / g.radius;
+    g.e2 = n.normalized().cross(g.e1);
+    const auto angleOf = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d r = p - g.centre;
+      double phi = std::atan2(r.dot(g.e2), r.dot(g.e1));
+      return phi < 0.0 ? phi + 2.0 * pi : phi;
+    };
+    double phiVia = angleOf(seg.via), phiEnd = angleOf(b.position);
+    if (!(phiVia < phiEnd)) { // the arc through via runs the other way round
+      g.e2 = -g.e2;
+      phiVia = 2.0 * pi - phiVia;
+      phiEnd = 2.0 * pi - phiEnd;
+    }
+    g.length = g.radius * phiEnd;
+  } else {
+    g.length = chord.norm();
+    if (g.length > 0.0) g.direction = chord / g.length;
+  }
+  if (a.rpy && b.rpy) {
+    g.orientation = true;
+    g.R0 = rotationFromRpy(*a.rpy);
+    const Eigen::AngleAxisd turn(g.R0.transpose() * rotationFromRpy(*b.rpy));
+    g.angle = turn.angle();
+    g.axis = g.angle > 0.0 ? turn.axis() : Eigen::Vector3d::UnitZ();
+  }
+  g.distance = g.length > 1e-12 ? g.length : g.angle;
+  return g;
+}
+
+/// The sample times of a profile of duration T: 0, dt, 2 dt, ..., T.
+std::vector<double> sampleTimes(double T, double dt) {
+  std::vector<double> t{0.0};
+  if (!(T > 0.0)) return t;
+  const long steps = static_cast<long>(std::ceil(T / dt - 1e-9));
+  for (long i = 1; i < steps; ++i)
+    t.push_back(static_cast<double>(i) * dt);
+  t.push_back(T);
+  return t;
+}
+
+/// Shifts revolute joint values by whole turns towards `previous`, where the limits allow it:
+/// the IK may return an angle wrapped into [-pi, pi) on the far side of the cut.
+void unwrapTowards(const Robot& robot, const JointVector& previous, JointVector& q) {
+  for (int j = 0; j < robot.dof(); ++j) {
+    const Joint& joint = robot.joints[static_cast<std::size_t>(j)];
+    if (!joint.isRevolute()) continue;
+    const double turns = std::round((previous(j) - q(j)) / (2.0 * pi));
+    const double shifted = q(j) + 2.0 * pi * turns;
+    if (turns != 0.0 && shifted >= joint.lower && shifted <= joint.upper) q(j) = shifted;
+  }
+}
+
+/// Collects events; a condition that holds at consecutive samples is one event, its span
+/// growing.
+class EventLog {
+public:
+  explicit EventLog(std::vector<PathEvent>& events) : m_events(events) {}
+  void add(PathEvent::Kind kind, int joint, long sample, const TrajectorySample& s,
+           double value, double limit, const std::string& message) {
+    const auto key = std::make_pair(static_cast<int>(kind), joint);
+    const auto open = m_open.find(key);
+    if (open != m_open.end() && open->second.lastSample == sample - 1) {
+      PathEvent& e = m_events[open->second.event];
+      e.endTime = s.time;
+      e.value = std::max(e.value, value);
+      open->second.lastSample = sample;
+      return;
+    }
+    PathEvent e;
+    e.kind = kind;
+    e.time = e.endTime = s.time;
+    e.segment = s.segment;
+    e.joint = joint;
+    e.position = s.target;
+    e.value = value;
+    e.limit = limit;
+    e.message = message;
+    m_events.push_back(e);
+    m_open[key] = {m_events.size() - 1, sample};
+  }
+  /// An event of one instant (not merged with others).
+  void instant(PathEvent e) { m_events.push_back(std::move(e)); }
+
+private:
+  struct Open {
+    std::size_t event;
+    long lastSample;
+  };
+  std::vector<PathEvent>& m_events;
+  std::map<std::pair<int, int>, Open> m_open;
+};
+
+std::string jointLabel(const Robot& robot, int j) {
+  const std::string& name = robot.joints[static_cast<std::size_t>(j)].name;
+  return "joint " + std::to_string(j + 1) + (name.empty() ? "" : " ('" + name + "')");
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+} // namespace
+
+std::string_view segmentKindName(SegmentKind kind) {
+  switch (kind) {
+  case SegmentKind::Ptp: return "ptp";
+  case SegmentKind::Circ: return "circ";
+  default: return "lin";
+  }
+}
+
+std::optional<SegmentKind> segmentKindFromName(std::string_view name) {
+  if (name == "ptp") return SegmentKind::Ptp;
+  if (name == "lin") return SegmentKind::Lin;
+  if (name == "circ") return SegmentKind::Circ;
+  return std::nullopt;
+}
+
+std::string_view pathEventName(PathEvent::Kind kind) {
+  switch (kind) {
+  case PathEvent::Kind::Unreachable: return "unreachable";
+  case PathEvent::Kind::JointLimit: return "joint limit";
+  case PathEvent::Kind::BranchJump: return "branch jump";
+  case PathEvent::Kind::Singularity: return "singularity";
+  case PathEvent::Kind::VelocityLimit: return "velocity limit";
+  case PathEvent::Kind::EffortLimit: return "effort limit";
+  }
+  return "?";
+}
+
+MotionProfile MotionProfile::trapezoid(double D, double v, double a) {
+  MotionProfile p;
+  p.distance = std::max(D, 0.0);
+  if (p.distance == 0.0) return p;
+  if (!(v > 0.0) || !(a > 0.0) || !std::isfinite(v) || !std::isfinite(a))
+    throw std::invalid_argument("a trapezoidal profile needs a positive, finite speed and "
+                                "acceleration");
+  p.acceleration = a;
+  if (p.distance >= v * v / a) {
+    p.rampTime = v / a;
+    p.peakSpeed = v;
+    p.duration = p.distance / v + v / a;
+  } else {
+    p.rampTime = std::sqrt(p.distance / a);
+    p.peakSpeed = a * p.rampTime;
+    p.duration = 2.0 * p.rampTime;
+  }
+  return p;
+}
+
+MotionProfile MotionProfile::quinticProfile(double D, double v, double a) {
+  MotionProfile p;
+  p.quintic = true;
+  p.distance = std::max(D, 0.0);
+  if (p.distance == 0.0) return p;
+  if (!(v > 0.0) || !(a > 0.0) || !std::isfinite(v) || !std::isfinite(a))
+    throw std::invalid_argument("a quintic profile needs a positive, finite speed and "
+                                "acceleration");
+  p.duration = std::max(1.875 * p.distance / v, std::sqrt(kQuinticPeakAcceleration * p.distance / a));
+  p.peakSpeed = 1.875 * p.distance / p.duration;
+  p.acceleration = kQuinticPeakAcceleration * p.distance / (p.duration * p.duration);
+  return p;
+}
+
+MotionProfile MotionProfile::of(const TimeLaw& law, double D) {
+  if (!(law.duration > 0.0))
+    return law.quintic ? quinticProfile(D, law.speed, law.acceleration)
+                       : trapezoid(D, law.speed, law.acceleration);
+  MotionProfile p;
+  p.quintic = law.quintic;
+  p.distance = std::max(D, 0.0);
+  p.duration = law.duration;
+  if (law.quintic) {
+    p.peakSpeed = 1.875 * p.distance / p.duration;
+    p.acceleration = kQuinticPeakAcceleration * p.distance / (p.duration * p.duration);
+  } else {
+    p.rampTime = p.duration / 3.0;
+    p.peakSpeed = 1.5 * p.distance / p.duration;
+    p.acceleration = p.peakSpeed / p.rampTime;
+  }
+  return p;
+}
+
+double MotionProfile::position(double t) const {
+  if (duration <= 0.0) return distance;
+  t = std::clamp(t, 0.0, duration);
+  if (quintic) {
+    const double u = t / duration;
+    return distance * u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+  }
+  if (t < rampTime) return 0.5 * acceleration * t * t;
+  if (t <= duration - rampTime) return 0.5 * acceleration * rampTime * rampTime + peakSpeed * (t - rampTime);
+  const double r = duration - t;
+  return distance - 0.5 * acceleration * r * r;
+}
+
+double MotionProfile::speed(double t) const {
+  if (duration <= 0.0 || t <= 0.0 || t >= duration) return 0.0;
+  if (quintic) {
+    const double u = t / duration;
+    return distance / duration * 30.0 * u * u * (1.0 - u) * (1.0 - u);
+  }
+  if (t < rampTime) return acceleration * t;
+  if (t <= duration - rampTime) return peakSpeed;
+  return acceleration * (duration - t);
+}
+
+double MotionProfile::accelerationAt(double t) const {
+  if (duration <= 0.0 || t < 0.0 || t > duration) return 0.0;
+  if (quintic) {
+    const double u = t / duration;
+    return distance / (duration * duration) * 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u);
+  }
+  if (t < rampTime) return acceleration;
+  if (t <= duration - rampTime) return 0.0;
+  return -acceleration;
+}
+
+Robot withPayload(const Robot& robot, const Payload& payload) {
+  Robot out = robot;
+  if (payload.mass <= 0.0 || out.links.empty()) return out;
+  Link& last = out.links.back();
+  // The payload in the last DH frame {S_n}: the tool frame is robot.tool from it.
+  const Eigen::Vector3d c2 = robot.tool * payload.com;
+  const Eigen::Matrix3d I2 = robot.tool.linear() * payload.inertia * robot.tool.linear().transpose();
+  const double m1 = last.mass, m2 = payload.mass, m = m1 + m2;
+  const Eigen::Vector3d c = (m1 * last.com + m2 * c2) / m;
+  const auto shift = [](double mass, const Eigen::Vector3d& d) {
+    return Eigen::Matrix3d(mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  last.inertia = last.inertia + shift(m1, last.com - c) + I2 + shift(m2, c2 - c);
+  last.com = c;
+  last.mass = m;
+  return out;
+}
+
+JointVector torquesWithPayload(const Robot& robot, DynamicsData& data, const Payload& payload,
+                               const Eigen::Ref<const Eigen::VectorXd>& q,
+                               const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               const Eigen::Ref<const Eigen::VectorXd>& qdd) {
+  JointVector tau = rnea(robot, data, q, qd, qdd);
+  if (payload.mass <= 0.0 || robot.dof() == 0) return tau;
+  // The payload rides on the last link: its motion is the link's (v, a about the world origin,
+  // a including gravity as the base's upward acceleration).
+  const int n = robot.dof();
+  const Eigen::Isometry3d& toolPose = data.kin.tool;
+  const Eigen::Vector3d c = toolPose * payload.com;
+  const Eigen::Matrix3d Ic = toolPose.linear() * payload.inertia * toolPose.linear().transpose();
+  const spatial::Inertia I = spatial::Inertia::fromBody(payload.mass, c, Ic);
+  const spatial::Vector6d& v = data.v[static_cast<std::size_t>(n - 1)];
+  const spatial::Vector6d& a = data.a[static_cast<std::size_t>(n - 1)];
+  const spatial::Vector6d f = I * a + spatial::crossForce(v, I * v); // [n_O; f] on the payload
+  // As the wrench the tool exerts on its environment: [f; n about the tool point].
+  Vector6d wrench;
+  wrench.head<3>() = f.tail<3>();
+  wrench.tail<3>() = f.head<3>() - toolPose.translation().cross(f.tail<3>());
+  return rnea(robot, data, q, qd, qdd, &wrench);
+}
+
+TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const TrajectoryOptions& o) {
+  requireValid(robot);
+  requireValid(task);
+  if (!task.path) throw std::invalid_argument("the task has no path: give its segments");
+  const TaskPath& path = *task.path;
+  const std::size_t W = task.waypoints.size();
+  if (W < 2) throw std::invalid_argument("a path needs at least two waypoints");
+  if (path.segments.size() != W - 1)
+    throw std::invalid_argument("the path has " + std::to_string(path.segments.size()) +
+                                " segments for " + std::to_string(W) +
+                                " waypoints; it needs one per pair of consecutive waypoints (" +
+                                std::to_string(W - 1) + ")");
+  if (!(o.timeStep > 0.0) || !std::isfinite(o.timeStep))
+    throw std::invalid_argument("the time step must be positive");
+  const int n = robot.dof();
+  if (path.start && path.start->size() != n)
+    throw std::invalid_argument("the path's start has " + std::to_string(path.start->size()) +
+                                " joint values; the robot has " + std::to_string(n) + " joints");
+
+  TrajectoryResult out;
+  // The start branch and the characteristic length: the task analysis', unless given.
+  AnalysisOptions analysisOptions;
+  if (o.characteristicLength > 0.0) analysisOptions.characteristicLength = o.characteristicLength;
+  Task first = task;
+  first.waypoints.resize(1);
+  first.path.reset();
+  Eigen::VectorXd start;
+  if (path.start) {
+    start = *path.start;
+    out.characteristicLength =
+        o.characteristicLength > 0.0 ? o.characteristicLength : analyzeTask(robot, first, analysisOptions).characteristicLength;
+  } else {
+    const TaskAnalysis a = analyzeTask(robot, first, analysisOptions);
+    start = a.waypoints.front().q;
+    out.characteristicLength = a.characteristicLength;
+  }
+  const double L = out.characteristicLength;
+  const Robot loaded = withPayload(robot, path.payload);
+  const double size = std::max(lengthScale(robot), 1e-9);
+
+  IkSolver solver(o.ik);
+  IndexData indexData;
+  DynamicsData dyn;
+  EventLog log(out.events);
+  JointVector q = start;
+  // The first waypoint itself, from the start.
+  bool firstReached = true;
+  {
+    const IkResult& r = solver.solve(robot, task.waypoints.front(), std::span<const JointVector>(&q, 1), 0);
+    firstReached = r.status == IkStatus::Converged;
+    if (firstReached) q = r.best.q;
+  }
+
+  double t0 = 0.0;
+  std::vector<SegmentGeometry> geometries;
+  for (std::size_t k = 0; k < W - 1; ++k) {
+    const PathSegment& seg = path.segments[k];
+    const Waypoint& a = task.waypoints[k];
+    const Waypoint& b = task.waypoints[k + 1];
+    const int ki = static_cast<int>(k);
+    const ComponentMask rows = commonRows(a, b);
+    if (rows.empty())
+      throw std::invalid_argument(segmentName(ki) + ": its waypoints constrain no common component");
+    if (seg.law.duration < 0.0 || !std::isfinite(seg.law.duration))
+      throw std::invalid_argument(segmentName(ki) + ": the duration must not be negative");
+    Waypoint target;
+    target.constrained = rows;
+    target.tolerance = std::min(a.tolerance, b.tolerance);
+    target.orientationTolerance = std::min(a.orientationTolerance, b.orientationTolerance);
+
+    SegmentGeometry geometry;
+    JointVector qStart = q, dq = JointVector::Zero(n);
+    MotionProfile profile;
+    bool endReached = true;
+    if (seg.kind == SegmentKind::Ptp) {
+      const IkResult& r = solver.solve(robot, b, std::span<const JointVector>(&qStart, 1), 0);
+      JointVector qEnd = r.best.q;
+      endReached = r.status == IkStatus::Converged;
+      unwrapTowards(robot, qStart, qEnd);
+      dq = qEnd - qStart;
+      // Normalised to [0, 1]: the tightest of each joint's bounds over its own travel.
+      double v = std::numeric_limits<double>::infinity(), acc = v;
+      for (int j = 0; j < n; ++j) {
+        const double travel = std::abs(dq(j));
+        if (travel <= 0.0) continue;
+        const Joint& joint = robot.joints[static_cast<std::size_t>(j)];
+        v = std::min(v, std::min(seg.law.speed, joint.velocityLimit) / travel);
+        acc = std::min(acc, seg.law.acceleration / travel);
+      }
+      TimeLaw law = seg.law;
+      if (std::isfinite(v)) {
+        law.speed = v;
+        law.acceleration = acc;
+        profile = MotionProfile::of(law, 1.0);
+      }
+    } else {
+      geometry = geometryOf(seg, a, b, ki);
+      profile = MotionProfile::of(seg.law, geometry.distance);
+    }
+    out.profiles.push_back(profile);
+    out.segmentStart.push_back(t0);
+    const std::vector<double> times = sampleTimes(profile.duration, o.timeStep);
+    if (static_cast<long>(out.samples.size() + times.size()) > kMaxSamples)
+      throw std::invalid_argument("the path takes more than " + std::to_string(kMaxSamples) +
+                                  " samples at this time step; take a larger one");
+    const std::size_t firstSample = out.samples.size();
+    geometries.push_back(geometry);
+    // Segment k's first sample is segment k-1's last: the segment holds the others.
+    for (std::size_t i = k == 0 ? 0 : 1; i < times.size(); ++i) {
+      const double t = times[i];
+      TrajectorySample s;
+      s.time = t0 + t;
+      s.segment = ki;
+      const long index = static_cast<long>(out.samples.size());
+      if (seg.kind == SegmentKind::Ptp) {
+        const double f = profile.position(t);
+        s.q = qStart + f * dq;
+        s.qd = profile.speed(t) * dq;
+        s.qdd = profile.accelerationAt(t) * dq;
+        forwardKinematics(robot, s.q, dyn.kin);
+        s.target = dyn.kin.tool.translation();
+        s.reached = i == 0 ? firstReached : i + 1 < times.size() || endReached;
+      } else {
+        const double sPos = profile.position(t);
+        target.position = geometry.position(sPos);
+        if (geometry.orientation) target.rpy = rpyFromRotation(geometry.rotation(sPos));
+        s.target = target.position;
+        const IkResult& r = solver.solve(robot, target, std::span<const JointVector>(&q, 1), 0);
+        s.q = r.best.q;
+        unwrapTowards(robot, q, s.q);
+        s.reached = r.status == IkStatus::Converged;
+        if (!s.reached)
+          log.add(r.status == IkStatus::JointLimit ? PathEvent::Kind::JointLimit
+                                                   : PathEvent::Kind::Unreachable,
+                  -1, index, s, 0.0, 0.0,
+                  r.status == IkStatus::JointLimit
+                      ? "the joint limits keep the tool from the path"
+                      : "the tool cannot reach the path");
+      }
+      if (!s.reached && seg.kind == SegmentKind::Ptp)
+        log.add(PathEvent::Kind::Unreachable, -1, index, s, 0.0, 0.0,
+                i == 0 ? "the IK does not reach the first waypoint"
+                       : "the IK does not reach the segment's end waypoint");
+      // A joint that moves too far in one step: the IK changed branch.
+      if (index > 0) {
+        const JointVector& before = out.samples.back().q;
+        for (int j = 0; j < n; ++j) {
+          const double limit =
+              robot.joints[static_cast<std::size_t>(j)].isRevolute() ? o.maxJointStep : o.maxJointStep * size;
+          const double step = std::abs(s.q(j) - before(j));
+          if (step > limit)
+            log.add(PathEvent::Kind::BranchJump, j, index, s, step, limit,
+                    jointLabel(robot, j) + " moves " + fmt(step) + " in one time step: the IK "
+                    "changed branch or the path crosses a singularity");
+        }
+      }
+      q = s.q;
+      out.samples.push_back(std::move(s));
+    }
+    // LIN and CIRC: the joint speeds and accelerations by differentiating q(t).
+    if (seg.kind != SegmentKind::Ptp) {
+      const std::size_t begin = k == 0 ? firstSample : firstSample - 1, end = out.samples.size();
+      for (std::size_t i = begin; i < end; ++i) {
+        TrajectorySample& s = out.samples[i];
+        s.qd = JointVector::Zero(n);
+        s.qdd = JointVector::Zero(n);
+        if (end - begin < 2) continue;
+        if (i == begin || i + 1 == end) { // at rest: qd = 0, qdd one-sided
+          const TrajectorySample& other = out.samples[i == begin ? i + 1 : i - 1];
+          const double h = std::abs(other.time - s.time);
+          s.qdd = 2.0 * (other.q - s.q) / (h * h);
+          continue;
+        }
+        const TrajectorySample& p = out.samples[i - 1];
+        const TrajectorySample& nx = out.samples[i + 1];
+        const double h1 = s.time - p.time, h2 = nx.time - s.time;
+        s.qd = (-h2 / (h1 * (h1 + h2))) * p.q + ((h2 - h1) / (h1 * h2)) * s.q +
+               (h1 / (h2 * (h1 + h2))) * nx.q;
+        s.qdd = 2.0 * (h1 * nx.q - (h1 + h2) * s.q + h2 * p.q) / (h1 * h2 * (h1 + h2));
+      }
+    }
+    t0 += profile.duration;
+  }
+  out.duration = t0;
+
+  // Torques, indices, singularities, limits and statistics, sample by sample.
+  out.joints.assign(static_cast<std::size_t>(n), {});
+  for (int j = 0; j < n; ++j) {
+    out.joints[static_cast<std::size_t>(j)].velocityLimit = robot.joints[static_cast<std::size_t>(j)].velocityLimit;
+    out.joints[static_cast<std::size_t>(j)].effortLimit = robot.joints[static_cast<std::size_t>(j)].effortLimit;
+  }
+  std::vector<double> effortSquared(static_cast<std::size_t>(n), 0.0);
+  std::array<double, 6> indexSum{}, indexWeight{};
+  for (auto& x : out.indices) {
+    x.min = std::numeric_limits<double>::infinity();
+    x.max = -std::numeric_limits<double>::infinity();
+  }
+  double previousDet = 0.0, previousTime = 0.0;
+  double worstResidual = 0.0, fastest = 0.0;
+  const std::size_t N = out.samples.size();
+  for (std::size_t i = 0; i < N; ++i) {
+    TrajectorySample& s = out.samples[i];
+    const long index = static_cast<long>(i);
+    const std::size_t k = static_cast<std::size_t>(s.segment);
+    const ComponentMask rows = commonRows(task.waypoints[k], task.waypoints[k + 1]);
+    s.tau = torquesWithPayload(robot, dyn, path.payload, s.q, s.qd, s.qdd);
+    s.indices = evaluateIndices(loaded, indexData, s.q, {rows, L});
+    // Trapezoidal weights over time for the means and the RMS.
+    const double w = 0.5 * ((i + 1 < N ? out.samples[i + 1].time : s.time) -
+                            (i > 0 ? out.samples[i - 1].time : s.time));
+    for (std::size_t x = 0; x < 6; ++x) {
+      const double v = s.indices.value(kAllIndices[x]);
+      if (std::isnan(v)) continue;
+      IndexPathStatistics& st = out.indices[x];
+      st.min = std::min(st.min, v);
+      st.max = std::max(st.max, v);
+      ++st.defined;
+      if (std::isfinite(v)) {
+        indexSum[x] += w * v;
+        indexWeight[x] += w;
+      }
+    }
+    const double inverseCn = s.indices.flags.jacobianSingular ? 0.0 : 1.0 / s.indices.cn;
+    if (inverseCn < o.singularInverseCn)
+      log.add(PathEvent::Kind::Singularity, -1, index, s, inverseCn, o.singularInverseCn,
+              "1/CN falls to " + fmt(inverseCn) + ": the arm is at a singularity");
+    if (indexData.Jt.rows() == indexData.Jt.cols() && indexData.Jt.rows() > 0) {
+      const double det = indexData.Jt.determinant();
+      if (i > 0 && det * previousDet < 0.0 && out.samples[i - 1].segment == s.segment &&
+          inverseCn >= o.singularInverseCn) {
+        // det J changes sign between two samples: a crossing, at the linear interpolation.
+        PathEvent e;
+        e.kind = PathEvent::Kind::Singularity;
+        e.time = e.endTime = previousTime + (s.time - previousTime) * previousDet / (previousDet - det);
+        e.segment = s.segment;
+        e.position = s.target;
+        e.limit = o.singularInverseCn;
+        e.message = "det J changes sign: the path crosses a singularity";
+        log.instant(e);
+      }
+      previousDet = det;
+    }
+    previousTime = s.time;
+    // The tool's velocity from the time law against J qd (LIN and CIRC).
+    const PathSegment& seg = path.segments[k];
+    if (seg.kind != SegmentKind::Ptp && i > 0) {
+      const SegmentGeometry& g = geometries[k];
+      const MotionProfile& profile = out.profiles[k];
+      const double local = s.time - out.segmentStart[k];
+      const double sPos = profile.position(local), sd = profile.speed(local);
+      const Eigen::Vector3d v = g.linearVelocity(sPos, sd);
+      const Eigen::Vector3d wv = g.angularVelocity(sd);
+      const Eigen::Matrix<double, 6, 1> Jqd = indexData.J * s.qd;
+      double residual = 0.0, norm = 0.0;
+      for (int c = 0; c < 3; ++c)
+        if (rows.has(static_cast<ComponentMask::Component>(c))) {
+          residual += std::pow(Jqd(c) - v(c), 2);
+          norm += v(c) * v(c);
+        }
+      if (rows.has(ComponentMask::Roll) && rows.has(ComponentMask::Pitch) && rows.has(ComponentMask::Yaw)) {
+        residual += (Jqd.tail<3>() - wv).squaredNorm();
+        norm += wv.squaredNorm();
+      }
+      worstResidual = std::max(worstResidual, std::sqrt(residual));
+      fastest = std::max(fastest, std::sqrt(norm));
+    }
+    for (int j = 0; j < n; ++j) {
+      JointPathStatistics& js = out.joints[static_cast<std::size_t>(j)];
+      const double speed = std::abs(s.qd(j)), effort = std::abs(s.tau(j));
+      js.peakSpeed = std::max(js.peakSpeed, speed);
+      js.peakEffort = std::max(js.peakEffort, effort);
+      effortSquared[static_cast<std::size_t>(j)] += w * s.tau(j) * s.tau(j);
+      if (speed > js.velocityLimit)
+        log.add(PathEvent::Kind::VelocityLimit, j, index, s, speed, js.velocityLimit,
+                jointLabel(robot, j) + " moves faster than its velocity limit");
+      if (effort > js.effortLimit)
+        log.add(PathEvent::Kind::EffortLimit, j, index, s, effort, js.effortLimit,
+                jointLabel(robot, j) + " needs more than its effort limit");
+      const auto margin = [](double peak, double limit) {
+        return std::isfinite(limit) && limit > 0.0 ? 1.0 - peak / limit : 1.0;
+      };
+      const double sm = margin(speed, js.velocityLimit), em = margin(effort, js.effortLimit);
+      if (sm < out.worstMargin) {
+        out.worstMargin = sm, out.worstJoint = j, out.worstTime = s.time, out.worstIsEffort = false;
+      }
+      if (em < out.worstMargin) {
+        out.worstMargin = em, out.worstJoint = j, out.worstTime = s.time, out.worstIsEffort = true;
+      }
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    JointPathStatistics& js = out.joints[static_cast<std::size_t>(j)];
+    js.rmsEffort = out.duration > 0.0 ? std::sqrt(effortSquared[static_cast<std::size_t>(j)] / out.duration)
+                                      : (N ? std::abs(out.samples.front().tau(j)) : 0.0);
+    js.speedMargin = std::isfinite(js.velocityLimit) ? 1.0 - js.peakSpeed / js.velocityLimit : 1.0;
+    js.effortMargin = std::isfinite(js.effortLimit) ? 1.0 - js.peakEffort / js.effortLimit : 1.0;
+  }
+  for (std::size_t x = 0; x < 6; ++x) {
+    IndexPathStatistics& st = out.indices[x];
+    if (st.defined == 0) {
+      st.min = st.max = st.mean = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    st.mean = indexWeight[x] > 0.0 ? indexSum[x] / indexWeight[x] : st.max;
+  }
+  out.velocityConsistency = fastest > 0.0 ? worstResidual / fastest : 0.0;
+  std::stable_sort(out.events.begin(), out.events.end(),
+                   [](const PathEvent& a, const PathEvent& b) { return a.time < b.time; });
+  return out;
+}
+
+} // namespace ms

@@ -1,0 +1,420 @@
+// Timed paths (trajectory/trajectory.hpp) against closed forms and second computations.
+//
+// Trapezoid over D with peak speed v and acceleration a: ramps of v / a, T = D / v + v / a when
+// D >= v^2 / a; else T = 2 sqrt(D / a) with peak sqrt(D a). Quintic: T = max(1.875 D / v,
+// sqrt(10 / sqrt(3) D / a)).
+//
+// Pendulum: one revolute joint about z, a point mass m at distance l (the link's COM at the
+// origin of {S_1}, at the tip), gravity g along -y. The mass is at l (cos q, sin q), its
+// potential m g l sin q, so tau = m l^2 qdd + m g l cos q.
+//
+// Planar 2R arm (lengths l1, l2, joints about z): its position Jacobian is
+// [[-l1 s1 - l2 s12, -l2 s12], [l1 c1 + l2 c12, l2 c12]] and det J = l1 l2 sin q2.
+//
+// Elbow flip: with l1 = l2 = 1 the branch q2 > 0 reaching (x, y) has cos q2 = (x^2 + y^2 - 2)/2
+// and q1 = atan2(y, x) - q2 / 2. On the line x = 1 from y = 1 down to y = -1, q1 falls from 0;
+// a lower limit q1 >= -0.5 ends this branch where q1(y) = -0.5, and the IK must jump to the
+// other one (q2 < 0).
+
+#include "trajectory/trajectory.hpp"
+
+#include "dynamics/dynamics.hpp"
+#include "io/project_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace ms::test {
+namespace {
+
+using std::numbers::pi;
+
+ComponentMask planeRows() {
+  ComponentMask m;
+  m.set(ComponentMask::X);
+  m.set(ComponentMask::Y);
+  return m;
+}
+
+Waypoint planar(double x, double y) {
+  Waypoint w;
+  w.position = {x, y, 0.0};
+  w.constrained = planeRows();
+  w.tolerance = 1e-6;
+  return w;
+}
+
+Task pathTask(std::vector<Waypoint> waypoints, SegmentKind kind, double speed, double acc) {
+  Task t;
+  t.waypoints = std::move(waypoints);
+  TaskPath p;
+  for (std::size_t i = 0; i + 1 < t.waypoints.size(); ++i) {
+    PathSegment s;
+    s.kind = kind;
+    s.law.speed = speed;
+    s.law.acceleration = acc;
+    p.segments.push_back(s);
+  }
+  t.path = p;
+  return t;
+}
+
+Eigen::Vector3d tip(const Robot& r, const Eigen::VectorXd& q) {
+  KinematicsData k;
+  forwardKinematics(r, q, k);
+  return k.tool.translation();
+}
+
+TEST(Trajectory, TheProfilesTimesAndPeaksAreTheirClosedForms) {
+  const MotionProfile p = MotionProfile::trapezoid(1.0, 0.5, 1.0);
+  EXPECT_DOUBLE_EQ(p.rampTime, 0.5);
+  EXPECT_DOUBLE_EQ(p.duration, 1.0 / 0.5 + 0.5 / 1.0);
+  EXPECT_DOUBLE_EQ(p.peakSpeed, 0.5);
+  EXPECT_DOUBLE_EQ(p.position(p.duration), 1.0);
+  EXPECT_DOUBLE_EQ(p.speed(1.25), 0.5);
+  EXPECT_DOUBLE_EQ(p.position(0.5), 0.125);
+  const MotionProfile s = MotionProfile::trapezoid(0.1, 0.5, 1.0); // never reaches 0.5 m/s
+  EXPECT_DOUBLE_EQ(s.duration, 2.0 * std::sqrt(0.1));
+  EXPECT_DOUBLE_EQ(s.peakSpeed, std::sqrt(0.1));
+  EXPECT_NEAR(s.position(s.duration / 2), 0.05, 1e-15);
+  const MotionProfile q = MotionProfile::quinticProfile(1.0, 1.0, 1.0);
+  EXPECT_DOUBLE_EQ(q.duration, std::sqrt(10.0 / std::sqrt(3.0)));
+  double peakA = 0.0, peakV = 0.0, integral = 0.0;
+  const int steps = 100000;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = q.duration * i / steps;
+    peakA = std::max(peakA, std::abs(q.accelerationAt(t)));
+    peakV = std::max(peakV, q.speed(t));
+    integral += (i == 0 || i == steps ? 0.5 : 1.0) * q.speed(t) * q.duration / steps;
+  }
+  EXPECT_NEAR(peakA, 1.0, 1e-6); // the acceleration bound is the binding one here
+  EXPECT_NEAR(peakV, 1.875 / q.duration, 1e-9);
+  EXPECT_NEAR(integral, 1.0, 1e-9); // the speed integrates to the distance
+  TimeLaw law;
+  law.duration = 3.0;
+  const MotionProfile d = MotionProfile::of(law, 2.0);
+  EXPECT_DOUBLE_EQ(d.duration, 3.0);
+  EXPECT_DOUBLE_EQ(d.peakSpeed, 1.0); // 1.5 D / T
+  EXPECT_NEAR(d.position(3.0), 2.0, 1e-15);
+  EXPECT_THROW(MotionProfile::trapezoid(1.0, 0.0, 1.0), std::invalid_argument);
+}
+
+TEST(Trajectory, APendulumsTorqueOnAPtpMoveIsItsFormula) {
+  const double m = 2.0, l = 0.8, g = 9.81;
+  Robot r;
+  r.name = "pendulum";
+  Joint j;
+  j.a = l;
+  r.joints = {j};
+  Link link;
+  link.mass = m; // a point mass at the tip: the origin of {S_1}
+  r.links = {link};
+  r.gravity = {0.0, -g, 0.0};
+  const double q0 = -0.5, q1 = 1.0;
+  const Eigen::Vector3d a = tip(r, Eigen::VectorXd::Constant(1, q0));
+  const Eigen::Vector3d b = tip(r, Eigen::VectorXd::Constant(1, q1));
+  Task task = pathTask({planar(a.x(), a.y()), planar(b.x(), b.y())}, SegmentKind::Ptp, 1.0, 2.0);
+  task.path->start = Eigen::VectorXd::Constant(1, q0);
+  TrajectoryOptions o;
+  o.timeStep = 0.01;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  // |dq| = 1.5 rad at 1 rad/s and 2 rad/s^2: T = 1.5 / 1 + 1 / 2.
+  EXPECT_NEAR(res.duration, 2.0, 1e-12);
+  ASSERT_EQ(res.samples.size(), 201u);
+  EXPECT_TRUE(res.feasible()) << (res.events.empty() ? "" : res.events[0].message);
+  const MotionProfile joint = MotionProfile::trapezoid(q1 - q0, 1.0, 2.0);
+  double peak = 0.0, sumSquares = 0.0;
+  for (const TrajectorySample& s : res.samples) {
+    const double q = q0 + joint.position(s.time), qdd = joint.accelerationAt(s.time);
+    EXPECT_NEAR(s.q(0), q, 1e-12) << s.time;
+    EXPECT_NEAR(s.qd(0), joint.speed(s.time), 1e-12) << s.time;
+    const double tau = m * l * l * qdd + m * g * l * std::cos(q);
+    // Where the acceleration switches (the ramps' ends) either side's value is right.
+    const auto near = [&](double t) {
+      return std::abs(s.tau(0) - (m * l * l * joint.accelerationAt(t) + m * g * l * std::cos(q))) < 1e-9;
+    };
+    EXPECT_TRUE(near(s.time) || near(s.time - 1e-9) || near(s.time + 1e-9))
+        << s.time << ": " << s.tau(0) << " vs " << tau;
+    peak = std::max(peak, std::abs(tau));
+    sumSquares += tau * tau;
+  }
+  EXPECT_NEAR(res.joints[0].peakEffort, peak, 1e-12);
+  EXPECT_NEAR(res.joints[0].peakSpeed, 1.0, 1e-12);
+  // RMS over time (trapezoidal weights) against the samples' plain RMS, close at this step.
+  EXPECT_NEAR(res.joints[0].rmsEffort, std::sqrt(sumSquares / static_cast<double>(res.samples.size())), 0.02 * peak);
+}
+
+TEST(Trajectory, A2RArmOnALinPathStaysOnTheLineWithQdEqualToJInverseXdot) {
+  const double l1 = 1.0, l2 = 0.8;
+  const Robot r = planar2R(l1, l2);
+  const Eigen::Vector3d p0(1.2, 0.3, 0.0), p1(0.6, 1.0, 0.0);
+  const Task task = pathTask({planar(p0.x(), p0.y()), planar(p1.x(), p1.y())}, SegmentKind::Lin, 0.4, 1.5);
+  TrajectoryOptions o;
+  o.timeStep = 0.002;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  EXPECT_TRUE(res.feasible()) << (res.events.empty() ? "" : res.events[0].message);
+  const MotionProfile& profile = res.profiles.at(0);
+  EXPECT_NEAR(res.duration, MotionProfile::trapezoid((p1 - p0).norm(), 0.4, 1.5).duration, 1e-12);
+  const Eigen::Vector3d u = (p1 - p0).normalized();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < res.samples.size(); ++i) {
+    const TrajectorySample& s = res.samples[i];
+    const Eigen::Vector3d p = tip(r, s.q);
+    // On the line, at the distance the time law gives.
+    EXPECT_NEAR((p - p0 - u * u.dot(p - p0)).norm(), 0.0, 1e-9) << s.time;
+    EXPECT_NEAR(u.dot(p - p0), profile.position(s.time), 1e-9) << s.time;
+    if (i == 0 || i + 1 == res.samples.size()) continue;
+    const double q1 = s.q(0), q12 = s.q(0) + s.q(1);
+    Eigen::Matrix2d J;
+    J << -l1 * std::sin(q1) - l2 * std::sin(q12), -l2 * std::sin(q12), l1 * std::cos(q1) + l2 * std::cos(q12),
+        l2 * std::cos(q12);
+    const Eigen::Vector2d xdot = u.head<2>() * profile.speed(s.time);
+    const Eigen::Vector2d qd = J.inverse() * xdot;
+    worst = std::max(worst, (qd - s.qd.head<2>()).norm());
+  }
+  // Three-point differences: O(dt^2) where the speed is smooth, O(dt) at the ramps' ends.
+  EXPECT_LT(worst, 5e-3);
+  EXPECT_LT(res.velocityConsistency, 5e-3);
+  EXPECT_GT(res.indices[0].min, 1.0); // CN along the path
+  EXPECT_LE(res.indices[0].min, res.indices[0].mean);
+  EXPECT_LE(res.indices[0].mean, res.indices[0].max);
+}
+
+TEST(Trajectory, ACircPathStaysOnItsCircleThroughTheViaPoint) {
+  const Robot r = planar2R(1.0, 1.0);
+  const Eigen::Vector3d c(0.8, 0.4, 0.0);
+  const double radius = 0.5;
+  const auto on = [&](double phi) { return Eigen::Vector3d(c + radius * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0)); };
+  const Eigen::Vector3d a = on(-0.5), via = on(0.7), b = on(2.0);
+  Task task = pathTask({planar(a.x(), a.y()), planar(b.x(), b.y())}, SegmentKind::Circ, 0.3, 1.0);
+  task.path->segments[0].via = via;
+  TrajectoryOptions o;
+  o.timeStep = 0.005;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  EXPECT_TRUE(res.feasible()) << (res.events.empty() ? "" : res.events[0].message);
+  EXPECT_NEAR(res.profiles[0].distance, radius * 2.5, 1e-12); // the arc from -0.5 to 2.0 rad
+  double closestToVia = 1e9;
+  for (const TrajectorySample& s : res.samples) {
+    const Eigen::Vector3d p = tip(r, s.q);
+    EXPECT_NEAR((p - c).norm(), radius, 1e-9) << s.time;
+    closestToVia = std::min(closestToVia, (p - via).norm());
+  }
+  EXPECT_LT(closestToVia, 0.3 * o.timeStep); // the arc passes through via
+  // A via point on the line of the ends is refused.
+  task.path->segments[0].via = 0.5 * (a + b);
+  EXPECT_THROW(planTrajectory(r, task, o), std::invalid_argument);
+}
+
+TEST(Trajectory, APathThroughTheStretchedPoseIsASingularityAtThatTime) {
+  const Robot r = planar2R(1.0, 1.0);
+  const Task task = pathTask({planar(1.5, 0.0), planar(2.0, 0.0), planar(1.5, 0.1)}, SegmentKind::Lin, 0.25, 1.0);
+  TrajectoryOptions o;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  const double T1 = res.segmentStart.at(1);
+  bool found = false;
+  for (const PathEvent& e : res.events)
+    if (e.kind == PathEvent::Kind::Singularity) {
+      EXPECT_LE(e.time, T1 + 1e-12);
+      EXPECT_GE(e.endTime, T1 - 1e-12);
+      EXPECT_LT(e.endTime - e.time, 0.1);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  EXPECT_FALSE(res.feasible());
+
+  // Crossing q2 = 0 in joint space (PTP; the joint limits leave the end only the branch q2 < 0):
+  // det J = sin q2 changes sign where q2 = 0, 2/7 of the way (q2 from 0.2 to -0.5), between
+  // two samples, and the sign rule alone (1/CN threshold off) finds it.
+  Robot limited = planar2R(1.0, 1.0);
+  limited.joints[1].lower = -3.0;
+  limited.joints[1].upper = 0.3;
+  const Eigen::Vector3d a = tip(limited, Eigen::Vector2d(0.2, 0.2));
+  const Eigen::Vector3d b = tip(limited, Eigen::Vector2d(-0.1, -0.5));
+  Task ptp = pathTask({planar(a.x(), a.y()), planar(b.x(), b.y())}, SegmentKind::Ptp, 1.0, 2.0);
+  ptp.path->start = Eigen::Vector2d(0.2, 0.2);
+  o.singularInverseCn = 1e-12;
+  const TrajectoryResult cross = planTrajectory(limited, ptp, o);
+  const MotionProfile& p = cross.profiles.at(0);
+  double lo = 0.0, hi = p.duration; // the time the normalised profile reaches 1/3
+  for (int i = 0; i < 100; ++i)
+    (p.position(0.5 * (lo + hi)) < 0.2 / 0.7 ? lo : hi) = 0.5 * (lo + hi);
+  ASSERT_EQ(cross.events.size(), 1u);
+  EXPECT_EQ(cross.events[0].kind, PathEvent::Kind::Singularity);
+  EXPECT_NEAR(cross.events[0].time, lo, 0.01); // linear interpolation between two samples
+}
+
+TEST(Trajectory, AnElbowFlipForcedByAJointLimitIsABranchJumpAtItsTime) {
+  Robot r = planar2R(1.0, 1.0);
+  r.joints[0].lower = -0.5;
+  r.joints[0].upper = 2.0;
+  r.joints[1].lower = -3.0;
+  r.joints[1].upper = 3.0;
+  Task task = pathTask({planar(1.0, 1.0), planar(1.0, -1.0)}, SegmentKind::Lin, 0.5, 2.0);
+  task.path->start = Eigen::Vector2d(0.0, pi / 2); // the branch q2 > 0
+  TrajectoryOptions o;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  // Where the branch q2 > 0 meets q1 = -0.5 (the derivation above), by bisection on y.
+  const auto q1Of = [](double y) { return std::atan2(y, 1.0) - 0.5 * std::acos((y * y - 1.0) / 2.0); };
+  double lo = 0.0, hi = 1.0; // q1(lo) < -0.5 < q1(hi)
+  for (int i = 0; i < 100; ++i)
+    (q1Of(0.5 * (lo + hi)) < -0.5 ? lo : hi) = 0.5 * (lo + hi);
+  const double distance = 1.0 - lo;
+  const MotionProfile& p = res.profiles.at(0);
+  double t0 = 0.0, t1 = p.duration;
+  for (int i = 0; i < 100; ++i)
+    (p.position(0.5 * (t0 + t1)) < distance ? t0 : t1) = 0.5 * (t0 + t1);
+  const PathEvent* jump = nullptr;
+  for (const PathEvent& e : res.events)
+    if (e.kind == PathEvent::Kind::BranchJump && e.joint == 1) jump = &e;
+  ASSERT_NE(jump, nullptr);
+  EXPECT_GE(jump->time, t0 - 1e-9);
+  EXPECT_LE(jump->time, t0 + o.timeStep + 1e-9); // the first sample past the limit
+  EXPECT_GT(jump->value, 3.0);                   // q2 from about +1.9 to about -1.9
+  EXPECT_EQ(jump->endTime, jump->time);          // one step
+  EXPECT_FALSE(res.feasible());
+  // Every sample still reaches the path (the other branch does).
+  for (const TrajectorySample& s : res.samples)
+    EXPECT_TRUE(s.reached) << s.time;
+}
+
+TEST(Trajectory, ThePayloadsTorquesEqualThoseOfTheMergedLastLink) {
+  Robot puma = loadPreset("puma560.json");
+  puma.tool = transformFromXyzRpy({0.02, -0.01, 0.15}, {0.3, -0.2, 0.5});
+  Payload load;
+  load.mass = 3.5;
+  load.com = {0.01, 0.03, 0.08};
+  load.inertia << 0.02, 0.001, -0.002, 0.001, 0.03, 0.0015, -0.002, 0.0015, 0.025;
+  // The merge by hand: the payload's COM and inertia in {S_6}, then the parallel-axis theorem.
+  Robot merged = puma;
+  Link& last = merged.links.back();
+  const Eigen::Vector3d c2 = puma.tool.linear() * load.com + puma.tool.translation();
+  const Eigen::Matrix3d R = puma.tool.linear();
+  const double m = last.mass + load.mass;
+  const Eigen::Vector3d c = (last.mass * last.com + load.mass * c2) / m;
+  const auto steiner = [](double mass, const Eigen::Vector3d& d) {
+    Eigen::Matrix3d S;
+    S << d.y() * d.y() + d.z() * d.z(), -d.x() * d.y(), -d.x() * d.z(), -d.x() * d.y(),
+        d.x() * d.x() + d.z() * d.z(), -d.y() * d.z(), -d.x() * d.z(), -d.y() * d.z(),
+        d.x() * d.x() + d.y() * d.y();
+    return Eigen::Matrix3d(mass * S);
+  };
+  last.inertia = last.inertia + steiner(last.mass, last.com - c) + R * load.inertia * R.transpose() +
+                 steiner(load.mass, c2 - c);
+  last.com = c;
+  last.mass = m;
+  std::mt19937_64 rng(17);
+  DynamicsData a, b;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::VectorXd q = randomVector(rng, 6, pi), qd = randomVector(rng, 6, 2.0),
+                          qdd = randomVector(rng, 6, 5.0);
+    const JointVector withLoad = torquesWithPayload(puma, a, load, q, qd, qdd);
+    const JointVector reference = rnea(merged, b, q, qd, qdd);
+    EXPECT_TRUE(compareMatrices(withLoad, reference, 1e-9)) << withLoad.transpose() << "\n"
+                                                            << reference.transpose();
+    const JointVector viaHelper = rnea(withPayload(puma, load), b, q, qd, qdd);
+    EXPECT_TRUE(compareMatrices(viaHelper, reference, 1e-9));
+  }
+  // No payload: plain RNEA.
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.3);
+  EXPECT_TRUE(compareMatrices(torquesWithPayload(puma, a, Payload{}, q, q, q), rnea(puma, b, q, q, q), 0.0));
+}
+
+TEST(Trajectory, LimitsAreCheckedWithTheirWorstMarginAndPtpStaysWithinVelocityLimits) {
+  Robot r = planar2R(1.0, 0.8);
+  r.links[0].mass = 2.0;
+  r.links[1].mass = 1.0;
+  r.joints[0].velocityLimit = 0.3;
+  r.joints[1].velocityLimit = 5.0;
+  r.joints[0].effortLimit = 1e3;
+  r.joints[1].effortLimit = 1e3;
+  const Task lin = pathTask({planar(1.2, 0.3), planar(0.6, 1.0)}, SegmentKind::Lin, 0.8, 3.0);
+  const TrajectoryResult fast = planTrajectory(r, lin);
+  bool velocity = false;
+  for (const PathEvent& e : fast.events)
+    if (e.kind == PathEvent::Kind::VelocityLimit) {
+      EXPECT_EQ(e.joint, 0);
+      EXPECT_GT(e.value, 0.3);
+      velocity = true;
+    }
+  EXPECT_TRUE(velocity);
+  EXPECT_LT(fast.worstMargin, 0.0);
+  EXPECT_EQ(fast.worstJoint, 0);
+  EXPECT_FALSE(fast.worstIsEffort);
+  EXPECT_NEAR(fast.joints[0].speedMargin, 1.0 - fast.joints[0].peakSpeed / 0.3, 1e-12);
+  // PTP takes each joint's velocity limit as its speed bound.
+  Task ptp = lin;
+  ptp.path->segments[0].kind = SegmentKind::Ptp;
+  const TrajectoryResult slow = planTrajectory(r, ptp);
+  EXPECT_TRUE(slow.feasible()) << (slow.events.empty() ? "" : slow.events[0].message);
+  EXPECT_LE(slow.joints[0].peakSpeed, 0.3 + 1e-12);
+  // An effort limit below the gravity torque.
+  r.joints[0].effortLimit = 1.0;
+  r.gravity = {0.0, -9.81, 0.0};
+  const TrajectoryResult heavy = planTrajectory(r, ptp);
+  ASSERT_FALSE(heavy.events.empty());
+  EXPECT_EQ(heavy.events[0].kind, PathEvent::Kind::EffortLimit);
+  EXPECT_TRUE(heavy.worstIsEffort);
+}
+
+TEST(Trajectory, ThePathRoundTripsThroughTheProjectFileAndBadOnesAreRefused) {
+  Project p;
+  p.task.waypoints = {planar(1, 0), planar(0.5, 0.5), planar(0, 1)};
+  TaskPath path;
+  PathSegment a;
+  a.kind = SegmentKind::Ptp;
+  a.law.speed = 1.5;
+  a.law.acceleration = 3;
+  a.law.quintic = true;
+  PathSegment b;
+  b.kind = SegmentKind::Circ;
+  b.via = {0.3, 0.8, 0.0};
+  b.law.duration = 2.5;
+  path.segments = {a, b};
+  path.payload.mass = 1.25;
+  path.payload.com = {0, 0, 0.1};
+  path.payload.inertia = Eigen::Matrix3d::Identity() * 0.01;
+  path.start = Eigen::Vector2d(0.1, 0.2);
+  p.task.path = path;
+  const Project q = parseProject(serializeProject(p));
+  ASSERT_TRUE(q.task.path);
+  ASSERT_EQ(q.task.path->segments.size(), 2u);
+  EXPECT_EQ(q.task.path->segments[0].kind, SegmentKind::Ptp);
+  EXPECT_TRUE(q.task.path->segments[0].law.quintic);
+  EXPECT_EQ(q.task.path->segments[0].law.speed, 1.5);
+  EXPECT_EQ(q.task.path->segments[1].kind, SegmentKind::Circ);
+  EXPECT_EQ(q.task.path->segments[1].law.duration, 2.5);
+  EXPECT_TRUE(compareMatrices(q.task.path->segments[1].via, b.via, 0.0));
+  EXPECT_EQ(q.task.path->payload.mass, 1.25);
+  EXPECT_TRUE(compareMatrices(q.task.path->payload.inertia, path.payload.inertia, 0.0));
+  ASSERT_TRUE(q.task.path->start);
+  EXPECT_TRUE(compareMatrices(*q.task.path->start, *path.start, 0.0));
+
+  const auto fails = [](const std::string& pathJson, const std::string& where, const std::string& words) {
+    const std::string text = R"({"schema_version": 1, "task": {"waypoints": [{"position": [1, 0, 0]},
+        {"position": [0, 1, 0]}], "path": )" + pathJson + "}}";
+    try {
+      parseProject(text, "t.json");
+    } catch (const ProjectError& e) {
+      return e.path() == where && std::string(e.what()).find(words) != std::string::npos
+                 ? ::testing::AssertionSuccess()
+                 : ::testing::AssertionFailure() << e.path() << ": " << e.what();
+    }
+    return ::testing::AssertionFailure() << "no error";
+  };
+  EXPECT_TRUE(fails(R"({"segments": []})", "task.path.segments", "needs one per pair"));
+  EXPECT_TRUE(fails(R"({"segments": [{"type": "spline"}]})", "task.path.segments[0].type", "\"ptp\", \"lin\" or \"circ\""));
+  EXPECT_TRUE(fails(R"({"segments": [{"type": "circ"}]})", "task.path.segments[0]", "needs its \"via\""));
+  EXPECT_TRUE(fails(R"({"segments": [{"type": "lin", "via": [0, 0, 0]}]})", "task.path.segments[0].via", "only a \"circ\""));
+  EXPECT_TRUE(fails(R"({"segments": [{"speed": -1}]})", "task.path.segments[0].speed", "positive"));
+  EXPECT_TRUE(fails(R"({"segments": [{"duration": -1}]})", "task.path.segments[0].duration", "negative"));
+  EXPECT_TRUE(fails(R"({"segments": [{}], "payload": {"mass": -1}})", "task.path.payload.mass", "negative"));
+  EXPECT_TRUE(fails(R"({"segments": [{}], "payload": {"mass": 1, "inertia": {"ixx": 1}}})",
+                    "task.path.payload.inertia", "triangle inequality"));
+}
+
+} // namespace
+} // namespace ms::test
