@@ -114,5 +114,6 @@ void addModelCommands(CLI::App& app, Options& o);    // fk, jacobian, dynamics, 
 void addAnalysisCommands(CLI::App& app, Options& o); // analyze, compare
 void addDesignCommand(CLI::App& app, Options& o);    // design
 void addWorkspaceCommand(CLI::App& app, Options& o); // workspace
+void addTrajectoryCommand(CLI::App& app, Options& o); // trajectory
 
 } // namespace ms::cli

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   addAnalysisCommands(app, o);
   addDesignCommand(app, o);
   addWorkspaceCommand(app, o);
+  addTrajectoryCommand(app, o);
 #ifdef MS_HAVE_SYMBOLIC
   addSymbolicCommand(app);
 #endif

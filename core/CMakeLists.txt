@@ -32,6 +32,7 @@ add_library(ms_core STATIC
   io/table_export.cpp
   io/waypoint_csv.cpp
   io/workspace_export.cpp
+  io/trajectory_export.cpp
 )
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -6,6 +6,7 @@
 #include "io/design_json.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "trajectory/trajectory.hpp"
 #include "workspace/workspace.hpp"
 
 #include <gtest/gtest.h>
@@ -868,6 +869,75 @@ TEST(Cli, WorkspaceUsesTheProjectsTaskRegionUnlessToldNone) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("'project' needs a task with a region"), std::string::npos) << r.out;
   std::remove(file.c_str());
+}
+
+TEST(Cli, TrajectoryJsonEqualsTheCoreAndAnInfeasiblePathExitsWith3) {
+  const std::string plate = std::string("'") + MS_RESOURCE_DIR + "/examples/thesis-plate-path.json'";
+  Result r = run("trajectory " + plate + " --robot angular-3dof --dt 0.02 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  const ms::Project p = ms::loadProject(MS_RESOURCE_DIR "/examples/thesis-plate-path.json");
+  ms::TrajectoryOptions o;
+  o.timeStep = 0.02;
+  const ms::TrajectoryResult core = ms::planTrajectory(p.robot("angular-3dof"), p.task, o);
+  EXPECT_EQ(j.at("verb"), "trajectory");
+  EXPECT_TRUE(j.at("feasible").get<bool>());
+  EXPECT_EQ(j.at("samples"), core.samples.size());
+  EXPECT_EQ(j.at("duration").get<double>(), core.duration);
+  EXPECT_EQ(j.at("joints").at(1).at("peak_effort").get<double>(), core.joints[1].peakEffort);
+  EXPECT_EQ(j.at("indices").at("CN").at("mean").get<double>(), core.indices[0].mean);
+  EXPECT_EQ(j.at("segments").size(), 4u);
+  EXPECT_EQ(j.at("segments").at(0).at("kind"), "lin");
+
+  // The 2R arm whose first joint's limit forces an elbow flip on the line x = 1.
+  ms::Project flip;
+  ms::Robot arm;
+  arm.name = "planar-2r";
+  for (int k = 0; k < 2; ++k) {
+    ms::Joint joint;
+    joint.a = 1.0;
+    joint.lower = k == 0 ? -0.5 : -3.0;
+    joint.upper = k == 0 ? 2.0 : 3.0;
+    arm.joints.push_back(joint);
+    arm.links.push_back(ms::Link{});
+  }
+  flip.robots = {arm};
+  for (double y : {1.0, -1.0}) {
+    ms::Waypoint w;
+    w.position = {1.0, y, 0.0};
+    w.constrained = ms::ComponentMask::fromBits(0b011);
+    flip.task.waypoints.push_back(w);
+  }
+  ms::TaskPath path;
+  path.segments.resize(1);
+  path.start = Eigen::Vector2d(0.0, 1.5707963267948966);
+  flip.task.path = path;
+  const std::string file = ::testing::TempDir() + "/ms-trajectory-flip.json";
+  const std::string csv = ::testing::TempDir() + "/ms-trajectory-flip.csv";
+  std::remove(file.c_str());
+  std::remove(csv.c_str());
+  ms::saveProject(flip, file);
+  r = run("trajectory '" + file + "' -o '" + csv + "'", true);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("branch jump: joint 2"), std::string::npos) << r.out;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t,segment,reached,x,y,z,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2,CN,KM,FM,MSV,DM,DI");
+  r = run("trajectory '" + file + "' -o '" + csv + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("exists; pass --force to replace it"), std::string::npos) << r.out;
+  // A task without a path says how to give one; --segments does.
+  r = run("trajectory " + kPlate + " --robot angular-3dof", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("the task has no path"), std::string::npos) << r.out;
+  r = run("trajectory " + kPlate + " --robot angular-3dof --segments ptp --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  r = run("trajectory " + kPlate + " --robot angular-3dof --segments ptp,lin", true);
+  EXPECT_NE(r.out.find("--segments: give one kind for every segment or 4"), std::string::npos) << r.out;
+  std::remove(file.c_str());
+  std::remove(csv.c_str());
 }
 
 TEST(Cli, WorkspaceErrorsNameTheProblem) {
