@@ -19,6 +19,7 @@ add_library(ms_ui STATIC
   live_plot.cpp
   comparison_view.cpp
   workspace_panel.cpp
+  trajectory_panel.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.
 if(TARGET ms_urdf)

@@ -15,6 +15,7 @@
 #include "ui/urdf_import_dialog.hpp"
 #endif
 #include "ui/robot_view.hpp"
+#include "ui/trajectory_panel.hpp"
 #include "ui/workspace_panel.hpp"
 #include "ui/table_models.hpp"
 
@@ -553,7 +554,12 @@ void MainWindow::buildDocks() {
       dock(tr("Workspace"), "dockWorkspace", m_workspacePanel, Qt::BottomDockWidgetArea);
   tabifyDockWidget(logDock, designDock);
   tabifyDockWidget(designDock, comparisonDock);
+  m_trajectoryPanel = new TrajectoryPanel(&m_doc, m_view, this);
+  connect(m_trajectoryPanel, &TrajectoryPanel::message, this, &MainWindow::log);
+  auto* trajectoryDock =
+      dock(tr("Trajectory"), "dockTrajectory", m_trajectoryPanel, Qt::BottomDockWidgetArea);
   tabifyDockWidget(comparisonDock, workspaceDock);
+  tabifyDockWidget(workspaceDock, trajectoryDock);
   designDock->raise();
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
     m_overlay.setDesign(std::nullopt);

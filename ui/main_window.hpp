@@ -31,6 +31,7 @@ class AnalysisModel;
 class AnalysisPanel;
 class ComparisonView;
 class DesignPanel;
+class TrajectoryPanel;
 class WorkspacePanel;
 class SymbolicDialog;
 class EditableTableModel;
@@ -56,6 +57,7 @@ public:
   DesignPanel* designPanel() { return m_designPanel; }
   ComparisonView* comparisonView() { return m_comparison; }
   WorkspacePanel* workspacePanel() { return m_workspacePanel; }
+  TrajectoryPanel* trajectoryPanel() { return m_trajectoryPanel; }
 
   /// Opens a project file; on failure shows why and keeps the current project.
   bool openFile(const QString& path);
@@ -135,6 +137,7 @@ private:
   DesignPanel* m_designPanel = nullptr;
   ComparisonView* m_comparison = nullptr;
   WorkspacePanel* m_workspacePanel = nullptr;
+  TrajectoryPanel* m_trajectoryPanel = nullptr;
   DesignOverlay m_overlay; ///< the design drawn over the robot, posed in the background
   QMenu* m_recentMenu = nullptr;
   QMenu* m_presetMenu = nullptr;

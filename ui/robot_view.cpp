@@ -261,6 +261,10 @@ struct RobotView::Impl {
   vtkNew<vtkTubeFilter> pathTube;
   vtkNew<vtkPolyDataMapper> pathMapper;
   vtkNew<vtkActor> pathActor;
+  // The timed path's tool positions.
+  vtkNew<vtkPolyData> swept;
+  vtkNew<vtkPolyDataMapper> sweptMapper;
+  vtkNew<vtkActor> sweptActor;
   // The sampled workspace: points coloured through the lookup table, with a colour bar.
   vtkNew<vtkPolyData> cloud;
   vtkNew<vtkPolyDataMapper> cloudMapper;
@@ -325,6 +329,14 @@ RobotView::Impl::Impl(RobotView* v) : view(v) {
   renderer->AddActor(pathActor);
 
   ellipsoids.setVisible(false);
+
+  sweptMapper->SetInputData(swept);
+  sweptActor->SetMapper(sweptMapper);
+  sweptActor->GetProperty()->SetColor(0.10, 0.65, 0.30);
+  sweptActor->GetProperty()->SetLineWidth(3.0f);
+  sweptActor->GetProperty()->SetLighting(false);
+  sweptActor->VisibilityOff();
+  renderer->AddActor(sweptActor);
 
   cloudColours->SetHueRange(0.667, 0.0); // blue (low) to red (high)
   cloudColours->SetNanColor(0.55, 0.55, 0.55, 1.0);
@@ -653,6 +665,27 @@ void RobotView::setWorkspaceCloud(const ms::WorkspaceCloud& c, const CloudDispla
   d->colourBar->SetVisibility(d->cloudShown > 0);
   d->cloud->Modified();
   d->requestRender();
+}
+
+void RobotView::setSweptPath(const std::vector<Eigen::Vector3d>& points) {
+  vtkNew<vtkPoints> p;
+  for (const Eigen::Vector3d& x : points)
+    p->InsertNextPoint(x.x(), x.y(), x.z());
+  vtkNew<vtkCellArray> line;
+  if (points.size() >= 2) {
+    std::vector<vtkIdType> ids(points.size());
+    std::iota(ids.begin(), ids.end(), vtkIdType{0});
+    line->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  d->swept->SetPoints(p);
+  d->swept->SetLines(line);
+  d->swept->Modified();
+  d->sweptActor->SetVisibility(points.size() >= 2);
+  d->requestRender();
+}
+
+bool RobotView::hasSweptPath() const {
+  return d->sweptActor->GetVisibility() != 0;
 }
 
 void RobotView::clearWorkspaceCloud() {

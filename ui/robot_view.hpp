@@ -18,6 +18,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 namespace ms {
 namespace ui {
@@ -66,6 +67,10 @@ public:
   long workspacePointsShown() const;
   /// The range the colour bar spans (NaN without a cloud).
   std::array<double, 2> workspaceColourRange() const;
+  /// The tool's path of a timed trajectory (its planned positions) as a green line over the
+  /// waypoints' polyline; an empty list clears it.
+  void setSweptPath(const std::vector<Eigen::Vector3d>& points);
+  bool hasSweptPath() const;
   /// DH frame triads (x red, y green, z blue), drawn on top of the robot; default on.
   void setFramesVisible(bool on);
   /// Velocity manipulability ellipsoid at the tool point; default off.

@@ -40,3 +40,10 @@ target_compile_definitions(ms_workspace_panel_tests PRIVATE MS_RESOURCE_DIR="${M
 add_test(NAME ms_workspace_panel_tests COMMAND ms_workspace_panel_tests)
 set_tests_properties(ms_workspace_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
+
+add_executable(ms_trajectory_panel_tests test_trajectory_panel.cpp)
+target_link_libraries(ms_trajectory_panel_tests PRIVATE ms_ui Qt6::Test ms_warnings)
+target_compile_definitions(ms_trajectory_panel_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+add_test(NAME ms_trajectory_panel_tests COMMAND ms_trajectory_panel_tests)
+set_tests_properties(ms_trajectory_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")

@@ -1,0 +1,193 @@
+// The Trajectory dock (Qt Test, under Xvfb): the plan of the bundled welding path is the core's,
+// the segments are edited undoably and bad values refused, a joint's velocity limit shows as
+// marked samples and events, and Add / Remove Path are undoable.
+
+#include "ui/main_window.hpp"
+#include "ui/project_document.hpp"
+#include "ui/robot_view.hpp"
+#include "ui/trajectory_panel.hpp"
+
+#include "io/project_file.hpp"
+
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTest>
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+
+QString resource(const char* relative) {
+  return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
+}
+
+template <typename T> T* child(QWidget* parent, const char* name) {
+  T* w = parent->findChild<T*>(name);
+  if (!w) qFatal("no child %s", name);
+  return w;
+}
+
+/// Waits for the panel's next plan.
+bool waitForPlan(TrajectoryPanel* panel, QSignalSpy& planned, int timeoutMs = 30000) {
+  if (!planned.wait(timeoutMs)) return false;
+  while (panel->planning() || planned.wait(300)) {
+  }
+  return panel->result() != nullptr;
+}
+
+} // namespace
+
+class TrajectoryPanelTest : public QObject {
+  Q_OBJECT
+private slots:
+  void theWeldingPathIsPlannedAsTheCorePlansIt() {
+    MainWindow w;
+    w.resize(1280, 720);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.restoreDefaultLayout();
+    TrajectoryPanel* panel = w.trajectoryPanel();
+    QSignalSpy planned(panel, &TrajectoryPanel::planned);
+    QVERIFY(w.openFile(resource("examples/thesis-plate-path.json")));
+    QVERIFY(waitForPlan(panel, planned));
+    const TrajectoryResult* r = panel->result();
+    const Project p = loadProject(resource("examples/thesis-plate-path.json").toStdString());
+    const TrajectoryResult core = planTrajectory(*w.document()->robot(), p.task);
+    QCOMPARE(r->samples.size(), core.samples.size());
+    QCOMPARE(r->duration, core.duration);
+    QCOMPARE(r->joints[1].peakEffort, core.joints[1].peakEffort);
+    QVERIFY(r->feasible());
+    QVERIFY(w.view()->hasSweptPath());
+    QVERIFY2(child<QLabel>(panel, "trajectorySummary")->text().contains("Feasible"),
+             qPrintable(child<QLabel>(panel, "trajectorySummary")->text()));
+    // The torque plot: one curve per joint, the (empty) markers beyond the limits, the cursor;
+    // no limit lines (the plate's robots give no effort limits).
+    panel->setPlot(2);
+    QCOMPARE(panel->plottedSeries(), w.document()->robot()->dof() + 2);
+    QCOMPARE(panel->violationMarkers(), 0);
+    // The time slider poses the arm at that sample.
+    auto* slider = child<QSlider>(panel, "trajectoryTime");
+    QCOMPARE(slider->maximum(), static_cast<int>(r->samples.size()) - 1);
+    slider->setValue(slider->maximum() / 2);
+    QCOMPARE(panel->shownSample(), slider->maximum() / 2);
+    QVERIFY(child<QLabel>(panel, "trajectoryTimeLabel")->text().startsWith("t = "));
+    if (const QString shots = qEnvironmentVariable("MS_UI_SCREENSHOTS"); !shots.isEmpty()) {
+      w.findChild<QDockWidget*>("dockTrajectory")->raise();
+      QTest::qWait(300);
+      QVERIFY(w.saveWindowScreenshot(shots + "/trajectory-dock.png"));
+    }
+    w.document()->undoStack()->setClean();
+    w.close();
+  }
+
+  void segmentEditsAreUndoableAndBadValuesRefused() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TrajectoryPanel* panel = w.trajectoryPanel();
+    QSignalSpy planned(panel, &TrajectoryPanel::planned);
+    QVERIFY(w.openFile(resource("examples/thesis-plate-path.json")));
+    QVERIFY(waitForPlan(panel, planned));
+    const double before = panel->result()->duration;
+    auto* table = child<QTableWidget>(panel, "trajectorySegments");
+    QCOMPARE(table->rowCount(), 4);
+    ProjectDocument* doc = w.document();
+    table->item(0, 1)->setText("0.2"); // twice the speed on the first segment
+    QCOMPARE(doc->project().task.path->segments[0].law.speed, 0.2);
+    QVERIFY(waitForPlan(panel, planned));
+    QVERIFY(panel->result()->duration < before);
+    QSignalSpy messages(panel, &TrajectoryPanel::message);
+    table->item(1, 2)->setText("-3"); // a negative acceleration
+    QVERIFY(!messages.isEmpty());
+    QVERIFY2(messages.last().at(0).toString().contains("positive"),
+             qPrintable(messages.last().at(0).toString()));
+    QCOMPARE(doc->project().task.path->segments[1].law.acceleration, 0.5);
+    QCOMPARE(table->item(1, 2)->text(), QLocale().toString(0.5, 'g', 6)); // shown as it is
+    table->item(1, 2)->setText("fast");
+    QVERIFY(messages.last().at(0).toString().contains("must be a number"));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->project().task.path->segments[0].law.speed, 0.1);
+    QCOMPARE(table->item(0, 1)->text(), QLocale().toString(0.1, 'g', 6));
+    // A segment made CIRC gets a via point off its chord, and plans.
+    qobject_cast<QComboBox*>(table->cellWidget(3, 0))->setCurrentIndex(2);
+    QCOMPARE(doc->project().task.path->segments[3].kind, SegmentKind::Circ);
+    QVERIFY(waitForPlan(panel, planned));
+    QCOMPARE(panel->result()->profiles.size(), std::size_t(4));
+    doc->undoStack()->setClean();
+    w.close();
+  }
+
+  void aVelocityLimitShowsAsMarkedSamplesAndEvents() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TrajectoryPanel* panel = w.trajectoryPanel();
+    QSignalSpy planned(panel, &TrajectoryPanel::planned);
+    QVERIFY(w.openFile(resource("examples/thesis-plate-path.json")));
+    QVERIFY(waitForPlan(panel, planned));
+    const double peak = panel->result()->joints[0].peakSpeed;
+    ProjectDocument* doc = w.document();
+    Robot r = *doc->robot();
+    r.joints[0].velocityLimit = 0.5 * peak;
+    doc->editRobot(doc->currentRobot(), r, "limit");
+    QVERIFY(waitForPlan(panel, planned));
+    QVERIFY(!panel->result()->feasible());
+    panel->setPlot(1);
+    QVERIFY(panel->violationMarkers() > 0);
+    auto* events = child<QListWidget>(panel, "trajectoryEvents");
+    QVERIFY(events->count() > 0);
+    QVERIFY2(events->item(0)->text().contains("velocity limit"), qPrintable(events->item(0)->text()));
+    events->setCurrentRow(0); // moves the slider to the event
+    QCOMPARE(panel->result()->samples[static_cast<std::size_t>(panel->shownSample())].time >=
+                 panel->result()->events[0].time - 1e-9,
+             true);
+    doc->undoStack()->setClean();
+    w.close();
+  }
+
+  void addAndRemovePathAreUndoable() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TrajectoryPanel* panel = w.trajectoryPanel();
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    ProjectDocument* doc = w.document();
+    QVERIFY(!doc->project().task.path);
+    auto* add = child<QPushButton>(panel, "trajectoryAddPath");
+    auto* remove = child<QPushButton>(panel, "trajectoryRemovePath");
+    QVERIFY(add->isEnabled());
+    QVERIFY(!remove->isEnabled());
+    QSignalSpy planned(panel, &TrajectoryPanel::planned);
+    add->click();
+    QVERIFY(doc->project().task.path);
+    QCOMPARE(doc->project().task.path->segments.size(), std::size_t(4));
+    QVERIFY(waitForPlan(panel, planned));
+    QVERIFY(remove->isEnabled());
+    remove->click();
+    QVERIFY(!doc->project().task.path);
+    doc->undoStack()->undo();
+    QVERIFY(doc->project().task.path);
+    doc->undoStack()->undo();
+    QVERIFY(!doc->project().task.path);
+    doc->undoStack()->setClean();
+    w.close();
+  }
+};
+
+int main(int argc, char** argv) {
+  ms::ui::RobotView::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true);
+  TrajectoryPanelTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_trajectory_panel.moc"
