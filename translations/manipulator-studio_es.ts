@@ -166,6 +166,10 @@
         <source>the box&apos;s max corner must be above its min corner in x, y and z</source>
         <translation>la esquina máxima de la caja debe estar por encima de su esquina mínima en x, y y z</translation>
     </message>
+    <message>
+        <source>has %1 segments; a path through these waypoints needs %2</source>
+        <translation>tiene %1 segmentos; un camino por estos puntos de paso necesita %2</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1585,6 +1589,10 @@ No se escribió ningún archivo.</translation>
         <source>Workspace</source>
         <translation>Espacio de trabajo</translation>
     </message>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trayectoria</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::SymbolicDialog</name>
@@ -1667,6 +1675,228 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Cannot write %1: %2</source>
         <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::TrajectoryPanel</name>
+    <message>
+        <source>Kind</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Velocidad</translation>
+    </message>
+    <message>
+        <source>Accel.</source>
+        <translation>Acel.</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Tiempo [s]</translation>
+    </message>
+    <message>
+        <source>Quintic</source>
+        <translation>Quíntica</translation>
+    </message>
+    <message>
+        <source>Via x [m]</source>
+        <translation>Paso x [m]</translation>
+    </message>
+    <message>
+        <source>Via y [m]</source>
+        <translation>Paso y [m]</translation>
+    </message>
+    <message>
+        <source>Via z [m]</source>
+        <translation>Paso z [m]</translation>
+    </message>
+    <message>
+        <source>Peak speed: m/s along the path for LIN and CIRC, rad/s (or m/s) of every joint for PTP</source>
+        <translation>Velocidad máxima: m/s a lo largo del camino para LIN y CIRC, rad/s (o m/s) de cada articulación para PTP</translation>
+    </message>
+    <message>
+        <source>Peak acceleration: m/s² along the path for LIN and CIRC, rad/s² of every joint for PTP</source>
+        <translation>Aceleración máxima: m/s² a lo largo del camino para LIN y CIRC, rad/s² de cada articulación para PTP</translation>
+    </message>
+    <message>
+        <source>A fixed duration (0: from the speed and acceleration)</source>
+        <translation>Una duración fija (0: a partir de la velocidad y la aceleración)</translation>
+    </message>
+    <message>
+        <source> kg</source>
+        <translation> kg</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Add Path</source>
+        <translation>Añadir camino</translation>
+    </message>
+    <message>
+        <source>One LIN segment per pair of waypoints, at 0.25 m/s</source>
+        <translation>Un segmento LIN por cada par de puntos de paso, a 0,25 m/s</translation>
+    </message>
+    <message>
+        <source>Remove Path</source>
+        <translation>Quitar el camino</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Camino</translation>
+    </message>
+    <message>
+        <source>Payload:</source>
+        <translation>Carga útil:</translation>
+    </message>
+    <message>
+        <source>COM (tool frame):</source>
+        <translation>CM (marco de la herramienta):</translation>
+    </message>
+    <message>
+        <source>Time step:</source>
+        <translation>Paso de tiempo:</translation>
+    </message>
+    <message>
+        <source>Joint positions q</source>
+        <translation>Posiciones articulares q</translation>
+    </message>
+    <message>
+        <source>Joint speeds qd</source>
+        <translation>Velocidades articulares qd</translation>
+    </message>
+    <message>
+        <source>Joint torques τ</source>
+        <translation>Pares articulares τ</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Reproducir</translation>
+    </message>
+    <message>
+        <source>No plan yet.</source>
+        <translation>Aún no hay plan.</translation>
+    </message>
+    <message>
+        <source>A path needs at least two waypoints.</source>
+        <translation>Un camino necesita al menos dos puntos de paso.</translation>
+    </message>
+    <message>
+        <source>Add a path</source>
+        <translation>Añadir un camino</translation>
+    </message>
+    <message>
+        <source>Remove the path</source>
+        <translation>Quitar el camino</translation>
+    </message>
+    <message>
+        <source>%1 → %2</source>
+        <translation>%1 → %2</translation>
+    </message>
+    <message>
+        <source>Segment %1: %2 must be a number, not &quot;%3&quot;.</source>
+        <translation>Segmento %1: %2 debe ser un número, no «%3».</translation>
+    </message>
+    <message>
+        <source>the speed</source>
+        <translation>la velocidad</translation>
+    </message>
+    <message>
+        <source>the acceleration</source>
+        <translation>la aceleración</translation>
+    </message>
+    <message>
+        <source>the duration</source>
+        <translation>la duración</translation>
+    </message>
+    <message>
+        <source>the via point</source>
+        <translation>el punto de paso del arco</translation>
+    </message>
+    <message>
+        <source>Edit the path</source>
+        <translation>Editar el camino</translation>
+    </message>
+    <message>
+        <source>The task has no path. Add Path makes one LIN segment per pair of waypoints.</source>
+        <translation>La tarea no tiene camino. Añadir camino crea un segmento LIN por cada par de puntos de paso.</translation>
+    </message>
+    <message>
+        <source>The project has no robot.</source>
+        <translation>El proyecto no tiene robot.</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>Planificando…</translation>
+    </message>
+    <message>
+        <source>Cannot plan the path: %1</source>
+        <translation>No se puede planificar el camino: %1</translation>
+    </message>
+    <message>
+        <source>%1 s, %2 samples. </source>
+        <translation>%1 s, %2 muestras. </translation>
+    </message>
+    <message>
+        <source>Feasible: no branch jump, unreachable stretch, singularity or limit.</source>
+        <translation>Factible: sin saltos de rama, tramos inalcanzables, singularidades ni límites.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Infeasible: %n event(s).</source>
+        <translation>
+            <numerusform>No factible: %n evento.</numerusform>
+            <numerusform>No factible: %n eventos.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Worst margin %1 % (%2 of joint %3 at %4 s).</source>
+        <translation>Peor margen %1 % (%2 de la articulación %3 a los %4 s).</translation>
+    </message>
+    <message>
+        <source>effort</source>
+        <translation>esfuerzo</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>velocidad</translation>
+    </message>
+    <message>
+        <source>%1 s, segment %2: %3</source>
+        <translation>%1 s, segmento %2: %3</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>joint %1</source>
+        <translation>articulación %1</translation>
+    </message>
+    <message>
+        <source>beyond the limit</source>
+        <translation>más allá del límite</translation>
+    </message>
+    <message>
+        <source>q [rad | m]</source>
+        <translation>q [rad | m]</translation>
+    </message>
+    <message>
+        <source>qd [rad/s | m/s]</source>
+        <translation>qd [rad/s | m/s]</translation>
+    </message>
+    <message>
+        <source>τ [N m | N]</source>
+        <translation>τ [N m | N]</translation>
     </message>
 </context>
 <context>
