@@ -48,6 +48,8 @@ struct Options {
   std::string free, bounds, indices; // design: design space and index set
   double gciWeight = 1.0;             // design: --gci WEIGHT
   long gciSamples = 1024;             // design: --gci-samples N
+  bool pathMode = false;              // design: --path
+  double pathStep = 0.05;             // design: --path-dt S
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
 };
 

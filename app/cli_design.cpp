@@ -56,6 +56,8 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
     s.gci.weight = o.gciWeight;
   }
   if (given("--gci-samples")) s.gci.samples = o.gciSamples;
+  if (given("--path")) s.path.use = o.pathMode;
+  if (given("--path-dt")) s.path.timeStep = o.pathStep;
 
   if (given("--free")) {
     const DesignSpace defaults = DesignSpace::thesisDefault(robot);
@@ -136,7 +138,8 @@ int runDesign(const Options& o) {
     if (o.designCommand->count("--generations") == 0)
       throw std::invalid_argument("--resume needs --generations, the number of generations in all");
     for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
-                               "--free", "--bounds", "--indices", "--gci", "--gci-samples"})
+                               "--free", "--bounds", "--indices", "--gci", "--gci-samples",
+                               "--path", "--path-dt"})
       if (o.designCommand->count(option) > 0)
         throw std::invalid_argument(std::string(option) +
                                     " cannot change a resumed run: it keeps its settings");
@@ -207,7 +210,10 @@ int runDesign(const Options& o) {
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
             << l.project.task.waypoints.size() << " waypoints reached"
-            << (run.settings.gci.use ? ", GCI " + text(run.best.gci) : std::string()) << ") after "
+            << (run.settings.gci.use ? ", GCI " + text(run.best.gci) : std::string())
+            << (run.settings.path.use ? ", " + std::to_string(run.best.pathEvents) + " path events"
+                                      : std::string())
+            << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
   return 0;
 }
@@ -250,6 +256,12 @@ void addDesignCommand(CLI::App& app, Options& o) {
       ->check(CLI::NonNegativeNumber);
   des->add_option("--gci-samples", o.gciSamples,
                   "joint-space samples of the GCI per design (default 1024)");
+  des->add_flag("--path", o.pathMode,
+                "path mode: judge each design on the task's timed path (feasibility as a "
+                "constraint of the weighted fitness or an objective of NSGA-II, the path's "
+                "index means)");
+  des->add_option("--path-dt", o.pathStep, "time step of path mode in seconds (default 0.05)")
+      ->check(CLI::PositiveNumber);
   des->add_option("-o,--out", o.out,
                   "result project: the input plus the designed robot and the run")
       ->required();

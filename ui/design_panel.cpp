@@ -185,6 +185,25 @@ void DesignPanel::buildUi() {
   gciRow->addWidget(m_gciSamples);
   gciRow->addStretch();
   indexLayout->addLayout(gciRow);
+  // Path mode: the designs judged on the task's timed path.
+  m_pathMode = new QCheckBox(tr("Judge each design on the task's timed path"), this);
+  m_pathMode->setObjectName("designPathMode");
+  m_pathMode->setToolTip(tr("A feasible path (no branch jump, singularity or limit) becomes a "
+                            "constraint of the weighted fitness or an objective of NSGA-II, and "
+                            "the indices are the path's time means (the Trajectory dock shows "
+                            "the path)"));
+  m_pathStep = new QDoubleSpinBox(this);
+  m_pathStep->setObjectName("designPathStep");
+  m_pathStep->setRange(0.001, 10.0);
+  m_pathStep->setDecimals(3);
+  m_pathStep->setValue(PathTerm{}.timeStep);
+  m_pathStep->setPrefix(tr("time step "));
+  m_pathStep->setSuffix(tr(" s"));
+  auto* pathRow = new QHBoxLayout;
+  pathRow->addWidget(m_pathMode);
+  pathRow->addWidget(m_pathStep);
+  pathRow->addStretch();
+  indexLayout->addLayout(pathRow);
   auto* tables = new QTabWidget(this);
   tables->addTab(m_space, tr("Design space"));
   tables->addTab(indexPage, tr("Indices"));
@@ -442,6 +461,8 @@ DesignSettings DesignPanel::settings() const {
   s.gci.use = m_useGci->isChecked();
   s.gci.weight = m_gciWeight->value();
   s.gci.samples = m_gciSamples->value();
+  s.path.use = m_pathMode->isChecked();
+  s.path.timeStep = m_pathStep->value();
   return s;
 }
 
@@ -462,6 +483,8 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_useGci->setChecked(s.gci.use);
   m_gciWeight->setValue(s.gci.weight);
   m_gciSamples->setValue(static_cast<int>(std::min<long>(s.gci.samples, 100000)));
+  m_pathMode->setChecked(s.path.use);
+  m_pathStep->setValue(s.path.timeStep);
 }
 
 namespace {
@@ -850,6 +873,7 @@ void DesignPanel::selectParetoPoint(int i) {
     values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
   if (!std::isnan(p.evaluation.gci))
     values << QStringLiteral("GCI %1").arg(p.evaluation.gci, 0, 'g', 4);
+  if (p.evaluation.pathEvents >= 0) values << tr("%n path event(s)", nullptr, p.evaluation.pathEvents);
   m_add->setText(tr("Add the Selected Design to Project"));
   m_paretoInfo->setText(
       tr("Design %1 of the front: %2.").arg(i + 1).arg(values.join(QStringLiteral(", "))));
@@ -1046,7 +1070,7 @@ void DesignPanel::updateButtons() {
   m_threads->setEnabled(!running);
   for (QWidget* w : std::initializer_list<QWidget*>{
            m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
-           m_useGci, m_gciWeight, m_gciSamples})
+           m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep})
     w->setEnabled(!running);
   m_generations->setEnabled(!running);
   const QList<int> chosen = selectedRuns();

@@ -156,6 +156,8 @@ private:
   QCheckBox* m_useGci = nullptr;
   QDoubleSpinBox* m_gciWeight = nullptr;
   QSpinBox* m_gciSamples = nullptr;
+  QCheckBox* m_pathMode = nullptr;
+  QDoubleSpinBox* m_pathStep = nullptr;
   DesignSpaceModel* m_spaceModel = nullptr;
   IndexWeightsModel* m_indexModel = nullptr;
   QTableView* m_space = nullptr;

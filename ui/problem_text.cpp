@@ -98,6 +98,15 @@ QString problemText(const Problem& p) {
   case ProblemCode::NoSuchJoint:
     why = QCoreApplication::translate("Problem", "there is no joint %1").arg(v(0));
     break;
+  case ProblemCode::PathNeedsWeighted:
+    why = QCoreApplication::translate("Problem",
+                                      "path mode needs the weighted fitness or NSGA-II; the "
+                                      "thesis' fitness (Eq. 3.3.2) has no path term");
+    break;
+  case ProblemCode::NoPath:
+    why = QCoreApplication::translate(
+        "Problem", "path mode needs the task's path: give its segments (the Trajectory dock)");
+    break;
   case ProblemCode::SegmentCount:
     why = QCoreApplication::translate(
               "Problem", "has %1 segments; a path through these waypoints needs %2")

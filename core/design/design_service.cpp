@@ -55,6 +55,7 @@ DesignOptions DesignSettings::options() const {
   o.weights = weights;
   o.directions = directions;
   o.gci = gci;
+  o.path = path;
   return o;
 }
 
@@ -72,6 +73,15 @@ std::vector<Problem> validate(const DesignSettings& s) {
       out.push_back({"indices[" + std::to_string(k) + "].weight",
                      "the weight must be finite and not negative", ProblemCode::NegativeWeight,
                      {s.weights[k]}});
+  if (s.path.use) {
+    if (!(s.path.timeStep > 0.0) || !std::isfinite(s.path.timeStep) || s.path.timeStep > 10.0)
+      out.push_back({"path.time_step", "the time step must be positive (at most 10 s)",
+                     ProblemCode::NotPositive, {s.path.timeStep}});
+    if (s.fitness == FitnessForm::Thesis && s.algorithm != Algorithm::Nsga2)
+      out.push_back({"path", "path mode needs the weighted fitness or NSGA-II; the thesis' "
+                             "fitness (Eq. 3.3.2) has no path term",
+                     ProblemCode::PathNeedsWeighted, {}});
+  }
   if (s.gci.use) {
     if (!std::isfinite(s.gci.weight) || s.gci.weight < 0.0)
       out.push_back({"gci.weight", "the weight must be finite and not negative",
@@ -182,6 +192,8 @@ std::vector<Problem> validate(const DesignJob& job) {
   }
   if (job.task.waypoints.empty())
     out.push_back({"task", "the task has no waypoints", ProblemCode::NoWaypoints, {}});
+  if (job.settings.path.use && !job.task.path)
+    out.push_back({"path", "path mode needs the task's path: give its segments", ProblemCode::NoPath, {}});
   if (job.resume) {
     if (!canContinue(job.settings.algorithm))
       out.push_back({"algorithm",

@@ -49,7 +49,8 @@ struct DesignSettings {
   std::array<bool, 6> useIndex = FitnessSettings{}.useIndex;
   std::array<double, 6> weights = FitnessSettings{}.weights;
   std::array<Better, 6> directions = FitnessSettings{}.directions;
-  GciTerm gci; ///< the GCI as a term (weighted fitness, NSGA-II), off by default
+  GciTerm gci;   ///< the GCI as a term (weighted fitness, NSGA-II), off by default
+  PathTerm path; ///< path mode: designs judged on the task's timed path, off by default
 
   /// The design space over `templateRobot` (which the caller looks up).
   DesignSpace space(const Robot& templateRobot) const;

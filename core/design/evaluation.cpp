@@ -1,6 +1,7 @@
 #include "design/evaluation.hpp"
 
 #include "kinematics/pose_error.hpp"
+#include "trajectory/trajectory.hpp"
 #include "workspace/workspace.hpp"
 
 #include <algorithm>
@@ -12,6 +13,23 @@ namespace ms {
 DesignEvaluation invalidDesignEvaluation() {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   return {std::numeric_limits<double>::infinity(), 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+}
+
+void evaluatePath(const Robot& robot, const Task& task, double timeStep, double L,
+                  DesignEvaluation& e) {
+  try {
+    TrajectoryOptions o;
+    o.timeStep = timeStep;
+    o.characteristicLength = L;
+    const TrajectoryResult r = planTrajectory(robot, task, o);
+    e.pathEvents = static_cast<int>(std::min<std::size_t>(r.events.size(), kUnplannablePath));
+    for (std::size_t k = 0; k < 6; ++k)
+      e.indices[k] = r.indices[k].defined > 0 ? r.indices[k].mean
+                                              : std::numeric_limits<double>::quiet_NaN();
+  } catch (const std::exception&) {
+    e.pathEvents = kUnplannablePath;
+    e.indices.fill(std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 double designGci(const Robot& robot, const Task& task, long samples, double L) {

@@ -19,6 +19,9 @@ struct DesignEvaluation {
   int ikStarts = 0;                ///< numeric IK starts tried over the waypoints (0: closed form)
   /// The design's GCI when the run asks for it (designGci()); NaN otherwise.
   double gci = std::numeric_limits<double>::quiet_NaN();
+  /// Path mode: the events of the task's timed path (trajectory/trajectory.hpp; 0: feasible);
+  /// -1 when the path was not planned. `indices` are then the path's time means.
+  int pathEvents = -1;
 };
 
 /// The evaluation of a design that is not a valid robot: QEP infinite, no index defined.
@@ -30,6 +33,13 @@ DesignEvaluation invalidDesignEvaluation();
 /// restarts): they only add their error to QEP.
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
                                 IndexData& data, double characteristicLength);
+
+/// Path mode: plans the task's timed path for the design at `timeStep` (the task must have one)
+/// and replaces e's indices by the path's time means; e.pathEvents counts the path's events (a
+/// plan that cannot be made counts as kUnplannablePath events).
+inline constexpr int kUnplannablePath = 1000;
+void evaluatePath(const Robot& robot, const Task& task, double timeStep, double characteristicLength,
+                  DesignEvaluation& e);
 
 /// Gosselin and Angeles' global conditioning index of a design for a task: the mean of 1/CN over
 /// `samples` joint-space samples (workspace/workspace.hpp: two scrambled Sobol replicas of one

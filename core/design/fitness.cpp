@@ -37,6 +37,7 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Fitnes
   for (const Waypoint& w : task.waypoints)
     tol2 += 2.0 * w.tolerance * w.tolerance; // position + weighted orientation
   if (e.qep > tol2) return 1e6 + e.qep;
+  if (s.path.use && e.pathEvents != 0) return 1e5 + std::max(e.pathEvents, 1);
   double score = 0.0;
   for (std::size_t k = 0; k < 6; ++k) {
     if (!s.useIndex[k]) continue;
@@ -53,6 +54,7 @@ double indexScore(Better better, double v) {
 
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& s) {
   std::vector<double> f{std::isfinite(e.qep) ? e.qep : 1e300};
+  if (s.path.use) f.push_back(e.pathEvents < 0 ? kUnplannablePath : e.pathEvents);
   for (std::size_t k = 0; k < 6; ++k) {
     if (!s.useIndex[k]) continue;
     f.push_back(indexScore(s.directions[k], e.indices[k]));

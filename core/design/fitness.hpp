@@ -44,6 +44,16 @@ struct GciTerm {
   long samples = 1024; ///< joint-space samples per design
 };
 
+/// Path mode: each design is judged on the task's timed path (evaluatePath() in
+/// design/evaluation.hpp): the weighted fitness takes a feasible path as a second constraint
+/// (a design that reaches every waypoint but whose path has events scores 1e5 + events, below
+/// one that misses a waypoint, 1e6 + QEP) and the path's time means of the indices; NSGA-II gets
+/// the number of events as its second objective. Like the GCI, not a term of the thesis' form.
+struct PathTerm {
+  bool use = false;
+  double timeStep = 0.05; ///< [s]
+};
+
 /// Which indices a fitness uses, their weights and directions (kAllIndices order); the
 /// defaults are the thesis' (all six, weight 1, indexDirection()).
 struct FitnessSettings {
@@ -57,6 +67,7 @@ struct FitnessSettings {
     return d;
   }();
   GciTerm gci;
+  PathTerm path;
 };
 
 /// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
@@ -76,8 +87,9 @@ double weightedFitness(const DesignEvaluation& e, const Task& task,
 /// -log(v) when higher is; an undefined or non-positive value gives +50.
 double indexScore(Better better, double value);
 
-/// Objectives of NSGA-II, all minimised: QEP (1e300 when infinite), then indexScore() of each
-/// chosen index, then indexScore(Higher, GCI) when the GCI is used.
+/// Objectives of NSGA-II, all minimised: QEP (1e300 when infinite), the path's events in path
+/// mode, then indexScore() of each chosen index, then indexScore(Higher, GCI) when the GCI is
+/// used.
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& settings);
 
 /// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better

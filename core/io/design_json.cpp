@@ -32,14 +32,16 @@ json evaluationJson(const DesignEvaluation& e) {
     idx[std::string(indexName(kAllIndices[k]))] = jsonNumber(e.indices[k]);
   json out{{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
   if (!std::isnan(e.gci)) out["gci"] = jsonNumber(e.gci);
+  if (e.pathEvents >= 0) out["path_events"] = e.pathEvents;
   return out;
 }
 
 /// Reads evaluationJson()'s object; the indices may also be an array in kAllIndices order, as
 /// checkpoints written before were.
 DesignEvaluation readEvaluation(const Node& node) {
-  node.requireObject({"qep", "reached", "indices", "gci"});
+  node.requireObject({"qep", "reached", "indices", "gci", "path_events"});
   DesignEvaluation e;
+  if (node.has("path_events")) e.pathEvents = static_cast<int>(node.key("path_events").integer(0, kUnplannablePath));
   if (node.has("gci")) e.gci = node.key("gci").numberOrNull(kNaN);
   e.qep = node.need("qep").numberOrNull(kInf);
   e.reached = static_cast<int>(node.need("reached").integer(0, 1 << 30));
@@ -222,6 +224,7 @@ json designRunJson(const DesignRun& r) {
               {"pareto_front", pareto}};
   if (s.gci.use)
     doc["gci"] = {{"use", true}, {"weight", jsonNumber(s.gci.weight)}, {"samples", s.gci.samples}};
+  if (s.path.use) doc["path_mode"] = {{"time_step", jsonNumber(s.path.timeStep)}};
   // The checkpoint's reports are the run's history: stored once.
   if (r.checkpoint) doc["checkpoint"] = checkpointJson(*r.checkpoint, false);
   return doc;
@@ -230,7 +233,8 @@ json designRunJson(const DesignRun& r) {
 DesignRun readDesignRun(const Node& node) {
   node.requireObject({"algorithm", "template", "fitness", "population", "generations", "seed",
                       "seeded", "parameters", "indices", "result", "stopped", "best_fitness",
-                      "best", "best_design", "history", "pareto_front", "checkpoint", "gci"});
+                      "best", "best_design", "history", "pareto_front", "checkpoint", "gci",
+                      "path_mode"});
   DesignRun r;
   DesignSettings& s = r.settings;
   if (node.has("algorithm")) {
@@ -297,6 +301,13 @@ DesignRun readDesignRun(const Node& node) {
     s.gci.weight = g.numberOr("weight", 1.0);
     if (s.gci.weight < 0.0) g.key("weight").fail("the weight must not be negative");
     if (g.has("samples")) s.gci.samples = g.key("samples").integer(kMinGciSamples, kMaxGciSamples);
+  }
+  if (node.has("path_mode")) {
+    const Node m = node.key("path_mode");
+    m.requireObject({"time_step"});
+    s.path.use = true;
+    s.path.timeStep = m.numberOr("time_step", s.path.timeStep);
+    if (!(s.path.timeStep > 0.0)) m.key("time_step").fail("the time step must be positive");
   }
   r.resultRobot = node.stringOr("result", "");
   if (node.has("stopped")) r.stopped = node.key("stopped").boolean();

@@ -52,6 +52,8 @@ enum class ProblemCode {
   RegionCorners,     ///< a box region whose max corner is not above its min corner
   GciNeedsWeighted,  ///< the GCI asked of the thesis' fitness, which has no GCI term
   SegmentCount,      ///< values: segments, the segments the waypoints need
+  PathNeedsWeighted, ///< path mode asked of the thesis' fitness, which has no path term
+  NoPath,            ///< path mode on a task without a path
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

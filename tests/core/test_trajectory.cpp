@@ -18,7 +18,10 @@
 
 #include "trajectory/trajectory.hpp"
 
+#include "design/design_service.hpp"
+#include "design/evaluation.hpp"
 #include "dynamics/dynamics.hpp"
+#include "io/design_json.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "test_support.hpp"
@@ -414,6 +417,107 @@ TEST(Trajectory, ThePathRoundTripsThroughTheProjectFileAndBadOnesAreRefused) {
   EXPECT_TRUE(fails(R"({"segments": [{}], "payload": {"mass": -1}})", "task.path.payload.mass", "negative"));
   EXPECT_TRUE(fails(R"({"segments": [{}], "payload": {"mass": 1, "inertia": {"ixx": 1}}})",
                     "task.path.payload.inertia", "triangle inequality"));
+}
+
+} // namespace
+} // namespace ms::test
+
+namespace ms::test {
+namespace {
+
+/// A planar 2R arm (1 m, 0.8 m) with masses at its links' middles and gravity in its plane.
+Robot heavy2R(double m2) {
+  Robot r = planar2R(1.0, 0.8);
+  r.links[0].mass = 1.0;
+  r.links[0].com = {-0.5, 0.0, 0.0};
+  r.links[1].mass = m2;
+  r.links[1].com = {-0.4, 0.0, 0.0};
+  r.gravity = {0.0, -9.81, 0.0};
+  return r;
+}
+
+TEST(TrajectoryInDesign, PathModeScoresFeasibilityAndThePathsIndexMeans) {
+  const Task task = pathTask({planar(1.2, 0.3), planar(1.0, 0.6)}, SegmentKind::Lin, 0.25, 1.0);
+  const Robot r = heavy2R(1.0);
+  DesignEvaluation e;
+  evaluatePath(r, task, 0.05, 0.0, e);
+  TrajectoryOptions o;
+  o.timeStep = 0.05;
+  const TrajectoryResult plan = planTrajectory(r, task, o);
+  EXPECT_EQ(e.pathEvents, 0);
+  for (std::size_t k = 0; k < 6; ++k)
+    EXPECT_EQ(e.indices[k], plan.indices[k].mean) << k;
+  // Without a path the plan cannot be made: the most events, no index.
+  Task bare = task;
+  bare.path.reset();
+  DesignEvaluation none;
+  evaluatePath(r, bare, 0.05, 0.0, none);
+  EXPECT_EQ(none.pathEvents, kUnplannablePath);
+  EXPECT_TRUE(std::isnan(none.indices[0]));
+
+  // The weighted fitness: the waypoints first, then the path, then the indices.
+  FitnessSettings s;
+  s.fitness = FitnessForm::Weighted;
+  s.useIndex.fill(false);
+  s.path.use = true;
+  DesignEvaluation x;
+  x.qep = 0.0;
+  x.pathEvents = 2;
+  EXPECT_EQ(weightedFitness(x, task, s), 1e5 + 2);
+  x.pathEvents = 0;
+  EXPECT_EQ(weightedFitness(x, task, s), 0.0);
+  x.qep = 1.0;
+  EXPECT_EQ(weightedFitness(x, task, s), 1e6 + 1.0);
+  // NSGA-II: the events right after QEP.
+  x.pathEvents = 3;
+  const std::vector<double> f = paretoObjectives(x, s);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[1], 3.0);
+}
+
+TEST(TrajectoryInDesign, APathModeRunFindsAFeasibleMassBelowTheEffortLimit) {
+  const Task task = pathTask({planar(1.2, 0.3), planar(1.0, 0.6)}, SegmentKind::Lin, 0.25, 1.0);
+  TrajectoryOptions o;
+  o.timeStep = 0.05;
+  // The effort limit of joint 1: its peak with a 1.2 kg second link.
+  const double limit = planTrajectory(heavy2R(1.2), task, o).joints[0].peakEffort;
+  Robot templ = heavy2R(2.5);
+  templ.joints[0].effortLimit = limit;
+  const TrajectoryResult before = planTrajectory(templ, task, o);
+  ASSERT_FALSE(before.feasible()); // the template is too heavy
+  EXPECT_EQ(before.events[0].kind, PathEvent::Kind::EffortLimit);
+
+  DesignJob job;
+  job.templ = templ;
+  job.task = task;
+  job.threads = 2;
+  job.settings.templateRobot = templ.name;
+  job.settings.fitness = FitnessForm::Weighted;
+  job.settings.useIndex.fill(false);
+  job.settings.path.use = true;
+  job.settings.population = 12;
+  job.settings.generations = 8;
+  job.settings.seed = 2;
+  job.settings.parameters = {DesignParameter{1, DesignQuantity::Mass, 0.1, 3.0}};
+  const DesignRun run = DesignService(job).run();
+  ASSERT_EQ(run.bestDesign.size(), 1);
+  EXPECT_EQ(run.best.pathEvents, 0);
+  EXPECT_LT(run.bestDesign(0), 1.2);
+  EXPECT_LT(run.bestFitness, 1e5);
+  // The settings survive the project file; the thesis' fitness and a task without a path are
+  // refused.
+  const DesignRun back = designRunFromJson(designRunToJson(run));
+  EXPECT_TRUE(back.settings.path.use);
+  EXPECT_EQ(back.settings.path.timeStep, 0.05);
+  EXPECT_EQ(back.best.pathEvents, 0);
+  job.settings.fitness = FitnessForm::Thesis;
+  EXPECT_EQ(validate(job.settings).at(0).code, ProblemCode::PathNeedsWeighted);
+  job.settings.fitness = FitnessForm::Weighted;
+  job.task.path.reset();
+  bool noPath = false;
+  for (const Problem& p : validate(job))
+    noPath = noPath || p.code == ProblemCode::NoPath;
+  EXPECT_TRUE(noPath);
 }
 
 } // namespace
