@@ -3,11 +3,14 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 
+#include "trajectory/trajectory.hpp"
+
 #include "analysis/task_analysis.hpp"
 #include "io/atomic_file.hpp"
 #include "io/table_export.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <iostream>
 
 namespace ms::cli {
@@ -161,6 +164,22 @@ int runCompare(const Options& o) {
   for (const Robot* r : robots)
     analyses.push_back(analyzeTask(*r, project.task, options));
   const Comparison c = compareAnalyses(analyses);
+  // The task's timed path, when it has one: every robot's plan, for the path rows.
+  std::vector<std::optional<TrajectoryResult>> plans(robots.size());
+  std::vector<std::string> planErrors(robots.size());
+  std::optional<PathComparison> paths;
+  if (project.task.path) {
+    std::vector<const TrajectoryResult*> pointers;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      try {
+        plans[i] = planTrajectory(*robots[i], project.task);
+      } catch (const std::exception& e) {
+        planErrors[i] = e.what();
+      }
+      pointers.push_back(plans[i] ? &*plans[i] : nullptr);
+    }
+    paths = comparePaths(pointers);
+  }
   std::string output;
   if (o.asJson) {
     json out = {{"verb", "compare"}, {"task", project.task.name}};
@@ -190,9 +209,31 @@ int runCompare(const Options& o) {
     out["best"] = best;
     out["best_mean"] = bestMean;
     out["better"] = betterJson();
+    if (paths) {
+      json planned = json::array();
+      for (std::size_t i = 0; i < robots.size(); ++i) {
+        const TrajectoryResult* t = paths->results[i];
+        json p = {{"robot", robots[i]->name}};
+        if (!t) {
+          p["error"] = planErrors[i];
+        } else {
+          p["feasible"] = t->feasible();
+          p["events"] = t->events.size();
+          p["duration"] = t->duration;
+          p["best_duration"] = static_cast<bool>(paths->bestDuration[i]);
+          json means = json::object();
+          for (std::size_t k = 0; k < 6; ++k)
+            means[std::string(indexName(kAllIndices[k]))] = {
+                {"mean", number(t->indices[k].mean)}, {"best", static_cast<bool>(paths->bestMean[k][i])}};
+          p["indices"] = means;
+        }
+        planned.push_back(std::move(p));
+      }
+      out["paths"] = std::move(planned);
+    }
     output = out.dump(2) + "\n";
   } else {
-    output = comparisonTable(c, tableFormatFromName(o.format));
+    output = comparisonTable(c, tableFormatFromName(o.format), paths ? &*paths : nullptr);
   }
   if (o.out.empty()) {
     std::cout << output;

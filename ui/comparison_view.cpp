@@ -37,18 +37,27 @@ QString latin1(std::string_view s) {
 
 ComparisonModel::ComparisonModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-void ComparisonModel::setAnalyses(std::vector<TaskAnalysis> analyses) {
+void ComparisonModel::setAnalyses(std::vector<TaskAnalysis> analyses,
+                                  std::vector<std::optional<TrajectoryResult>> plans) {
   // Throws before anything changes. The comparison points into the vector's elements, which
   // moving the vector keeps where they are.
   Comparison c = compareAnalyses(analyses);
+  if (plans.size() != analyses.size()) plans.clear();
   beginResetModel();
   m_analyses = std::move(analyses);
   m_comparison = std::move(c);
+  m_plans = std::move(plans);
+  std::vector<const TrajectoryResult*> pointers;
+  for (const auto& p : m_plans)
+    pointers.push_back(p ? &*p : nullptr);
+  m_paths = comparePaths(pointers);
   endResetModel();
 }
 
 int ComparisonModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() || m_analyses.empty() ? 0 : waypointRows() + 6;
+  return parent.isValid() || m_analyses.empty()
+             ? 0
+             : waypointRows() + 6 + (m_plans.empty() ? 0 : kPathRows);
 }
 
 int ComparisonModel::columnCount(const QModelIndex& parent) const {
@@ -59,8 +68,14 @@ bool ComparisonModel::isBest(int row, int column) const {
   const int r = column - FirstRobot;
   if (r < 0 || r >= static_cast<int>(m_analyses.size()) || row < 0 || row >= rowCount())
     return false;
-  const std::size_t k = static_cast<std::size_t>(row % 6);
   const std::size_t robot = static_cast<std::size_t>(r);
+  if (row >= waypointRows() + 6) { // the path rows
+    const int p = row - waypointRows() - 6;
+    if (p == 0) return false;
+    if (p == 1) return m_paths.bestDuration[robot];
+    return m_paths.bestMean[static_cast<std::size_t>(p - 2)][robot];
+  }
+  const std::size_t k = static_cast<std::size_t>(row % 6);
   if (row >= waypointRows()) return m_comparison.bestMean[k][robot];
   return m_comparison.best[static_cast<std::size_t>(row / 6)][k][robot];
 }
@@ -88,6 +103,7 @@ QVariant ComparisonModel::headerData(int section, Qt::Orientation orientation, i
 QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || m_analyses.empty()) return {};
   const int row = index.row(), column = index.column();
+  if (row >= waypointRows() + 6) return pathData(row - waypointRows() - 6, column, role);
   const bool mean = row >= waypointRows();
   const Index k = kAllIndices[static_cast<std::size_t>(row % 6)];
   if (role == Qt::ToolTipRole && column <= BetterColumn) return AnalysisModel::indexText(k);
@@ -113,6 +129,45 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
     if (w.status != IkStatus::Converged) return AnalysisModel::statusText(w.status);
     return displayNumber(w.indices.value(k));
   }
+  case Qt::FontRole: {
+    if (!best) return {};
+    QFont f;
+    f.setBold(true);
+    return f;
+  }
+  case Qt::BackgroundRole: return best ? QBrush(QColor(198, 239, 206)) : QVariant{};
+  case Qt::TextAlignmentRole: return int(Qt::AlignRight | Qt::AlignVCenter);
+  case Qt::AccessibleDescriptionRole: return best ? tr("best of the robots") : QVariant{};
+  }
+  return {};
+}
+
+QVariant ComparisonModel::pathData(int p, int column, int role) const {
+  if (column == WaypointColumn)
+    return role == Qt::DisplayRole && p == 0 ? tr("path") : QVariant{};
+  const bool indexRow = p >= 2;
+  const Index k = kAllIndices[static_cast<std::size_t>(std::max(p - 2, 0))];
+  if (column == IndexColumn) {
+    if (role == Qt::ToolTipRole && indexRow) return tr("%1: its time mean along the path").arg(AnalysisModel::indexText(k));
+    if (role != Qt::DisplayRole) return {};
+    return p == 0 ? tr("feasible") : p == 1 ? tr("duration [s]") : tr("%1 mean").arg(latin1(indexName(k)));
+  }
+  if (column == BetterColumn) {
+    if (role != Qt::DisplayRole || p == 0) return {};
+    return p == 1 || indexDirection(k) == Better::Lower ? tr("lower ↓") : tr("higher ↑");
+  }
+  const std::size_t robot = static_cast<std::size_t>(column - FirstRobot);
+  const TrajectoryResult* t = m_paths.results[robot];
+  const bool best = isBest(waypointRows() + 6 + p, column);
+  switch (role) {
+  case Qt::DisplayRole:
+    if (!t) return tr("not planned");
+    if (p == 0) return t->feasible() ? tr("yes") : tr("no: %n event(s)", nullptr, static_cast<int>(t->events.size()));
+    if (p == 1) return displayNumber(t->duration);
+    return displayNumber(t->indices[static_cast<std::size_t>(p - 2)].mean);
+  case Qt::ToolTipRole:
+    if (t && p == 0 && !t->feasible()) return QString::fromStdString(t->events.front().message);
+    return {};
   case Qt::FontRole: {
     if (!best) return {};
     QFont f;
@@ -249,6 +304,15 @@ void ComparisonView::refresh() {
         break;
       }
     }
+    // The task's timed path, when it has one: a plan per robot (nullopt where it cannot be made).
+    if (task.path && !out->analyses.empty())
+      for (const Robot& r : robots) {
+        try {
+          out->plans.emplace_back(planTrajectory(r, task));
+        } catch (const std::exception&) {
+          out->plans.emplace_back(std::nullopt);
+        }
+      }
     return std::shared_ptr<const ComparisonResult>(out);
   }));
 }
@@ -259,7 +323,7 @@ void ComparisonView::onFinished() {
     refresh();
     return;
   }
-  m_model->setAnalyses(result->analyses);
+  m_model->setAnalyses(result->analyses, result->plans);
   m_status->setText(
       !result->error.isEmpty()
           ? tr("Cannot compare: %1").arg(result->error)
@@ -276,7 +340,8 @@ bool ComparisonView::exportTable(const QString& path, QString* error) const {
                                                                     : TableFormat::Text;
   try {
     if (m_model->analyses().empty()) throw std::invalid_argument("there is nothing to export");
-    writeFileAtomically(path.toStdString(), comparisonTable(m_model->comparison(), format));
+    writeFileAtomically(path.toStdString(),
+                        comparisonTable(m_model->comparison(), format, m_model->pathComparison()));
     return true;
   } catch (const std::exception& e) {
     if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));

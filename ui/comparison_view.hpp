@@ -4,6 +4,7 @@
 // highlighted and each index's direction shown. The analyses run in the background.
 
 #include "analysis/task_analysis.hpp"
+#include "trajectory/trajectory.hpp"
 #include "io/table_export.hpp"
 
 #include <QAbstractTableModel>
@@ -11,6 +12,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 class QLabel;
 class QListWidget;
@@ -24,6 +26,8 @@ class ProjectDocument;
 /// What a background comparison produces.
 struct ComparisonResult {
   std::vector<TaskAnalysis> analyses;
+  /// The task's timed path planned for each robot (empty without a path; nullopt: not planned).
+  std::vector<std::optional<TrajectoryResult>> plans;
   QString error; ///< non-empty when a robot could not be analysed
 };
 
@@ -33,8 +37,12 @@ public:
   enum Column { WaypointColumn, IndexColumn, BetterColumn, FirstRobot };
   explicit ComparisonModel(QObject* parent = nullptr);
 
-  /// Shows these analyses (same task, same waypoint count; throws std::invalid_argument if not).
-  void setAnalyses(std::vector<TaskAnalysis> analyses);
+  /// Shows these analyses (same task, same waypoint count; throws std::invalid_argument if not)
+  /// and, when given (one per analysis), the plans of the task's path as the last rows.
+  void setAnalyses(std::vector<TaskAnalysis> analyses,
+                   std::vector<std::optional<TrajectoryResult>> plans = {});
+  /// The path rows' comparison (nullptr without plans).
+  const PathComparison* pathComparison() const { return m_plans.empty() ? nullptr : &m_paths; }
   const Comparison& comparison() const { return m_comparison; }
   const std::vector<TaskAnalysis>& analyses() const { return m_analyses; }
   /// True when the cell shows a best value of its row.
@@ -46,9 +54,13 @@ public:
   QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
 private:
+  QVariant pathData(int pathRow, int column, int role) const;
   int waypointRows() const { return m_comparison.waypoints * 6; }
+  static constexpr int kPathRows = 8; ///< feasible, duration, the six index means
   std::vector<TaskAnalysis> m_analyses;
   Comparison m_comparison;
+  std::vector<std::optional<TrajectoryResult>> m_plans;
+  PathComparison m_paths;
 };
 
 class ComparisonView : public QWidget {

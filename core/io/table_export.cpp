@@ -188,7 +188,7 @@ TableFormat tableFormatFromName(const std::string& name) {
   throw std::invalid_argument("unknown table format '" + name + "' (text, csv, md, tex)");
 }
 
-std::string comparisonTable(const Comparison& c, TableFormat format) {
+std::string comparisonTable(const Comparison& c, TableFormat format, const PathComparison* paths) {
   Row header{{"Waypoint"}, {"Index"}, {"Better"}};
   for (const TaskAnalysis* a : c.analyses)
     header.push_back({a->robot});
@@ -215,6 +215,34 @@ std::string comparisonTable(const Comparison& c, TableFormat format) {
           // (both read as missing by spreadsheets and data tools, and told apart).
           r.push_back({csv && std::isnan(v) ? "NaN" : formatNumber(v), c.best[w][k][i]});
         }
+      }
+      rows.push_back(std::move(r));
+    }
+  }
+  if (paths && paths->results.size() == c.analyses.size()) {
+    breaks.push_back(rows.size());
+    const auto pathRow = [&](const std::string& what, Cell better) {
+      return Row{{"path"}, {what}, std::move(better)};
+    };
+    Row feasible = pathRow("feasible", {""});
+    Row duration = pathRow("duration [s]", format == TableFormat::Latex
+                                               ? Cell{"lower $\\downarrow$", false, true}
+                                               : Cell{"lower"});
+    for (std::size_t i = 0; i < paths->results.size(); ++i) {
+      const TrajectoryResult* r = paths->results[i];
+      feasible.push_back({!r ? std::string("not planned")
+                             : r->feasible() ? std::string("yes")
+                                             : "no: " + std::to_string(r->events.size()) + " events"});
+      duration.push_back({r ? formatNumber(r->duration) : std::string(), paths->bestDuration[i]});
+    }
+    rows.push_back(std::move(feasible));
+    rows.push_back(std::move(duration));
+    for (std::size_t k = 0; k < 6; ++k) {
+      const Index index = kAllIndices[k];
+      Row r = pathRow(std::string(indexName(index)) + " mean", directionCell(index, format));
+      for (std::size_t i = 0; i < paths->results.size(); ++i) {
+        const TrajectoryResult* t = paths->results[i];
+        r.push_back({t ? formatNumber(t->indices[k].mean) : std::string(), paths->bestMean[k][i]});
       }
       rows.push_back(std::move(r));
     }

@@ -9,6 +9,7 @@
 /// waypoint shows "unreached" there (in CSV: empty); an undefined index shows "undefined".
 
 #include "analysis/task_analysis.hpp"
+#include "trajectory/trajectory.hpp"
 
 #include <string>
 #include <vector>
@@ -20,7 +21,11 @@ enum class TableFormat { Text, Csv, Markdown, Latex };
 /// Parses "text", "csv", "md" / "markdown", "tex" / "latex"; throws std::invalid_argument.
 TableFormat tableFormatFromName(const std::string& name);
 
-std::string comparisonTable(const Comparison& comparison, TableFormat format);
+/// With `paths` (the same robots' plans of the task's timed path), a last group of rows "path":
+/// feasible (or the number of events), duration [s] and each index's time mean, the best of the
+/// feasible paths marked.
+std::string comparisonTable(const Comparison& comparison, TableFormat format,
+                            const PathComparison* paths = nullptr);
 
 /// Per-waypoint table of one analysis: status, residuals, q, and the six indices.
 std::string analysisTable(const Robot& robot, const TaskAnalysis& analysis, TableFormat format,

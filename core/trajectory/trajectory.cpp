@@ -356,6 +356,27 @@ JointVector torquesWithPayload(const Robot& robot, DynamicsData& data, const Pay
   return rnea(robot, data, q, qd, qdd, &wrench);
 }
 
+PathComparison comparePaths(std::vector<const TrajectoryResult*> results) {
+  PathComparison c;
+  c.results = std::move(results);
+  const std::size_t n = c.results.size();
+  const auto usable = [&](std::size_t r) { return c.results[r] && c.results[r]->feasible(); };
+  const auto mark = [&](std::vector<bool>& best, Better better, const auto& value) {
+    best.assign(n, false);
+    double top = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t r = 0; r < n; ++r)
+      if (usable(r) && (std::isnan(top) || isBetter(better, value(r), top))) top = value(r);
+    if (std::isnan(top)) return;
+    for (std::size_t r = 0; r < n; ++r)
+      best[r] = usable(r) && !isBetter(better, top, value(r)) && !std::isnan(value(r));
+  };
+  mark(c.bestDuration, Better::Lower, [&](std::size_t r) { return c.results[r]->duration; });
+  for (std::size_t k = 0; k < 6; ++k)
+    mark(c.bestMean[k], indexDirection(kAllIndices[k]),
+         [&](std::size_t r) { return c.results[r]->indices[k].mean; });
+  return c;
+}
+
 TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const TrajectoryOptions& o) {
   requireValid(robot);
   requireValid(task);

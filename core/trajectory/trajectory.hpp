@@ -161,6 +161,16 @@ struct TrajectoryResult {
   bool feasible() const { return events.empty(); }
 };
 
+/// Several robots' plans of the same path, for the comparison tables: the best duration and the
+/// best time mean of each index, marked only among the feasible paths (ties all marked; the
+/// index directions of indices/indices.hpp).
+struct PathComparison {
+  std::vector<const TrajectoryResult*> results; ///< per robot; nullptr: not planned
+  std::vector<bool> bestDuration;
+  std::array<std::vector<bool>, 6> bestMean;
+};
+PathComparison comparePaths(std::vector<const TrajectoryResult*> results);
+
 /// Plans and checks the task's path (task.path must be set, with one segment per pair of
 /// waypoints). \throws std::invalid_argument naming the problem: no path, a bad segment (a CIRC
 /// whose via point is on the line of its ends), a start of the wrong size, a time step <= 0, a

@@ -889,6 +889,18 @@ TEST(Cli, TrajectoryJsonEqualsTheCoreAndAnInfeasiblePathExitsWith3) {
   EXPECT_EQ(j.at("segments").size(), 4u);
   EXPECT_EQ(j.at("segments").at(0).at("kind"), "lin");
 
+  // compare gets the path rows: feasibility, duration and the index means of each robot.
+  r = run("compare " + plate + " --format csv");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("path,feasible,,yes,yes,yes"), std::string::npos) << r.out;
+  r = run("compare " + plate + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("paths").size(), 3u);
+  EXPECT_EQ(j.at("paths").at(0).at("indices").at("CN").at("mean").get<double>(), 
+            ms::planTrajectory(p.robot("angular-3dof"), p.task).indices[0].mean);
+  EXPECT_TRUE(j.at("paths").at(0).at("indices").at("CN").at("best").get<bool>());
+
   // The 2R arm whose first joint's limit forces an elbow flip on the line x = 1.
   ms::Project flip;
   ms::Robot arm;

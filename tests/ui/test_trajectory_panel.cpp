@@ -2,6 +2,7 @@
 // the segments are edited undoably and bad values refused, a joint's velocity limit shows as
 // marked samples and events, and Add / Remove Path are undoable.
 
+#include "ui/comparison_view.hpp"
 #include "ui/main_window.hpp"
 #include "ui/project_document.hpp"
 #include "ui/robot_view.hpp"
@@ -10,6 +11,8 @@
 #include "io/project_file.hpp"
 
 #include <QComboBox>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QDockWidget>
 #include <QLabel>
 #include <QListWidget>
@@ -150,6 +153,43 @@ private slots:
                  panel->result()->events[0].time - 1e-9,
              true);
     doc->undoStack()->setClean();
+    w.close();
+  }
+
+  void theComparisonGetsThePathRows() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openFile(resource("examples/thesis-plate-path.json")));
+    ComparisonView* view = w.comparisonView();
+    QSignalSpy updated(view, &ComparisonView::updated);
+    view->refresh();
+    QTRY_VERIFY_WITH_TIMEOUT(!view->busy() && view->model()->rowCount() > 0, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(view->model()->pathComparison() != nullptr, 60000);
+    ComparisonModel* m = view->model();
+    const int waypointRows = 5 * 6 + 6;
+    QCOMPARE(m->rowCount(), waypointRows + 8);
+    QCOMPARE(m->data(m->index(waypointRows, ComparisonModel::WaypointColumn), Qt::DisplayRole).toString(),
+             QStringLiteral("path"));
+    QCOMPARE(m->data(m->index(waypointRows, ComparisonModel::FirstRobot), Qt::DisplayRole).toString(),
+             QStringLiteral("yes"));
+    // The CN mean row: the core's own plan and comparison mark the same robot.
+    const Project p = loadProject(resource("examples/thesis-plate-path.json").toStdString());
+    std::vector<TrajectoryResult> plans;
+    for (const Robot& r : p.robots)
+      plans.push_back(planTrajectory(r, p.task));
+    const PathComparison c = comparePaths({&plans[0], &plans[1], &plans[2]});
+    for (int r = 0; r < 3; ++r)
+      QCOMPARE(m->isBest(waypointRows + 2, ComparisonModel::FirstRobot + r),
+               static_cast<bool>(c.bestMean[0][static_cast<std::size_t>(r)]));
+    QVERIFY(m->isBest(waypointRows + 2, ComparisonModel::FirstRobot)); // angular-3dof: CN 1.78
+    QTemporaryDir dir;
+    const QString md = dir.filePath("cmp.md");
+    QVERIFY(view->exportTable(md));
+    QFile f(md);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(QString::fromUtf8(f.readAll()).contains("| path | feasible |"));
+    w.document()->undoStack()->setClean();
     w.close();
   }
 
