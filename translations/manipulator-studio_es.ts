@@ -170,6 +170,14 @@
         <source>has %1 segments; a path through these waypoints needs %2</source>
         <translation>tiene %1 segmentos; un camino por estos puntos de paso necesita %2</translation>
     </message>
+    <message>
+        <source>path mode needs the weighted fitness or NSGA-II; the thesis&apos; fitness (Eq. 3.3.2) has no path term</source>
+        <translation>el modo camino necesita la aptitud ponderada o NSGA-II; la aptitud de la tesis (Ec. 3.3.2) no tiene término de camino</translation>
+    </message>
+    <message>
+        <source>path mode needs the task&apos;s path: give its segments (the Trajectory dock)</source>
+        <translation>el modo camino necesita el camino de la tarea: indique sus segmentos (panel Trayectoria)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -489,6 +497,41 @@
     <message>
         <source>best of the robots</source>
         <translation>el mejor de los robots</translation>
+    </message>
+    <message>
+        <source>path</source>
+        <translation>camino</translation>
+    </message>
+    <message>
+        <source>%1: its time mean along the path</source>
+        <translation>%1: su media temporal a lo largo del camino</translation>
+    </message>
+    <message>
+        <source>feasible</source>
+        <translation>factible</translation>
+    </message>
+    <message>
+        <source>duration [s]</source>
+        <translation>duración [s]</translation>
+    </message>
+    <message>
+        <source>%1 mean</source>
+        <translation>media de %1</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>no planificado</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message numerus="yes">
+        <source>no: %n event(s)</source>
+        <translation>
+            <numerusform>no: %n evento</numerusform>
+            <numerusform>no: %n eventos</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -970,6 +1013,29 @@
     <message>
         <source>Joint-space samples per design</source>
         <translation>Muestras del espacio articular por diseño</translation>
+    </message>
+    <message>
+        <source>Judge each design on the task&apos;s timed path</source>
+        <translation>Juzgar cada diseño en el camino temporizado de la tarea</translation>
+    </message>
+    <message>
+        <source>A feasible path (no branch jump, singularity or limit) becomes a constraint of the weighted fitness or an objective of NSGA-II, and the indices are the path&apos;s time means (the Trajectory dock shows the path)</source>
+        <translation>Un camino factible (sin saltos de rama, singularidades ni límites) pasa a ser una restricción de la aptitud ponderada o un objetivo de NSGA-II, y los índices son las medias temporales del camino (el panel Trayectoria muestra el camino)</translation>
+    </message>
+    <message>
+        <source>time step </source>
+        <translation>paso de tiempo </translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n path event(s)</source>
+        <translation>
+            <numerusform>%n evento del camino</numerusform>
+            <numerusform>%n eventos del camino</numerusform>
+        </translation>
     </message>
 </context>
 <context>
