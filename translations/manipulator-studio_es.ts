@@ -1964,6 +1964,34 @@ No se escribió ningún archivo.</translation>
         <source>τ [N m | N]</source>
         <translation>τ [N m | N]</translation>
     </message>
+    <message>
+        <source>the tool cannot reach the path</source>
+        <translation>la herramienta no puede alcanzar el camino</translation>
+    </message>
+    <message>
+        <source>the joint limits keep the tool from the path</source>
+        <translation>los límites articulares impiden a la herramienta seguir el camino</translation>
+    </message>
+    <message>
+        <source>joint %1 moves %2 in one time step: the IK changed branch or the path crosses a singularity</source>
+        <translation>la articulación %1 se mueve %2 en un paso de tiempo: la cinemática inversa cambió de rama o el camino cruza una singularidad</translation>
+    </message>
+    <message>
+        <source>1/CN falls to %1: the arm is at a singularity</source>
+        <translation>1/CN cae a %1: el brazo está en una singularidad</translation>
+    </message>
+    <message>
+        <source>det J changes sign: the path crosses a singularity</source>
+        <translation>det J cambia de signo: el camino cruza una singularidad</translation>
+    </message>
+    <message>
+        <source>joint %1 moves faster than its velocity limit (%2 &gt; %3)</source>
+        <translation>la articulación %1 se mueve más rápido que su límite de velocidad (%2 &gt; %3)</translation>
+    </message>
+    <message>
+        <source>joint %1 needs more than its effort limit (%2 &gt; %3)</source>
+        <translation>la articulación %1 necesita más que su límite de esfuerzo (%2 &gt; %3)</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::UrdfImportDialog</name>

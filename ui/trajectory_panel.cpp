@@ -426,10 +426,7 @@ void TrajectoryPanel::showOutcome(const Outcome& o) {
                                    .arg(number(r.worstTime));
   m_summary->setText(text);
   for (const PathEvent& e : r.events)
-    m_events->addItem(tr("%1 s, segment %2: %3")
-                          .arg(number(e.time))
-                          .arg(e.segment + 1)
-                          .arg(QString::fromStdString(e.message)));
+    m_events->addItem(tr("%1 s, segment %2: %3").arg(number(e.time)).arg(e.segment + 1).arg(eventText(e)));
   {
     const QSignalBlocker block(m_time);
     m_time->setRange(0, std::max(0, static_cast<int>(r.samples.size()) - 1));
@@ -437,6 +434,29 @@ void TrajectoryPanel::showOutcome(const Outcome& o) {
   }
   plot();
   emit planned();
+}
+
+QString TrajectoryPanel::eventText(const PathEvent& e) {
+  const QString joint = QString::number(e.joint + 1);
+  switch (e.kind) {
+  case PathEvent::Kind::Unreachable: return tr("the tool cannot reach the path");
+  case PathEvent::Kind::JointLimit: return tr("the joint limits keep the tool from the path");
+  case PathEvent::Kind::BranchJump:
+    return tr("joint %1 moves %2 in one time step: the IK changed branch or the path crosses a "
+              "singularity")
+        .arg(joint, number(e.value));
+  case PathEvent::Kind::Singularity:
+    return e.value > 0.0 || e.message.rfind("1/CN", 0) == 0
+               ? tr("1/CN falls to %1: the arm is at a singularity").arg(number(e.value))
+               : tr("det J changes sign: the path crosses a singularity");
+  case PathEvent::Kind::VelocityLimit:
+    return tr("joint %1 moves faster than its velocity limit (%2 > %3)")
+        .arg(joint, number(e.value), number(e.limit));
+  case PathEvent::Kind::EffortLimit:
+    return tr("joint %1 needs more than its effort limit (%2 > %3)")
+        .arg(joint, number(e.value), number(e.limit));
+  }
+  return QString::fromStdString(e.message);
 }
 
 void TrajectoryPanel::setPlot(int which) {

@@ -49,6 +49,8 @@ public:
   /// Series of the chart now (for tests): joints, limit lines, violation markers, the cursor.
   int plottedSeries() const;
   int violationMarkers() const { return m_violationMarkers; }
+  /// An event as the dock lists it, in the interface's language.
+  static QString eventText(const PathEvent& e);
 
 signals:
   void planned(); ///< a new plan (or the message why there is none) is shown

@@ -22,6 +22,7 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTest>
+#include <QTranslator>
 
 using namespace ms;
 using namespace ms::ui;
@@ -191,6 +192,21 @@ private slots:
     QVERIFY(QString::fromUtf8(f.readAll()).contains("| path | feasible |"));
     w.document()->undoStack()->setClean();
     w.close();
+  }
+
+  void eventsAreListedInTheInterfacesLanguage() {
+    PathEvent e;
+    e.kind = PathEvent::Kind::VelocityLimit;
+    e.joint = 1;
+    e.value = 2.5;
+    e.limit = 2.0;
+    QVERIFY(TrajectoryPanel::eventText(e).contains("joint 2 moves faster than its velocity limit"));
+    QTranslator tr;
+    QVERIFY(tr.load(QStringLiteral(":/i18n/manipulator-studio_es.qm")));
+    QCoreApplication::installTranslator(&tr);
+    const QString es = TrajectoryPanel::eventText(e);
+    QCoreApplication::removeTranslator(&tr);
+    QVERIFY2(es.contains(QStringLiteral("límite de velocidad")), qPrintable(es));
   }
 
   void addAndRemovePathAreUndoable() {
