@@ -178,6 +178,10 @@
         <source>path mode needs the task&apos;s path: give its segments (the Trajectory dock)</source>
         <translation>el modo camino necesita el camino de la tarea: indique sus segmentos (panel Trayectoria)</translation>
     </message>
+    <message>
+        <source>a blend joins a LIN segment to the LIN segment after it</source>
+        <translation>una transición une un segmento LIN con el segmento LIN siguiente</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1991,6 +1995,18 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>joint %1 needs more than its effort limit (%2 &gt; %3)</source>
         <translation>la articulación %1 necesita más que su límite de esfuerzo (%2 &gt; %3)</translation>
+    </message>
+    <message>
+        <source>Blend [m]</source>
+        <translation>Transición [m]</translation>
+    </message>
+    <message>
+        <source>LIN into LIN: the tool leaves the line this far before the segment&apos;s end and turns on the arc tangent to both lines, without stopping (0: it stops at the waypoint)</source>
+        <translation>De LIN a LIN: la herramienta deja la recta a esta distancia antes del final del segmento y gira por el arco tangente a ambas rectas, sin detenerse (0: se detiene en el punto de paso)</translation>
+    </message>
+    <message>
+        <source>the blend</source>
+        <translation>la transición</translation>
     </message>
 </context>
 <context>

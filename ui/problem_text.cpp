@@ -98,6 +98,10 @@ QString problemText(const Problem& p) {
   case ProblemCode::NoSuchJoint:
     why = QCoreApplication::translate("Problem", "there is no joint %1").arg(v(0));
     break;
+  case ProblemCode::BlendNeedsLin:
+    why = QCoreApplication::translate("Problem",
+                                      "a blend joins a LIN segment to the LIN segment after it");
+    break;
   case ProblemCode::PathNeedsWeighted:
     why = QCoreApplication::translate("Problem",
                                       "path mode needs the weighted fitness or NSGA-II; the "

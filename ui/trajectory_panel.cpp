@@ -38,7 +38,7 @@ namespace ms {
 namespace ui {
 namespace {
 
-enum Column { Kind = 0, Speed, Acceleration, Duration, Quintic, ViaX, ViaY, ViaZ, Columns };
+enum Column { Kind = 0, Speed, Acceleration, Duration, Quintic, Blend, ViaX, ViaY, ViaZ, Columns };
 constexpr int kMaxPlotted = 2000; ///< points per series; every k-th sample of a longer plan
 
 QColor jointColour(int j) {
@@ -76,8 +76,11 @@ TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, RobotView* view, QWidget*
   m_segments = new QTableWidget(0, Columns);
   m_segments->setObjectName("trajectorySegments");
   m_segments->setHorizontalHeaderLabels({tr("Kind"), tr("Speed"), tr("Accel."), tr("Time [s]"),
-                                         tr("Quintic"), tr("Via x [m]"), tr("Via y [m]"),
-                                         tr("Via z [m]")});
+                                         tr("Quintic"), tr("Blend [m]"), tr("Via x [m]"),
+                                         tr("Via y [m]"), tr("Via z [m]")});
+  m_segments->horizontalHeaderItem(Blend)->setToolTip(
+      tr("LIN into LIN: the tool leaves the line this far before the segment's end and turns on "
+         "the arc tangent to both lines, without stopping (0: it stops at the waypoint)"));
   m_segments->horizontalHeaderItem(Speed)->setToolTip(
       tr("Peak speed: m/s along the path for LIN and CIRC, rad/s (or m/s) of every joint for PTP"));
   m_segments->horizontalHeaderItem(Acceleration)->setToolTip(
@@ -262,6 +265,7 @@ void TrajectoryPanel::fillFromTask() {
       set(Speed, number(s.law.speed));
       set(Acceleration, number(s.law.acceleration));
       set(Duration, number(s.law.duration));
+      set(Blend, number(s.blend));
       auto* quintic = new QTableWidgetItem;
       quintic->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable);
       quintic->setCheckState(s.law.quintic ? Qt::Checked : Qt::Unchecked);
@@ -331,6 +335,7 @@ void TrajectoryPanel::applyEdits() {
     read(Speed, s.law.speed, tr("the speed"));
     read(Acceleration, s.law.acceleration, tr("the acceleration"));
     read(Duration, s.law.duration, tr("the duration"));
+    read(Blend, s.blend, tr("the blend"));
     if (const QTableWidgetItem* q = m_segments->item(i, Quintic)) s.law.quintic = q->checkState() == Qt::Checked;
     if (s.kind == SegmentKind::Circ) {
       const QTableWidgetItem* x = m_segments->item(i, ViaX);

@@ -148,7 +148,7 @@ TaskPath readPath(const Node& node) {
     const Node list = node.key("segments");
     for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
       const Node s = list.at(i);
-      s.requireObject({"type", "speed", "acceleration", "duration", "quintic", "via"});
+      s.requireObject({"type", "speed", "acceleration", "duration", "quintic", "via", "blend"});
       PathSegment seg;
       const std::string type = s.stringOr("type", "lin");
       const auto kind = segmentKindFromName(type);
@@ -158,6 +158,7 @@ TaskPath readPath(const Node& node) {
       seg.law.acceleration = s.numberOr("acceleration", seg.law.acceleration);
       seg.law.duration = s.numberOr("duration", 0.0);
       if (s.has("quintic")) seg.law.quintic = s.key("quintic").boolean();
+      seg.blend = s.numberOr("blend", 0.0);
       if (seg.kind == SegmentKind::Circ) {
         if (!s.has("via")) s.fail("a \"circ\" segment needs its \"via\" point");
         seg.via = s.key("via").vector3();
@@ -406,6 +407,7 @@ json taskJson(const Task& t) {
       if (s.law.duration > 0.0) o["duration"] = s.law.duration;
       if (s.law.quintic) o["quintic"] = true;
       if (s.kind == SegmentKind::Circ) o["via"] = vec(s.via);
+      if (s.blend != 0.0) o["blend"] = s.blend;
       segments.push_back(std::move(o));
     }
     json p{{"segments", std::move(segments)}};

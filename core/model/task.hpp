@@ -91,6 +91,10 @@ struct PathSegment { ///< from waypoint i to waypoint i + 1
   SegmentKind kind = SegmentKind::Lin;
   TimeLaw law;
   Eigen::Vector3d via = Eigen::Vector3d::Zero(); ///< CIRC: a point of the arc between its ends [m]
+  /// LIN into LIN: the tool does not stop at this segment's end waypoint but leaves the line
+  /// this far before it [m] (at most half of either line) on the arc tangent to both lines, and
+  /// the chain of segments so joined moves by one time law (its first segment's). 0: stop.
+  double blend = 0.0;
 };
 
 /// A load the tool carries: a rigid body fixed to the tool frame.

@@ -317,6 +317,15 @@ std::vector<Problem> validate(const Task& task) {
         check.add(p + ".duration", ProblemCode::Negative,
                   "must not be negative (" + fmt(s.law.duration) + ")", {s.law.duration});
       if (s.kind == SegmentKind::Circ) check.within(p + ".via", s.via, kMaxLength, "m");
+      if (check.within(p + ".blend", s.blend, kMaxLength, "m") && s.blend != 0.0) {
+        if (s.blend < 0.0)
+          check.add(p + ".blend", ProblemCode::Negative, "must not be negative (" + fmt(s.blend) + ")",
+                    {s.blend});
+        else if (s.kind != SegmentKind::Lin || i + 1 >= path->segments.size() ||
+                 path->segments[i + 1].kind != SegmentKind::Lin)
+          check.add(p + ".blend", ProblemCode::BlendNeedsLin,
+                    "a blend joins a LIN segment to the LIN segment after it");
+      }
     }
     const Payload& load = path->payload;
     if (check.within("path.payload.mass", load.mass, kMaxMass, "kg") && load.mass < 0.0)

@@ -54,6 +54,7 @@ enum class ProblemCode {
   SegmentCount,      ///< values: segments, the segments the waypoints need
   PathNeedsWeighted, ///< path mode asked of the thesis' fitness, which has no path term
   NoPath,            ///< path mode on a task without a path
+  BlendNeedsLin,     ///< a blend on a segment that is not LIN, or not followed by one
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

@@ -26,49 +26,101 @@ std::string segmentName(int k) {
          std::to_string(k + 2) + ")";
 }
 
-/// Where the tool is on a LIN or CIRC segment, as a function of the travelled distance s.
-struct SegmentGeometry {
-  SegmentKind kind = SegmentKind::Lin;
-  Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), direction = Eigen::Vector3d::Zero();
+/// One piece of a tool path: a straight line, or a circular arc from `start` with centre
+/// `centre` in the plane of e1 (from the centre to the start) and e2 (the start's tangent).
+struct PathPiece {
+  bool arc = false;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), direction = Eigen::Vector3d::Zero();
   Eigen::Vector3d centre = Eigen::Vector3d::Zero(), e1 = Eigen::Vector3d::UnitX(),
                   e2 = Eigen::Vector3d::UnitY();
   double radius = 0.0;
+  double begin = 0.0, length = 0.0; ///< its span of the path's length [m]
+
+  Eigen::Vector3d position(double l) const {
+    if (!arc) return start + l * direction;
+    const double phi = l / radius;
+    return centre + radius * (std::cos(phi) * e1 + std::sin(phi) * e2);
+  }
+  Eigen::Vector3d tangent(double l) const {
+    if (!arc) return direction;
+    const double phi = l / radius;
+    return -std::sin(phi) * e1 + std::cos(phi) * e2;
+  }
+};
+
+/// Where the tool is on a LIN or CIRC segment, or on a chain of LIN segments joined by blends,
+/// as a function of the travelled distance s: pieces along the length, and the orientation
+/// turning from key to key (slerp) in proportion to s between them.
+struct SegmentGeometry {
+  std::vector<PathPiece> pieces;
   double length = 0.0; ///< of the position's path [m]
   bool orientation = false;
-  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
-  double angle = 0.0;
+  std::vector<double> keyS{0.0};                               ///< where each key orientation is
+  std::vector<Eigen::Matrix3d> keyR{Eigen::Matrix3d::Identity()};
+  std::vector<Eigen::Vector3d> axis;                           ///< of each turn between two keys
+  std::vector<double> angle;
   double distance = 0.0; ///< the profile's distance: the length, or the angle without one
 
-  double fraction(double s) const { return distance > 0.0 ? s / distance : 1.0; }
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+
+  const PathPiece* pieceAt(double l) const {
+    if (pieces.empty()) return nullptr;
+    for (const PathPiece& p : pieces)
+      if (l < p.begin + p.length) return &p;
+    return &pieces.back();
+  }
   /// The travelled length of the position at profile distance s.
   double along(double s) const { return length > 1e-12 ? s : 0.0; }
   Eigen::Vector3d position(double s) const {
     const double l = along(s);
-    if (kind == SegmentKind::Circ && radius > 0.0) {
-      const double phi = l / radius;
-      return centre + radius * (std::cos(phi) * e1 + std::sin(phi) * e2);
-    }
-    return p0 + l * direction;
+    const PathPiece* p = pieceAt(l);
+    return p ? p->position(std::clamp(l - p->begin, 0.0, p->length)) : p0;
   }
   /// Unit tangent of the position's path at s.
   Eigen::Vector3d tangent(double s) const {
-    if (kind == SegmentKind::Circ && radius > 0.0) {
-      const double phi = along(s) / radius;
-      return -std::sin(phi) * e1 + std::cos(phi) * e2;
-    }
-    return direction;
+    const double l = along(s);
+    const PathPiece* p = pieceAt(l);
+    return p ? p->tangent(std::clamp(l - p->begin, 0.0, p->length)) : Eigen::Vector3d::Zero();
+  }
+  /// The turn between keys i and i + 1 that holds s.
+  std::size_t turnAt(double s) const {
+    std::size_t i = 0;
+    while (i + 2 < keyS.size() && s >= keyS[i + 1])
+      ++i;
+    return i;
   }
   Eigen::Matrix3d rotation(double s) const {
-    return R0 * Eigen::AngleAxisd(fraction(s) * angle, axis).toRotationMatrix();
+    if (!orientation || angle.empty()) return keyR.front();
+    const std::size_t i = turnAt(s);
+    const double span = keyS[i + 1] - keyS[i];
+    const double f = span > 0.0 ? std::clamp((s - keyS[i]) / span, 0.0, 1.0) : 1.0;
+    return keyR[i] * Eigen::AngleAxisd(f * angle[i], axis[i]).toRotationMatrix();
   }
   /// Linear and angular velocity of the tool at speed sd along the profile.
   Eigen::Vector3d linearVelocity(double s, double sd) const {
     return length > 1e-12 ? Eigen::Vector3d(tangent(s) * sd) : Eigen::Vector3d::Zero();
   }
-  Eigen::Vector3d angularVelocity(double sd) const {
-    return orientation && distance > 0.0 ? Eigen::Vector3d(R0 * axis * (angle * sd / distance))
-                                         : Eigen::Vector3d::Zero();
+  Eigen::Vector3d angularVelocity(double s, double sd) const {
+    if (!orientation || angle.empty()) return Eigen::Vector3d::Zero();
+    const std::size_t i = turnAt(s);
+    const double span = keyS[i + 1] - keyS[i];
+    return span > 0.0 ? Eigen::Vector3d(keyR[i] * axis[i] * (angle[i] * sd / span))
+                      : Eigen::Vector3d::Zero();
+  }
+  /// Sets the key orientations (their rpy; all given) at the distances `at`.
+  void setKeys(const std::vector<double>& at, const std::vector<Eigen::Vector3d>& rpy) {
+    orientation = true;
+    keyS = at;
+    keyR.clear();
+    axis.clear();
+    angle.clear();
+    for (const Eigen::Vector3d& r : rpy)
+      keyR.push_back(rotationFromRpy(r));
+    for (std::size_t i = 0; i + 1 < keyR.size(); ++i) {
+      const Eigen::AngleAxisd turn(keyR[i].transpose() * keyR[i + 1]);
+      angle.push_back(turn.angle());
+      axis.push_back(turn.angle() > 0.0 ? Eigen::Vector3d(turn.axis()) : Eigen::Vector3d::UnitZ());
+    }
   }
 };
 
@@ -83,44 +135,116 @@ ComponentMask commonRows(const Waypoint& a, const Waypoint& b) {
 
 SegmentGeometry geometryOf(const PathSegment& seg, const Waypoint& a, const Waypoint& b, int k) {
   SegmentGeometry g;
-  g.kind = seg.kind;
   g.p0 = a.position;
   const Eigen::Vector3d chord = b.position - a.position;
+  PathPiece piece;
+  piece.start = a.position;
   if (seg.kind == SegmentKind::Circ) {
     const Eigen::Vector3d u = seg.via - a.position, w = chord;
     const Eigen::Vector3d n = u.cross(w);
     if (n.norm() <= 1e-9 * std::max(u.norm() * w.norm(), 1e-300))
       throw std::invalid_argument(segmentName(k) +
                                   ": a CIRC's via point must not lie on the line of its ends");
-    g.centre = a.position + (u.squaredNorm() * w - w.squaredNorm() * u).cross(n) /
-                                (2.0 * n.squaredNorm());
-    g.radius = (a.position - g.centre).norm();
-    g.e1 = (a.position - g.centre) / g.radius;
-    g.e2 = n.normalized().cross(g.e1);
+    piece.arc = true;
+    piece.centre = a.position + (u.squaredNorm() * w - w.squaredNorm() * u).cross(n) /
+                                    (2.0 * n.squaredNorm());
+    piece.radius = (a.position - piece.centre).norm();
+    piece.e1 = (a.position - piece.centre) / piece.radius;
+    piece.e2 = n.normalized().cross(piece.e1);
     const auto angleOf = [&](const Eigen::Vector3d& p) {
-      const Eigen::Vector3d r = p - g.centre;
-      double phi = std::atan2(r.dot(g.e2), r.dot(g.e1));
+      const Eigen::Vector3d r = p - piece.centre;
+      double phi = std::atan2(r.dot(piece.e2), r.dot(piece.e1));
       return phi < 0.0 ? phi + 2.0 * pi : phi;
     };
     double phiVia = angleOf(seg.via), phiEnd = angleOf(b.position);
     if (!(phiVia < phiEnd)) { // the arc through via runs the other way round
-      g.e2 = -g.e2;
+      piece.e2 = -piece.e2;
       phiVia = 2.0 * pi - phiVia;
       phiEnd = 2.0 * pi - phiEnd;
     }
-    g.length = g.radius * phiEnd;
+    piece.length = piece.radius * phiEnd;
   } else {
-    g.length = chord.norm();
-    if (g.length > 0.0) g.direction = chord / g.length;
+    piece.length = chord.norm();
+    if (piece.length > 0.0) piece.direction = chord / piece.length;
   }
+  g.length = piece.length;
+  g.pieces.push_back(piece);
+  double angle = 0.0;
   if (a.rpy && b.rpy) {
-    g.orientation = true;
-    g.R0 = rotationFromRpy(*a.rpy);
-    const Eigen::AngleAxisd turn(g.R0.transpose() * rotationFromRpy(*b.rpy));
-    g.angle = turn.angle();
-    g.axis = g.angle > 0.0 ? turn.axis() : Eigen::Vector3d::UnitZ();
+    angle = Eigen::AngleAxisd(rotationFromRpy(*a.rpy).transpose() * rotationFromRpy(*b.rpy)).angle();
   }
-  g.distance = g.length > 1e-12 ? g.length : g.angle;
+  g.distance = g.length > 1e-12 ? g.length : angle;
+  if (a.rpy && b.rpy) g.setKeys({0.0, g.distance}, {*a.rpy, *b.rpy});
+  return g;
+}
+
+/// A chain of LIN segments from waypoint `first` to `last` whose inner waypoints are blended:
+/// at each, the lines are joined by the circular arc tangent to both at the tangent length
+/// min(blend, half of either line). The orientation's keys are the first waypoint, each arc's
+/// middle and the last waypoint. `ends[j]` is where the sample at distance s leaves segment
+/// first + j: the middle of the arc at its end waypoint.
+SegmentGeometry blendedChain(const Task& task, std::size_t first, std::size_t last,
+                             std::vector<double>& ends) {
+  SegmentGeometry g;
+  const auto& w = task.waypoints;
+  const auto& seg = task.path->segments;
+  g.p0 = w[first].position;
+  Eigen::Vector3d cursor = w[first].position;
+  double l = 0.0;
+  std::vector<double> keys{0.0};
+  bool orientation = w[first].rpy.has_value();
+  ends.clear();
+  const auto line = [&](const Eigen::Vector3d& to) {
+    PathPiece p;
+    p.start = cursor;
+    p.begin = l;
+    p.length = (to - cursor).norm();
+    if (p.length > 0.0) p.direction = (to - cursor) / p.length;
+    g.pieces.push_back(p);
+    l += p.length;
+    cursor = to;
+  };
+  for (std::size_t j = first + 1; j < last; ++j) {
+    orientation = orientation && w[j].rpy.has_value();
+    const Eigen::Vector3d in = w[j].position - w[j - 1].position, out = w[j + 1].position - w[j].position;
+    const Eigen::Vector3d uin = in.normalized(), uout = out.normalized();
+    const double turn = std::acos(std::clamp(uin.dot(uout), -1.0, 1.0));
+    const double t = std::min({seg[j - 1].blend, 0.5 * in.norm(), 0.5 * out.norm()});
+    if (!(turn > 1e-9) || turn > pi - 1e-9 || !(t > 0.0)) { // straight on (or back): no arc
+      line(w[j].position);
+      ends.push_back(l);
+      keys.push_back(l);
+      continue;
+    }
+    const Eigen::Vector3d A = w[j].position - t * uin;
+    line(A);
+    PathPiece arc;
+    arc.arc = true;
+    arc.start = A;
+    arc.begin = l;
+    arc.radius = t / std::tan(0.5 * turn);
+    const Eigen::Vector3d normal = (uout - uout.dot(uin) * uin).normalized();
+    arc.centre = A + arc.radius * normal;
+    arc.e1 = -normal;
+    arc.e2 = uin;
+    arc.length = arc.radius * turn;
+    g.pieces.push_back(arc);
+    ends.push_back(l + 0.5 * arc.length);
+    keys.push_back(l + 0.5 * arc.length);
+    l += arc.length;
+    cursor = w[j].position + t * uout;
+  }
+  line(w[last].position);
+  ends.push_back(l);
+  keys.push_back(l);
+  g.length = l;
+  g.distance = l;
+  if (orientation && w[last].rpy) {
+    std::vector<Eigen::Vector3d> rpy;
+    for (std::size_t j = first; j <= last; ++j)
+      rpy.push_back(*w[j].rpy);
+    g.setKeys(keys, rpy);
+  }
   return g;
 }
 
@@ -432,20 +556,36 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
 
   double t0 = 0.0;
   std::vector<SegmentGeometry> geometries;
-  for (std::size_t k = 0; k < W - 1; ++k) {
+  std::vector<double> unitStart; ///< per segment: when the unit it is planned in starts
+  for (std::size_t k = 0; k < W - 1;) {
+    // The unit planned at once: segment k, or a chain of LIN segments joined by blends (the
+    // segments k to last - 1, the waypoints k to last).
+    std::size_t last = k + 1;
+    while (last < W - 1 && path.segments[last - 1].kind == SegmentKind::Lin &&
+           path.segments[last - 1].blend > 0.0 && path.segments[last].kind == SegmentKind::Lin)
+      ++last;
+    const bool chain = last > k + 1;
     const PathSegment& seg = path.segments[k];
     const Waypoint& a = task.waypoints[k];
-    const Waypoint& b = task.waypoints[k + 1];
+    const Waypoint& b = task.waypoints[last];
     const int ki = static_cast<int>(k);
-    const ComponentMask rows = commonRows(a, b);
+    ComponentMask rows = commonRows(a, task.waypoints[k + 1]);
+    for (std::size_t j = k + 1; j < last; ++j)
+      rows = ComponentMask::fromBits(rows.bits() & commonRows(task.waypoints[j], task.waypoints[j + 1]).bits());
     if (rows.empty())
       throw std::invalid_argument(segmentName(ki) + ": its waypoints constrain no common component");
     if (seg.law.duration < 0.0 || !std::isfinite(seg.law.duration))
       throw std::invalid_argument(segmentName(ki) + ": the duration must not be negative");
     Waypoint target;
     target.constrained = rows;
-    target.tolerance = std::min(a.tolerance, b.tolerance);
-    target.orientationTolerance = std::min(a.orientationTolerance, b.orientationTolerance);
+    target.tolerance = a.tolerance;
+    target.orientationTolerance = a.orientationTolerance;
+    for (std::size_t j = k + 1; j <= last; ++j) {
+      target.tolerance = std::min(target.tolerance, task.waypoints[j].tolerance);
+      target.orientationTolerance =
+          std::min(target.orientationTolerance, task.waypoints[j].orientationTolerance);
+    }
+    std::vector<double> ends; // a chain: where each of its segments ends along the path
 
     SegmentGeometry geometry;
     JointVector qStart = q, dq = JointVector::Zero(n);
@@ -472,24 +612,46 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
         law.acceleration = acc;
         profile = MotionProfile::of(law, 1.0);
       }
+    } else if (chain) {
+      geometry = blendedChain(task, k, last, ends);
+      profile = MotionProfile::of(seg.law, geometry.distance);
     } else {
       geometry = geometryOf(seg, a, b, ki);
       profile = MotionProfile::of(seg.law, geometry.distance);
     }
-    out.profiles.push_back(profile);
-    out.segmentStart.push_back(t0);
+    // Every segment of a chain shares its profile; each starts where the path leaves the one
+    // before (the time found by bisection on the profile).
+    for (std::size_t j = k; j < last; ++j) {
+      double entered = t0;
+      if (j > k) {
+        double lo = 0.0, hi = profile.duration;
+        for (int it = 0; it < 60; ++it)
+          (profile.position(0.5 * (lo + hi)) < ends[j - k - 1] ? lo : hi) = 0.5 * (lo + hi);
+        entered = t0 + hi;
+      }
+      out.profiles.push_back(profile);
+      out.segmentStart.push_back(entered);
+      unitStart.push_back(t0);
+      geometries.push_back(geometry);
+    }
     const std::vector<double> times = sampleTimes(profile.duration, o.timeStep);
     if (static_cast<long>(out.samples.size() + times.size()) > kMaxSamples)
       throw std::invalid_argument("the path takes more than " + std::to_string(kMaxSamples) +
                                   " samples at this time step; take a larger one");
     const std::size_t firstSample = out.samples.size();
-    geometries.push_back(geometry);
     // Segment k's first sample is segment k-1's last: the segment holds the others.
     for (std::size_t i = k == 0 ? 0 : 1; i < times.size(); ++i) {
       const double t = times[i];
       TrajectorySample s;
       s.time = t0 + t;
       s.segment = ki;
+      if (chain) {
+        const double sPos = profile.position(t);
+        std::size_t j = 0;
+        while (j + 1 < ends.size() && sPos >= ends[j])
+          ++j;
+        s.segment = static_cast<int>(k + j);
+      }
       const long index = static_cast<long>(out.samples.size());
       if (seg.kind == SegmentKind::Ptp) {
         const double f = profile.position(t);
@@ -559,6 +721,7 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
       }
     }
     t0 += profile.duration;
+    k = last;
   }
   out.duration = t0;
 
@@ -625,10 +788,10 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
     if (seg.kind != SegmentKind::Ptp && i > 0) {
       const SegmentGeometry& g = geometries[k];
       const MotionProfile& profile = out.profiles[k];
-      const double local = s.time - out.segmentStart[k];
+      const double local = s.time - unitStart[k];
       const double sPos = profile.position(local), sd = profile.speed(local);
       const Eigen::Vector3d v = g.linearVelocity(sPos, sd);
-      const Eigen::Vector3d wv = g.angularVelocity(sd);
+      const Eigen::Vector3d wv = g.angularVelocity(sPos, sd);
       const Eigen::Matrix<double, 6, 1> Jqd = indexData.J * s.qd;
       double residual = 0.0, norm = 0.0;
       for (int c = 0; c < 3; ++c)

@@ -24,6 +24,7 @@
 #include "io/design_json.hpp"
 #include "io/project_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "model/validation.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -282,6 +283,59 @@ TEST(Trajectory, AnElbowFlipForcedByAJointLimitIsABranchJumpAtItsTime) {
   // Every sample still reaches the path (the other branch does).
   for (const TrajectorySample& s : res.samples)
     EXPECT_TRUE(s.reached) << s.time;
+}
+
+// A blended corner: the lines x = 1.2 (up to y = 1) and y = 1 (back to x = 0.5) meet at a
+// right angle; with a blend of t = 0.2 m the tool leaves the first line at y = 0.8 on the arc of
+// radius t / tan(45 deg) = 0.2 about (1.0, 0.8), a quarter circle, and joins the second line at
+// x = 1.0. The path's length is 0.6 + 0.1 pi + 0.5, run by one trapezoid.
+TEST(Trajectory, ABlendJoinsTwoLinesByTheirTangentArcWithoutStopping) {
+  const Robot r = planar2R(1.0, 1.0);
+  Task task = pathTask({planar(1.2, 0.2), planar(1.2, 1.0), planar(0.5, 1.0)}, SegmentKind::Lin, 0.3, 1.0);
+  const TrajectoryResult stop = planTrajectory(r, task);
+  task.path->segments[0].blend = 0.2;
+  TrajectoryOptions o;
+  o.timeStep = 0.005;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  EXPECT_TRUE(res.feasible()) << (res.events.empty() ? "" : res.events[0].message);
+  const double length = 0.6 + 0.1 * pi + 0.5;
+  EXPECT_NEAR(res.duration, MotionProfile::trapezoid(length, 0.3, 1.0).duration, 1e-12);
+  EXPECT_LT(res.duration, stop.duration); // no stop at the corner
+  const Eigen::Vector2d centre(1.0, 0.8);
+  for (const TrajectorySample& s : res.samples) {
+    const Eigen::Vector3d p = tip(r, s.q);
+    const double onFirst = p.y() <= 0.8 ? std::abs(p.x() - 1.2) : 1e9;
+    const double onSecond = p.x() <= 1.0 ? std::abs(p.y() - 1.0) : 1e9;
+    const double onArc = p.x() >= 1.0 && p.y() >= 0.8 ? std::abs((p.head<2>() - centre).norm() - 0.2) : 1e9;
+    EXPECT_LT(std::min({onFirst, onSecond, onArc}), 1e-9) << s.time << ": " << p.transpose();
+    EXPECT_EQ(s.segment, s.time < res.segmentStart[1] ? 0 : 1) << s.time;
+  }
+  // The second segment starts at the arc's middle, where the tool still moves.
+  EXPECT_NEAR(res.profiles[1].position(res.segmentStart[1]), 0.6 + 0.05 * pi, 1e-9);
+  const auto middle = std::min_element(res.samples.begin(), res.samples.end(),
+                                       [&](const TrajectorySample& a, const TrajectorySample& b) {
+                                         return std::abs(a.time - res.segmentStart[1]) <
+                                                std::abs(b.time - res.segmentStart[1]);
+                                       });
+  EXPECT_GT(middle->qd.norm(), 0.1);
+  EXPECT_LT(res.velocityConsistency, 0.02);
+  // A blend only joins LIN to LIN: on a PTP segment or on the last one it is refused.
+  task.path->segments[0].kind = SegmentKind::Ptp;
+  std::vector<Problem> problems = validate(task);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems[0].path, "path.segments[0].blend");
+  EXPECT_EQ(problems[0].code, ProblemCode::BlendNeedsLin);
+  task.path->segments[0].kind = SegmentKind::Lin;
+  task.path->segments[1].blend = 0.1;
+  EXPECT_EQ(validate(task).at(0).path, "path.segments[1].blend");
+  task.path->segments[1].blend = 0.0;
+  task.path->segments[0].blend = -0.1;
+  EXPECT_EQ(validate(task).at(0).code, ProblemCode::Negative);
+  // Through the project file.
+  task.path->segments[0].blend = 0.2;
+  Project p;
+  p.task = task;
+  EXPECT_EQ(parseProject(serializeProject(p)).task.path->segments[0].blend, 0.2);
 }
 
 TEST(Trajectory, ThePayloadsTorquesEqualThoseOfTheMergedLastLink) {

@@ -120,6 +120,19 @@ private slots:
     doc->undoStack()->undo();
     QCOMPARE(doc->project().task.path->segments[0].law.speed, 0.1);
     QCOMPARE(table->item(0, 1)->text(), QLocale().toString(0.1, 'g', 6));
+    // A blend at the first corner: no stop there, a shorter path; none on the last segment.
+    QVERIFY(waitForPlan(panel, planned)); // the plan after the undo
+    const double unblended = panel->result()->duration;
+    table->item(0, 5)->setText("0.05");
+    QCOMPARE(doc->project().task.path->segments[0].blend, 0.05);
+    QVERIFY(waitForPlan(panel, planned));
+    QVERIFY(panel->result()->duration < unblended);
+    table->item(3, 5)->setText("0.05");
+    QVERIFY2(messages.last().at(0).toString().contains("a blend joins a LIN segment"),
+             qPrintable(messages.last().at(0).toString()));
+    QCOMPARE(doc->project().task.path->segments[3].blend, 0.0);
+    doc->undoStack()->undo(); // the first corner's blend
+    QCOMPARE(doc->project().task.path->segments[0].blend, 0.0);
     // A segment made CIRC gets a via point off its chord, and plans.
     qobject_cast<QComboBox*>(table->cellWidget(3, 0))->setCurrentIndex(2);
     QCOMPARE(doc->project().task.path->segments[3].kind, SegmentKind::Circ);
