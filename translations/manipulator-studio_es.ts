@@ -1663,6 +1663,14 @@ No se escribió ningún archivo.</translation>
         <source>Trajectory</source>
         <translation>Trayectoria</translation>
     </message>
+    <message>
+        <source>Waypoints</source>
+        <translation>Puntos de paso</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Camino</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::SymbolicDialog</name>

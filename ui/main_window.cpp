@@ -33,6 +33,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QTabWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -509,7 +510,12 @@ void MainWindow::buildDocks() {
   connect(exportCsv, &QPushButton::clicked, this, &MainWindow::exportWaypoints);
   tl->addLayout(tb);
   tl->addLayout(csv);
-  dock(tr("Task (waypoints)"), "dockTask", taskPane, Qt::RightDockWidgetArea);
+  // The task: its waypoints, and (a tab added with the Trajectory dock) its timed path.
+  auto* taskTabs = new QTabWidget;
+  taskTabs->setObjectName("taskTabs");
+  taskTabs->setDocumentMode(true);
+  taskTabs->addTab(taskPane, tr("Waypoints"));
+  dock(tr("Task (waypoints)"), "dockTask", taskTabs, Qt::RightDockWidgetArea);
 
   // Analysis: status, waypoint slider, per-waypoint table, plot of one index.
   m_analysisPanel = new AnalysisPanel(m_analysisModel, this);
@@ -555,6 +561,8 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(logDock, designDock);
   tabifyDockWidget(designDock, comparisonDock);
   m_trajectoryPanel = new TrajectoryPanel(&m_doc, m_view, this);
+  // The path is part of the task: its editor is the Task dock's second tab.
+  taskTabs->addTab(m_trajectoryPanel->takePathEditor(), tr("Path"));
   connect(m_trajectoryPanel, &TrajectoryPanel::message, this, &MainWindow::log);
   auto* trajectoryDock =
       dock(tr("Trajectory"), "dockTrajectory", m_trajectoryPanel, Qt::BottomDockWidgetArea);

@@ -103,6 +103,8 @@ TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, RobotView* view, QWidget*
   m_removePath->setObjectName("trajectoryRemovePath");
 
   auto* pathBox = new QGroupBox(tr("Path"));
+  m_pathBox = pathBox;
+  pathBox->setObjectName("trajectoryPathEditor");
   auto* pathLayout = new QVBoxLayout(pathBox);
   pathLayout->addWidget(m_segments, 1);
   // Two short rows, so that the path's box stays narrow beside the chart.
@@ -233,6 +235,12 @@ TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, RobotView* view, QWidget*
         it - m_result->samples.begin(), static_cast<std::ptrdiff_t>(m_result->samples.size()) - 1)));
   });
   fillFromTask();
+}
+
+QWidget* TrajectoryPanel::takePathEditor() {
+  layout()->removeWidget(m_pathBox);
+  m_pathBox->setParent(nullptr);
+  return m_pathBox;
 }
 
 TrajectoryPanel::~TrajectoryPanel() {

@@ -49,6 +49,10 @@ public:
   /// Series of the chart now (for tests): joints, limit lines, violation markers, the cursor.
   int plottedSeries() const;
   int violationMarkers() const { return m_violationMarkers; }
+  /// The path's editor (segments, payload, Add / Remove Path, time step), taken out of the
+  /// panel for the caller to place (the main window puts it in the Task dock); the panel keeps
+  /// driving it.
+  QWidget* takePathEditor();
   /// An event as the dock lists it, in the interface's language.
   static QString eventText(const PathEvent& e);
 
@@ -72,6 +76,7 @@ private:
 
   ProjectDocument* m_doc;
   RobotView* m_view;
+  QWidget* m_pathBox = nullptr;
   QTableWidget* m_segments = nullptr;
   QDoubleSpinBox* m_payloadMass = nullptr;
   std::array<QDoubleSpinBox*, 3> m_payloadCom{};

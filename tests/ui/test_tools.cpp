@@ -198,7 +198,11 @@ private slots:
       for (const char* name : {"dockRobot", "dockDynamics", "dockTask", "dockAnalysis"}) {
         auto* dock = w.findChild<QDockWidget*>(name);
         QVERIFY(dock);
-        auto* table = dock->findChild<QTableView*>();
+        // The dock's own table (the Task dock also holds the path's segment table, in its
+        // second tab).
+        QTableView* table = nullptr;
+        for (QTableView* t : dock->findChildren<QTableView*>())
+          if (!table && t->objectName() != "trajectorySegments") table = t;
         QVERIFY(table);
         const int shown = table->viewport()->visibleRegion().boundingRect().height() /
                           table->verticalHeader()->defaultSectionSize();

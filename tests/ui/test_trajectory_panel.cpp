@@ -21,6 +21,7 @@
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTableWidget>
+#include <QTabWidget>
 #include <QTest>
 #include <QTranslator>
 
@@ -85,6 +86,7 @@ private slots:
     QVERIFY(child<QLabel>(panel, "trajectoryTimeLabel")->text().startsWith("t = "));
     if (const QString shots = qEnvironmentVariable("MS_UI_SCREENSHOTS"); !shots.isEmpty()) {
       w.findChild<QDockWidget*>("dockTrajectory")->raise();
+      w.findChild<QTabWidget*>("taskTabs")->setCurrentIndex(1);
       QTest::qWait(300);
       QVERIFY(w.saveWindowScreenshot(shots + "/trajectory-dock.png"));
     }
@@ -101,8 +103,9 @@ private slots:
     QVERIFY(w.openFile(resource("examples/thesis-plate-path.json")));
     QVERIFY(waitForPlan(panel, planned));
     const double before = panel->result()->duration;
-    auto* table = child<QTableWidget>(panel, "trajectorySegments");
+    auto* table = child<QTableWidget>(&w, "trajectorySegments");
     QCOMPARE(table->rowCount(), 4);
+    QVERIFY(w.findChild<QDockWidget*>("dockTask")->isAncestorOf(table)); // the path is the task's
     ProjectDocument* doc = w.document();
     table->item(0, 1)->setText("0.2"); // twice the speed on the first segment
     QCOMPARE(doc->project().task.path->segments[0].law.speed, 0.2);
@@ -230,8 +233,8 @@ private slots:
     QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
     ProjectDocument* doc = w.document();
     QVERIFY(!doc->project().task.path);
-    auto* add = child<QPushButton>(panel, "trajectoryAddPath");
-    auto* remove = child<QPushButton>(panel, "trajectoryRemovePath");
+    auto* add = child<QPushButton>(&w, "trajectoryAddPath");
+    auto* remove = child<QPushButton>(&w, "trajectoryRemovePath");
     QVERIFY(add->isEnabled());
     QVERIFY(!remove->isEnabled());
     QSignalSpy planned(panel, &TrajectoryPanel::planned);
