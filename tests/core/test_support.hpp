@@ -170,6 +170,14 @@ inline Robot randomRobot(std::mt19937_64& rng, const RandomRobotOptions& o = {})
 }
 
 /// A massless planar arm of two revolute joints with link lengths l1, l2 (standard DH, a = l).
+/// The rows x and y: a planar arm's position in its plane (z).
+inline ComponentMask planeRows() {
+  ComponentMask m;
+  m.set(ComponentMask::X);
+  m.set(ComponentMask::Y);
+  return m;
+}
+
 inline Robot planar2R(double l1, double l2) {
   Robot r;
   r.name = "planar-2r";

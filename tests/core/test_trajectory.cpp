@@ -37,13 +37,6 @@ namespace {
 
 using std::numbers::pi;
 
-ComponentMask planeRows() {
-  ComponentMask m;
-  m.set(ComponentMask::X);
-  m.set(ComponentMask::Y);
-  return m;
-}
-
 Waypoint planar(double x, double y) {
   Waypoint w;
   w.position = {x, y, 0.0};

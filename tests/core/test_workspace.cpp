@@ -44,13 +44,6 @@ namespace {
 
 using std::numbers::pi;
 
-ComponentMask planeRows() {
-  ComponentMask m;
-  m.set(ComponentMask::X);
-  m.set(ComponentMask::Y);
-  return m;
-}
-
 /// 1/CN of the planar 2R arm at q2 (the derivation above).
 double inverseCn2R(double l1, double l2, double q2) {
   const double t = l1 * l1 + 2 * l2 * l2 + 2 * l1 * l2 * std::cos(q2);

@@ -9,6 +9,7 @@
 #include "ui/trajectory_panel.hpp"
 
 #include "io/project_file.hpp"
+#include "ui_test_support.hpp"
 
 #include <QComboBox>
 #include <QFile>
@@ -27,18 +28,10 @@
 
 using namespace ms;
 using namespace ms::ui;
+using ms::ui::test::child;
+using ms::ui::test::resource;
 
 namespace {
-
-QString resource(const char* relative) {
-  return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
-}
-
-template <typename T> T* child(QWidget* parent, const char* name) {
-  T* w = parent->findChild<T*>(name);
-  if (!w) qFatal("no child %s", name);
-  return w;
-}
 
 /// Waits for the panel's next plan.
 bool waitForPlan(TrajectoryPanel* panel, QSignalSpy& planned, int timeoutMs = 30000) {

@@ -9,6 +9,7 @@
 #include "ui/workspace_panel.hpp"
 
 #include "io/project_file.hpp"
+#include "ui_test_support.hpp"
 #include "io/workspace_export.hpp"
 
 #include <QCheckBox>
@@ -40,18 +41,10 @@
 
 using namespace ms;
 using namespace ms::ui;
+using ms::ui::test::child;
+using ms::ui::test::resource;
 
 namespace {
-
-QString resource(const char* relative) {
-  return QStringLiteral(MS_RESOURCE_DIR "/") + relative;
-}
-
-template <typename T> T* child(QWidget* parent, const char* name) {
-  T* w = parent->findChild<T*>(name);
-  if (!w) qFatal("no child %s", name);
-  return w;
-}
 
 /// Runs the panel to its end; false if it did not start or end within the timeout.
 bool runToEnd(WorkspacePanel* panel, int timeoutMs = 60000) {

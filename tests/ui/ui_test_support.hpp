@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QString>
 #include <QTimer>
+#include <QWidget>
 
 #include <functional>
 
@@ -24,6 +25,13 @@ inline QString resource(const char* relative) {
 
 /// Clicks `button` of the next modal message box whenever it shows (keeping its text in `text`
 /// when given).
+/// The child widget of `parent` called `name`; aborts the test program when there is none.
+template <typename T> T* child(QWidget* parent, const char* name) {
+  T* w = parent->findChild<T*>(name);
+  if (!w) qFatal("no child %s", name);
+  return w;
+}
+
 inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr) {
   auto* timer = new QTimer(qApp);
   QObject::connect(timer, &QTimer::timeout, timer, [timer, button, text] {
