@@ -1,6 +1,7 @@
 # The design core: no Qt, no VTK.
 add_library(ms_core STATIC
   model/robot.cpp
+  model/drive.cpp
   model/task.cpp
   model/validation.cpp
   search/evonorm.cpp
@@ -33,7 +34,21 @@ add_library(ms_core STATIC
   io/waypoint_csv.cpp
   io/workspace_export.cpp
   io/trajectory_export.cpp
+  io/drive_catalogue.cpp
+  drive/drive_check.cpp
+  drive/sizing.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/bundled_drives.cpp
 )
+# The bundled drive catalogue, compiled in (bundledDriveCatalogue()); cmake re-reads it when it
+# changes.
+set(MS_BUNDLED_DRIVES ${PROJECT_SOURCE_DIR}/resources/drives/catalogue.json)
+if(EXISTS ${MS_BUNDLED_DRIVES})
+  file(READ ${MS_BUNDLED_DRIVES} MS_BUNDLED_DRIVES_TEXT)
+else()
+  set(MS_BUNDLED_DRIVES_TEXT "{\"format\": \"manipulator-studio-drives\", \"version\": 1}")
+endif()
+configure_file(io/bundled_drives.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bundled_drives.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MS_BUNDLED_DRIVES})
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(Pagmo 2.18 REQUIRED)

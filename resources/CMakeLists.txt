@@ -3,6 +3,7 @@
 set(MS_DATA_DIR ${CMAKE_INSTALL_DATADIR}/manipulator-studio)
 install(DIRECTORY examples/ DESTINATION ${MS_DATA_DIR}/examples)
 install(DIRECTORY robots/ DESTINATION ${MS_DATA_DIR}/robots)
+install(DIRECTORY drives/ DESTINATION ${MS_DATA_DIR}/drives)
 
 configure_file(${PROJECT_SOURCE_DIR}/docs/man/manipulator-cli.1
                ${CMAKE_CURRENT_BINARY_DIR}/man/manipulator-cli.1 @ONLY)

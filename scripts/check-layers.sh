@@ -17,12 +17,13 @@ declare -A allowed=(
   [indices]="model kinematics dynamics"
   [ik]="model kinematics search"
   [analysis]="model kinematics dynamics indices search ik"
-  [design]="model kinematics dynamics indices search ik analysis workspace trajectory"
-  [io]="model kinematics dynamics indices search ik analysis design workspace trajectory"
+  [design]="model kinematics dynamics indices search ik analysis workspace trajectory drive"
+  [io]="model kinematics dynamics indices search ik analysis design workspace trajectory drive"
   [urdf]="model kinematics dynamics io"
   [symbolic]="model kinematics io"
   [workspace]="model kinematics dynamics indices search ik"
   [trajectory]="model kinematics dynamics indices search ik analysis"
+  [drive]="model kinematics dynamics indices search ik analysis trajectory"
 )
 
 graph=0

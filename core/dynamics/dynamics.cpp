@@ -38,7 +38,31 @@ void updateDynamicsGeometry(const Robot& robot, DynamicsData& data,
     data.inertia[i] =
         spatial::Inertia::fromBody(link.mass, X * link.com, R * link.inertia * R.transpose());
   }
+  if (robot.drives.empty()) return;
+  // Each drive's mass, a point on the body it is mounted on (none on the base, frame 0).
+  for (int i = 0; i < n; ++i) {
+    const Drive* drive = robot.drive(i);
+    if (!drive || drive->mass() == 0.0) continue;
+    const DrivePlacement at = drivePlacement(robot, i);
+    if (at.frame <= 0 || at.frame > n) continue;
+    data.inertia[at.frame - 1] += spatial::Inertia::fromBody(
+        drive->mass(), data.kin.frames[at.frame] * at.offset, Eigen::Matrix3d::Zero());
+  }
 }
+
+namespace {
+
+/// The drives' armature torques and friction, added to tau (nothing without drives).
+void addDriveTorques(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                     const Eigen::Ref<const Eigen::VectorXd>& qdd, JointVector& tau) {
+  for (int i = 0, n = static_cast<int>(robot.drives.size()); i < n; ++i)
+    if (const Drive* drive = robot.drive(i)) {
+      const double sign = qd(i) > 0.0 ? 1.0 : qd(i) < 0.0 ? -1.0 : 0.0;
+      tau(i) += drive->armature() * qdd(i) + drive->viscous * qd(i) + drive->coulomb * sign;
+    }
+}
+
+} // namespace
 
 const JointVector& rnea(const Robot& robot, DynamicsData& data,
                         const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -72,6 +96,7 @@ const JointVector& rnea(const Robot& robot, DynamicsData& data,
     data.tau(i) = data.S[i].dot(data.f[i]);
     if (i > 0) data.f[i - 1] += data.f[i];
   }
+  addDriveTorques(robot, qd, qdd, data.tau);
   return data.tau;
 }
 
@@ -90,6 +115,8 @@ const JointMatrix& massMatrix(const Robot& robot, DynamicsData& data,
       data.M(j, i) = mij;
     }
   }
+  for (int i = 0, m = static_cast<int>(robot.drives.size()); i < m; ++i)
+    if (const Drive* drive = robot.drive(i)) data.M(i, i) += drive->armature();
   return data.M;
 }
 

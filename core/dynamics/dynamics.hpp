@@ -5,6 +5,11 @@
 /// The algorithms work in world coordinates with spatial vectors about the world origin, which
 /// treats both DH conventions and both joint types alike. Gravity comes from Robot::gravity.
 /// G(q) is the torque the motors must supply to hold the arm still.
+///
+/// Drives (model/drive.hpp), when the robot has them: their masses join the links they are
+/// mounted on, their armature G^2 (J_m + J_g) joins M's diagonal, and rnea() adds their friction
+/// B qd + F sign(qd). C and G see only the masses (the armature is constant, friction is not a
+/// function of q alone).
 
 #include "dynamics/spatial.hpp"
 #include "kinematics/forward_kinematics.hpp"

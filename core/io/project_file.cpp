@@ -3,6 +3,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/design_json_detail.hpp"
+#include "io/drive_json_detail.hpp"
 #include "io/json_reader.hpp"
 #include "io/read_file.hpp"
 
@@ -83,7 +84,7 @@ std::vector<Shape> readShapes(const Node& node) {
 
 Joint readJoint(const Node& node, std::size_t index) {
   node.requireObject({"name", "type", "theta", "d", "a", "alpha", "sign", "offset", "limits",
-                      "velocity_limit", "effort_limit", "damping", "friction"});
+                      "velocity_limit", "effort_limit", "damping", "friction", "drive"});
   Joint j;
   j.name = node.stringOr("name", "q" + std::to_string(index + 1));
   const std::string type = node.stringOr("type", "revolute");
@@ -217,8 +218,14 @@ Robot readRobot(const Node& node, std::size_t index) {
   if (node.has("base_shapes")) r.baseShapes = readShapes(node.key("base_shapes"));
   if (!node.has("joints")) node.fail("the robot has no \"joints\"");
   const Node joints = node.key("joints");
-  for (std::size_t i = 0, n = joints.arraySize(); i < n; ++i)
+  for (std::size_t i = 0, n = joints.arraySize(); i < n; ++i) {
     r.joints.push_back(readJoint(joints.at(i), i));
+    if (joints.at(i).has("drive")) {
+      r.drives.resize(n);
+      if (!joints.at(i).key("drive").raw().is_null())
+        r.drives[i] = io::readDrive(joints.at(i).key("drive"));
+    }
+  }
   if (node.has("links")) {
     const Node links = node.key("links");
     for (std::size_t i = 0, n = links.arraySize(); i < n; ++i)
@@ -340,7 +347,8 @@ json robotJson(const Robot& r) {
   if (!r.toolName.empty()) out["tool_name"] = r.toolName;
   if (!r.baseShapes.empty()) out["base_shapes"] = shapesJson(r.baseShapes);
   json joints = json::array();
-  for (const Joint& j : r.joints) {
+  for (std::size_t i = 0; i < r.joints.size(); ++i) {
+    const Joint& j = r.joints[i];
     json o = json::object();
     o["name"] = j.name;
     o["type"] = j.isRevolute() ? "revolute" : "prismatic";
@@ -358,6 +366,7 @@ json robotJson(const Robot& r) {
     if (std::isfinite(j.effortLimit)) o["effort_limit"] = j.effortLimit;
     if (j.damping != 0.0) o["damping"] = j.damping;
     if (j.friction != 0.0) o["friction"] = j.friction;
+    if (const Drive* d = r.drive(static_cast<int>(i))) o["drive"] = io::driveJson(*d);
     joints.push_back(std::move(o));
   }
   out["joints"] = std::move(joints);

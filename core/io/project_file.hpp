@@ -9,7 +9,9 @@
 ///                     "gravity": [gx, gy, gz], "base": {"xyz": [..], "rpy": [..]}, "tool": {...},
 ///                     "joints": [ { "name", "type": "revolute" | "prismatic",
 ///                                   "theta" (prismatic only), "d" (revolute only), "a", "alpha",
-///                                   "sign", "offset", "limits": [lower, upper] } ],
+///                                   "sign", "offset", "limits": [lower, upper],
+///                                   "drive": {"motor", "gearbox", ...} (optional: a joint's
+///                                   drive, io/drive_catalogue.hpp) } ],
 ///                     "links":  [ { "mass", "com": [x, y, z],
 ///                                   "inertia": {"ixx","iyy","izz","ixy","ixz","iyz"} } ] } ],
 ///       "task": { "name": ..., "waypoints": [ { "position": [x, y, z], "rpy": [r, p, y],

@@ -13,12 +13,15 @@
 ///   centre of mass) are expressed in the DH frame {S_i} at the end of row i.
 /// - Gravity is a vector in the base frame, (0, 0, -9.81) m/s^2 by default.
 
+#include "model/drive.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <array>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,9 +111,29 @@ struct Robot {
   std::string baseName;          ///< the base (world) link's name (URDF's root); "" for none
   std::string toolName;          ///< the tool frame's name (URDF's tip); "" for none
   std::vector<Shape> baseShapes; ///< shapes of the bodies fixed to the base, in the world frame
+  /// The joints' drives (model/drive.hpp): empty, or one entry per joint (unset: no drive).
+  std::vector<std::optional<Drive>> drives;
 
   int dof() const { return static_cast<int>(joints.size()); }
+  /// The drive of joint i (0-based), or nullptr.
+  const Drive* drive(int i) const {
+    return i < static_cast<int>(drives.size()) && drives[i] ? &*drives[i] : nullptr;
+  }
+  bool hasDrives() const {
+    for (const auto& d : drives)
+      if (d) return true;
+    return false;
+  }
 };
+
+/// Where the mass of joint i's drive sits (0-based i): the drive's own placement, or by default
+/// on the body before the joint (frame i of the DH frames {S_0} ... {S_n}) at the joint's origin
+/// at q = 0, expressed in that frame.
+struct DrivePlacement {
+  int frame = 0;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+};
+DrivePlacement drivePlacement(const Robot& robot, int joint);
 
 /// Value of a joint's DH variable (theta for revolute, d for prismatic) at joint value q.
 inline double dhVariable(const Joint& joint, double q) {

@@ -190,6 +190,102 @@ std::vector<Problem> validateInertia(const Eigen::Matrix3d& I, const std::string
   return out;
 }
 
+namespace {
+
+/// A value that must be finite, within +-limit and > 0 (or >= 0 when zero is allowed).
+void positiveValue(Checker& check, const std::string& path, double v, double limit,
+                   const char* unit, bool zeroAllowed = false) {
+  if (!check.within(path, v, limit, unit)) return;
+  if (zeroAllowed ? v < 0.0 : !(v > 0.0))
+    check.add(path, zeroAllowed ? ProblemCode::Negative : ProblemCode::NotPositive,
+              zeroAllowed ? "must not be negative (" + fmt(v) + ")"
+                          : "must be positive, not " + fmt(v),
+              {v});
+}
+
+/// Most torque [N m or N], speed [rad/s] and ratio a drive may have, as physical bounds.
+constexpr double kMaxTorque = 1e8;
+constexpr double kMaxSpeed = 1e6;
+constexpr double kMaxRatio = 1e7;
+
+void validatePrice(Checker& check, const std::string& path, double price) {
+  if (std::isnan(price)) return; // not given
+  positiveValue(check, path, price, 1e12, "", true);
+}
+
+} // namespace
+
+std::vector<Problem> validateMotor(const Motor& m, const std::string& path) {
+  std::vector<Problem> out;
+  Checker check(out);
+  check.name(path + ".name", m.name, kMaxNameLength);
+  check.name(path + ".manufacturer", m.manufacturer, kMaxNameLength);
+  check.name(path + ".kind", m.kind, kMaxNameLength);
+  check.name(path + ".datasheet", m.datasheet, 64 * kMaxNameLength);
+  positiveValue(check, path + ".rotor_inertia", m.rotorInertia, kMaxInertia, "kg m^2", true);
+  positiveValue(check, path + ".continuous_torque", m.continuousTorque, kMaxTorque, "N m");
+  positiveValue(check, path + ".peak_torque", m.peakTorque, kMaxTorque, "N m");
+  positiveValue(check, path + ".max_speed", m.maxSpeed, kMaxSpeed, "rad/s");
+  positiveValue(check, path + ".mass", m.mass, kMaxMass, "kg", true);
+  positiveValue(check, path + ".torque_constant", m.torqueConstant, kMaxTorque, "N m/A", true);
+  validatePrice(check, path + ".price", m.price);
+  if (m.peakTorque < m.continuousTorque)
+    check.add(path + ".peak_torque", ProblemCode::PeakBelowRating,
+              "the peak torque " + fmt(m.peakTorque) + " N m is below the continuous torque " +
+                  fmt(m.continuousTorque) + " N m",
+              {m.peakTorque, m.continuousTorque});
+  for (std::size_t k = 0; k < m.envelope.size(); ++k) {
+    const std::string p = indexed(path + ".envelope", k);
+    const auto [speed, torque] = m.envelope[k];
+    positiveValue(check, p + "[0]", speed, kMaxSpeed, "rad/s", true);
+    positiveValue(check, p + "[1]", torque, kMaxTorque, "N m", true);
+    if ((k == 0 && speed != 0.0) || (k > 0 && !(speed > m.envelope[k - 1].first)))
+      check.add(p, ProblemCode::EnvelopeOrder,
+                k == 0 ? "the envelope must start at speed 0, not " + fmt(speed) + " rad/s"
+                       : "the speeds must increase: " + fmt(speed) + " rad/s follows " +
+                             fmt(m.envelope[k - 1].first) + " rad/s",
+                {static_cast<double>(k)});
+    if (torque > m.peakTorque)
+      check.add(p + "[1]", ProblemCode::TooLarge,
+                "is " + fmt(torque) + " N m, above the peak torque " + fmt(m.peakTorque) + " N m",
+                {torque, m.peakTorque});
+    if (speed > m.maxSpeed)
+      check.add(p + "[0]", ProblemCode::TooLarge,
+                "is " + fmt(speed) + " rad/s, above the maximum speed " + fmt(m.maxSpeed) +
+                    " rad/s",
+                {speed, m.maxSpeed});
+  }
+  return out;
+}
+
+std::vector<Problem> validateGearbox(const Gearbox& g, const std::string& path) {
+  std::vector<Problem> out;
+  Checker check(out);
+  check.name(path + ".name", g.name, kMaxNameLength);
+  check.name(path + ".manufacturer", g.manufacturer, kMaxNameLength);
+  check.name(path + ".kind", g.kind, kMaxNameLength);
+  check.name(path + ".datasheet", g.datasheet, 64 * kMaxNameLength);
+  positiveValue(check, path + ".ratio", g.ratio, kMaxRatio, "");
+  if (check.finite(path + ".efficiency", g.efficiency) &&
+      !(g.efficiency > 0.0 && g.efficiency <= 1.0))
+    check.add(path + ".efficiency", ProblemCode::Efficiency,
+              "must be above 0 and at most 1, not " + fmt(g.efficiency), {g.efficiency});
+  positiveValue(check, path + ".inertia", g.inertia, kMaxInertia, "kg m^2", true);
+  const char* unit = g.linear() ? "N" : "N m";
+  positiveValue(check, path + ".rated_torque", g.ratedTorque, kMaxTorque, unit);
+  positiveValue(check, path + ".peak_torque", g.peakTorque, kMaxTorque, unit);
+  if (!std::isinf(g.maxInputSpeed) || g.maxInputSpeed < 0.0)
+    positiveValue(check, path + ".max_input_speed", g.maxInputSpeed, kMaxSpeed, "rad/s");
+  positiveValue(check, path + ".mass", g.mass, kMaxMass, "kg", true);
+  validatePrice(check, path + ".price", g.price);
+  if (g.peakTorque < g.ratedTorque)
+    check.add(path + ".peak_torque", ProblemCode::PeakBelowRating,
+              "the peak torque " + fmt(g.peakTorque) + " " + unit + " is below the rated torque " +
+                  fmt(g.ratedTorque) + " " + unit,
+              {g.peakTorque, g.ratedTorque});
+  return out;
+}
+
 std::vector<Problem> validate(const Robot& robot) {
   std::vector<Problem> out;
   Checker check(out);
@@ -258,6 +354,40 @@ std::vector<Problem> validate(const Robot& robot) {
       out.push_back(std::move(pr));
     check.name(p + ".name", l.name, kMaxNameLength);
     validateShapes(check, l.shapes, p + ".shapes");
+  }
+  if (!robot.drives.empty() && robot.drives.size() != robot.joints.size())
+    check.add("drives", ProblemCode::DriveCount,
+              "there are " + std::to_string(robot.drives.size()) + " drive entries for " +
+                  std::to_string(robot.joints.size()) + " joints; give one per joint (null: none)",
+              {static_cast<double>(robot.drives.size()), static_cast<double>(robot.joints.size())});
+  for (std::size_t i = 0; i < robot.drives.size() && i < robot.joints.size(); ++i) {
+    if (!robot.drives[i]) continue;
+    const Drive& d = *robot.drives[i];
+    const std::string p = indexed("joints", i) + ".drive";
+    for (Problem& pr : validateMotor(d.motor, p + ".motor"))
+      out.push_back(std::move(pr));
+    for (Problem& pr : validateGearbox(d.gearbox, p + ".gearbox"))
+      out.push_back(std::move(pr));
+    const bool revolute = robot.joints[i].isRevolute();
+    if (d.gearbox.linear() == revolute)
+      check.add(p + ".gearbox.kind", ProblemCode::GearboxKind,
+                revolute ? "a " + d.gearbox.kind + " is for a prismatic joint; joint " +
+                               std::to_string(i + 1) + " is revolute"
+                         : "a " + (d.gearbox.kind.empty() ? std::string("rotary gearbox")
+                                                          : d.gearbox.kind) +
+                               " is for a revolute joint; joint " + std::to_string(i + 1) +
+                               " is prismatic (use a ballscrew or leadscrew)");
+    positiveValue(check, p + ".viscous", d.viscous, kMaxTorque, revolute ? "N m s/rad" : "N s/m",
+                  true);
+    positiveValue(check, p + ".coulomb", d.coulomb, kMaxTorque, revolute ? "N m" : "N", true);
+    if (d.placed) {
+      if (d.frame < 0 || d.frame > robot.dof())
+        check.add(p + ".frame", ProblemCode::NoSuchFrame,
+                  "is " + std::to_string(d.frame) + "; the frames are 0 (the base) to " +
+                      std::to_string(robot.dof()),
+                  {static_cast<double>(d.frame), static_cast<double>(robot.dof())});
+      check.within(p + ".offset", d.offset, kMaxLength, "m");
+    }
   }
   validateShapes(check, robot.baseShapes, "base_shapes");
   check.name("base_name", robot.baseName, kMaxNameLength);

@@ -55,6 +55,14 @@ enum class ProblemCode {
   PathNeedsWeighted, ///< path mode asked of the thesis' fitness, which has no path term
   NoPath,            ///< path mode on a task without a path
   BlendNeedsLin,     ///< a blend on a segment that is not LIN, or not followed by one
+  // Drives (model/drive.hpp):
+  DriveCount,          ///< values: drives, joints
+  PeakBelowRating,     ///< values: peak, continuous (or rated) torque
+  Efficiency,          ///< values: the efficiency (must be in (0, 1])
+  EnvelopeOrder,       ///< values: the point (0-based); speeds must increase from 0
+  GearboxKind,         ///< a screw on a revolute joint, or a rotary gearbox on a prismatic one
+  NoSuchFrame,         ///< values: the frame, the largest frame (the number of joints)
+  DuplicateName,       ///< two catalogue entries of one name
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double
@@ -106,6 +114,10 @@ void requireValid(const Task& task);
 /// Problems of a single inertia tensor about the centre of mass (symmetry, positive
 /// semi-definiteness, triangle inequality of the principal moments), with `path` as prefix.
 std::vector<Problem> validateInertia(const Eigen::Matrix3d& inertia, const std::string& path);
+
+/// Problems of a motor or a gearbox of a drive or a catalogue, with `path` as prefix.
+std::vector<Problem> validateMotor(const Motor& motor, const std::string& path);
+std::vector<Problem> validateGearbox(const Gearbox& gearbox, const std::string& path);
 
 /// Throws std::invalid_argument unless `values` has one finite entry per joint of `robot`;
 /// `what` names the vector in the message ("q", "qd", ...).

@@ -1,0 +1,177 @@
+#include "drive/drive_check.hpp"
+
+#include "dynamics/dynamics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ms {
+
+std::string_view driveCheckName(DriveCheck check) {
+  switch (check) {
+  case DriveCheck::MotorPeak: return "motor-peak";
+  case DriveCheck::MotorRms: return "motor-rms";
+  case DriveCheck::MotorSpeed: return "motor-speed";
+  case DriveCheck::Envelope: return "envelope";
+  case DriveCheck::GearPeak: return "gear-peak";
+  case DriveCheck::GearRated: return "gear-rated";
+  case DriveCheck::GearSpeed: return "gear-speed";
+  }
+  return "";
+}
+
+std::string_view driveCheckTitle(DriveCheck check) {
+  switch (check) {
+  case DriveCheck::MotorPeak: return "motor peak torque";
+  case DriveCheck::MotorRms: return "motor RMS torque";
+  case DriveCheck::MotorSpeed: return "motor speed";
+  case DriveCheck::Envelope: return "torque-speed envelope";
+  case DriveCheck::GearPeak: return "gearbox peak torque";
+  case DriveCheck::GearRated: return "gearbox rated (RMS) torque";
+  case DriveCheck::GearSpeed: return "gearbox input speed";
+  }
+  return "";
+}
+
+std::vector<JointLoad> jointLoads(const Robot& robot, const Payload& payload,
+                                  const std::vector<TrajectorySample>& samples) {
+  const int n = robot.dof();
+  std::vector<JointLoad> loads(static_cast<std::size_t>(n));
+  for (JointLoad& l : loads) {
+    l.time.reserve(samples.size());
+    l.qd.reserve(samples.size());
+    l.qdd.reserve(samples.size());
+    l.tauOut.reserve(samples.size());
+  }
+  DynamicsData data;
+  for (const TrajectorySample& s : samples) {
+    const JointVector tau = torquesWithPayload(robot, data, payload, s.q, s.qd, s.qdd);
+    for (int j = 0; j < n; ++j) {
+      const Drive* drive = robot.drive(j);
+      JointLoad& l = loads[static_cast<std::size_t>(j)];
+      l.time.push_back(s.time);
+      l.qd.push_back(s.qd(j));
+      l.qdd.push_back(s.qdd(j));
+      l.tauOut.push_back(tau(j) - (drive ? drive->armature() * s.qdd(j) : 0.0));
+    }
+  }
+  return loads;
+}
+
+namespace {
+
+double motorTorque(const Drive& d, double tauOut, double qd, double qdd) {
+  const double G = d.gearbox.ratio, eta = d.gearbox.efficiency;
+  const double transmitted = tauOut * qd >= 0.0 ? tauOut / (G * eta) : tauOut * eta / G;
+  return transmitted + (d.motor.rotorInertia + d.gearbox.inertia) * G * qdd;
+}
+
+/// The RMS of values over times by the trapezoidal rule, with `dwell` more seconds at the last.
+double rms(const std::vector<double>& t, const std::vector<double>& v, double dwell) {
+  if (v.empty()) return 0.0;
+  double integral = 0.0;
+  for (std::size_t k = 1; k < v.size(); ++k)
+    integral += 0.5 * (v[k - 1] * v[k - 1] + v[k] * v[k]) * (t[k] - t[k - 1]);
+  integral += v.back() * v.back() * dwell;
+  const double span = t.back() - t.front() + dwell;
+  return span > 0.0 ? std::sqrt(integral / span) : std::abs(v.back());
+}
+
+std::string percent(double u) {
+  std::ostringstream s;
+  s.precision(3);
+  s << 100.0 * u << " %";
+  return s.str();
+}
+
+} // namespace
+
+std::vector<std::pair<double, double>> motorOperatingPoints(const Drive& drive,
+                                                            const JointLoad& load) {
+  std::vector<std::pair<double, double>> points;
+  points.reserve(load.time.size());
+  for (std::size_t k = 0; k < load.time.size(); ++k)
+    points.emplace_back(std::abs(drive.gearbox.ratio * load.qd[k]),
+                        std::abs(motorTorque(drive, load.tauOut[k], load.qd[k], load.qdd[k])));
+  return points;
+}
+
+DriveUtilisation checkDrive(const Drive& drive, const JointLoad& load, double dwell) {
+  DriveUtilisation u;
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::size_t n = load.time.size();
+  std::vector<double> tauMotor(n);
+  double peakMotor = 0.0, peakSpeed = 0.0, peakOut = 0.0, envelope = 0.0;
+  double tPeakMotor = 0.0, tPeakSpeed = 0.0, tPeakOut = 0.0, tEnvelope = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = load.time[k];
+    const double tm = motorTorque(drive, load.tauOut[k], load.qd[k], load.qdd[k]);
+    const double w = std::abs(drive.gearbox.ratio * load.qd[k]);
+    tauMotor[k] = tm;
+    if (std::abs(tm) > peakMotor) peakMotor = std::abs(tm), tPeakMotor = t;
+    if (w > peakSpeed) peakSpeed = w, tPeakSpeed = t;
+    if (std::abs(load.tauOut[k]) > peakOut) peakOut = std::abs(load.tauOut[k]), tPeakOut = t;
+    const double available = drive.motor.envelopeTorque(w);
+    const double e = w > drive.motor.maxSpeed ? w / drive.motor.maxSpeed
+                     : available > 0.0       ? std::abs(tm) / available
+                     : tm == 0.0             ? 0.0
+                                             : inf;
+    if (e > envelope) envelope = e, tEnvelope = t;
+  }
+  auto set = [&](DriveCheck c, double value, double rating, double time) {
+    const int i = static_cast<int>(c);
+    u.value[i] = value;
+    u.rating[i] = rating;
+    u.time[i] = time;
+    u.utilisation[i] = std::isfinite(rating) ? value / rating : 0.0;
+  };
+  set(DriveCheck::MotorPeak, peakMotor, drive.motor.peakTorque, tPeakMotor);
+  set(DriveCheck::MotorRms, rms(load.time, tauMotor, dwell), drive.motor.continuousTorque, 0.0);
+  set(DriveCheck::MotorSpeed, peakSpeed, drive.motor.maxSpeed, tPeakSpeed);
+  set(DriveCheck::Envelope, envelope, 1.0, tEnvelope);
+  set(DriveCheck::GearPeak, peakOut, drive.gearbox.peakTorque, tPeakOut);
+  set(DriveCheck::GearRated, rms(load.time, load.tauOut, dwell), drive.gearbox.ratedTorque, 0.0);
+  set(DriveCheck::GearSpeed, peakSpeed, drive.gearbox.maxInputSpeed, tPeakSpeed);
+  for (DriveCheck c : kAllDriveChecks)
+    if (u.utilisation[static_cast<int>(c)] > u.worstUtilisation()) u.worst = c;
+  return u;
+}
+
+DriveReport checkDrives(const Robot& robot, const Payload& payload,
+                        const std::vector<TrajectorySample>& samples, double margin, double dwell) {
+  DriveReport report;
+  report.margin = margin;
+  report.joints.resize(static_cast<std::size_t>(robot.dof()));
+  if (!robot.hasDrives()) return report;
+  const std::vector<JointLoad> loads = jointLoads(robot, payload, samples);
+  for (int j = 0; j < robot.dof(); ++j) {
+    const Drive* drive = robot.drive(j);
+    if (!drive) continue;
+    report.driveMass += drive->mass();
+    const DriveUtilisation u = checkDrive(*drive, loads[static_cast<std::size_t>(j)], dwell);
+    if (report.worstJoint < 0 || u.worstUtilisation() > report.worstUtilisation) {
+      report.worstJoint = j;
+      report.worstUtilisation = u.worstUtilisation();
+    }
+    report.joints[static_cast<std::size_t>(j)] = u;
+  }
+  return report;
+}
+
+std::string DriveReport::summary(const Robot& robot) const {
+  if (worstJoint < 0) return "no drives";
+  const DriveUtilisation& u = *joints[static_cast<std::size_t>(worstJoint)];
+  const int c = static_cast<int>(u.worst);
+  std::ostringstream s;
+  const std::string& name = robot.joints[static_cast<std::size_t>(worstJoint)].name;
+  s << "joint " << worstJoint + 1 << (name.empty() ? "" : " (" + name + ")") << ": "
+    << driveCheckTitle(u.worst) << " at " << percent(u.utilisation[c])
+    << " of its rating";
+  if (u.worst != DriveCheck::MotorRms && u.worst != DriveCheck::GearRated)
+    s << " at t = " << u.time[c] << " s";
+  s << (passes() ? "" : margin > 0.0 ? " (fails with margin " + percent(margin) + ")" : " (fails)");
+  return s.str();
+}
+
+} // namespace ms

@@ -1,0 +1,580 @@
+// Drives (model/drive.hpp), their checks along a path (drive/drive_check.hpp) and the sizing
+// (drive/sizing.hpp), against closed forms, KDL and brute force.
+//
+// Turntable: one revolute joint about z, gravity along -z (so it does no work), a link of
+// inertia I_z about the axis, a drive of ratio G, efficiency 1, motor and gearbox inertias J_m,
+// J_g and viscous friction B. On q = A sin(w t):
+//   tau_out = I qdd + B qd = -I A w^2 sin(w t) + B A w cos(w t),
+//   tau_m = tau_out / G + (J_m + J_g) G qdd = a sin(w t) + b cos(w t) with
+//   a = -(I / G + (J_m + J_g) G) A w^2 and b = B A w / G,
+// so over a period |tau_m| peaks at sqrt(a^2 + b^2) and its RMS is sqrt((a^2 + b^2) / 2); the
+// same for tau_out with a = -I A w^2, b = B A w; the motor's speed peaks at G A w.
+//
+// Pendulum (joint about z, gravity along -y, a point mass m at the tip of a link of length l):
+// tau_out = m l^2 qdd + m g l cos q + B qd + F sign(qd), and with efficiency eta the motor gives
+// tau_out / (G eta) while it drives the load (tau_out qd >= 0), tau_out eta / G while the load
+// drives it, plus (J_m + J_g) G qdd.
+
+#include "drive/drive_check.hpp"
+#include "drive/sizing.hpp"
+
+#include "dynamics/dynamics.hpp"
+#include "io/drive_catalogue.hpp"
+#include "io/project_file.hpp"
+#include "kdl_oracle.hpp"
+#include "model/validation.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <kdl/chaindynparam.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace ms::test {
+namespace {
+
+using std::numbers::pi;
+
+Motor motor(const std::string& name, double continuous, double peak, double speed, double mass,
+            double inertia = 0.0) {
+  Motor m;
+  m.name = name;
+  m.continuousTorque = continuous;
+  m.peakTorque = peak;
+  m.maxSpeed = speed;
+  m.mass = mass;
+  m.rotorInertia = inertia;
+  return m;
+}
+
+Gearbox gearbox(const std::string& name, double ratio, double rated, double peak, double mass,
+                double efficiency = 1.0, double inertia = 0.0) {
+  Gearbox g;
+  g.name = name;
+  g.kind = "harmonic";
+  g.ratio = ratio;
+  g.ratedTorque = rated;
+  g.peakTorque = peak;
+  g.mass = mass;
+  g.efficiency = efficiency;
+  g.inertia = inertia;
+  return g;
+}
+
+/// Samples of q_j(t) = offset_j + amplitude_j sin(w t) over [0, duration] every dt.
+std::vector<TrajectorySample> sineSamples(const Eigen::VectorXd& offset,
+                                          const Eigen::VectorXd& amplitude, double w,
+                                          double duration, double dt) {
+  std::vector<TrajectorySample> out;
+  const int steps = static_cast<int>(std::lround(duration / dt));
+  for (int k = 0; k <= steps; ++k) {
+    TrajectorySample s;
+    s.time = k * dt;
+    const double sn = std::sin(w * s.time), cs = std::cos(w * s.time);
+    s.q = offset + amplitude * sn;
+    s.qd = amplitude * (w * cs);
+    s.qdd = amplitude * (-w * w * sn);
+    out.push_back(s);
+  }
+  return out;
+}
+
+Robot turntable(double Iz) {
+  Robot r;
+  r.name = "turntable";
+  r.joints.push_back(Joint{});
+  Link l;
+  l.mass = 1.0;
+  l.inertia = Eigen::Vector3d(Iz, Iz, Iz).asDiagonal();
+  r.links.push_back(l);
+  return r;
+}
+
+double checkValue(const DriveUtilisation& u, DriveCheck c) {
+  return u.value[static_cast<int>(c)];
+}
+
+TEST(Drives, ATurntablesPeakAndRmsTorquesAreTheirClosedForms) {
+  const double Iz = 0.4, G = 50.0, Jm = 2e-5, Jg = 1e-5, B = 0.3, A = 0.8, w = 2.0 * pi;
+  Robot robot = turntable(Iz);
+  Drive d;
+  d.motor = motor("m", 2.0, 6.0, 400.0, 1.0, Jm);
+  d.gearbox = gearbox("g", G, 20.0, 40.0, 0.5, 1.0, Jg);
+  d.viscous = B;
+  robot.drives = {d};
+  ASSERT_TRUE(validate(robot).empty());
+
+  const auto samples = sineSamples(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, A), w,
+                                   1.0, 1e-4);
+  const DriveReport report = checkDrives(robot, Payload{}, samples);
+  ASSERT_TRUE(report.joints[0]);
+  const DriveUtilisation& u = *report.joints[0];
+  const double a = -(Iz / G + (Jm + Jg) * G) * A * w * w, b = B * A * w / G;
+  const double ao = -Iz * A * w * w, bo = B * A * w;
+  EXPECT_NEAR(checkValue(u, DriveCheck::MotorPeak), std::hypot(a, b), 1e-6 * std::hypot(a, b));
+  EXPECT_NEAR(checkValue(u, DriveCheck::MotorRms), std::hypot(a, b) / std::sqrt(2.0),
+              1e-6 * std::hypot(a, b));
+  EXPECT_NEAR(checkValue(u, DriveCheck::GearPeak), std::hypot(ao, bo), 1e-6 * std::hypot(ao, bo));
+  EXPECT_NEAR(checkValue(u, DriveCheck::GearRated), std::hypot(ao, bo) / std::sqrt(2.0),
+              1e-6 * std::hypot(ao, bo));
+  EXPECT_NEAR(checkValue(u, DriveCheck::MotorSpeed), G * A * w, 1e-9);
+  EXPECT_NEAR(u.utilisation[static_cast<int>(DriveCheck::MotorRms)],
+              std::hypot(a, b) / std::sqrt(2.0) / 2.0, 1e-6);
+  EXPECT_EQ(report.driveMass, 1.5);
+
+  // A dwell holds the last sample's torque (b at t = T) for its length: the mean square becomes
+  // (T rms^2 + dwell b^2) / (T + dwell).
+  const DriveUtilisation withDwell = checkDrive(d, jointLoads(robot, {}, samples)[0], 3.0);
+  const double rms = checkValue(u, DriveCheck::MotorRms);
+  EXPECT_NEAR(checkValue(withDwell, DriveCheck::MotorRms),
+              std::sqrt((1.0 * rms * rms + 3.0 * b * b) / 4.0), 1e-9);
+}
+
+TEST(Drives, APendulumsMotorTorqueFollowsTheEfficiencyOfThePowerFlow) {
+  const double m = 2.0, l = 0.5, g = 9.81, G = 80.0, eta = 0.7, Jm = 3e-5, Jg = 2e-5, B = 0.2,
+               F = 0.5;
+  Robot robot;
+  robot.name = "pendulum";
+  Joint j;
+  j.a = l;
+  robot.joints.push_back(j);
+  Link link;
+  link.mass = m; // at the origin of {S_1}: the tip
+  robot.links.push_back(link);
+  robot.gravity = {0.0, -g, 0.0};
+  Drive d;
+  d.motor = motor("m", 1.0, 3.0, 600.0, 0.0, Jm);
+  d.gearbox = gearbox("g", G, 30.0, 60.0, 0.0, eta, Jg);
+  d.viscous = B;
+  d.coulomb = F;
+  robot.drives = {d};
+
+  const auto samples = sineSamples(Eigen::VectorXd::Constant(1, 0.3),
+                                   Eigen::VectorXd::Constant(1, 1.2), 3.0, 2.0, 1e-3);
+  const std::vector<JointLoad> loads = jointLoads(robot, {}, samples);
+  const auto points = motorOperatingPoints(d, loads[0]);
+  int driving = 0, driven = 0;
+  double peak = 0.0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const double q = samples[k].q(0), qd = samples[k].qd(0), qdd = samples[k].qdd(0);
+    const double sign = qd > 0 ? 1.0 : qd < 0 ? -1.0 : 0.0;
+    const double tauOut = m * l * l * qdd + m * g * l * std::cos(q) + B * qd + F * sign;
+    ASSERT_NEAR(loads[0].tauOut[k], tauOut, 1e-9) << k;
+    const bool motoring = tauOut * qd >= 0.0;
+    (motoring ? driving : driven)++;
+    const double tauM = (motoring ? tauOut / (G * eta) : tauOut * eta / G) + (Jm + Jg) * G * qdd;
+    ASSERT_NEAR(points[k].second, std::abs(tauM), 1e-12) << k;
+    ASSERT_NEAR(points[k].first, std::abs(G * qd), 1e-12) << k;
+    peak = std::max(peak, std::abs(tauM));
+  }
+  EXPECT_GT(driving, 100); // both power flows occur on this motion
+  EXPECT_GT(driven, 100);
+  EXPECT_NEAR(checkValue(checkDrive(d, loads[0]), DriveCheck::MotorPeak), peak, 1e-12);
+  // The joint's full torque is tau_out plus the armature G^2 (J_m + J_g) qdd.
+  DynamicsData data;
+  const auto& s = samples[77];
+  EXPECT_NEAR(rnea(robot, data, s.q, s.qd, s.qdd)(0),
+              loads[0].tauOut[77] + G * G * (Jm + Jg) * s.qdd(0), 1e-9);
+}
+
+TEST(Drives, TheEnvelopeLimitsTorqueBySpeedAndASampleBeyondMaxSpeedCountsBySpeed) {
+  Motor mo = motor("m", 3.0, 4.0, 300.0, 0.0);
+  mo.envelope = {{0.0, 4.0}, {100.0, 4.0}, {300.0, 1.0}};
+  EXPECT_EQ(mo.envelopeTorque(50.0), 4.0);
+  EXPECT_NEAR(mo.envelopeTorque(200.0), 2.5, 1e-12);
+  EXPECT_EQ(mo.envelopeTorque(301.0), 0.0);
+  Drive d;
+  d.motor = mo;
+  d.gearbox = gearbox("g", 10.0, 100.0, 200.0, 0.0);
+  JointLoad load;
+  load.time = {0.0, 1.0};
+  load.qd = {20.0, 31.0};   // motor at 200 rad/s, then 310 rad/s
+  load.qdd = {0.0, 0.0};
+  load.tauOut = {20.0, 1.0}; // motor 2 N m at 200 rad/s: 2 / 2.5 of the envelope
+  const DriveUtilisation u = checkDrive(d, load);
+  EXPECT_NEAR(u.utilisation[static_cast<int>(DriveCheck::Envelope)], 310.0 / 300.0, 1e-12);
+  load.qd = {20.0, 0.0};
+  const DriveUtilisation v = checkDrive(d, load);
+  EXPECT_NEAR(v.utilisation[static_cast<int>(DriveCheck::Envelope)], 2.0 / 2.5, 1e-12);
+  EXPECT_NEAR(v.utilisation[static_cast<int>(DriveCheck::MotorSpeed)], 200.0 / 300.0, 1e-12);
+  EXPECT_EQ(v.utilisation[static_cast<int>(DriveCheck::GearSpeed)], 0.0); // no rating given
+  EXPECT_EQ(v.worst, DriveCheck::Envelope);
+  EXPECT_TRUE(v.passes(0.2));
+  EXPECT_FALSE(v.passes(0.3)); // 0.8 * 1.3 > 1
+}
+
+TEST(Drives, ThePumasMassMatrixWithArmatureIsKdlsPlusTheDiagonalG2Jm) {
+  // Motor inertias and gear ratios of the Puma 560 in Corke's Robotics Toolbox for Python
+  // (models/DH/Puma560.py): Jm [kg m^2] and G.
+  const double Jm[6] = {291e-6, 409e-6, 299e-6, 35e-6, 35e-6, 35e-6};
+  const double G[6] = {-62.6111, 107.815, -53.7063, 76.0364, 71.923, 76.686};
+  const Robot bare = loadPreset("puma560.json");
+  Robot robot = bare;
+  robot.drives.resize(6);
+  for (int i = 0; i < 6; ++i) {
+    Drive d;
+    d.motor = motor("m" + std::to_string(i), 1.0, 2.0, 100.0, 0.0, Jm[i]);
+    d.gearbox = gearbox("g" + std::to_string(i), std::abs(G[i]), 10.0, 20.0, 0.0);
+    robot.drives[i] = d;
+  }
+  ASSERT_TRUE(validate(robot).empty());
+  const KDL::Chain chain = toKdlChain(bare);
+  KDL::ChainDynParam dp(chain, KDL::Vector(0, 0, -9.81));
+  std::mt19937_64 rng(17);
+  DynamicsData data;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = randomVector(rng, 6, pi);
+    KDL::JntArray kq(6);
+    kq.data = q;
+    KDL::JntSpaceInertiaMatrix kM(6);
+    ASSERT_GE(dp.JntToMass(kq, kM), 0);
+    Eigen::MatrixXd expected = kM.data;
+    for (int i = 0; i < 6; ++i)
+      expected(i, i) += G[i] * G[i] * Jm[i];
+    EXPECT_TRUE(compareMatrices(massMatrix(robot, data, q), expected, 1e-9)) << trial;
+    // RNEA agrees with M qdd + C qd + G (the armature is in M, not in C or G).
+    const Eigen::VectorXd qd = randomVector(rng, 6, 2.0), qdd = randomVector(rng, 6, 3.0);
+    const JointMatrix M = massMatrix(robot, data, q);
+    const JointMatrix C = coriolisMatrix(robot, data, q, qd);
+    const JointVector g = gravityTorques(robot, data, q);
+    const JointVector sum = M * qdd + C * qd + g;
+    EXPECT_TRUE(compareMatrices(rnea(robot, data, q, qd, qdd), sum, 1e-9)) << trial;
+  }
+}
+
+TEST(Drives, ADrivesMassJoinsTheBodyBeforeItsJointOrTheOneItIsPlacedOn) {
+  std::mt19937_64 rng(5);
+  for (DhConvention convention : {DhConvention::Standard, DhConvention::Modified}) {
+    RandomRobotOptions o;
+    Robot bare = randomRobot(rng, o);
+    bare.convention = convention;
+    const int n = bare.dof();
+    Robot robot = bare;
+    robot.drives.resize(static_cast<std::size_t>(n));
+    Robot merged = bare; // the oracle: each drive's mass merged into its body by hand
+    const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+    KinematicsData kin0;
+    forwardKinematics(bare, q0, kin0);
+    for (int i = 0; i < n; ++i) {
+      Drive d;
+      d.motor = motor("m", 1.0, 2.0, 100.0, 0.7 + 0.1 * i);
+      d.gearbox = gearbox("g", 50.0, 10.0, 20.0, 0.3);
+      d.gearbox.kind = bare.joints[i].isRevolute() ? "harmonic" : "ballscrew";
+      if (i == n - 1) { // the last drive placed on the last link, off its axis
+        d.placed = true;
+        d.frame = n;
+        d.offset = {0.05, -0.02, 0.1};
+      }
+      robot.drives[i] = d;
+      // The joint's origin at q = 0, in frame i: standard DH, the origin of {S_i}; modified DH,
+      // the origin of {S_i+1}.
+      const int frame = d.placed ? d.frame : i;
+      const Eigen::Vector3d at =
+          d.placed ? d.offset
+          : convention == DhConvention::Standard
+              ? Eigen::Vector3d::Zero()
+              : Eigen::Vector3d(kin0.frames[i].inverse() * kin0.frames[i + 1].translation());
+      if (frame == 0) continue;
+      Link& link = merged.links[frame - 1];
+      const double m0 = link.mass, m1 = d.mass();
+      const Eigen::Vector3d c = (m0 * link.com + m1 * at) / (m0 + m1);
+      auto shift = [](double m, const Eigen::Vector3d& r) {
+        return Eigen::Matrix3d(m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+      };
+      link.inertia = link.inertia + shift(m0, link.com - c) + shift(m1, at - c);
+      link.com = c;
+      link.mass = m0 + m1;
+    }
+    ASSERT_TRUE(validate(robot).empty()) << validate(robot).front().toString();
+    DynamicsData a, b;
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, n, 1.0), qd = randomVector(rng, n, 1.0);
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+      // Zero acceleration: the armature does not enter, only the masses.
+      EXPECT_TRUE(compareMatrices(rnea(robot, a, q, qd, zero), rnea(merged, b, q, qd, zero), 1e-9));
+    }
+  }
+}
+
+SizingOptions withMargin(double margin) {
+  SizingOptions o;
+  o.margin = margin;
+  return o;
+}
+
+/// A planar 2R arm in a vertical plane (gravity along -y) swinging both joints.
+struct SwingCase {
+  Robot robot = planar2R(0.6, 0.4);
+  std::vector<TrajectorySample> samples;
+  DriveCatalogue catalogue;
+  SwingCase() {
+    robot.gravity = {0.0, -9.81, 0.0};
+    robot.links[0].mass = 4.35;
+    robot.links[0].com = {-0.3, 0.0, 0.0};
+    robot.links[1].mass = 2.2;
+    robot.links[1].com = {-0.2, 0.0, 0.0};
+    samples = sineSamples(Eigen::Vector2d(0.0, 0.2), Eigen::Vector2d(0.6, 0.8), 2.0, pi, 2e-3);
+    // Motors from 0.3 to 4 kg, gearboxes of two ratios: some pairs are just enough.
+    catalogue.motors = {motor("M1", 0.08, 0.25, 600.0, 0.3, 1e-5),
+                        motor("M2", 0.2, 0.6, 600.0, 0.6, 2e-5),
+                        motor("M3", 0.45, 1.3, 500.0, 1.2, 5e-5),
+                        motor("M4", 1.0, 3.0, 400.0, 2.5, 1.2e-4),
+                        motor("M5", 2.0, 6.0, 300.0, 4.0, 3e-4)};
+    catalogue.gearboxes = {gearbox("G50", 50.0, 20.0, 45.0, 0.4, 0.8, 1e-5),
+                           gearbox("G100", 100.0, 35.0, 80.0, 0.7, 0.7, 1e-5),
+                           gearbox("G100L", 100.0, 60.0, 120.0, 1.5, 0.7, 3e-5)};
+  }
+};
+
+TEST(DriveSizing, TheChoiceEqualsTheLightestPassingSetByBruteForceWithTheMassCoupling) {
+  const SwingCase c;
+  const double margin = 0.2;
+  const SizingResult result = sizeDrives(c.robot, {}, c.samples, c.catalogue, withMargin(margin));
+  ASSERT_TRUE(result.feasible) << result.message;
+  EXPECT_TRUE(result.converged);
+
+  // Brute force over every pair for both joints: the lightest set whose every check passes.
+  const int pairs = static_cast<int>(c.catalogue.motors.size() * c.catalogue.gearboxes.size());
+  double best = std::numeric_limits<double>::infinity();
+  std::pair<int, int> bestPair{-1, -1};
+  int feasibleSets = 0;
+  for (int p0 = 0; p0 < pairs; ++p0)
+    for (int p1 = 0; p1 < pairs; ++p1) {
+      Robot r = c.robot;
+      r.drives.resize(2);
+      const int choice[2] = {p0, p1};
+      double mass = 0.0;
+      for (int j = 0; j < 2; ++j) {
+        Drive d;
+        d.motor = c.catalogue.motors[choice[j] / 3];
+        d.gearbox = c.catalogue.gearboxes[choice[j] % 3];
+        r.drives[j] = d;
+        mass += d.mass();
+      }
+      if (!checkDrives(r, {}, c.samples, margin).passes()) continue;
+      ++feasibleSets;
+      if (mass < best - 1e-12) {
+        best = mass;
+        bestPair = {p0, p1};
+      }
+    }
+  ASSERT_GT(feasibleSets, 0);
+  EXPECT_LT(feasibleSets, pairs * pairs); // the margin rules some sets out
+  for (int j = 0; j < 2; ++j) {
+    const int p = j == 0 ? bestPair.first : bestPair.second;
+    EXPECT_EQ(result.joints[j].motor, p / 3) << "joint " << j + 1;
+    EXPECT_EQ(result.joints[j].gearbox, p % 3) << "joint " << j + 1;
+  }
+  EXPECT_NEAR(result.report.driveMass, best, 1e-12);
+  EXPECT_TRUE(result.report.passes());
+
+  // The coupling matters here: sized on the bare links (one pass), the shoulder's drive would be
+  // lighter than it must be to carry the elbow's drive.
+  SizingOptions once;
+  once.margin = margin;
+  once.maxIterations = 1;
+  const SizingResult first = sizeDrives(c.robot, {}, c.samples, c.catalogue, once);
+  EXPECT_FALSE(first.converged);
+  EXPECT_FALSE(first.feasible);
+  EXPECT_NE(first.message.find("still changed after 1 passes"), std::string::npos) << first.message;
+  EXPECT_LT(first.robot.drive(0)->mass(), result.robot.drive(0)->mass());
+  EXPECT_FALSE(checkDrives(first.robot, {}, c.samples, margin).passes());
+}
+
+TEST(DriveSizing, NothingPassingNamesTheJointThePairAndTheCheck) {
+  SwingCase c;
+  c.catalogue.motors.resize(2); // only the small motors
+  const SizingResult result = sizeDrives(c.robot, {}, c.samples, c.catalogue, withMargin(0.2));
+  EXPECT_FALSE(result.feasible);
+  EXPECT_FALSE(result.joints[0].found);
+  EXPECT_NE(result.message.find("joint 1: "), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("no motor-gearbox pair passes"), std::string::npos);
+  const DriveCheck worst = result.joints[0].utilisation.worst;
+  EXPECT_NE(result.message.find(std::string(driveCheckTitle(worst))), std::string::npos);
+  // A catalogue without a gearbox of the joint's kind is refused.
+  c.catalogue.gearboxes = {gearbox("S", 300.0, 1000.0, 2000.0, 0.5)};
+  c.catalogue.gearboxes[0].kind = "ballscrew";
+  EXPECT_THROW(sizeDrives(c.robot, {}, c.samples, c.catalogue, {}), std::invalid_argument);
+}
+
+TEST(DriveSizing, TheCriterionPicksByPriceOrRatingAndKeptDrivesStay) {
+  SwingCase c;
+  const double prices[5] = {500.0, 400.0, 300.0, 100.0, 600.0}; // M4, a big one, is the cheapest
+  for (std::size_t i = 0; i < c.catalogue.motors.size(); ++i)
+    c.catalogue.motors[i].price = prices[i];
+  for (Gearbox& g : c.catalogue.gearboxes)
+    g.price = 50.0;
+  SizingOptions o;
+  o.criterion = SizingCriterion::Price;
+  const SizingResult cheap = sizeDrives(c.robot, {}, c.samples, c.catalogue, o);
+  ASSERT_TRUE(cheap.feasible) << cheap.message;
+  EXPECT_EQ(cheap.joints[0].motor, 3);
+  EXPECT_EQ(cheap.joints[1].motor, 3);
+  // Same price for every gearbox: the lighter one that passes.
+  EXPECT_EQ(cheap.joints[1].gearbox, 0);
+  c.catalogue.motors[2].price = std::numeric_limits<double>::quiet_NaN();
+  const SizingResult priced = sizeDrives(c.robot, {}, c.samples, c.catalogue, o);
+  EXPECT_EQ(priced.joints[0].candidates, 4 * 3); // a motor without a price is no candidate
+  o.criterion = SizingCriterion::Rating; // the least continuous output torque that passes
+  const SizingResult smallest = sizeDrives(c.robot, {}, c.samples, c.catalogue, o);
+  ASSERT_TRUE(smallest.feasible) << smallest.message;
+  auto rating = [&](const JointSizing& js) {
+    const Motor& m = c.catalogue.motors[js.motor];
+    const Gearbox& g = c.catalogue.gearboxes[js.gearbox];
+    return std::min(m.continuousTorque * g.ratio * g.efficiency, g.ratedTorque);
+  };
+  EXPECT_LE(rating(smallest.joints[1]), rating(cheap.joints[1]));
+  o.criterion = SizingCriterion::Mass;
+  o.keep = {false, true};
+  Robot kept = c.robot;
+  kept.drives.resize(2);
+  Drive fixed;
+  fixed.motor = c.catalogue.motors[4];
+  fixed.gearbox = c.catalogue.gearboxes[2];
+  fixed.viscous = 0.05;
+  kept.drives[1] = fixed;
+  const SizingResult withKept = sizeDrives(kept, {}, c.samples, c.catalogue, o);
+  EXPECT_FALSE(withKept.joints[1].sized);
+  EXPECT_EQ(withKept.robot.drive(1)->motor.name, "M5");
+  EXPECT_EQ(withKept.robot.drive(1)->viscous, 0.05);
+}
+
+std::string catalogueWith(const std::string& motorExtra, const std::string& gearExtra) {
+  return R"({"format": "manipulator-studio-drives", "version": 1,
+    "motors": [{"name": "A", "continuous_torque": 1, "peak_torque": 3, "max_speed": 300)" +
+         motorExtra + R"(}],
+    "gearboxes": [{"name": "H", "kind": "harmonic", "ratio": 100, "rated_torque": 30,
+                   "peak_torque": 60)" +
+         gearExtra + "}]}";
+}
+
+void expectRefused(const std::string& text, const std::string& path, const std::string& words) {
+  try {
+    parseDriveCatalogue(text, "cat.json");
+    ADD_FAILURE() << "accepted; expected " << path;
+  } catch (const ProjectError& e) {
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_EQ(e.where(), "cat.json");
+  }
+}
+
+TEST(DriveCatalogue, EachKindOfBadValueIsRefusedWithItsJsonPath) {
+  EXPECT_NO_THROW(parseDriveCatalogue(catalogueWith("", ""), "cat.json"));
+  expectRefused(R"({"format": "manipulator-studio-drives", "version": 1, "motors": [{"name": "A",
+    "continuous_torque": 2, "peak_torque": 1, "max_speed": 3}]})",
+                "motors[0].peak_torque", "below the continuous torque");
+  expectRefused(catalogueWith("", R"(, "efficiency": 1.5)"), "gearboxes[0].efficiency",
+                "at most 1");
+  expectRefused(R"({"format": "manipulator-studio-drives", "version": 1, "gearboxes": [{"name":
+    "H", "ratio": 0, "rated_torque": 30, "peak_torque": 60}]})",
+                "gearboxes[0].ratio", "must be positive");
+  expectRefused(catalogueWith(R"(, "mass": -1)", ""), "motors[0].mass", "negative");
+  expectRefused(catalogueWith(R"(, "rotor_inertia": "big")", ""), "motors[0].rotor_inertia",
+                "expected a number");
+  expectRefused(catalogueWith(R"(, "envelope": [[10, 3], [20, 2]])", ""), "motors[0].envelope[0]",
+                "start at speed 0");
+  expectRefused(catalogueWith(R"(, "envelope": [[0, 3], [200, 2], [100, 1]])", ""),
+                "motors[0].envelope[2]", "must increase");
+  expectRefused(catalogueWith(R"(, "envelope": [[0, 4]])", ""), "motors[0].envelope[0][1]",
+                "above the peak torque");
+  expectRefused(catalogueWith(R"(, "envelope": [[0, 3, 1]])", ""), "motors[0].envelope[0]",
+                "[speed, torque]");
+  expectRefused(catalogueWith(R"(, "colour": "red")", ""), "motors[0].colour", "unknown key");
+  expectRefused(catalogueWith("", R"(, "max_input_speed": 0)"), "gearboxes[0].max_input_speed",
+                "must be positive");
+  expectRefused(R"({"format": "manipulator-studio-drives", "version": 1, "gearboxes": [{"name":
+    "H", "ratio": 10, "rated_torque": 30, "peak_torque": 20}]})",
+                "gearboxes[0].peak_torque", "below the rated torque");
+  expectRefused(R"({"format": "manipulator-studio-drives", "version": 1, "motors": [{"name": "A",
+    "continuous_torque": 1, "peak_torque": 3, "max_speed": 300}, {"name": "A",
+    "continuous_torque": 1, "peak_torque": 3, "max_speed": 300}]})",
+                "motors[1].name", "two motors are called \"A\"");
+  expectRefused(R"({"format": "manipulator-studio-drives", "version": 1, "motors": [{"name": "A",
+    "peak_torque": 3, "max_speed": 300}]})",
+                "motors[0]", "missing \"continuous_torque\"");
+  expectRefused(R"({"format": "robots", "version": 1})", "format", "is not");
+  expectRefused(R"({"format": "manipulator-studio-drives", "version": 2})", "version",
+                "not supported");
+}
+
+TEST(DriveCatalogue, TheBundledCatalogueLoadsAndRoundTrips) {
+  const DriveCatalogue& bundled = bundledDriveCatalogue();
+  EXPECT_GE(bundled.motors.size() + bundled.gearboxes.size(), 30u);
+  int screws = 0;
+  for (const Gearbox& g : bundled.gearboxes)
+    screws += g.linear();
+  EXPECT_GT(screws, 0);
+  for (const Motor& m : bundled.motors)
+    EXPECT_FALSE(m.datasheet.empty()) << m.name;
+  for (const Gearbox& g : bundled.gearboxes)
+    EXPECT_FALSE(g.datasheet.empty()) << g.name;
+  const DriveCatalogue again = parseDriveCatalogue(serializeDriveCatalogue(bundled));
+  ASSERT_EQ(again.motors.size(), bundled.motors.size());
+  for (std::size_t i = 0; i < again.motors.size(); ++i) {
+    EXPECT_EQ(again.motors[i].name, bundled.motors[i].name);
+    EXPECT_EQ(again.motors[i].envelope, bundled.motors[i].envelope);
+    EXPECT_EQ(again.motors[i].rotorInertia, bundled.motors[i].rotorInertia);
+  }
+  ASSERT_EQ(again.gearboxes.size(), bundled.gearboxes.size());
+  for (std::size_t i = 0; i < again.gearboxes.size(); ++i)
+    EXPECT_EQ(again.gearboxes[i].maxInputSpeed, bundled.gearboxes[i].maxInputSpeed);
+  // A user's entry of the same name replaces the bundled one.
+  DriveCatalogue mine;
+  mine.motors.push_back(bundled.motors[0]);
+  mine.motors[0].mass = 9.0;
+  const DriveCatalogue merged = mergeCatalogues(bundled, mine);
+  EXPECT_EQ(merged.motors.size(), bundled.motors.size());
+  EXPECT_EQ(merged.motors[0].mass, 9.0);
+}
+
+TEST(DriveCatalogue, DrivesRoundTripThroughTheProjectFileAndBadOnesNameTheirJoint) {
+  Project p;
+  Robot r = planar2R(0.5, 0.4);
+  r.drives.resize(2);
+  Drive d;
+  d.motor = motor("M", 1.0, 3.0, 300.0, 1.2, 4e-5);
+  d.motor.envelope = {{0.0, 3.0}, {300.0, 1.0}};
+  d.gearbox = gearbox("H", 100.0, 30.0, 60.0, 0.5, 0.7, 1e-5);
+  d.viscous = 0.1;
+  d.coulomb = 0.2;
+  d.placed = true;
+  d.frame = 1;
+  d.offset = {0.1, 0.0, 0.05};
+  r.drives[1] = d;
+  p.robots.push_back(r);
+  const Project back = parseProject(serializeProject(p));
+  const Robot& b = back.robots.at(0);
+  ASSERT_EQ(b.drives.size(), 2u);
+  EXPECT_FALSE(b.drives[0]);
+  ASSERT_TRUE(b.drives[1]);
+  EXPECT_EQ(b.drives[1]->motor.envelope, d.motor.envelope);
+  EXPECT_EQ(b.drives[1]->armature(), d.armature());
+  EXPECT_EQ(b.drives[1]->frame, 1);
+  EXPECT_EQ(b.drives[1]->offset, d.offset);
+  EXPECT_EQ(b.drives[1]->coulomb, 0.2);
+
+  auto refused = [&](Robot bad, const std::string& path) {
+    Project q;
+    q.robots.push_back(std::move(bad));
+    try {
+      parseProject(serializeProject(q), "p.json");
+      ADD_FAILURE() << "accepted; expected " << path;
+    } catch (const ProjectError& e) {
+      EXPECT_EQ(e.path(), path) << e.what();
+    }
+  };
+  Robot screw = r;
+  screw.drives[1]->gearbox.kind = "ballscrew";
+  refused(screw, "robots[0].joints[1].drive.gearbox.kind");
+  Robot frame = r;
+  frame.drives[1]->frame = 5;
+  refused(frame, "robots[0].joints[1].drive.frame");
+  Robot ratio = r;
+  ratio.drives[1]->gearbox.ratio = 0.0;
+  refused(ratio, "robots[0].joints[1].drive.gearbox.ratio");
+}
+
+} // namespace
+} // namespace ms::test
