@@ -117,5 +117,6 @@ void addAnalysisCommands(CLI::App& app, Options& o); // analyze, compare
 void addDesignCommand(CLI::App& app, Options& o);    // design
 void addWorkspaceCommand(CLI::App& app, Options& o); // workspace
 void addTrajectoryCommand(CLI::App& app, Options& o); // trajectory
+void addSizeCommand(CLI::App& app, Options& o);       // size
 
 } // namespace ms::cli

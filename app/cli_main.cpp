@@ -11,6 +11,9 @@
 //   manipulator-cli design   PROJECT [--robot ...] [--algorithm ...] -o RESULT.json [--resume]
 //   manipulator-cli workspace PROJECT [--robot ...] [--samples N] [--rows ...] [--region ...]
 //                            [--seed S] [--threads T] [--json] [-o CLOUD.csv|.vtp [--force]]
+//   manipulator-cli trajectory PROJECT [--robot ...] [--dt S] [--segments ...] [--json] [-o CSV]
+//   manipulator-cli size     PROJECT [--robot ...] [--catalogue FILE] [--margin 0.2] [--check]
+//                            [--criterion mass|price|rating] [--json] [-o PROJECT [--force]]
 //   manipulator-cli symbolic PROJECT --robot NAME --what fk|jacobian|mass|gravity|tau
 //                            --format latex|c|text [--symbolic-constants] [-o FILE [--force]]
 //   manipulator-cli export-urdf PROJECT [--robot ...] -o ROBOT.urdf [--force]
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
   addDesignCommand(app, o);
   addWorkspaceCommand(app, o);
   addTrajectoryCommand(app, o);
+  addSizeCommand(app, o);
 #ifdef MS_HAVE_SYMBOLIC
   addSymbolicCommand(app);
 #endif

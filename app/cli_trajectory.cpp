@@ -4,6 +4,7 @@
 
 #include "cli_common.hpp"
 #include "cli_output.hpp"
+#include "cli_path.hpp"
 
 #include "io/trajectory_export.hpp"
 #include "trajectory/trajectory.hpp"
@@ -12,20 +13,8 @@
 #include <iostream>
 
 namespace ms::cli {
-namespace {
 
-using nlohmann::json;
-
-struct TrajectoryCli {
-  double dt = 0.01;
-  std::string segments; ///< ptp|lin|circ, one for all or one per segment
-  double speed = 0.0, acceleration = 0.0;
-  std::string payload; ///< MASS[,cx,cy,cz]
-  double maxStep = 0.25;
-};
-
-/// The path to plan: the project's, with what the command line changes.
-TaskPath pathOf(const Task& task, const TrajectoryCli& c) {
+TaskPath pathOf(const Task& task, const PathCli& c) {
   TaskPath path = task.path.value_or(TaskPath{});
   if (!c.segments.empty()) {
     const std::vector<std::string> kinds = splitList(c.segments);
@@ -62,11 +51,32 @@ TaskPath pathOf(const Task& task, const TrajectoryCli& c) {
   return path;
 }
 
+void addPathOptions(CLI::App* cmd, PathCli& c) {
+  cmd->add_option("--dt", c.dt, "time step in seconds (default 0.01)")->check(CLI::PositiveNumber);
+  cmd->add_option("--segments", c.segments,
+                  "ptp or lin for every segment, or one kind per segment (ptp,lin,...): replaces "
+                  "the project's segment kinds");
+  cmd->add_option("--speed", c.speed,
+                  "peak speed of every segment (m/s for lin and circ, rad/s or m/s per joint "
+                  "for ptp)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--acceleration", c.acceleration, "peak acceleration of every segment")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--payload", c.payload, "MASS or MASS,cx,cy,cz: a point load at the tool (kg, m)");
+  cmd->add_option("--max-step", c.maxStep,
+                  "a joint moving more than this in one step is a branch jump (rad; default 0.25)")
+      ->check(CLI::PositiveNumber);
+}
+
+namespace {
+
+using nlohmann::json;
+
 std::string limitText(double v) {
   return std::isfinite(v) ? text(v) : "-";
 }
 
-int runTrajectory(const Options& o, const TrajectoryCli& c) {
+int runTrajectory(const Options& o, const PathCli& c) {
   if (!o.out.empty()) requireOutput(o.out, o.overwrite);
   Loaded l = load(o);
   requireTask(l, o);
@@ -185,25 +195,12 @@ int runTrajectory(const Options& o, const TrajectoryCli& c) {
 } // namespace
 
 void addTrajectoryCommand(CLI::App& app, Options& o) {
-  static TrajectoryCli c; // lives as long as the parse
+  static PathCli c; // lives as long as the parse
   CLI::App* cmd = app.add_subcommand(
       "trajectory", "the task as a timed path: joint motion, speeds and torques along it, the "
                     "indices' statistics and every event; exit status 3 when infeasible");
   addCommonOptions(cmd, o);
-  cmd->add_option("--dt", c.dt, "time step in seconds (default 0.01)")->check(CLI::PositiveNumber);
-  cmd->add_option("--segments", c.segments,
-                  "ptp or lin for every segment, or one kind per segment (ptp,lin,...): replaces "
-                  "the project's segment kinds");
-  cmd->add_option("--speed", c.speed,
-                  "peak speed of every segment (m/s for lin and circ, rad/s or m/s per joint "
-                  "for ptp)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--acceleration", c.acceleration, "peak acceleration of every segment")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--payload", c.payload, "MASS or MASS,cx,cy,cz: a point load at the tool (kg, m)");
-  cmd->add_option("--max-step", c.maxStep,
-                  "a joint moving more than this in one step is a branch jump (rad; default 0.25)")
-      ->check(CLI::PositiveNumber);
+  addPathOptions(cmd, c);
   cmd->add_option("--length", o.length,
                   "characteristic length L in metres for mixed rows, or auto (default)");
   cmd->add_option("-o", o.out, "write every sample to a CSV file");

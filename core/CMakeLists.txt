@@ -35,6 +35,7 @@ add_library(ms_core STATIC
   io/workspace_export.cpp
   io/trajectory_export.cpp
   io/drive_catalogue.cpp
+  io/drive_export.cpp
   drive/drive_check.cpp
   drive/sizing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_drives.cpp
@@ -42,11 +43,7 @@ add_library(ms_core STATIC
 # The bundled drive catalogue, compiled in (bundledDriveCatalogue()); cmake re-reads it when it
 # changes.
 set(MS_BUNDLED_DRIVES ${PROJECT_SOURCE_DIR}/resources/drives/catalogue.json)
-if(EXISTS ${MS_BUNDLED_DRIVES})
-  file(READ ${MS_BUNDLED_DRIVES} MS_BUNDLED_DRIVES_TEXT)
-else()
-  set(MS_BUNDLED_DRIVES_TEXT "{\"format\": \"manipulator-studio-drives\", \"version\": 1}")
-endif()
+file(READ ${MS_BUNDLED_DRIVES} MS_BUNDLED_DRIVES_TEXT)
 configure_file(io/bundled_drives.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bundled_drives.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MS_BUNDLED_DRIVES})
 target_include_directories(ms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,9 @@
 // manipulator-cli end to end: runs the program, reads its output and exit status, and checks the
 // numbers against the core library (the CLI must only parse, convert units and print).
 
+#include "drive/sizing.hpp"
 #include "dynamics/dynamics.hpp"
+#include "io/drive_catalogue.hpp"
 #include "indices/indices.hpp"
 #include "io/design_json.hpp"
 #include "io/project_file.hpp"
@@ -966,6 +968,78 @@ TEST(Cli, WorkspaceErrorsNameTheProblem) {
   EXPECT_NE(r.out.find("is not yaw:N, cone:"), std::string::npos) << r.out;
   r = run("workspace " + kPuma + " --replicas 1", true);
   EXPECT_EQ(r.status, 2) << r.out; // a command-line error
+}
+
+
+TEST(Cli, SizeChoosesTheCoresDrivesWritesThemAndNamesTheFailingJointAndCheck) {
+  const std::string plate = std::string("'") + MS_RESOURCE_DIR + "/examples/thesis-plate-path.json'";
+  Result r = run("size " + plate + " --robot angular-3dof --dt 0.02 --margin 0.3 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  const ms::Project p = ms::loadProject(MS_RESOURCE_DIR "/examples/thesis-plate-path.json");
+  ms::TrajectoryOptions o;
+  o.timeStep = 0.02;
+  const ms::Robot& robot = p.robot("angular-3dof");
+  const ms::TrajectoryResult plan = ms::planTrajectory(robot, p.task, o);
+  ms::SizingOptions so;
+  so.margin = 0.3;
+  const ms::SizingResult core = ms::sizeDrives(robot, p.task.path->payload, plan.samples,
+                                               ms::bundledDriveCatalogue(), so);
+  ASSERT_TRUE(core.feasible) << core.message;
+  EXPECT_EQ(j.at("verb"), "size");
+  EXPECT_TRUE(j.at("feasible").get<bool>());
+  EXPECT_EQ(j.at("iterations").get<int>(), core.iterations);
+  EXPECT_EQ(j.at("drive_mass").get<double>(), core.report.driveMass);
+  ASSERT_EQ(j.at("joints").size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(j.at("joints").at(k).at("motor"), core.robot.drive(k)->motor.name);
+    EXPECT_EQ(j.at("joints").at(k).at("gearbox"), core.robot.drive(k)->gearbox.name);
+    EXPECT_EQ(j.at("joints").at(k).at("worst_utilisation").get<double>(),
+              core.report.joints[k]->worstUtilisation());
+  }
+
+  // -o writes the project with the drives; --check then checks them, and a tighter margin fails.
+  const std::string out = ::testing::TempDir() + "/ms-sized.json";
+  std::remove(out.c_str());
+  r = run("size " + plate + " --robot angular-3dof --dt 0.02 --margin 0.3 -o '" + out + "'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("motor-rms [%]"), std::string::npos) << r.out;
+  const ms::Project sized = ms::loadProject(out);
+  ASSERT_TRUE(sized.robot("angular-3dof").hasDrives());
+  EXPECT_EQ(sized.robot("angular-3dof").drive(1)->motor.name, core.robot.drive(1)->motor.name);
+  r = run("size '" + out + "' --robot angular-3dof --dt 0.02 --margin 0.3 --check --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("joints").at(1).at("worst_utilisation").get<double>(),
+            core.report.joints[1]->worstUtilisation());
+  const double worst = core.report.worstUtilisation;
+  const std::string tight = std::to_string(1.0 / worst - 1.0 + 0.01);
+  r = run("size '" + out + "' --robot angular-3dof --dt 0.02 --check --margin " + tight, true);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("not feasible: joint " + std::to_string(core.report.worstJoint + 1)),
+            std::string::npos) << r.out;
+  r = run("size " + plate + " --robot angular-3dof -o '" + out + "'", true);
+  EXPECT_EQ(r.status, 1) << r.out; // never over an existing file without --force
+
+  // A catalogue of drives too small for the arm: exit 3, naming the joint, the pair and the check.
+  ms::DriveCatalogue small;
+  small.motors.push_back(ms::bundledDriveCatalogue().motors.front());
+  for (const ms::Gearbox& g : ms::bundledDriveCatalogue().gearboxes)
+    if (g.name.find("CSF-8") != std::string::npos) small.gearboxes.push_back(g);
+  ASSERT_EQ(small.gearboxes.size(), 1u);
+  const std::string cat = ::testing::TempDir() + "/ms-small-drives.json";
+  std::ofstream(cat) << ms::serializeDriveCatalogue(small);
+  r = run("size " + plate + " --robot angular-3dof --dt 0.02 --only-catalogue --catalogue '" +
+              cat + "'",
+          true);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("joint 2 (q2): no motor-gearbox pair passes"), std::string::npos) << r.out;
+  // A bad catalogue file is refused with its path.
+  std::ofstream(cat) << R"({"format": "manipulator-studio-drives", "version": 1, "gearboxes":
+    [{"name": "x", "ratio": 0, "rated_torque": 1, "peak_torque": 2}]})";
+  r = run("size " + plate + " --robot angular-3dof --catalogue '" + cat + "'", true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("gearboxes[0].ratio: must be positive"), std::string::npos) << r.out;
 }
 
 } // namespace
