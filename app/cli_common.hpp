@@ -50,6 +50,10 @@ struct Options {
   long gciSamples = 1024;             // design: --gci-samples N
   bool pathMode = false;              // design: --path
   double pathStep = 0.05;             // design: --path-dt S
+  std::string drives;                 // design: --drives mass|utilisation
+  double driveWeight = 1.0;           // design: --drive-weight W
+  double driveMargin = 0.2;           // design: --drive-margin M
+  std::string catalogue;              // design: --catalogue FILE (added to the bundled one)
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
 };
 

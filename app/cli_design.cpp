@@ -5,6 +5,7 @@
 
 #include "design/design_service.hpp"
 #include "io/design_json.hpp"
+#include "io/drive_catalogue.hpp"
 #include "model/validation.hpp"
 
 #include <algorithm>
@@ -58,6 +59,15 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
   if (given("--gci-samples")) s.gci.samples = o.gciSamples;
   if (given("--path")) s.path.use = o.pathMode;
   if (given("--path-dt")) s.path.timeStep = o.pathStep;
+  if (given("--drives")) {
+    const auto objective = driveObjectiveFromName(o.drives);
+    if (!objective) throw std::invalid_argument("--drives must be mass or utilisation");
+    s.drives.use = true;
+    s.drives.objective = *objective;
+  }
+  if (given("--drive-weight")) s.drives.weight = o.driveWeight;
+  if (given("--drive-margin")) s.drives.margin = o.driveMargin;
+  if (given("--catalogue")) s.drives.catalogueFile = o.catalogue;
 
   if (given("--free")) {
     const DesignSpace defaults = DesignSpace::thesisDefault(robot);
@@ -139,7 +149,8 @@ int runDesign(const Options& o) {
       throw std::invalid_argument("--resume needs --generations, the number of generations in all");
     for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
                                "--free", "--bounds", "--indices", "--gci", "--gci-samples",
-                               "--path", "--path-dt"})
+                               "--path", "--path-dt", "--drives", "--drive-weight",
+                               "--drive-margin", "--catalogue"})
       if (o.designCommand->count(option) > 0)
         throw std::invalid_argument(std::string(option) +
                                     " cannot change a resumed run: it keeps its settings");
@@ -162,6 +173,13 @@ int runDesign(const Options& o) {
     job.resume = stored->checkpoint;
   } else {
     job.settings = designSettings(o, stored, robot);
+  }
+  if (job.settings.drives.use) { // the bundled catalogue, and the run's own file on top
+    DriveCatalogue catalogue = bundledDriveCatalogue();
+    if (!job.settings.drives.catalogueFile.empty())
+      catalogue = mergeCatalogues(std::move(catalogue),
+                                  loadDriveCatalogue(job.settings.drives.catalogueFile));
+    job.settings.drives.catalogue = std::make_shared<const DriveCatalogue>(std::move(catalogue));
   }
   DesignService service(std::move(job)); // throws ValidationError naming every problem
 
@@ -213,6 +231,10 @@ int runDesign(const Options& o) {
             << (run.settings.gci.use ? ", GCI " + text(run.best.gci) : std::string())
             << (run.settings.path.use ? ", " + std::to_string(run.best.pathEvents) + " path events"
                                       : std::string())
+            << (run.settings.drives.use && run.best.driveFailures == 0
+                    ? ", drives " + text(run.best.driveMass, 4) + " kg at worst " +
+                          text(100.0 * run.best.driveUtilisation, 3) + " %"
+                    : run.settings.drives.use ? ", drives not sized" : std::string())
             << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
   return 0;
@@ -262,6 +284,17 @@ void addDesignCommand(CLI::App& app, Options& o) {
                 "index means)");
   des->add_option("--path-dt", o.pathStep, "time step of path mode in seconds (default 0.05)")
       ->check(CLI::PositiveNumber);
+  des->add_option("--drives", o.drives,
+                  "path mode: size each design's drives from the catalogue and minimise their "
+                  "total mass or worst utilisation (mass|utilisation): a term of the weighted "
+                  "fitness, an objective of NSGA-II");
+  des->add_option("--drive-weight", o.driveWeight, "weight of the drives' term (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  des->add_option("--drive-margin", o.driveMargin,
+                  "safety margin of the drive sizing (default 0.2)")
+      ->check(CLI::NonNegativeNumber);
+  des->add_option("--catalogue", o.catalogue,
+                  "a drive catalogue file added to the bundled one (for --drives)");
   des->add_option("-o,--out", o.out,
                   "result project: the input plus the designed robot and the run")
       ->required();

@@ -163,6 +163,41 @@ QString problemText(const Problem& p) {
   case ProblemCode::CsvCells:
     why = QCoreApplication::translate("Problem", "expected x,y,z or x,y,z,roll,pitch,yaw");
     break;
+  case ProblemCode::DriveCount:
+    why = QCoreApplication::translate(
+              "Problem", "there are %1 drive entries for %2 joints; give one per joint")
+              .arg(v(0), v(1));
+    break;
+  case ProblemCode::PeakBelowRating:
+    why = QCoreApplication::translate("Problem",
+                                      "the peak torque %1 is below the continuous (rated) torque %2")
+              .arg(v(0), v(1));
+    break;
+  case ProblemCode::Efficiency:
+    why = QCoreApplication::translate("Problem", "must be above 0 and at most 1, not %1").arg(v(0));
+    break;
+  case ProblemCode::EnvelopeOrder:
+    why = QCoreApplication::translate(
+        "Problem", "the envelope's speeds must start at 0 and increase from point to point");
+    break;
+  case ProblemCode::GearboxKind:
+    why = QCoreApplication::translate("Problem",
+                                      "a screw drives a prismatic joint and a rotary gearbox a "
+                                      "revolute one; this gearbox does not fit its joint");
+    break;
+  case ProblemCode::NoSuchFrame:
+    why = QCoreApplication::translate("Problem",
+                                      "is frame %1; the frames are 0 (the base) to %2")
+              .arg(v(0), v(1));
+    break;
+  case ProblemCode::DrivesNeedPath:
+    why = QCoreApplication::translate(
+        "Problem", "drive sizing needs path mode: the drives are sized on the path");
+    break;
+  case ProblemCode::NoCatalogue:
+    why = QCoreApplication::translate(
+        "Problem", "the drive catalogue has no motor and gearbox for some joint's kind");
+    break;
   case ProblemCode::NothingToContinue:
     why = QCoreApplication::translate(
               "Problem", "%1 generations are not more than the %2 already run; raise Generations")

@@ -92,7 +92,9 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     e = validate(robot).empty() ? evaluateDesign(robot, task, w.solver, w.data, L)
                                 : invalidDesignEvaluation();
     if (o.gci.use && std::isfinite(e.qep)) e.gci = designGci(robot, task, o.gci.samples, L);
-    if (o.path.use && std::isfinite(e.qep)) evaluatePath(robot, task, o.path.timeStep, L, e);
+    if (o.path.use && std::isfinite(e.qep))
+      evaluatePath(robot, task, o.path.timeStep, L, e,
+                   o.drives.use ? o.drives.catalogue.get() : nullptr, o.drives.margin);
   };
 
   while (!evo.done()) {

@@ -1,6 +1,8 @@
 #include "design/design_service.hpp"
 
 #include "analysis/task_analysis.hpp"
+#include "drive/sizing.hpp"
+#include "trajectory/trajectory.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -56,6 +58,7 @@ DesignOptions DesignSettings::options() const {
   o.directions = directions;
   o.gci = gci;
   o.path = path;
+  o.drives = drives;
   return o;
 }
 
@@ -81,6 +84,17 @@ std::vector<Problem> validate(const DesignSettings& s) {
       out.push_back({"path", "path mode needs the weighted fitness or NSGA-II; the thesis' "
                              "fitness (Eq. 3.3.2) has no path term",
                      ProblemCode::PathNeedsWeighted, {}});
+  }
+  if (s.drives.use) {
+    if (!s.path.use)
+      out.push_back({"drives", "drive sizing needs path mode: the drives are sized on the path",
+                     ProblemCode::DrivesNeedPath, {}});
+    if (!std::isfinite(s.drives.weight) || s.drives.weight < 0.0)
+      out.push_back({"drives.weight", "the weight must be finite and not negative",
+                     ProblemCode::NegativeWeight, {s.drives.weight}});
+    if (!std::isfinite(s.drives.margin) || s.drives.margin < 0.0)
+      out.push_back({"drives.margin", "the safety margin must be finite and not negative",
+                     ProblemCode::Negative, {s.drives.margin}});
   }
   if (s.gci.use) {
     if (!std::isfinite(s.gci.weight) || s.gci.weight < 0.0)
@@ -194,6 +208,23 @@ std::vector<Problem> validate(const DesignJob& job) {
     out.push_back({"task", "the task has no waypoints", ProblemCode::NoWaypoints, {}});
   if (job.settings.path.use && !job.task.path)
     out.push_back({"path", "path mode needs the task's path: give its segments", ProblemCode::NoPath, {}});
+  if (job.settings.drives.use) {
+    const DriveCatalogue* c = job.settings.drives.catalogue.get();
+    for (const Joint& j : job.templ.joints) {
+      bool pair = false;
+      if (c && !c->motors.empty())
+        for (const Gearbox& g : c->gearboxes)
+          pair = pair || g.linear() != j.isRevolute();
+      if (!pair) {
+        out.push_back({"drives.catalogue",
+                       std::string("the drive catalogue has no motor with a ") +
+                           (j.isRevolute() ? "rotary gearbox" : "screw") + " for joint '" +
+                           j.name + "'",
+                       ProblemCode::NoCatalogue, {}});
+        break;
+      }
+    }
+  }
   if (job.resume) {
     if (!canContinue(job.settings.algorithm))
       out.push_back({"algorithm",
@@ -227,6 +258,27 @@ DesignService::DesignService(DesignJob job) : m_job(std::move(job)) {
   m_control.keepCheckpoint = canContinue(m_job.settings.algorithm);
   if (m_job.resume) m_reports = m_job.resume->history;
 }
+
+namespace {
+
+/// The drives of a design sized on its path as the run sized them (empty when its path cannot
+/// be planned).
+std::vector<std::optional<Drive>> bestDrivesOf(const Robot& robot, const Task& task,
+                                               const DesignOptions& o) {
+  try {
+    TrajectoryOptions to;
+    to.timeStep = o.path.timeStep;
+    to.characteristicLength = o.characteristicLength;
+    const TrajectoryResult plan = planTrajectory(robot, task, to);
+    SizingOptions so;
+    so.margin = o.drives.margin;
+    return sizeDrives(robot, task.path->payload, plan.samples, *o.drives.catalogue, so).robot.drives;
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+} // namespace
 
 DesignRun DesignService::run(const std::function<void(const GenerationReport&)>& onGeneration) {
   DesignOptions options = m_job.settings.options();
@@ -263,6 +315,8 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
   run.history = result.history;
   run.pareto = result.pareto;
   if (canContinue(m_job.settings.algorithm)) run.checkpoint = result.checkpoint;
+  if (options.drives.use && run.bestDesign.size() == m_space.size() && m_space.size() > 0)
+    run.bestDrives = bestDrivesOf(m_space.robotAt(run.bestDesign), task, options);
   std::lock_guard<std::mutex> lock(m_mutex);
   m_result = run;
   return run;
@@ -309,6 +363,7 @@ Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<
   if (run.bestDesign.size() != space.size() || space.size() == 0)
     throw std::invalid_argument("the design run has no best design yet");
   Robot designed = space.robotAt(run.bestDesign);
+  if (run.bestDrives.size() == designed.joints.size()) designed.drives = run.bestDrives;
   // A template's meshes (kept from a URDF) fit its own link lengths, not the designed ones: the
   // designed robot is drawn and exported from its DH geometry.
   for (Link& l : designed.links)

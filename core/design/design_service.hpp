@@ -51,6 +51,7 @@ struct DesignSettings {
   std::array<Better, 6> directions = FitnessSettings{}.directions;
   GciTerm gci;   ///< the GCI as a term (weighted fitness, NSGA-II), off by default
   PathTerm path; ///< path mode: designs judged on the task's timed path, off by default
+  DriveTerm drives; ///< path mode: each design's drives sized, their mass or utilisation a term
 
   /// The design space over `templateRobot` (which the caller looks up).
   DesignSpace space(const Robot& templateRobot) const;
@@ -63,7 +64,7 @@ inline constexpr long kMinGciSamples = 64;
 inline constexpr long kMaxGciSamples = 1'000'000;
 
 /// Problems of the settings alone: population below 2, generations below 1, a negative or
-/// non-finite weight, the GCI with the thesis' fitness (EvoNorm, CMA-ES) or with fewer than 64
+/// non-finite weight, drive sizing without path mode or with a negative margin, the GCI with the thesis' fitness (EvoNorm, CMA-ES) or with fewer than 64
 /// or more than 1e6 samples; paths "population", "indices[2].weight", "gci".
 std::vector<Problem> validate(const DesignSettings& settings);
 
@@ -83,6 +84,8 @@ struct DesignRun {
   std::vector<GenerationReport> history;
   std::vector<ParetoPoint> pareto;
   std::optional<DesignCheckpoint> checkpoint; ///< EvoNorm only
+  /// The best design's drives, sized on its path when the run sizes drives (else empty).
+  std::vector<std::optional<Drive>> bestDrives;
 };
 
 /// What a run needs: the settings, the template robot they name, the task, the threads and,

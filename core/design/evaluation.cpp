@@ -1,5 +1,6 @@
 #include "design/evaluation.hpp"
 
+#include "drive/sizing.hpp"
 #include "kinematics/pose_error.hpp"
 #include "trajectory/trajectory.hpp"
 #include "workspace/workspace.hpp"
@@ -16,7 +17,7 @@ DesignEvaluation invalidDesignEvaluation() {
 }
 
 void evaluatePath(const Robot& robot, const Task& task, double timeStep, double L,
-                  DesignEvaluation& e) {
+                  DesignEvaluation& e, const DriveCatalogue* drives, double margin) {
   try {
     TrajectoryOptions o;
     o.timeStep = timeStep;
@@ -26,6 +27,17 @@ void evaluatePath(const Robot& robot, const Task& task, double timeStep, double 
     for (std::size_t k = 0; k < 6; ++k)
       e.indices[k] = r.indices[k].defined > 0 ? r.indices[k].mean
                                               : std::numeric_limits<double>::quiet_NaN();
+    if (drives && e.pathEvents == 0) {
+      SizingOptions so;
+      so.margin = margin;
+      const SizingResult sized = sizeDrives(robot, task.path->payload, r.samples, *drives, so);
+      e.driveMass = sized.report.driveMass;
+      e.driveUtilisation = sized.report.worstUtilisation;
+      e.driveFailures = 0;
+      for (const JointSizing& j : sized.joints)
+        e.driveFailures += j.sized && !j.found;
+      if (!sized.converged) e.driveFailures = std::max(e.driveFailures, 1);
+    }
   } catch (const std::exception&) {
     e.pathEvents = kUnplannablePath;
     e.indices.fill(std::numeric_limits<double>::quiet_NaN());

@@ -5,6 +5,7 @@
 /// summed over the waypoints) and the mean of each index over the reached waypoints.
 
 #include "ik/ik_solver.hpp"
+#include "model/drive.hpp"
 #include "indices/indices.hpp"
 
 #include <array>
@@ -22,6 +23,11 @@ struct DesignEvaluation {
   /// Path mode: the events of the task's timed path (trajectory/trajectory.hpp; 0: feasible);
   /// -1 when the path was not planned. `indices` are then the path's time means.
   int pathEvents = -1;
+  /// Drive sizing (DriveTerm): the sized drives' total mass [kg] and worst utilisation, and the
+  /// joints without a passing pair (-1: not sized).
+  double driveMass = std::numeric_limits<double>::quiet_NaN();
+  double driveUtilisation = std::numeric_limits<double>::quiet_NaN();
+  int driveFailures = -1;
 };
 
 /// The evaluation of a design that is not a valid robot: QEP infinite, no index defined.
@@ -36,10 +42,12 @@ DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& 
 
 /// Path mode: plans the task's timed path for the design at `timeStep` (the task must have one)
 /// and replaces e's indices by the path's time means; e.pathEvents counts the path's events (a
-/// plan that cannot be made counts as kUnplannablePath events).
+/// plan that cannot be made counts as kUnplannablePath events). With `drives`, a path without
+/// events also sizes the design's drives (drive/sizing.hpp) with `margin` and fills e.drive*.
 inline constexpr int kUnplannablePath = 1000;
 void evaluatePath(const Robot& robot, const Task& task, double timeStep, double characteristicLength,
-                  DesignEvaluation& e);
+                  DesignEvaluation& e, const DriveCatalogue* drives = nullptr,
+                  double margin = 0.2);
 
 /// Gosselin and Angeles' global conditioning index of a design for a task: the mean of 1/CN over
 /// `samples` joint-space samples (workspace/workspace.hpp: two scrambled Sobol replicas of one

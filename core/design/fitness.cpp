@@ -22,6 +22,32 @@ double metDisc(double penalty, Index index, double bestSoFar, double current) {
   return metDisc(penalty, indexDirection(index), bestSoFar, current);
 }
 
+std::string_view driveObjectiveName(DriveTerm::Objective objective) {
+  return objective == DriveTerm::Objective::Mass ? "mass" : "utilisation";
+}
+
+std::optional<DriveTerm::Objective> driveObjectiveFromName(std::string_view name) {
+  for (auto o : {DriveTerm::Objective::Mass, DriveTerm::Objective::Utilisation})
+    if (name == driveObjectiveName(o)) return o;
+  return std::nullopt;
+}
+
+namespace {
+
+/// The drives' value that the DriveTerm minimises.
+double driveValue(const DesignEvaluation& e, const DriveTerm& t) {
+  return t.objective == DriveTerm::Objective::Mass ? e.driveMass : e.driveUtilisation;
+}
+
+/// How far a design without passing drives is from them: its worst utilisation (capped), or the
+/// cap when they were not sized.
+double driveShortfall(const DesignEvaluation& e) {
+  constexpr double kCap = 1000.0;
+  return std::isfinite(e.driveUtilisation) ? std::min(e.driveUtilisation, kCap) : kCap;
+}
+
+} // namespace
+
 double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,
                      const FitnessSettings& s) {
   double fe = e.qep;
@@ -38,12 +64,14 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Fitnes
     tol2 += 2.0 * w.tolerance * w.tolerance; // position + weighted orientation
   if (e.qep > tol2) return 1e6 + e.qep;
   if (s.path.use && e.pathEvents != 0) return 1e5 + std::max(e.pathEvents, 1);
+  if (s.drives.use && e.driveFailures != 0) return 1e4 + driveShortfall(e);
   double score = 0.0;
   for (std::size_t k = 0; k < 6; ++k) {
     if (!s.useIndex[k]) continue;
     score += s.weights[k] * indexScore(s.directions[k], e.indices[k]);
   }
   if (s.gci.use) score += s.gci.weight * indexScore(Better::Higher, e.gci);
+  if (s.drives.use) score += s.drives.weight * indexScore(Better::Lower, driveValue(e, s.drives));
   return score;
 }
 
@@ -55,6 +83,9 @@ double indexScore(Better better, double v) {
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& s) {
   std::vector<double> f{std::isfinite(e.qep) ? e.qep : 1e300};
   if (s.path.use) f.push_back(e.pathEvents < 0 ? kUnplannablePath : e.pathEvents);
+  if (s.drives.use)
+    f.push_back(e.driveFailures == 0 ? indexScore(Better::Lower, driveValue(e, s.drives))
+                                     : 50.0 + driveShortfall(e));
   for (std::size_t k = 0; k < 6; ++k) {
     if (!s.useIndex[k]) continue;
     f.push_back(indexScore(s.directions[k], e.indices[k]));

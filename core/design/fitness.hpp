@@ -22,10 +22,13 @@
 ///   values of the six indices only), and a run that asks for both is refused.
 
 #include "design/evaluation.hpp"
+#include "model/drive.hpp"
 #include "model/task.hpp"
 
 #include <array>
+#include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -54,6 +57,28 @@ struct PathTerm {
   double timeStep = 0.05; ///< [s]
 };
 
+/// Drive sizing in path mode: each design's drives are sized on its path (drive/sizing.hpp, the
+/// lightest pairs of `catalogue` that pass with `margin`), and the total drive mass or the worst
+/// utilisation becomes a term of the weighted fitness (w log(value)) and an objective of NSGA-II
+/// (log(value)). A design for which some joint has no passing pair scores 1e4 + its worst
+/// utilisation in the weighted fitness, below one whose path has events (1e5 + events); NSGA-II
+/// gets 50 + that utilisation. The drive choices are not genes of the search: the sizing gives
+/// every design its best drives.
+struct DriveTerm {
+  enum class Objective { Mass, Utilisation };
+  bool use = false;
+  Objective objective = Objective::Mass;
+  double weight = 1.0;
+  double margin = 0.2;
+  /// Where the catalogue comes from, for the record ("": the bundled one); the front end loads
+  /// it into `catalogue` before the run.
+  std::string catalogueFile;
+  std::shared_ptr<const DriveCatalogue> catalogue;
+};
+/// "mass", "utilisation".
+std::string_view driveObjectiveName(DriveTerm::Objective objective);
+std::optional<DriveTerm::Objective> driveObjectiveFromName(std::string_view name);
+
 /// Which indices a fitness uses, their weights and directions (kAllIndices order); the
 /// defaults are the thesis' (all six, weight 1, indexDirection()).
 struct FitnessSettings {
@@ -68,6 +93,7 @@ struct FitnessSettings {
   }();
   GciTerm gci;
   PathTerm path;
+  DriveTerm drives;
 };
 
 /// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
@@ -88,7 +114,7 @@ double weightedFitness(const DesignEvaluation& e, const Task& task,
 double indexScore(Better better, double value);
 
 /// Objectives of NSGA-II, all minimised: QEP (1e300 when infinite), the path's events in path
-/// mode, then indexScore() of each chosen index, then indexScore(Higher, GCI) when the GCI is
+/// mode, the drives' objective when they are sized, then indexScore() of each chosen index, then indexScore(Higher, GCI) when the GCI is
 /// used.
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& settings);
 

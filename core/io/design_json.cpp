@@ -1,4 +1,5 @@
 #include "io/design_json_detail.hpp"
+#include "io/drive_json_detail.hpp"
 
 #include <limits>
 #include <stdexcept>
@@ -33,14 +34,25 @@ json evaluationJson(const DesignEvaluation& e) {
   json out{{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
   if (!std::isnan(e.gci)) out["gci"] = jsonNumber(e.gci);
   if (e.pathEvents >= 0) out["path_events"] = e.pathEvents;
+  if (e.driveFailures >= 0)
+    out["drives"] = {{"mass", jsonNumber(e.driveMass)},
+                     {"utilisation", jsonNumber(e.driveUtilisation)},
+                     {"failures", e.driveFailures}};
   return out;
 }
 
 /// Reads evaluationJson()'s object; the indices may also be an array in kAllIndices order, as
 /// checkpoints written before were.
 DesignEvaluation readEvaluation(const Node& node) {
-  node.requireObject({"qep", "reached", "indices", "gci", "path_events"});
+  node.requireObject({"qep", "reached", "indices", "gci", "path_events", "drives"});
   DesignEvaluation e;
+  if (node.has("drives")) {
+    const Node d = node.key("drives");
+    d.requireObject({"mass", "utilisation", "failures"});
+    e.driveMass = d.need("mass").numberOrNull(kNaN);
+    e.driveUtilisation = d.need("utilisation").numberOrNull(kNaN);
+    e.driveFailures = static_cast<int>(d.need("failures").integer(0, kMaxJoints));
+  }
   if (node.has("path_events")) e.pathEvents = static_cast<int>(node.key("path_events").integer(0, kUnplannablePath));
   if (node.has("gci")) e.gci = node.key("gci").numberOrNull(kNaN);
   e.qep = node.need("qep").numberOrNull(kInf);
@@ -225,6 +237,18 @@ json designRunJson(const DesignRun& r) {
   if (s.gci.use)
     doc["gci"] = {{"use", true}, {"weight", jsonNumber(s.gci.weight)}, {"samples", s.gci.samples}};
   if (s.path.use) doc["path_mode"] = {{"time_step", jsonNumber(s.path.timeStep)}};
+  if (s.drives.use)
+    doc["drives"] = {{"objective", std::string(driveObjectiveName(s.drives.objective))},
+                     {"weight", jsonNumber(s.drives.weight)},
+                     {"margin", jsonNumber(s.drives.margin)},
+                     {"catalogue", s.drives.catalogueFile.empty() ? json(nullptr)
+                                                                  : json(s.drives.catalogueFile)}};
+  if (!r.bestDrives.empty()) {
+    json drives = json::array();
+    for (const auto& d : r.bestDrives)
+      drives.push_back(d ? driveJson(*d) : json(nullptr));
+    doc["best_drives"] = std::move(drives);
+  }
   // The checkpoint's reports are the run's history: stored once.
   if (r.checkpoint) doc["checkpoint"] = checkpointJson(*r.checkpoint, false);
   return doc;
@@ -234,7 +258,7 @@ DesignRun readDesignRun(const Node& node) {
   node.requireObject({"algorithm", "template", "fitness", "population", "generations", "seed",
                       "seeded", "parameters", "indices", "result", "stopped", "best_fitness",
                       "best", "best_design", "history", "pareto_front", "checkpoint", "gci",
-                      "path_mode"});
+                      "path_mode", "drives", "best_drives"});
   DesignRun r;
   DesignSettings& s = r.settings;
   if (node.has("algorithm")) {
@@ -308,6 +332,27 @@ DesignRun readDesignRun(const Node& node) {
     s.path.use = true;
     s.path.timeStep = m.numberOr("time_step", s.path.timeStep);
     if (!(s.path.timeStep > 0.0)) m.key("time_step").fail("the time step must be positive");
+  }
+  if (node.has("drives")) {
+    const Node d = node.key("drives");
+    d.requireObject({"objective", "weight", "margin", "catalogue"});
+    s.drives.use = true;
+    const std::string objective = d.stringOr("objective", "mass");
+    const auto o = driveObjectiveFromName(objective);
+    if (!o) d.key("objective").fail("must be \"mass\" or \"utilisation\", not \"" + objective + "\"");
+    s.drives.objective = *o;
+    s.drives.weight = d.numberOr("weight", 1.0);
+    if (s.drives.weight < 0.0) d.key("weight").fail("the weight must not be negative");
+    s.drives.margin = d.numberOr("margin", 0.2);
+    if (s.drives.margin < 0.0) d.key("margin").fail("the margin must not be negative");
+    if (d.has("catalogue") && !d.key("catalogue").raw().is_null())
+      s.drives.catalogueFile = d.key("catalogue").string();
+  }
+  if (node.has("best_drives")) {
+    const Node d = node.key("best_drives");
+    for (std::size_t i = 0, n = d.arraySize(); i < n; ++i)
+      r.bestDrives.push_back(d.at(i).raw().is_null() ? std::optional<Drive>{}
+                                                     : std::optional<Drive>{readDrive(d.at(i))});
   }
   r.resultRobot = node.stringOr("result", "");
   if (node.has("stopped")) r.stopped = node.key("stopped").boolean();

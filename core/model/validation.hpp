@@ -62,7 +62,8 @@ enum class ProblemCode {
   EnvelopeOrder,       ///< values: the point (0-based); speeds must increase from 0
   GearboxKind,         ///< a screw on a revolute joint, or a rotary gearbox on a prismatic one
   NoSuchFrame,         ///< values: the frame, the largest frame (the number of joints)
-  DuplicateName,       ///< two catalogue entries of one name
+  DrivesNeedPath,      ///< drive sizing in a design run without path mode
+  NoCatalogue,         ///< drive sizing without a motor-gearbox pair for some joint's kind
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

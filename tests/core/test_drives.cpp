@@ -18,7 +18,9 @@
 #include "drive/drive_check.hpp"
 #include "drive/sizing.hpp"
 
+#include "design/design_service.hpp"
 #include "dynamics/dynamics.hpp"
+#include "io/design_json.hpp"
 #include "io/drive_catalogue.hpp"
 #include "io/project_file.hpp"
 #include "kdl_oracle.hpp"
@@ -574,6 +576,93 @@ TEST(DriveCatalogue, DrivesRoundTripThroughTheProjectFileAndBadOnesNameTheirJoin
   Robot ratio = r;
   ratio.drives[1]->gearbox.ratio = 0.0;
   refused(ratio, "robots[0].joints[1].drive.gearbox.ratio");
+}
+
+
+TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDrives) {
+  // The 2R arm of SwingCase with a free first link: the task (a line from (0.9, 0) to (0.7, 0.3))
+  // needs a1 >= 0.5, and a longer link needs heavier drives.
+  SwingCase c;
+  Task task;
+  for (const auto& [x, y] : {std::pair{0.9, 0.0}, std::pair{0.7, 0.3}}) {
+    Waypoint w;
+    w.position = {x, y, 0.0};
+    w.constrained = planeRows();
+    w.tolerance = 1e-4;
+    task.waypoints.push_back(w);
+  }
+  TaskPath path;
+  path.segments.resize(1);
+  path.segments[0].law.speed = 0.5;
+  path.segments[0].law.acceleration = 2.0;
+  task.path = path;
+  Robot templ = c.robot;
+  templ.name = "swing";
+  templ.joints[0].a = 0.8;
+  auto catalogue = std::make_shared<const DriveCatalogue>(c.catalogue);
+
+  // Brute force on a grid of a1: the lightest drives of a design whose path is feasible.
+  double lightest = std::numeric_limits<double>::infinity();
+  double templMass = 0.0;
+  for (int k = 0; k <= 60; ++k) {
+    Robot r = templ;
+    r.joints[0].a = 0.3 + 0.01 * k;
+    DesignEvaluation e;
+    IkSolver solver;
+    IndexData data;
+    e = evaluateDesign(r, task, solver, data, 1.0);
+    if (e.reached < 2) continue;
+    evaluatePath(r, task, 0.05, 0.0, e, catalogue.get(), 0.2);
+    if (e.pathEvents != 0 || e.driveFailures != 0) continue;
+    lightest = std::min(lightest, e.driveMass);
+    if (k == 50) templMass = e.driveMass;
+  }
+  ASSERT_TRUE(std::isfinite(lightest));
+  ASSERT_LT(lightest, templMass); // the trade exists: the template's link is too long
+
+  DesignJob job;
+  job.templ = templ;
+  job.task = task;
+  job.threads = 2;
+  job.settings.templateRobot = templ.name;
+  job.settings.fitness = FitnessForm::Weighted;
+  job.settings.useIndex.fill(false);
+  job.settings.path.use = true;
+  job.settings.drives.use = true;
+  job.settings.drives.catalogue = catalogue;
+  job.settings.population = 12;
+  job.settings.generations = 10;
+  job.settings.seed = 3;
+  job.settings.parameters = {DesignParameter{0, DesignQuantity::A, 0.3, 0.9}};
+  const DesignRun run = DesignService(job).run();
+  ASSERT_EQ(run.bestDesign.size(), 1);
+  EXPECT_EQ(run.best.pathEvents, 0);
+  EXPECT_EQ(run.best.driveFailures, 0);
+  EXPECT_EQ(run.best.driveMass, lightest);
+  EXPECT_NEAR(run.bestFitness, std::log(lightest), 1e-12);
+  // The designed robot carries the drives it was sized with.
+  const Robot designed = designedRobot(run, templ, {templ});
+  ASSERT_TRUE(designed.hasDrives());
+  double mass = 0.0;
+  for (int j = 0; j < 2; ++j)
+    mass += designed.drive(j)->mass();
+  EXPECT_EQ(mass, lightest);
+  // The settings and the drives survive the project file.
+  const DesignRun back = designRunFromJson(designRunToJson(run));
+  EXPECT_TRUE(back.settings.drives.use);
+  EXPECT_EQ(back.settings.drives.margin, 0.2);
+  EXPECT_EQ(back.best.driveMass, lightest);
+  ASSERT_EQ(back.bestDrives.size(), 2u);
+  EXPECT_EQ(back.bestDrives[1]->motor.name, run.bestDrives[1]->motor.name);
+  // Drive sizing needs path mode and a catalogue with a pair for every joint.
+  job.settings.path.use = false;
+  EXPECT_EQ(validate(job.settings).at(0).code, ProblemCode::DrivesNeedPath);
+  job.settings.path.use = true;
+  job.settings.drives.catalogue.reset();
+  bool noCatalogue = false;
+  for (const Problem& p : validate(job))
+    noCatalogue = noCatalogue || p.code == ProblemCode::NoCatalogue;
+  EXPECT_TRUE(noCatalogue);
 }
 
 } // namespace
