@@ -20,6 +20,7 @@ add_library(ms_ui STATIC
   comparison_view.cpp
   workspace_panel.cpp
   trajectory_panel.cpp
+  drives_panel.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.
 if(TARGET ms_urdf)

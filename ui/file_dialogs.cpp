@@ -20,4 +20,12 @@ QString saveFileName(QWidget* parent, const QString& title, const QString& sugge
   return withFilterSuffix(path, chosen.isEmpty() ? filters.section(";;", 0, 0) : chosen);
 }
 
+TableFormat tableFormatOfSuffix(const QString& path) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  return suffix == "csv"                        ? TableFormat::Csv
+         : suffix == "md"                       ? TableFormat::Markdown
+         : suffix == "tex" || suffix == "latex" ? TableFormat::Latex
+                                                : TableFormat::Text;
+}
+
 } // namespace ms::ui

@@ -15,6 +15,7 @@
 #include "ui/urdf_import_dialog.hpp"
 #endif
 #include "ui/robot_view.hpp"
+#include "ui/drives_panel.hpp"
 #include "ui/trajectory_panel.hpp"
 #include "ui/workspace_panel.hpp"
 #include "ui/table_models.hpp"
@@ -568,6 +569,10 @@ void MainWindow::buildDocks() {
       dock(tr("Trajectory"), "dockTrajectory", m_trajectoryPanel, Qt::BottomDockWidgetArea);
   tabifyDockWidget(comparisonDock, workspaceDock);
   tabifyDockWidget(workspaceDock, trajectoryDock);
+  m_drivesPanel = new DrivesPanel(&m_doc, m_trajectoryPanel, this);
+  connect(m_drivesPanel, &DrivesPanel::message, this, &MainWindow::log);
+  auto* drivesDock = dock(tr("Drives"), "dockDrives", m_drivesPanel, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(trajectoryDock, drivesDock);
   designDock->raise();
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
     m_overlay.setDesign(std::nullopt);

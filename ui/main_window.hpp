@@ -32,6 +32,7 @@ class AnalysisPanel;
 class ComparisonView;
 class DesignPanel;
 class TrajectoryPanel;
+class DrivesPanel;
 class WorkspacePanel;
 class SymbolicDialog;
 class EditableTableModel;
@@ -58,6 +59,7 @@ public:
   ComparisonView* comparisonView() { return m_comparison; }
   WorkspacePanel* workspacePanel() { return m_workspacePanel; }
   TrajectoryPanel* trajectoryPanel() { return m_trajectoryPanel; }
+  DrivesPanel* drivesPanel() { return m_drivesPanel; }
 
   /// Opens a project file; on failure shows why and keeps the current project.
   bool openFile(const QString& path);
@@ -138,6 +140,7 @@ private:
   ComparisonView* m_comparison = nullptr;
   WorkspacePanel* m_workspacePanel = nullptr;
   TrajectoryPanel* m_trajectoryPanel = nullptr;
+  DrivesPanel* m_drivesPanel = nullptr;
   DesignOverlay m_overlay; ///< the design drawn over the robot, posed in the background
   QMenu* m_recentMenu = nullptr;
   QMenu* m_presetMenu = nullptr;

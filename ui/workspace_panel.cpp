@@ -59,14 +59,6 @@ QString estimate(const Estimate& e) {
   return QStringLiteral("%1 ± %2").arg(number(e.value), number(e.halfWidth, 2));
 }
 
-TableFormat formatOfSuffix(const QString& path) {
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  return suffix == "csv"                        ? TableFormat::Csv
-         : suffix == "md"                       ? TableFormat::Markdown
-         : suffix == "tex" || suffix == "latex" ? TableFormat::Latex
-                                                : TableFormat::Text;
-}
-
 } // namespace
 
 WorkspacePanel::WorkspacePanel(ProjectDocument* doc, RobotView* view, QWidget* parent)
@@ -506,7 +498,7 @@ bool WorkspacePanel::exportCloud(const QString& path, QString* error) const {
 bool WorkspacePanel::exportTable(const QString& path, QString* error) const {
   try {
     if (!m_result) throw std::invalid_argument("there is no sampled workspace to export");
-    writeFileAtomically(path.toStdString(), workspaceTable(*m_result, formatOfSuffix(path)));
+    writeFileAtomically(path.toStdString(), workspaceTable(*m_result, tableFormatOfSuffix(path)));
     return true;
   } catch (const std::exception& e) {
     if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));

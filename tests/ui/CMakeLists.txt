@@ -47,3 +47,10 @@ target_compile_definitions(ms_trajectory_panel_tests PRIVATE MS_RESOURCE_DIR="${
 add_test(NAME ms_trajectory_panel_tests COMMAND ms_trajectory_panel_tests)
 set_tests_properties(ms_trajectory_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
+
+add_executable(ms_drives_panel_tests test_drives_panel.cpp)
+target_link_libraries(ms_drives_panel_tests PRIVATE ms_ui Qt6::Test ms_warnings)
+target_compile_definitions(ms_drives_panel_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+add_test(NAME ms_drives_panel_tests COMMAND ms_drives_panel_tests)
+set_tests_properties(ms_drives_panel_tests PROPERTIES LABELS "ui;rendering" TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
