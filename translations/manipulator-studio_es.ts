@@ -182,6 +182,38 @@
         <source>a blend joins a LIN segment to the LIN segment after it</source>
         <translation>una transición une un segmento LIN con el segmento LIN siguiente</translation>
     </message>
+    <message>
+        <source>there are %1 drive entries for %2 joints; give one per joint</source>
+        <translation>hay %1 entradas de accionamiento para %2 articulaciones; indique una por articulación</translation>
+    </message>
+    <message>
+        <source>the peak torque %1 is below the continuous (rated) torque %2</source>
+        <translation>el par de pico %1 es inferior al par continuo (nominal) %2</translation>
+    </message>
+    <message>
+        <source>must be above 0 and at most 1, not %1</source>
+        <translation>debe ser mayor que 0 y como máximo 1, no %1</translation>
+    </message>
+    <message>
+        <source>the envelope&apos;s speeds must start at 0 and increase from point to point</source>
+        <translation>las velocidades de la envolvente deben empezar en 0 y crecer de un punto al siguiente</translation>
+    </message>
+    <message>
+        <source>a screw drives a prismatic joint and a rotary gearbox a revolute one; this gearbox does not fit its joint</source>
+        <translation>un husillo acciona una articulación prismática y un reductor rotativo una rotacional; este reductor no corresponde a su articulación</translation>
+    </message>
+    <message>
+        <source>is frame %1; the frames are 0 (the base) to %2</source>
+        <translation>es el sistema %1; los sistemas van de 0 (la base) a %2</translation>
+    </message>
+    <message>
+        <source>drive sizing needs path mode: the drives are sized on the path</source>
+        <translation>el dimensionado de accionamientos necesita el modo camino: los accionamientos se dimensionan sobre el camino</translation>
+    </message>
+    <message>
+        <source>the drive catalogue has no motor and gearbox for some joint&apos;s kind</source>
+        <translation>el catálogo de accionamientos no tiene motor y reductor para el tipo de alguna articulación</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1041,6 +1073,22 @@
             <numerusform>%n eventos del camino</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Size drives, minimise</source>
+        <translation>Dimensionar accionamientos, minimizar</translation>
+    </message>
+    <message>
+        <source>Path mode: each design&apos;s lightest drives from the bundled catalogue that pass every check with a 20 % margin; their total mass or worst utilisation becomes a term of the weighted fitness or an objective of NSGA-II</source>
+        <translation>Modo camino: los accionamientos más ligeros del catálogo incluido que superan todas las comprobaciones con un margen del 20 % para cada diseño; su masa total o su peor utilización pasa a ser un término de la aptitud ponderada o un objetivo de NSGA-II</translation>
+    </message>
+    <message>
+        <source>drive mass</source>
+        <translation>masa de accionamientos</translation>
+    </message>
+    <message>
+        <source>worst utilisation</source>
+        <translation>peor utilización</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::DesignSpaceModel</name>
@@ -1083,6 +1131,262 @@
     <message>
         <source>Upper</source>
         <translation>Superior</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::DrivesPanel</name>
+    <message>
+        <source>Motor peak</source>
+        <translation>Pico motor</translation>
+    </message>
+    <message>
+        <source>Motor RMS</source>
+        <translation>RMS motor</translation>
+    </message>
+    <message>
+        <source>Motor speed</source>
+        <translation>Velocidad motor</translation>
+    </message>
+    <message>
+        <source>Envelope</source>
+        <translation>Envolvente</translation>
+    </message>
+    <message>
+        <source>Gear peak</source>
+        <translation>Pico reductor</translation>
+    </message>
+    <message>
+        <source>Gear rated</source>
+        <translation>Nominal reductor</translation>
+    </message>
+    <message>
+        <source>Gear speed</source>
+        <translation>Velocidad reductor</translation>
+    </message>
+    <message>
+        <source>Load Catalogue…</source>
+        <translation>Cargar catálogo…</translation>
+    </message>
+    <message>
+        <source>Add a catalogue file (JSON) to the bundled one; its entries replace bundled ones of the same name</source>
+        <translation>Añadir un archivo de catálogo (JSON) al incluido; sus entradas sustituyen a las incluidas del mismo nombre</translation>
+    </message>
+    <message>
+        <source>A drive passes when every utilisation times (1 + margin) is at most 1</source>
+        <translation>Un accionamiento es válido cuando cada utilización por (1 + margen) es como máximo 1</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Seconds of holding the last pose added to the cycle (RMS checks)</source>
+        <translation>Segundos de mantener la última postura añadidos al ciclo (comprobaciones RMS)</translation>
+    </message>
+    <message>
+        <source>Lightest</source>
+        <translation>Más ligero</translation>
+    </message>
+    <message>
+        <source>Cheapest</source>
+        <translation>Más barato</translation>
+    </message>
+    <message>
+        <source>Smallest rating</source>
+        <translation>Menor par nominal</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Dimensionar</translation>
+    </message>
+    <message>
+        <source>Choose every joint&apos;s lightest (cheapest, smallest) motor and gearbox that pass every check on the path with the margin</source>
+        <translation>Elegir para cada articulación el motor y el reductor más ligeros (baratos, pequeños) que superan todas las comprobaciones sobre el camino con el margen</translation>
+    </message>
+    <message>
+        <source>Remove Drives</source>
+        <translation>Quitar accionamientos</translation>
+    </message>
+    <message>
+        <source>Export Table…</source>
+        <translation>Exportar tabla…</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>Motor</source>
+        <translation>Motor</translation>
+    </message>
+    <message>
+        <source>Gearbox</source>
+        <translation>Reductor</translation>
+    </message>
+    <message>
+        <source>Mass [kg]</source>
+        <translation>Masa [kg]</translation>
+    </message>
+    <message>
+        <source>Motor and gearbox</source>
+        <translation>Motor y reductor</translation>
+    </message>
+    <message>
+        <source>Utilisation: %1 over its rating along the path</source>
+        <translation>Utilización: %1 respecto a su valor nominal a lo largo del camino</translation>
+    </message>
+    <message>
+        <source>No plan yet: the drives are checked on the task&apos;s path.</source>
+        <translation>Aún no hay plan: los accionamientos se comprueban sobre el camino de la tarea.</translation>
+    </message>
+    <message>
+        <source>Motor side. Black: the peak torque envelope; dashed blue: the continuous torque; green: the path&apos;s operating points; red: points beyond the envelope</source>
+        <translation>Lado del motor. Negro: la envolvente de par de pico; azul discontinuo: el par continuo; verde: los puntos de trabajo del camino; rojo: puntos fuera de la envolvente</translation>
+    </message>
+    <message>
+        <source>Margin:</source>
+        <translation>Margen:</translation>
+    </message>
+    <message>
+        <source>Dwell:</source>
+        <translation>Espera:</translation>
+    </message>
+    <message>
+        <source>Torque-speed of:</source>
+        <translation>Par-velocidad de:</translation>
+    </message>
+    <message>
+        <source>Remove the drives</source>
+        <translation>Quitar los accionamientos</translation>
+    </message>
+    <message>
+        <source>Load Drive Catalogue</source>
+        <translation>Cargar catálogo de accionamientos</translation>
+    </message>
+    <message>
+        <source>Drive catalogues (*.json)</source>
+        <translation>Catálogos de accionamientos (*.json)</translation>
+    </message>
+    <message>
+        <source>Export Drive Table</source>
+        <translation>Exportar la tabla de accionamientos</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
+        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
+    </message>
+    <message>
+        <source>Drive catalogue %1 loaded</source>
+        <translation>Catálogo de accionamientos %1 cargado</translation>
+    </message>
+    <message>
+        <source>Sizing needs a planned path: give the task a path (Task dock, Path tab).</source>
+        <translation>El dimensionado necesita un camino planificado: dé un camino a la tarea (panel Tarea, pestaña Camino).</translation>
+    </message>
+    <message>
+        <source>Cannot size the drives: %1</source>
+        <translation>No se pueden dimensionar los accionamientos: %1</translation>
+    </message>
+    <message>
+        <source>Size the drives</source>
+        <translation>Dimensionar los accionamientos</translation>
+    </message>
+    <message numerus="yes">
+        <source>Drives sized: %1 kg in all after %n pass(es)</source>
+        <translation>
+            <numerusform>Accionamientos dimensionados: %1 kg en total tras %n pasada</numerusform>
+            <numerusform>Accionamientos dimensionados: %1 kg en total tras %n pasadas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Drives sized, but not every joint passes: %1</source>
+        <translation>Accionamientos dimensionados, pero no todas las articulaciones los superan: %1</translation>
+    </message>
+    <message>
+        <source>Change the drive of joint %1</source>
+        <translation>Cambiar el accionamiento de la articulación %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Catalogue: %n motor(s)</source>
+        <translation>
+            <numerusform>Catálogo: %n motor</numerusform>
+            <numerusform>Catálogo: %n motores</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n gearbox(es)</source>
+        <translation>
+            <numerusform>%n reductor</numerusform>
+            <numerusform>%n reductores</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The project has no robot.</source>
+        <translation>El proyecto no tiene robot.</translation>
+    </message>
+    <message>
+        <source>No planned path: the drives are checked on the task&apos;s path (Task dock, Path tab).</source>
+        <translation>No hay camino planificado: los accionamientos se comprueban sobre el camino de la tarea (panel Tarea, pestaña Camino).</translation>
+    </message>
+    <message>
+        <source>No drives yet: Size chooses them, or pick a motor and a gearbox per joint.</source>
+        <translation>Aún no hay accionamientos: Dimensionar los elige, o escoja un motor y un reductor por articulación.</translation>
+    </message>
+    <message>
+        <source>Drives %1 kg in all. Worst: joint %2, %3 at %4 %.</source>
+        <translation>Accionamientos: %1 kg en total. Peor: articulación %2, %3 al %4 %.</translation>
+    </message>
+    <message>
+        <source>It fails with the margin %1.</source>
+        <translation>No cumple con el margen %1.</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(ninguno)</translation>
+    </message>
+    <message>
+        <source> (project)</source>
+        <translation> (proyecto)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 (%3)</source>
+        <translation>%1 de %2 (%3)</translation>
+    </message>
+    <message>
+        <source>fails with the margin</source>
+        <translation>no cumple con el margen</translation>
+    </message>
+    <message>
+        <source>passes</source>
+        <translation>cumple</translation>
+    </message>
+    <message>
+        <source>No drive on this joint</source>
+        <translation>Sin accionamiento en esta articulación</translation>
+    </message>
+    <message>
+        <source>%1 + %2: motor torque [N m] over speed [rad/s]</source>
+        <translation>%1 + %2: par del motor [N m] frente a velocidad [rad/s]</translation>
+    </message>
+    <message>
+        <source>Peak envelope</source>
+        <translation>Envolvente de pico</translation>
+    </message>
+    <message>
+        <source>Continuous</source>
+        <translation>Continuo</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Camino</translation>
+    </message>
+    <message>
+        <source>Beyond the envelope</source>
+        <translation>Fuera de la envolvente</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
     </message>
 </context>
 <context>
@@ -1670,6 +1974,10 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Path</source>
         <translation>Camino</translation>
+    </message>
+    <message>
+        <source>Drives</source>
+        <translation>Accionamientos</translation>
     </message>
 </context>
 <context>
