@@ -3,6 +3,7 @@
 #include "dynamics/dynamics.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -78,14 +79,17 @@ double rms(const std::vector<double>& t, const std::vector<double>& v, double dw
   return span > 0.0 ? std::sqrt(integral / span) : std::abs(v.back());
 }
 
-std::string percent(double u) {
+} // namespace
+
+std::string utilisationText(double u) {
   std::ostringstream s;
-  s.precision(3);
-  s << 100.0 * u << " %";
+  const double p = 100.0 * u;
+  if (std::abs(p) >= 100.0)
+    s << std::fixed << std::setprecision(0) << p << " %";
+  else
+    s << std::setprecision(3) << p << " %";
   return s.str();
 }
-
-} // namespace
 
 std::vector<std::pair<double, double>> motorOperatingPoints(const Drive& drive,
                                                             const JointLoad& load) {
@@ -166,11 +170,11 @@ std::string DriveReport::summary(const Robot& robot) const {
   std::ostringstream s;
   const std::string& name = robot.joints[static_cast<std::size_t>(worstJoint)].name;
   s << "joint " << worstJoint + 1 << (name.empty() ? "" : " (" + name + ")") << ": "
-    << driveCheckTitle(u.worst) << " at " << percent(u.utilisation[c])
+    << driveCheckTitle(u.worst) << " at " << utilisationText(u.utilisation[c])
     << " of its rating";
   if (u.worst != DriveCheck::MotorRms && u.worst != DriveCheck::GearRated)
     s << " at t = " << u.time[c] << " s";
-  s << (passes() ? "" : margin > 0.0 ? " (fails with margin " + percent(margin) + ")" : " (fails)");
+  s << (passes() ? "" : margin > 0.0 ? " (fails with margin " + utilisationText(margin) + ")" : " (fails)");
   return s.str();
 }
 

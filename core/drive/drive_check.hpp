@@ -30,6 +30,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -44,6 +45,10 @@ inline constexpr std::array<DriveCheck, kDriveCheckCount> kAllDriveChecks{
 std::string_view driveCheckName(DriveCheck check);
 /// "motor peak torque", ..., for messages.
 std::string_view driveCheckTitle(DriveCheck check);
+
+/// A utilisation as percent text: 3 significant digits below 100 %, whole percent above
+/// ("45.6 %", "7890 %").
+std::string utilisationText(double utilisation);
 
 /// One joint's motion and gearbox output torque along the path.
 struct JointLoad {

@@ -73,13 +73,6 @@ Drive makeDrive(const Drive& base, const DriveCatalogue& catalogue, int motor, i
   return d;
 }
 
-std::string percent(double u) {
-  std::ostringstream s;
-  s.precision(3);
-  s << 100.0 * u << " %";
-  return s.str();
-}
-
 } // namespace
 
 SizingResult sizeDrives(const Robot& robot, const Payload& payload,
@@ -190,11 +183,11 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
     if (!js.sized || js.found) continue;
     const int c = static_cast<int>(js.utilisation.worst);
     failures += (failures.empty() ? "" : "; ") + jointLabel(robot, j) +
-                ": no motor-gearbox pair passes with margin " + percent(options.margin) +
+                ": no motor-gearbox pair passes with margin " + utilisationText(options.margin) +
                 "; the closest, " + catalogue.motors[static_cast<std::size_t>(js.motor)].name +
                 " + " + catalogue.gearboxes[static_cast<std::size_t>(js.gearbox)].name +
                 ", fails the " + std::string(driveCheckTitle(js.utilisation.worst)) + " at " +
-                percent(js.utilisation.utilisation[c]);
+                utilisationText(js.utilisation.utilisation[c]);
   }
   result.feasible = result.converged && failures.empty();
   result.message = failures;
