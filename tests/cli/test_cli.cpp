@@ -1021,6 +1021,14 @@ TEST(Cli, SizeChoosesTheCoresDrivesWritesThemAndNamesTheFailingJointAndCheck) {
   r = run("size " + plate + " --robot angular-3dof -o '" + out + "'", true);
   EXPECT_EQ(r.status, 1) << r.out; // never over an existing file without --force
 
+  // The bundled example with every robot's drives sized for the plate: each passes its checks.
+  for (const char* name : {"angular-3dof", "scara-4dof", "angular-6dof"}) {
+    r = run(std::string("size '") + MS_RESOURCE_DIR + "/examples/thesis-plate-drives.json' --robot " +
+            name + " --check");
+    EXPECT_EQ(r.status, 0) << name << "\n" << r.out;
+    EXPECT_NE(r.out.find("every drive passes"), std::string::npos) << r.out;
+  }
+
   // A catalogue of drives too small for the arm: exit 3, naming the joint, the pair and the check.
   ms::DriveCatalogue small;
   small.motors.push_back(ms::bundledDriveCatalogue().motors.front());
