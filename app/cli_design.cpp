@@ -4,6 +4,7 @@
 #include "cli_output.hpp"
 
 #include "design/design_service.hpp"
+#include "drive/drive_check.hpp"
 #include "io/design_json.hpp"
 #include "io/drive_catalogue.hpp"
 #include "model/validation.hpp"
@@ -231,10 +232,14 @@ int runDesign(const Options& o) {
             << (run.settings.gci.use ? ", GCI " + text(run.best.gci) : std::string())
             << (run.settings.path.use ? ", " + std::to_string(run.best.pathEvents) + " path events"
                                       : std::string())
-            << (run.settings.drives.use && run.best.driveFailures == 0
-                    ? ", drives " + text(run.best.driveMass, 4) + " kg at worst " +
-                          text(100.0 * run.best.driveUtilisation, 3) + " %"
-                    : run.settings.drives.use ? ", drives not sized" : std::string())
+            << (!run.settings.drives.use      ? std::string()
+                : run.best.driveFailures == 0 ? ", drives " + text(run.best.driveMass, 4) +
+                                                    " kg at worst " +
+                                                    utilisationText(run.best.driveUtilisation)
+                : run.best.driveFailures > 0
+                    ? ", no passing drive for " + std::to_string(run.best.driveFailures) +
+                          " joint" + (run.best.driveFailures == 1 ? "" : "s")
+                    : ", drives not sized (the path has events)")
             << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
   return 0;

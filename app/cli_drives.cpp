@@ -92,7 +92,8 @@ int runSize(const Options& o, const SizeCli& c) {
     result = sizing.robot;
     report = sizing.report;
   }
-  const bool ok = c.check ? report.passes() : sizing.feasible;
+  // Every drive must pass, the kept ones too.
+  const bool ok = report.passes() && (c.check || sizing.feasible);
   if (!o.out.empty()) {
     Project out = l.project;
     for (Robot& r : out.robots)
@@ -113,7 +114,9 @@ int runSize(const Options& o, const SizeCli& c) {
       out["converged"] = sizing.converged;
       out["iterations"] = sizing.iterations;
     }
-    out["message"] = c.check ? (ok ? "" : report.summary(result)) : sizing.message;
+    out["message"] = ok                                  ? ""
+                     : c.check || sizing.message.empty() ? report.summary(result)
+                                                         : sizing.message;
     json joints = json::array();
     for (int j = 0; j < result.dof(); ++j) {
       json row = {{"joint", j + 1}, {"name", result.joints[static_cast<std::size_t>(j)].name}};
@@ -155,9 +158,11 @@ int runSize(const Options& o, const SizeCli& c) {
     std::cout << (c.check ? "every drive passes; worst: " : "sized; worst: ")
               << report.summary(result) << '\n';
   } else {
-    std::cout << "not feasible: "
-              << (c.check || sizing.message.empty() ? report.summary(result) : sizing.message)
-              << '\n';
+    const std::string why = c.check || (!sizing.feasible && sizing.message.empty())
+                                ? report.summary(result)
+                            : !sizing.feasible ? sizing.message
+                                               : "a kept drive fails: " + report.summary(result);
+    std::cout << "not feasible: " << why << '\n';
   }
   if (!o.out.empty()) std::cout << "project with the drives written to " << o.out << '\n';
   return ok ? 0 : 3;

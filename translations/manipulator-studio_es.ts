@@ -1089,6 +1089,10 @@
         <source>worst utilisation</source>
         <translation>peor utilización</translation>
     </message>
+    <message>
+        <source>Cannot read the run&apos;s drive catalogue: %1</source>
+        <translation>No se puede leer el catálogo de accionamientos de la ejecución: %1</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::DesignSpaceModel</name>

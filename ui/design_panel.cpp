@@ -2,6 +2,7 @@
 #include "ui/file_dialogs.hpp"
 
 #include "ik/ik_solver.hpp"
+#include "io/drive_catalogue.hpp"
 #include "model/validation.hpp"
 #include "ui/analysis_model.hpp"
 #include "ui/design_tables.hpp"
@@ -47,6 +48,25 @@ namespace ms {
 namespace ui {
 
 namespace {
+
+/// The bundled drive catalogue, shared by every run that sizes drives.
+std::shared_ptr<const DriveCatalogue> bundledCatalogue() {
+  static const auto catalogue = std::make_shared<const DriveCatalogue>(bundledDriveCatalogue());
+  return catalogue;
+}
+
+/// The catalogue a run that sizes drives uses: the bundled one, with the run's own file (as
+/// the CLI's --catalogue gave it) on top. \throws ProjectError when that file cannot be read.
+void loadRunCatalogue(DriveTerm& drives) {
+  if (!drives.use || drives.catalogue) return;
+  if (drives.catalogueFile.empty()) {
+    drives.catalogue = bundledCatalogue();
+    return;
+  }
+  drives.catalogue = std::make_shared<const DriveCatalogue>(
+      mergeCatalogues(bundledDriveCatalogue(), loadDriveCatalogue(drives.catalogueFile)));
+}
+
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
 
@@ -186,12 +206,17 @@ void DesignPanel::buildUi() {
   gciRow->addStretch();
   indexLayout->addLayout(gciRow);
   // Path mode: the designs judged on the task's timed path.
-  m_pathMode = new QCheckBox(tr("Judge each design on the task's timed path"), this);
-  m_pathMode->setObjectName("designPathMode");
-  m_pathMode->setToolTip(tr("A feasible path (no branch jump, singularity or limit) becomes a "
-                            "constraint of the weighted fitness or an objective of NSGA-II, and "
-                            "the indices are the path's time means (the Trajectory dock shows "
-                            "the path)"));
+  const auto checkBox = [this](const QString& text, const char* name, const QString& tip) {
+    auto* box = new QCheckBox(text, this);
+    box->setObjectName(name);
+    box->setToolTip(tip);
+    return box;
+  };
+  m_pathMode = checkBox(tr("Judge each design on the task's timed path"), "designPathMode",
+                        tr("A feasible path (no branch jump, singularity or limit) becomes a "
+                           "constraint of the weighted fitness or an objective of NSGA-II, and "
+                           "the indices are the path's time means (the Trajectory dock shows "
+                           "the path)"));
   m_pathStep = new QDoubleSpinBox(this);
   m_pathStep->setObjectName("designPathStep");
   m_pathStep->setRange(0.001, 10.0);
@@ -199,9 +224,22 @@ void DesignPanel::buildUi() {
   m_pathStep->setValue(PathTerm{}.timeStep);
   m_pathStep->setPrefix(tr("time step "));
   m_pathStep->setSuffix(tr(" s"));
+  // Path mode can size each design's drives (drive/sizing.hpp) from the bundled catalogue.
+  m_sizeDrives = checkBox(tr("Size drives, minimise"), "designSizeDrives",
+                          tr("Path mode: each design's lightest drives from the bundled "
+                             "catalogue that pass every check with a 20 % margin; their total "
+                             "mass or worst utilisation becomes a term of the weighted fitness "
+                             "or an objective of NSGA-II"));
+  m_driveObjective = new QComboBox(this);
+  m_driveObjective->setObjectName("designDriveObjective");
+  m_driveObjective->addItem(tr("drive mass"), static_cast<int>(DriveTerm::Objective::Mass));
+  m_driveObjective->addItem(tr("worst utilisation"),
+                            static_cast<int>(DriveTerm::Objective::Utilisation));
   auto* pathRow = new QHBoxLayout;
   pathRow->addWidget(m_pathMode);
   pathRow->addWidget(m_pathStep);
+  pathRow->addWidget(m_sizeDrives);
+  pathRow->addWidget(m_driveObjective);
   pathRow->addStretch();
   indexLayout->addLayout(pathRow);
   auto* tables = new QTabWidget(this);
@@ -463,6 +501,10 @@ DesignSettings DesignPanel::settings() const {
   s.gci.samples = m_gciSamples->value();
   s.path.use = m_pathMode->isChecked();
   s.path.timeStep = m_pathStep->value();
+  s.drives = m_drives;
+  s.drives.use = m_sizeDrives->isChecked();
+  s.drives.objective = static_cast<DriveTerm::Objective>(m_driveObjective->currentData().toInt());
+  loadRunCatalogue(s.drives);
   return s;
 }
 
@@ -485,6 +527,10 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_gciSamples->setValue(static_cast<int>(std::min<long>(s.gci.samples, 100000)));
   m_pathMode->setChecked(s.path.use);
   m_pathStep->setValue(s.path.timeStep);
+  m_drives = s.drives;
+  m_sizeDrives->setChecked(s.drives.use);
+  m_driveObjective->setCurrentIndex(
+      m_driveObjective->findData(static_cast<int>(s.drives.objective)));
 }
 
 namespace {
@@ -963,6 +1009,12 @@ bool DesignPanel::continueRun() {
   }
   DesignSettings s = m_stored->settings; // a continued run keeps its settings
   s.generations = m_generations->value();
+  try {
+    loadRunCatalogue(s.drives);
+  } catch (const std::exception& e) {
+    m_status->setText(tr("Cannot read the run's drive catalogue: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
   if (!m_controller.start(s, *templ, m_doc->project().task, m_threads->value(),
                           m_stored->checkpoint)) {
     m_status->setText(m_controller.lastError());
@@ -1029,6 +1081,8 @@ bool DesignPanel::addBestDesign() {
   DesignRun run = m_controller.snapshot();
   if (run.history.empty() && m_stored) run = *m_stored;
   Robot r = *best;
+  // The best design's drives, sized on its path (a run that sizes drives keeps them).
+  if (m_selectedPareto < 0 && run.bestDrives.size() == r.joints.size()) r.drives = run.bestDrives;
   const std::string name = uniqueRobotName(best->name + "-designed", m_doc->project().robots);
   r.name = name;
   r.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
@@ -1070,7 +1124,8 @@ void DesignPanel::updateButtons() {
   m_threads->setEnabled(!running);
   for (QWidget* w : std::initializer_list<QWidget*>{
            m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
-           m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep})
+           m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep, m_sizeDrives,
+           m_driveObjective})
     w->setEnabled(!running);
   m_generations->setEnabled(!running);
   const QList<int> chosen = selectedRuns();

@@ -157,6 +157,9 @@ private:
   QDoubleSpinBox* m_gciWeight = nullptr;
   QSpinBox* m_gciSamples = nullptr;
   QCheckBox* m_pathMode = nullptr;
+  QCheckBox* m_sizeDrives = nullptr;
+  QComboBox* m_driveObjective = nullptr;
+  DriveTerm m_drives; ///< the run's drive settings that the panel does not show (weight, margin)
   QDoubleSpinBox* m_pathStep = nullptr;
   DesignSpaceModel* m_spaceModel = nullptr;
   IndexWeightsModel* m_indexModel = nullptr;

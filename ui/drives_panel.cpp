@@ -305,7 +305,7 @@ void DrivesPanel::refresh() {
             .arg(number(m_report->driveMass))
             .arg(worst + 1)
             .arg(checkTitle(u.worst).toLower())
-            .arg(number(100.0 * u.worstUtilisation(), 3));
+            .arg(QString::fromStdString(utilisationText(u.worstUtilisation(), false)));
     m_summary->setText(m_report->passes() ? text
                                           : text + QStringLiteral(" ") +
                                                 tr("It fails with the margin %1.")
@@ -406,7 +406,7 @@ void DrivesPanel::fillTable() {
       const double percent = 100.0 * u->utilisation[i];
       bar->setRange(0, 100);
       bar->setValue(static_cast<int>(std::clamp(percent, 0.0, 100.0)));
-      bar->setFormat(number(percent, 3) + QStringLiteral(" %"));
+      bar->setFormat(QString::fromStdString(utilisationText(u->utilisation[i])));
       bar->setTextVisible(true);
       const bool fails = u->utilisation[i] * (1.0 + m_margin->value()) > 1.0;
       bar->setStyleSheet(fails ? QStringLiteral("QProgressBar::chunk { background: #d32f2f; }")

@@ -363,6 +363,7 @@ bool JointTableModel::addRow(int before) {
   l.mass = 1.0;
   robot.joints.insert(robot.joints.begin() + before, j);
   robot.links.insert(robot.links.begin() + before, l);
+  if (!robot.drives.empty()) robot.drives.insert(robot.drives.begin() + before, std::nullopt);
   m_doc->editRobot(m_doc->currentRobot(), robot, tr("Add joint"));
   return true;
 }
@@ -377,6 +378,8 @@ bool JointTableModel::deleteRow(int row) {
   const QString name = QString::fromStdString(robot.joints[row].name);
   robot.joints.erase(robot.joints.begin() + row);
   robot.links.erase(robot.links.begin() + row);
+  if (static_cast<int>(robot.drives.size()) > row) robot.drives.erase(robot.drives.begin() + row);
+  if (!robot.hasDrives()) robot.drives.clear();
   m_doc->editRobot(m_doc->currentRobot(), robot, tr("Remove joint %1").arg(name));
   return true;
 }
@@ -387,6 +390,10 @@ bool JointTableModel::moveRow(int from, int to) {
   if (from < 0 || to < 0 || from >= robot.dof() || to >= robot.dof() || from == to) return false;
   std::swap(robot.joints[from], robot.joints[to]);
   std::swap(robot.links[from], robot.links[to]);
+  if (!robot.drives.empty()) { // the drives move with their joints
+    robot.drives.resize(static_cast<std::size_t>(robot.dof()));
+    std::swap(robot.drives[from], robot.drives[to]);
+  }
   m_doc->editRobot(m_doc->currentRobot(), robot,
                    tr("Move joint %1").arg(QString::fromStdString(robot.joints[to].name)));
   return true;

@@ -315,7 +315,8 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
   run.history = result.history;
   run.pareto = result.pareto;
   if (canContinue(m_job.settings.algorithm)) run.checkpoint = result.checkpoint;
-  if (options.drives.use && run.bestDesign.size() == m_space.size() && m_space.size() > 0)
+  if (options.drives.use && run.best.pathEvents == 0 && run.bestDesign.size() == m_space.size() &&
+      m_space.size() > 0)
     run.bestDrives = bestDrivesOf(m_space.robotAt(run.bestDesign), task, options);
   std::lock_guard<std::mutex> lock(m_mutex);
   m_result = run;

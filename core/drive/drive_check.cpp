@@ -46,6 +46,12 @@ std::vector<JointLoad> jointLoads(const Robot& robot, const Payload& payload,
     l.tauOut.reserve(samples.size());
   }
   DynamicsData data;
+  if (!samples.empty()) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    const JointVector hold = torquesWithPayload(robot, data, payload, samples.back().q, zero, zero);
+    for (int j = 0; j < n; ++j)
+      loads[static_cast<std::size_t>(j)].hold = hold(j);
+  }
   for (const TrajectorySample& s : samples) {
     const JointVector tau = torquesWithPayload(robot, data, payload, s.q, s.qd, s.qdd);
     for (int j = 0; j < n; ++j) {
@@ -68,26 +74,29 @@ double motorTorque(const Drive& d, double tauOut, double qd, double qdd) {
   return transmitted + (d.motor.rotorInertia + d.gearbox.inertia) * G * qdd;
 }
 
-/// The RMS of values over times by the trapezoidal rule, with `dwell` more seconds at the last.
-double rms(const std::vector<double>& t, const std::vector<double>& v, double dwell) {
+/// The RMS of values over times by the trapezoidal rule, with `dwell` more seconds at `held`.
+double rms(const std::vector<double>& t, const std::vector<double>& v, double dwell, double held) {
   if (v.empty()) return 0.0;
   double integral = 0.0;
   for (std::size_t k = 1; k < v.size(); ++k)
     integral += 0.5 * (v[k - 1] * v[k - 1] + v[k] * v[k]) * (t[k] - t[k - 1]);
-  integral += v.back() * v.back() * dwell;
+  integral += held * held * dwell;
   const double span = t.back() - t.front() + dwell;
   return span > 0.0 ? std::sqrt(integral / span) : std::abs(v.back());
 }
 
 } // namespace
 
-std::string utilisationText(double u) {
+std::string utilisationText(double u, bool unit) {
   std::ostringstream s;
   const double p = 100.0 * u;
-  if (std::abs(p) >= 100.0)
-    s << std::fixed << std::setprecision(0) << p << " %";
+  if (!std::isfinite(p))
+    s << (std::isnan(p) ? "undefined" : "inf");
+  else if (std::abs(p) >= 100.0)
+    s << std::fixed << std::setprecision(0) << p;
   else
-    s << std::setprecision(3) << p << " %";
+    s << std::setprecision(3) << p;
+  if (unit) s << " %";
   return s.str();
 }
 
@@ -131,11 +140,14 @@ DriveUtilisation checkDrive(const Drive& drive, const JointLoad& load, double dw
     u.utilisation[i] = std::isfinite(rating) ? value / rating : 0.0;
   };
   set(DriveCheck::MotorPeak, peakMotor, drive.motor.peakTorque, tPeakMotor);
-  set(DriveCheck::MotorRms, rms(load.time, tauMotor, dwell), drive.motor.continuousTorque, 0.0);
+  const double heldMotor = motorTorque(drive, load.hold, 0.0, 0.0);
+  set(DriveCheck::MotorRms, rms(load.time, tauMotor, dwell, heldMotor),
+      drive.motor.continuousTorque, 0.0);
   set(DriveCheck::MotorSpeed, peakSpeed, drive.motor.maxSpeed, tPeakSpeed);
   set(DriveCheck::Envelope, envelope, 1.0, tEnvelope);
   set(DriveCheck::GearPeak, peakOut, drive.gearbox.peakTorque, tPeakOut);
-  set(DriveCheck::GearRated, rms(load.time, load.tauOut, dwell), drive.gearbox.ratedTorque, 0.0);
+  set(DriveCheck::GearRated, rms(load.time, load.tauOut, dwell, load.hold),
+      drive.gearbox.ratedTorque, 0.0);
   set(DriveCheck::GearSpeed, peakSpeed, drive.gearbox.maxInputSpeed, tPeakSpeed);
   for (DriveCheck c : kAllDriveChecks)
     if (u.utilisation[static_cast<int>(c)] > u.worstUtilisation()) u.worst = c;

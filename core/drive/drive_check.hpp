@@ -13,7 +13,8 @@
 /// Each check is a utilisation, the value over its rating (1 = at the rating):
 /// - motor peak: max |tau_m| / peak torque;
 /// - motor RMS: the RMS of tau_m over the cycle (the path, then `dwell` seconds holding its last
-///   pose) / continuous torque, the thermal check;
+///   pose at rest: the static torque there, with the payload) / continuous torque, the thermal
+///   check;
 /// - motor speed: max |w_m| / maximum speed;
 /// - envelope: max over the samples of |tau_m| / the envelope's torque at |w_m| (a sample
 ///   beyond the maximum speed counts as |w_m| / maximum speed);
@@ -47,12 +48,14 @@ std::string_view driveCheckName(DriveCheck check);
 std::string_view driveCheckTitle(DriveCheck check);
 
 /// A utilisation as percent text: 3 significant digits below 100 %, whole percent above
-/// ("45.6 %", "7890 %").
-std::string utilisationText(double utilisation);
+/// ("45.6 %", "7890 %"); without " %" when `unit` is false (table cells under a [%] header).
+std::string utilisationText(double utilisation, bool unit = true);
 
 /// One joint's motion and gearbox output torque along the path.
 struct JointLoad {
   std::vector<double> time, qd, qdd, tauOut;
+  /// The output torque that holds the path's last pose at rest (the dwell's torque).
+  double hold = 0.0;
 };
 
 /// The loads of every joint of `robot` (with its drives) carrying `payload` along `samples`.
@@ -70,7 +73,7 @@ struct DriveUtilisation {
 };
 
 /// The drive's utilisations on the load; `dwell` [s] >= 0 lengthens the cycle by holding the
-/// last sample's torque.
+/// path's last pose at rest (load.hold).
 DriveUtilisation checkDrive(const Drive& drive, const JointLoad& load, double dwell = 0.0);
 
 /// The motor's operating points (|w_m|, |tau_m|) along the load, for torque-speed charts.

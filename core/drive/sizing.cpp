@@ -145,7 +145,7 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
           js.utilisation = u;
           break;
         }
-        if (u.worstUtilisation() < closest) {
+        if (js.motor < 0 || u.worstUtilisation() < closest) {
           closest = u.worstUtilisation();
           js.motor = c.motor;
           js.gearbox = c.gearbox;
@@ -177,14 +177,26 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
                  " passes";
 
   result.report = checkDrives(result.robot, payload, samples, options.margin, options.dwell);
+  // The joints as the robot holds them: the applied choice and its checks on the final loads
+  // (after an oscillation or at the cap, the last pass's choice was not applied).
+  for (int j = 0; j < n; ++j) {
+    JointSizing& js = result.joints[static_cast<std::size_t>(j)];
+    if (!js.sized) continue;
+    js.motor = state[static_cast<std::size_t>(j)].first;
+    js.gearbox = state[static_cast<std::size_t>(j)].second;
+    js.utilisation = *result.report.joints[static_cast<std::size_t>(j)];
+    js.found = js.utilisation.passes(options.margin);
+  }
   std::string failures;
   for (int j = 0; j < n; ++j) {
     const JointSizing& js = result.joints[static_cast<std::size_t>(j)];
     if (!js.sized || js.found) continue;
     const int c = static_cast<int>(js.utilisation.worst);
     failures += (failures.empty() ? "" : "; ") + jointLabel(robot, j) +
-                ": no motor-gearbox pair passes with margin " + utilisationText(options.margin) +
-                "; the closest, " + catalogue.motors[static_cast<std::size_t>(js.motor)].name +
+                (result.converged ? ": no motor-gearbox pair passes with margin "
+                                  : ": the pair chosen last does not pass with margin ") +
+                utilisationText(options.margin) + (result.converged ? "; the closest, " : ", ") +
+                catalogue.motors[static_cast<std::size_t>(js.motor)].name +
                 " + " + catalogue.gearboxes[static_cast<std::size_t>(js.gearbox)].name +
                 ", fails the " + std::string(driveCheckTitle(js.utilisation.worst)) + " at " +
                 utilisationText(js.utilisation.utilisation[c]);

@@ -1,5 +1,6 @@
 #include "dynamics/dynamics.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -55,7 +56,7 @@ namespace {
 /// The drives' armature torques and friction, added to tau (nothing without drives).
 void addDriveTorques(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& qd,
                      const Eigen::Ref<const Eigen::VectorXd>& qdd, JointVector& tau) {
-  for (int i = 0, n = static_cast<int>(robot.drives.size()); i < n; ++i)
+  for (int i = 0, n = std::min(robot.dof(), static_cast<int>(robot.drives.size())); i < n; ++i)
     if (const Drive* drive = robot.drive(i)) {
       const double sign = qd(i) > 0.0 ? 1.0 : qd(i) < 0.0 ? -1.0 : 0.0;
       tau(i) += drive->armature() * qdd(i) + drive->viscous * qd(i) + drive->coulomb * sign;
@@ -115,7 +116,7 @@ const JointMatrix& massMatrix(const Robot& robot, DynamicsData& data,
       data.M(j, i) = mij;
     }
   }
-  for (int i = 0, m = static_cast<int>(robot.drives.size()); i < m; ++i)
+  for (int i = 0, m = std::min(n, static_cast<int>(robot.drives.size())); i < m; ++i)
     if (const Drive* drive = robot.drive(i)) data.M(i, i) += drive->armature();
   return data.M;
 }

@@ -29,7 +29,7 @@ std::string driveTable(const Robot& robot, const DriveReport& report, TableForma
     for (DriveCheck c : kAllDriveChecks) {
       const int i = static_cast<int>(c);
       row.push_back(!u || !std::isfinite(u->rating[i]) ? "-"
-                                                        : formatNumber(100.0 * u->utilisation[i], 3));
+                                                        : utilisationText(u->utilisation[i], false));
     }
     row.push_back(u ? std::string(driveCheckName(u->worst)) : "");
     rows.push_back(std::move(row));

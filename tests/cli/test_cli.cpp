@@ -1018,6 +1018,10 @@ TEST(Cli, SizeChoosesTheCoresDrivesWritesThemAndNamesTheFailingJointAndCheck) {
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("not feasible: joint " + std::to_string(core.report.worstJoint + 1)),
             std::string::npos) << r.out;
+  // Kept drives are checked too: keeping all three at that margin fails.
+  r = run("size '" + out + "' --robot angular-3dof --dt 0.02 --keep 1,2,3 --margin " + tight, true);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("not feasible: a kept drive fails: joint"), std::string::npos) << r.out;
   r = run("size " + plate + " --robot angular-3dof -o '" + out + "'", true);
   EXPECT_EQ(r.status, 1) << r.out; // never over an existing file without --force
 

@@ -125,12 +125,11 @@ TEST(Drives, ATurntablesPeakAndRmsTorquesAreTheirClosedForms) {
               std::hypot(a, b) / std::sqrt(2.0) / 2.0, 1e-6);
   EXPECT_EQ(report.driveMass, 1.5);
 
-  // A dwell holds the last sample's torque (b at t = T) for its length: the mean square becomes
-  // (T rms^2 + dwell b^2) / (T + dwell).
+  // A dwell holds the last pose at rest, which takes no torque on a turntable (the last sample
+  // still moves, at b): the mean square scales by T / (T + dwell).
   const DriveUtilisation withDwell = checkDrive(d, jointLoads(robot, {}, samples)[0], 3.0);
-  const double rms = checkValue(u, DriveCheck::MotorRms);
   EXPECT_NEAR(checkValue(withDwell, DriveCheck::MotorRms),
-              std::sqrt((1.0 * rms * rms + 3.0 * b * b) / 4.0), 1e-9);
+              checkValue(u, DriveCheck::MotorRms) * std::sqrt(1.0 / 4.0), 1e-9);
 }
 
 TEST(Drives, APendulumsMotorTorqueFollowsTheEfficiencyOfThePowerFlow) {
@@ -173,6 +172,12 @@ TEST(Drives, APendulumsMotorTorqueFollowsTheEfficiencyOfThePowerFlow) {
   EXPECT_GT(driving, 100); // both power flows occur on this motion
   EXPECT_GT(driven, 100);
   EXPECT_NEAR(checkValue(checkDrive(d, loads[0]), DriveCheck::MotorPeak), peak, 1e-12);
+  // A dwell holds the last pose at rest: m g l cos q / (G eta) at the motor, for that long.
+  const double T = samples.back().time, dwell = 5.0;
+  const double rms0 = checkValue(checkDrive(d, loads[0]), DriveCheck::MotorRms);
+  const double hold = m * g * l * std::cos(samples.back().q(0)) / (G * eta);
+  EXPECT_NEAR(checkValue(checkDrive(d, loads[0], dwell), DriveCheck::MotorRms),
+              std::sqrt((rms0 * rms0 * T + hold * hold * dwell) / (T + dwell)), 1e-9);
   // The joint's full torque is tau_out plus the armature G^2 (J_m + J_g) qdd.
   DynamicsData data;
   const auto& s = samples[77];
@@ -394,6 +399,18 @@ TEST(DriveSizing, NothingPassingNamesTheJointThePairAndTheCheck) {
   EXPECT_NE(result.message.find("no motor-gearbox pair passes"), std::string::npos);
   const DriveCheck worst = result.joints[0].utilisation.worst;
   EXPECT_NE(result.message.find(std::string(driveCheckTitle(worst))), std::string::npos);
+  // A motor whose envelope falls to 0 below its maximum speed: every pair's envelope check is
+  // infinite on this path, and the sizing still names the closest pair (no crash).
+  SwingCase e;
+  e.catalogue.motors = {motor("E", 0.1, 0.3, 600.0, 0.3, 1e-5)};
+  e.catalogue.motors[0].envelope = {{0.0, 0.3}, {100.0, 0.0}};
+  e.catalogue.gearboxes = {e.catalogue.gearboxes[1]}; // ratio 100: the motor runs above 100 rad/s
+  const SizingResult none = sizeDrives(e.robot, {}, e.samples, e.catalogue, withMargin(0.2));
+  EXPECT_FALSE(none.feasible);
+  EXPECT_EQ(none.joints[0].motor, 0);
+  EXPECT_EQ(none.joints[0].gearbox, 0);
+  EXPECT_TRUE(std::isinf(none.joints[0].utilisation.utilisation[static_cast<int>(DriveCheck::Envelope)]));
+  EXPECT_NE(none.message.find("torque-speed envelope at inf %"), std::string::npos) << none.message;
   // A catalogue without a gearbox of the joint's kind is refused.
   c.catalogue.gearboxes = {gearbox("S", 300.0, 1000.0, 2000.0, 0.5)};
   c.catalogue.gearboxes[0].kind = "ballscrew";
@@ -513,6 +530,8 @@ TEST(DriveCatalogue, TheBundledCatalogueLoadsAndRoundTrips) {
   for (const Gearbox& g : bundled.gearboxes)
     EXPECT_FALSE(g.datasheet.empty()) << g.name;
   const DriveCatalogue again = parseDriveCatalogue(serializeDriveCatalogue(bundled));
+  // Every field survives: the text written again is the same.
+  EXPECT_EQ(serializeDriveCatalogue(again), serializeDriveCatalogue(bundled));
   ASSERT_EQ(again.motors.size(), bundled.motors.size());
   for (std::size_t i = 0; i < again.motors.size(); ++i) {
     EXPECT_EQ(again.motors[i].name, bundled.motors[i].name);

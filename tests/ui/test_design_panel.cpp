@@ -11,6 +11,7 @@
 #include "ui/robot_view.hpp"
 #include "ui_test_support.hpp"
 
+#include "io/drive_catalogue.hpp"
 #include "io/project_file.hpp"
 
 #include <QStandardPaths>
@@ -661,6 +662,26 @@ private slots:
                savedFitness[static_cast<std::size_t>(g)]);
     QCOMPARE(panel->plottedGenerations(), saved + 30);
     w.document()->undoStack()->setClean();
+  }
+
+  void theDriveOptionSizesWithTheBundledCatalogue() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate-path.json")));
+    DesignPanel* panel = w.designPanel();
+    DesignSettings s = panel->settings();
+    QVERIFY(!s.drives.use);
+    s.fitness = FitnessForm::Weighted;
+    s.path.use = true;
+    s.drives.use = true;
+    s.drives.objective = DriveTerm::Objective::Utilisation;
+    panel->setSettings(s);
+    QVERIFY(panel->findChild<QCheckBox*>("designSizeDrives")->isChecked());
+    const DesignSettings back = panel->settings();
+    QVERIFY(back.drives.use);
+    QCOMPARE(back.drives.objective, DriveTerm::Objective::Utilisation);
+    QVERIFY(back.drives.catalogue);
+    QCOMPARE(back.drives.catalogue->motors.size(), bundledDriveCatalogue().motors.size());
+    QVERIFY(validate(back).empty());
   }
 };
 

@@ -116,7 +116,6 @@ private slots:
              QString("Harmonic Drive CSF-8-50-2UP"));
     QVERIFY(panel->report().has_value());
     QVERIFY(!panel->report()->passes());
-    QVERIFY(panel->pointsBeyondEnvelope() >= 0);
     doc->undoStack()->undo();
     QTest::qWait(50);
     QCOMPARE(doc->robot()->drive(1)->gearbox.name, core.robot.drive(1)->gearbox.name);
