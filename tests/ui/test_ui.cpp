@@ -3,6 +3,7 @@
 // background analysis with stale results dropped, the main window's 3D view, no Qt 5 in the
 // process, and the Spanish translation.
 
+#include "model/validation.hpp"
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_runner.hpp"
 #include "ui/design_panel.hpp"
@@ -111,6 +112,34 @@ private slots:
     analysis.setResult(r);
     QCOMPARE(analysis.rowCount(), 5);
     QCOMPARE(analysis.columnCount(), AnalysisModel::FirstIndex + 6 + 6);
+  }
+
+  void drivesFollowTheirJointsWhenJointsAreAddedMovedOrRemoved() {
+    ProjectDocument doc;
+    doc.load(resource("examples/thesis-plate-drives.json"));
+    JointTableModel joints(&doc);
+    const Robot before = *doc.robot();
+    QVERIFY(before.hasDrives());
+    const auto motorOf = [&](int j) {
+      const Drive* d = doc.robot()->drive(j);
+      return d ? d->motor.name + " + " + d->gearbox.name : std::string("none");
+    };
+    const std::string m0 = motorOf(0), m1 = motorOf(1), m2 = motorOf(2);
+    QVERIFY(m1 != m0); // joint 2's drive differs from joint 1's
+    QVERIFY(joints.moveRow(0, 1));
+    QCOMPARE(motorOf(0), m1);
+    QCOMPARE(motorOf(1), m0);
+    QVERIFY(validate(*doc.robot()).empty());
+    QVERIFY(joints.addRow(1)); // a new joint has no drive
+    QCOMPARE(doc.robot()->dof(), 4);
+    QCOMPARE(motorOf(1), std::string("none"));
+    QCOMPARE(motorOf(2), m0);
+    QVERIFY(validate(*doc.robot()).empty());
+    QVERIFY(joints.deleteRow(0));
+    QCOMPARE(motorOf(0), std::string("none"));
+    QCOMPARE(motorOf(1), m0);
+    QCOMPARE(motorOf(2), m2);
+    QVERIFY(validate(*doc.robot()).empty());
   }
 
   void editsChangeTheRobotAndUndoRestoresIt() {
