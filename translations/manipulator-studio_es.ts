@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
 <context>
+    <name>Export</name>
+    <message>
+        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
+        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>Number</name>
     <message>
         <source>undefined</source>
@@ -585,10 +596,6 @@
         <translation>Exportar comparación</translation>
     </message>
     <message>
-        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
-        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
-    </message>
-    <message>
         <source>The task has no waypoints.</source>
         <translation>La tarea no tiene puntos de paso.</translation>
     </message>
@@ -610,10 +617,6 @@
     <message>
         <source>The best value of each row is in bold on green; only robots that reach a waypoint compete there. Means are over the reached waypoints.</source>
         <translation>El mejor valor de cada fila aparece en negrita sobre fondo verde; en cada punto de paso solo compiten los robots que lo alcanzan. Las medias se calculan sobre los puntos de paso alcanzados.</translation>
-    </message>
-    <message>
-        <source>Cannot write %1: %2</source>
-        <translation>No se puede escribir %1: %2</translation>
     </message>
 </context>
 <context>
@@ -1276,10 +1279,6 @@
         <translation>Exportar la tabla de accionamientos</translation>
     </message>
     <message>
-        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
-        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
-    </message>
-    <message>
         <source>Drive catalogue %1 loaded</source>
         <translation>Catálogo de accionamientos %1 cargado</translation>
     </message>
@@ -1387,10 +1386,6 @@
     <message>
         <source>Beyond the envelope</source>
         <translation>Fuera de la envolvente</translation>
-    </message>
-    <message>
-        <source>Cannot write %1: %2</source>
-        <translation>No se puede escribir %1: %2</translation>
     </message>
 </context>
 <context>
@@ -2597,10 +2592,6 @@ No se escribió ningún archivo.</translation>
         <translation>Exportar la tabla del espacio de trabajo</translation>
     </message>
     <message>
-        <source>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)</source>
-        <translation>CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Texto (*.txt)</translation>
-    </message>
-    <message>
         <source>Cannot sample the workspace: %1</source>
         <translation>No se puede muestrear el espacio de trabajo: %1</translation>
     </message>
@@ -2667,10 +2658,6 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>%1 = %2 m: section area %3 m²</source>
         <translation>%1 = %2 m: área de la sección %3 m²</translation>
-    </message>
-    <message>
-        <source>Cannot write %1: %2</source>
-        <translation>No se puede escribir %1: %2</translation>
     </message>
 </context>
 </TS>

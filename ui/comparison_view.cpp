@@ -1,7 +1,6 @@
 #include "ui/comparison_view.hpp"
 #include "ui/file_dialogs.hpp"
 
-#include "io/atomic_file.hpp"
 #include "io/project_file.hpp"
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_settings.hpp"
@@ -11,13 +10,11 @@
 #include <QBrush>
 #include <QColor>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QFont>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
-#include <QMessageBox>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTableView>
@@ -211,12 +208,8 @@ ComparisonView::ComparisonView(ProjectDocument* doc, QWidget* parent)
   connect(&m_watcher, &QFutureWatcherBase::finished, this, &ComparisonView::onFinished);
   connect(m_robots, &QListWidget::itemChanged, this, [this] { refresh(); });
   connect(exportButton, &QPushButton::clicked, this, [this] {
-    const QString path = saveFileName(
-        this, tr("Export Comparison"), QString(),
-        tr("CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (!exportTable(path, &error)) QMessageBox::warning(this, tr("Export Comparison"), error);
+    exportWithDialog(this, tr("Export Comparison"), tableFileFilters(),
+                     [this](const QString& path, QString* error) { return exportTable(path, error); });
   });
   auto changed = [this] {
     fillRobotList();
@@ -333,20 +326,11 @@ void ComparisonView::onFinished() {
 }
 
 bool ComparisonView::exportTable(const QString& path, QString* error) const {
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  const TableFormat format = suffix == "csv"                        ? TableFormat::Csv
-                             : suffix == "md"                       ? TableFormat::Markdown
-                             : suffix == "tex" || suffix == "latex" ? TableFormat::Latex
-                                                                    : TableFormat::Text;
-  try {
+  return writeExport(path, [&] {
     if (m_model->analyses().empty()) throw std::invalid_argument("there is nothing to export");
-    writeFileAtomically(path.toStdString(),
-                        comparisonTable(m_model->comparison(), format, m_model->pathComparison()));
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));
-    return false;
-  }
+    return comparisonTable(m_model->comparison(), tableFormatOfSuffix(path),
+                           m_model->pathComparison());
+  }, error);
 }
 
 } // namespace ui

@@ -1,11 +1,11 @@
 #include "ui/drives_panel.hpp"
 
-#include "io/atomic_file.hpp"
 #include "io/drive_catalogue.hpp"
 #include "io/drive_export.hpp"
 #include "ui/file_dialogs.hpp"
 #include "ui/project_document.hpp"
 #include "ui/trajectory_panel.hpp"
+#include "ui/units.hpp"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -36,10 +36,6 @@ namespace {
 
 enum Column { JointCol = 0, MotorCol, GearCol, MassCol, FirstCheckCol };
 constexpr int kMaxPoints = 3000; ///< operating points drawn; every k-th sample of a longer plan
-
-QString number(double v, int digits = 4) {
-  return QLocale().toString(v, 'g', digits);
-}
 
 QString checkTitle(DriveCheck c) {
   switch (c) {
@@ -189,11 +185,8 @@ DrivesPanel::DrivesPanel(ProjectDocument* doc, TrajectoryPanel* trajectory, QWid
     if (!loadCatalogue(path, &error)) QMessageBox::warning(this, tr("Load Drive Catalogue"), error);
   });
   connect(m_export, &QPushButton::clicked, this, [this] {
-    const QString path = saveFileName(this, tr("Export Drive Table"), QString(),
-                                      tr("CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (!exportTable(path, &error)) QMessageBox::warning(this, tr("Export Drive Table"), error);
+    exportWithDialog(this, tr("Export Drive Table"), tableFileFilters(),
+                     [this](const QString& path, QString* error) { return exportTable(path, error); });
   });
   connect(m_chartJoint, &QComboBox::currentIndexChanged, this, [this] {
     if (!m_filling) plotJoint();
@@ -242,7 +235,7 @@ bool DrivesPanel::size() {
   m_doc->editRobot(m_doc->currentRobot(), sized.robot, tr("Size the drives"));
   emit message(sized.feasible
                    ? tr("Drives sized: %1 kg in all after %n pass(es)", "", sized.iterations)
-                         .arg(number(sized.report.driveMass))
+                         .arg(displayNumber(sized.report.driveMass))
                    : tr("Drives sized, but not every joint passes: %1")
                          .arg(QString::fromStdString(sized.message)));
   return true;
@@ -280,8 +273,7 @@ void DrivesPanel::refresh() {
   if (planned && robot->hasDrives()) {
     try {
       m_loads = jointLoads(*robot, task.path->payload, plan->samples);
-      m_report = checkDrives(*robot, task.path->payload, plan->samples, m_margin->value(),
-                             m_dwell->value());
+      m_report = checkDrives(*robot, m_loads, m_margin->value(), m_dwell->value());
     } catch (const std::exception& e) {
       m_summary->setText(QString::fromStdString(e.what()));
     }
@@ -302,14 +294,14 @@ void DrivesPanel::refresh() {
     const DriveUtilisation& u = *m_report->joints[static_cast<std::size_t>(worst)];
     const QString text =
         tr("Drives %1 kg in all. Worst: joint %2, %3 at %4 %.")
-            .arg(number(m_report->driveMass))
+            .arg(displayNumber(m_report->driveMass))
             .arg(worst + 1)
             .arg(checkTitle(u.worst).toLower())
             .arg(QString::fromStdString(utilisationText(u.worstUtilisation(), false)));
     m_summary->setText(m_report->passes() ? text
                                           : text + QStringLiteral(" ") +
                                                 tr("It fails with the margin %1.")
-                                                    .arg(number(m_margin->value(), 3)));
+                                                    .arg(displayNumber(m_margin->value(), 3)));
     m_summary->setStyleSheet(m_report->passes() ? QString() : QStringLiteral("color: #b00020"));
   }
   if (!m_report) m_summary->setStyleSheet(QString());
@@ -384,7 +376,7 @@ void DrivesPanel::fillTable() {
     connect(gears, &QComboBox::activated, this, chosen);
     m_table->setCellWidget(j, MotorCol, motors);
     m_table->setCellWidget(j, GearCol, gears);
-    auto* mass = new QTableWidgetItem(drive ? number(drive->mass()) : QString());
+    auto* mass = new QTableWidgetItem(drive ? displayNumber(drive->mass()) : QString());
     mass->setFlags(mass->flags() & ~Qt::ItemIsEditable);
     mass->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     m_table->setItem(j, MassCol, mass);
@@ -414,7 +406,7 @@ void DrivesPanel::fillTable() {
                                    ? QStringLiteral("QProgressBar::chunk { background: #f9a825; }")
                                    : QStringLiteral("QProgressBar::chunk { background: #43a047; }"));
       bar->setToolTip(tr("%1 of %2 (%3)")
-                          .arg(number(u->value[i]), number(u->rating[i]),
+                          .arg(displayNumber(u->value[i]), displayNumber(u->rating[i]),
                                fails ? tr("fails with the margin") : tr("passes")));
       bar->setProperty("fails", fails);
       m_table->setCellWidget(j, FirstCheckCol + i, bar);
@@ -515,15 +507,11 @@ void DrivesPanel::plotJoint() {
 }
 
 bool DrivesPanel::exportTable(const QString& path, QString* error) const {
-  try {
+  return writeExport(path, [&] {
     const Robot* robot = m_doc->robot();
     if (!robot || !m_report) throw std::invalid_argument("there are no checked drives to export");
-    writeFileAtomically(path.toStdString(), driveTable(*robot, *m_report, tableFormatOfSuffix(path)));
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));
-    return false;
-  }
+    return driveTable(*robot, *m_report, tableFormatOfSuffix(path));
+  }, error);
 }
 
 } // namespace ui

@@ -1,6 +1,10 @@
 #include "ui/file_dialogs.hpp"
 
+#include "io/atomic_file.hpp"
+
+#include <QCoreApplication>
 #include <QFileDialog>
+#include <QMessageBox>
 #include <QFileInfo>
 #include <QRegularExpression>
 
@@ -26,6 +30,31 @@ TableFormat tableFormatOfSuffix(const QString& path) {
          : suffix == "md"                       ? TableFormat::Markdown
          : suffix == "tex" || suffix == "latex" ? TableFormat::Latex
                                                 : TableFormat::Text;
+}
+
+QString tableFileFilters() {
+  return QCoreApplication::translate("Export",
+                                     "CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)");
+}
+
+bool writeExport(const QString& path, const std::function<std::string()>& text, QString* error) {
+  try {
+    writeFileAtomically(path.toStdString(), text());
+    return true;
+  } catch (const std::exception& e) {
+    if (error)
+      *error = QCoreApplication::translate("Export", "Cannot write %1: %2")
+                   .arg(path, QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void exportWithDialog(QWidget* parent, const QString& title, const QString& filters,
+                      const std::function<bool(const QString& path, QString* error)>& write) {
+  const QString path = saveFileName(parent, title, QString(), filters);
+  if (path.isEmpty()) return;
+  QString error;
+  if (!write(path, &error)) QMessageBox::warning(parent, title, error);
 }
 
 } // namespace ms::ui

@@ -6,6 +6,9 @@
 
 #include <QString>
 
+#include <functional>
+#include <string>
+
 class QWidget;
 
 namespace ms::ui {
@@ -20,5 +23,17 @@ QString saveFileName(QWidget* parent, const QString& title, const QString& sugge
 
 /// The table format a file name asks for: .csv, .md, .tex or .latex; text otherwise.
 TableFormat tableFormatOfSuffix(const QString& path);
+
+/// The filters of every Export Table… dialog: CSV, Markdown, LaTeX, text.
+QString tableFileFilters();
+
+/// What every export does: writes `text()` to `path` atomically; false, with "Cannot write PATH:
+/// why" in `error`, when text() throws (nothing to export) or the file cannot be written.
+bool writeExport(const QString& path, const std::function<std::string()>& text, QString* error);
+
+/// An export button's action: saveFileName() with `title` and `filters`, then `write`; a failure
+/// is shown in a message box of that title.
+void exportWithDialog(QWidget* parent, const QString& title, const QString& filters,
+                      const std::function<bool(const QString& path, QString* error)>& write);
 
 } // namespace ms::ui

@@ -223,18 +223,12 @@ WorkspacePanel::WorkspacePanel(ProjectDocument* doc, RobotView* view, QWidget* p
   });
   connect(m_sectionAt, &QSlider::valueChanged, this, &WorkspacePanel::redrawCloud);
   connect(m_exportCloud, &QPushButton::clicked, this, [this] {
-    const QString path = saveFileName(this, tr("Export Workspace Cloud"), QString(),
-                                      tr("CSV (*.csv);;VTK PolyData (*.vtp)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (!exportCloud(path, &error)) QMessageBox::warning(this, tr("Export Workspace Cloud"), error);
+    exportWithDialog(this, tr("Export Workspace Cloud"), tr("CSV (*.csv);;VTK PolyData (*.vtp)"),
+                     [this](const QString& path, QString* error) { return exportCloud(path, error); });
   });
   connect(m_exportTable, &QPushButton::clicked, this, [this] {
-    const QString path = saveFileName(this, tr("Export Workspace Table"), QString(),
-                                      tr("CSV (*.csv);;Markdown (*.md);;LaTeX (*.tex);;Text (*.txt)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (!exportTable(path, &error)) QMessageBox::warning(this, tr("Export Workspace Table"), error);
+    exportWithDialog(this, tr("Export Workspace Table"), tableFileFilters(),
+                     [this](const QString& path, QString* error) { return exportTable(path, error); });
   });
 
   m_progressTimer.setInterval(100);
@@ -481,29 +475,20 @@ void WorkspacePanel::updateSection() {
 }
 
 bool WorkspacePanel::exportCloud(const QString& path, QString* error) const {
-  try {
+  return writeExport(path, [&] {
     if (!m_result) throw std::invalid_argument("there is no sampled workspace to export");
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix != "csv" && suffix != "vtp")
       throw std::invalid_argument("the cloud is written as .csv or .vtp");
-    writeFileAtomically(path.toStdString(), suffix == "csv" ? workspaceCloudCsv(m_result->cloud)
-                                                            : workspaceCloudVtp(m_result->cloud));
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));
-    return false;
-  }
+    return suffix == "csv" ? workspaceCloudCsv(m_result->cloud) : workspaceCloudVtp(m_result->cloud);
+  }, error);
 }
 
 bool WorkspacePanel::exportTable(const QString& path, QString* error) const {
-  try {
+  return writeExport(path, [&] {
     if (!m_result) throw std::invalid_argument("there is no sampled workspace to export");
-    writeFileAtomically(path.toStdString(), workspaceTable(*m_result, tableFormatOfSuffix(path)));
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = tr("Cannot write %1: %2").arg(path, QString::fromStdString(e.what()));
-    return false;
-  }
+    return workspaceTable(*m_result, tableFormatOfSuffix(path));
+  }, error);
 }
 
 } // namespace ui

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace ms {
 
@@ -74,16 +75,26 @@ double motorTorque(const Drive& d, double tauOut, double qd, double qdd) {
   return transmitted + (d.motor.rotorInertia + d.gearbox.inertia) * G * qdd;
 }
 
-/// The RMS of values over times by the trapezoidal rule, with `dwell` more seconds at `held`.
-double rms(const std::vector<double>& t, const std::vector<double>& v, double dwell, double held) {
-  if (v.empty()) return 0.0;
-  double integral = 0.0;
-  for (std::size_t k = 1; k < v.size(); ++k)
-    integral += 0.5 * (v[k - 1] * v[k - 1] + v[k] * v[k]) * (t[k] - t[k - 1]);
-  integral += held * held * dwell;
-  const double span = t.back() - t.front() + dwell;
-  return span > 0.0 ? std::sqrt(integral / span) : std::abs(v.back());
-}
+/// The RMS of a signal over its sample times by the trapezoidal rule, accumulated sample by
+/// sample, with `dwell` more seconds at a held value.
+class RmsAccumulator {
+public:
+  void add(double t, double v) {
+    if (m_count++ > 0) m_integral += 0.5 * (m_last * m_last + v * v) * (t - m_lastTime);
+    else m_first = t;
+    m_last = v;
+    m_lastTime = t;
+  }
+  double value(double dwell, double held) const {
+    if (m_count == 0) return 0.0;
+    const double span = m_lastTime - m_first + dwell;
+    return span > 0.0 ? std::sqrt((m_integral + held * held * dwell) / span) : std::abs(m_last);
+  }
+
+private:
+  long m_count = 0;
+  double m_integral = 0.0, m_first = 0.0, m_last = 0.0, m_lastTime = 0.0;
+};
 
 } // namespace
 
@@ -114,14 +125,15 @@ DriveUtilisation checkDrive(const Drive& drive, const JointLoad& load, double dw
   DriveUtilisation u;
   const double inf = std::numeric_limits<double>::infinity();
   const std::size_t n = load.time.size();
-  std::vector<double> tauMotor(n);
+  RmsAccumulator motorRms, outRms;
   double peakMotor = 0.0, peakSpeed = 0.0, peakOut = 0.0, envelope = 0.0;
   double tPeakMotor = 0.0, tPeakSpeed = 0.0, tPeakOut = 0.0, tEnvelope = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double t = load.time[k];
     const double tm = motorTorque(drive, load.tauOut[k], load.qd[k], load.qdd[k]);
     const double w = std::abs(drive.gearbox.ratio * load.qd[k]);
-    tauMotor[k] = tm;
+    motorRms.add(t, tm);
+    outRms.add(t, load.tauOut[k]);
     if (std::abs(tm) > peakMotor) peakMotor = std::abs(tm), tPeakMotor = t;
     if (w > peakSpeed) peakSpeed = w, tPeakSpeed = t;
     if (std::abs(load.tauOut[k]) > peakOut) peakOut = std::abs(load.tauOut[k]), tPeakOut = t;
@@ -141,13 +153,11 @@ DriveUtilisation checkDrive(const Drive& drive, const JointLoad& load, double dw
   };
   set(DriveCheck::MotorPeak, peakMotor, drive.motor.peakTorque, tPeakMotor);
   const double heldMotor = motorTorque(drive, load.hold, 0.0, 0.0);
-  set(DriveCheck::MotorRms, rms(load.time, tauMotor, dwell, heldMotor),
-      drive.motor.continuousTorque, 0.0);
+  set(DriveCheck::MotorRms, motorRms.value(dwell, heldMotor), drive.motor.continuousTorque, 0.0);
   set(DriveCheck::MotorSpeed, peakSpeed, drive.motor.maxSpeed, tPeakSpeed);
   set(DriveCheck::Envelope, envelope, 1.0, tEnvelope);
   set(DriveCheck::GearPeak, peakOut, drive.gearbox.peakTorque, tPeakOut);
-  set(DriveCheck::GearRated, rms(load.time, load.tauOut, dwell, load.hold),
-      drive.gearbox.ratedTorque, 0.0);
+  set(DriveCheck::GearRated, outRms.value(dwell, load.hold), drive.gearbox.ratedTorque, 0.0);
   set(DriveCheck::GearSpeed, peakSpeed, drive.gearbox.maxInputSpeed, tPeakSpeed);
   for (DriveCheck c : kAllDriveChecks)
     if (u.utilisation[static_cast<int>(c)] > u.worstUtilisation()) u.worst = c;
@@ -156,11 +166,18 @@ DriveUtilisation checkDrive(const Drive& drive, const JointLoad& load, double dw
 
 DriveReport checkDrives(const Robot& robot, const Payload& payload,
                         const std::vector<TrajectorySample>& samples, double margin, double dwell) {
+  if (!robot.hasDrives()) return checkDrives(robot, std::vector<JointLoad>{}, margin, dwell);
+  return checkDrives(robot, jointLoads(robot, payload, samples), margin, dwell);
+}
+
+DriveReport checkDrives(const Robot& robot, const std::vector<JointLoad>& loads, double margin,
+                        double dwell) {
   DriveReport report;
   report.margin = margin;
   report.joints.resize(static_cast<std::size_t>(robot.dof()));
   if (!robot.hasDrives()) return report;
-  const std::vector<JointLoad> loads = jointLoads(robot, payload, samples);
+  if (loads.size() != static_cast<std::size_t>(robot.dof()))
+    throw std::invalid_argument("checkDrives: the loads are not of this robot's joints");
   for (int j = 0; j < robot.dof(); ++j) {
     const Drive* drive = robot.drive(j);
     if (!drive) continue;

@@ -91,6 +91,9 @@ struct DriveReport {
   std::string summary(const Robot& robot) const;
 };
 
+/// Checks every drive of the robot on its joints' loads (jointLoads() of the same robot).
+DriveReport checkDrives(const Robot& robot, const std::vector<JointLoad>& loads,
+                        double margin = 0.0, double dwell = 0.0);
 /// Checks every drive of the robot along the samples of a planned path.
 DriveReport checkDrives(const Robot& robot, const Payload& payload,
                         const std::vector<TrajectorySample>& samples, double margin = 0.0,

@@ -114,18 +114,19 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
   Choice state(static_cast<std::size_t>(n), {-1, -1});
   std::vector<Choice> history;
   std::string stopReason;
+  std::vector<JointLoad> loads; // of result.robot as it is at the start of each pass
   for (int it = 1; it <= options.maxIterations; ++it) {
     result.iterations = it;
-    const std::vector<JointLoad> loads = jointLoads(result.robot, payload, samples);
+    loads = jointLoads(result.robot, payload, samples);
     Choice next = state;
     for (int j = 0; j < n; ++j) {
       const auto J = static_cast<std::size_t>(j);
       if (!sized[J]) continue;
-      // A drive on its own joint's link (or beyond) is carried by that joint: its load then
-      // depends on the candidate.
-      Robot trial = result.robot;
-      trial.drives[J] = base[J];
-      const bool selfLoaded = drivePlacement(trial, j).frame > j;
+      // A drive placed on its own joint's link (or beyond) is carried by that joint: its load
+      // then depends on the candidate. (Unplaced, it sits on the body before the joint.)
+      const bool selfLoaded = base[J].placed && base[J].frame > j;
+      std::optional<Robot> trial;
+      if (selfLoaded) trial = result.robot;
       JointSizing& js = result.joints[J];
       js.found = false;
       double closest = std::numeric_limits<double>::infinity();
@@ -133,8 +134,8 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
         const Drive drive = makeDrive(base[J], catalogue, c.motor, c.gearbox);
         DriveUtilisation u;
         if (selfLoaded) {
-          trial.drives[J] = drive;
-          u = checkDrive(drive, jointLoads(trial, payload, samples)[J], options.dwell);
+          trial->drives[J] = drive;
+          u = checkDrive(drive, jointLoads(*trial, payload, samples)[J], options.dwell);
         } else {
           u = checkDrive(drive, loads[J], options.dwell);
         }
@@ -176,7 +177,10 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
     stopReason = "the choice still changed after " + std::to_string(options.maxIterations) +
                  " passes";
 
-  result.report = checkDrives(result.robot, payload, samples, options.margin, options.dwell);
+  // Converged: the last pass's loads are those of the robot's final drives.
+  result.report = result.converged
+                      ? checkDrives(result.robot, loads, options.margin, options.dwell)
+                      : checkDrives(result.robot, payload, samples, options.margin, options.dwell);
   // The joints as the robot holds them: the applied choice and its checks on the final loads
   // (after an oscillation or at the cap, the last pass's choice was not applied).
   for (int j = 0; j < n; ++j) {

@@ -160,31 +160,23 @@ DriveCatalogue parseDriveCatalogue(const std::string& text, const std::string& s
     root.key("version").fail("version " + root.key("version").raw().dump() +
                              " is not supported (this program reads " +
                              std::to_string(kDriveCatalogueVersion) + ")");
+  // Each list's entries read, validated and of unique names.
+  const auto readList = [&](const char* key, auto read, auto check, auto& into) {
+    if (!root.has(key)) return;
+    const io::Node list = root.key(key);
+    std::set<std::string> names;
+    for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
+      const io::Node node = list.at(i);
+      auto entry = read(node);
+      throwFirst(check(entry, node.path()), sourceName);
+      if (!names.insert(entry.name).second)
+        node.key("name").fail(std::string("two ") + key + " are called \"" + entry.name + "\"");
+      into.push_back(std::move(entry));
+    }
+  };
   DriveCatalogue catalogue;
-  std::set<std::string> names;
-  if (root.has("motors")) {
-    const io::Node motors = root.key("motors");
-    for (std::size_t i = 0, n = motors.arraySize(); i < n; ++i) {
-      const io::Node node = motors.at(i);
-      Motor m = io::readMotor(node);
-      throwFirst(validateMotor(m, node.path()), sourceName);
-      if (!names.insert(m.name).second)
-        node.key("name").fail("two motors are called \"" + m.name + "\"");
-      catalogue.motors.push_back(std::move(m));
-    }
-  }
-  names.clear();
-  if (root.has("gearboxes")) {
-    const io::Node gearboxes = root.key("gearboxes");
-    for (std::size_t i = 0, n = gearboxes.arraySize(); i < n; ++i) {
-      const io::Node node = gearboxes.at(i);
-      Gearbox g = io::readGearbox(node);
-      throwFirst(validateGearbox(g, node.path()), sourceName);
-      if (!names.insert(g.name).second)
-        node.key("name").fail("two gearboxes are called \"" + g.name + "\"");
-      catalogue.gearboxes.push_back(std::move(g));
-    }
-  }
+  readList("motors", io::readMotor, validateMotor, catalogue.motors);
+  readList("gearboxes", io::readGearbox, validateGearbox, catalogue.gearboxes);
   return catalogue;
 }
 

@@ -28,17 +28,7 @@ using namespace ms;
 using namespace ms::ui;
 using ms::ui::test::child;
 using ms::ui::test::resource;
-
-namespace {
-
-bool waitForPlan(TrajectoryPanel* panel, QSignalSpy& planned, int timeoutMs = 30000) {
-  if (!planned.wait(timeoutMs)) return false;
-  while (panel->planning() || planned.wait(300)) {
-  }
-  return panel->result() != nullptr;
-}
-
-} // namespace
+using ms::ui::test::waitForPlan;
 
 class DrivesPanelTest : public QObject {
   Q_OBJECT

@@ -30,18 +30,7 @@ using namespace ms;
 using namespace ms::ui;
 using ms::ui::test::child;
 using ms::ui::test::resource;
-
-namespace {
-
-/// Waits for the panel's next plan.
-bool waitForPlan(TrajectoryPanel* panel, QSignalSpy& planned, int timeoutMs = 30000) {
-  if (!planned.wait(timeoutMs)) return false;
-  while (panel->planning() || planned.wait(300)) {
-  }
-  return panel->result() != nullptr;
-}
-
-} // namespace
+using ms::ui::test::waitForPlan;
 
 class TrajectoryPanelTest : public QObject {
   Q_OBJECT

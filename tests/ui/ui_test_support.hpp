@@ -1,9 +1,12 @@
 #pragma once
 // Helpers shared by the desktop application's tests.
 
+#include "ui/trajectory_panel.hpp"
+
 #include <QApplication>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QPushButton>
 #include <QString>
 #include <QTimer>
@@ -17,6 +20,14 @@ namespace ms::ui::test {
 /// test that switched robots in a bundled project would decide which robot the next test sees.
 inline void forgetShownRobots() {
   QSettings().remove("currentRobots");
+}
+
+/// Waits for the Trajectory dock's next plan and for the plans queued after it.
+inline bool waitForPlan(TrajectoryPanel* panel, QSignalSpy& planned, int timeoutMs = 30000) {
+  if (!planned.wait(timeoutMs)) return false;
+  while (panel->planning() || planned.wait(300)) {
+  }
+  return panel->result() != nullptr;
 }
 
 inline QString resource(const char* relative) {
