@@ -198,6 +198,36 @@ QString problemText(const Problem& p) {
     why = QCoreApplication::translate(
         "Problem", "the drive catalogue has no motor and gearbox for some joint's kind");
     break;
+  case ProblemCode::ChoiceEmpty:
+    why = QCoreApplication::translate("Problem", "a choice needs at least one value");
+    break;
+  case ProblemCode::ChoiceValue:
+    why = QCoreApplication::translate("Problem", "%1 is not a value this choice can take")
+              .arg(v(0));
+    break;
+  case ProblemCode::ChoiceNeedsFree:
+    why = QCoreApplication::translate(
+        "Problem", "the option \"free\" needs the quantity to be free with bounds");
+    break;
+  case ProblemCode::ChoiceTwice:
+    why = QCoreApplication::translate("Problem", "is chosen twice");
+    break;
+  case ProblemCode::TooFewJoints:
+    why = QCoreApplication::translate("Problem",
+                                      "a structure with %1 joints cannot meet the task's %2 "
+                                      "constrained components")
+              .arg(v(0))
+              .arg(v(1));
+    break;
+  case ProblemCode::StructureNeedsWeighted:
+    why = QCoreApplication::translate("Problem",
+                                      "the structure's terms belong to the weighted fitness and "
+                                      "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none");
+    break;
+  case ProblemCode::ChoicesNeedAlgorithm:
+    why = QCoreApplication::translate(
+        "Problem", "CMA-ES has no discrete variables; choose the structure with EvoNorm or NSGA-II");
+    break;
   case ProblemCode::NothingToContinue:
     why = QCoreApplication::translate(
               "Problem", "%1 generations are not more than the %2 already run; raise Generations")

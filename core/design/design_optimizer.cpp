@@ -1,10 +1,13 @@
 #include "design/design_optimizer.hpp"
 
+#include "ik/closed_form_ik.hpp"
 #include "model/validation.hpp"
 #include "search/statistics.hpp"
 #include "search/worker_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -30,8 +33,41 @@ void appendToHistory(std::vector<GenerationReport>& history, GenerationReport re
   if (!history.empty()) {
     history.back().pareto.clear();
     history.back().pareto.shrink_to_fit();
+    history.back().structures.clear();
+    history.back().structures.shrink_to_fit();
   }
   appendThinned(history, std::move(report));
+}
+
+void recordStructure(std::vector<StructureBest>& structures, const DesignSpace& space,
+                     const Eigen::VectorXd& x, double fitness, const DesignEvaluation& e) {
+  const std::string key = space.structureKey(x);
+  if (std::isnan(fitness)) fitness = kInf;
+  auto found = std::find_if(structures.begin(), structures.end(),
+                            [&](const StructureBest& s) { return s.key == key; });
+  long evaluations = 1;
+  if (found != structures.end()) {
+    ++found->evaluations;
+    if (!(fitness < found->fitness)) return;
+    evaluations = found->evaluations;
+    structures.erase(found);
+  } else if (structures.size() >= kMaxStructuresKept && !(fitness < structures.back().fitness)) {
+    return;
+  }
+  StructureBest b;
+  b.key = key;
+  b.design = space.canonical(x);
+  const Robot robot = space.robotAt(b.design);
+  b.family = detectIkFamily(robot).description();
+  b.joints = robot.dof();
+  b.evaluations = evaluations;
+  b.fitness = fitness;
+  b.evaluation = e;
+  const auto at = std::upper_bound(
+      structures.begin(), structures.end(), fitness,
+      [](double f, const StructureBest& s) { return f < s.fitness; });
+  structures.insert(at, std::move(b));
+  if (structures.size() > kMaxStructuresKept) structures.pop_back();
 }
 
 void requireRunnable(const DesignSpace& space, const Task& task) {
@@ -49,8 +85,11 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
 
   std::vector<Eigen::VectorXd> seeds;
   if (o.seedWithTemplate) seeds.push_back(space.vectorOf(space.robot));
-  EvoNorm evo = resume ? EvoNorm(space.lower(), space.upper(), o.evonorm, resume->evonorm)
-                       : EvoNorm(space.lower(), space.upper(), o.evonorm, seeds);
+  EvoNormOptions eo = o.evonorm;
+  eo.discrete = space.discreteSize();
+  if (space.hasChoices()) eo.maxGroupShare = o.structureShare;
+  EvoNorm evo = resume ? EvoNorm(space.lower(), space.upper(), eo, resume->evonorm)
+                       : EvoNorm(space.lower(), space.upper(), eo, seeds);
 
   const auto start = std::chrono::steady_clock::now();
   const int n = o.evonorm.population;
@@ -70,7 +109,10 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     result.bestFitness = resume->bestFitness;
     result.best = resume->best;
     evaluations = resume->evaluations;
+    result.structures = resume->structures;
   }
+  std::vector<std::uint64_t> groups;
+  std::vector<std::vector<char>> masks;
 
   struct Worker {
     IkSolver solver;
@@ -121,7 +163,19 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     for (const DesignEvaluation& e : evals)
       updateBestSoFar(bestSoFar, e, o);
     haveBestSoFar = true;
-    evo.tell(fitness);
+    if (space.hasChoices()) {
+      // Equal structures form one group of the selection; genes a structure ignores are left
+      // out of the distribution's estimate.
+      groups.resize(static_cast<std::size_t>(n));
+      masks.resize(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) {
+        const Eigen::VectorXd& x = (*population)[static_cast<std::size_t>(i)];
+        groups[i] = std::hash<std::string>{}(space.structureKey(x));
+        masks[i] = space.activeMask(x);
+        recordStructure(result.structures, space, x, fitness[i], evals[i]);
+      }
+    }
+    evo.tell(fitness, groups, masks);
 
     GenerationReport report;
     report.generation = g;
@@ -132,12 +186,14 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
     report.meanFitness = stats.mean;
     report.spread = stats.spread;
     report.evaluations = evaluations;
+    report.structures = result.structures;
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     appendToHistory(result.history, report);
     if (control && control->keepCheckpoint) {
       DesignCheckpoint c{evo.state(),       bestSoFar,          haveBestSoFar, result.history,
-                         result.bestDesign, result.bestFitness, result.best,   evaluations};
+                         result.bestDesign, result.bestFitness, result.best,   evaluations,
+                         result.structures};
       std::lock_guard<std::mutex> lock(control->mutex);
       control->latest = std::move(c);
     }
@@ -149,7 +205,8 @@ DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const De
   }
   // The state after the last finished generation (an interrupted one is not counted).
   result.checkpoint = {evo.state(),       bestSoFar,          haveBestSoFar, result.history,
-                       result.bestDesign, result.bestFitness, result.best,   evaluations};
+                       result.bestDesign, result.bestFitness, result.best,   evaluations,
+                       result.structures};
   if (result.bestDesign.size() == space.size()) result.bestRobot = space.robotAt(result.bestDesign);
   return result;
 }

@@ -30,6 +30,10 @@ namespace ms {
 /// NSGA-II and CMA-ES too), threads, seeding and the IK of each evaluation.
 struct DesignOptions : FitnessSettings {
   EvoNormOptions evonorm;
+  /// Structure-free design (a space with choices): the largest share of EvoNorm's selected set
+  /// that designs of one structure may take (EvoNormOptions::maxGroupShare), so that the
+  /// population keeps several structures; 1: no cap.
+  double structureShare = 0.5;
   int threads = 0;                 ///< 0: all hardware threads
   bool seedWithTemplate = false;   ///< put the template robot into the first generation
   double characteristicLength = 0; ///< for mixed-row tasks; 0: 1 m
@@ -50,6 +54,25 @@ struct ParetoPoint {
       objectives; ///< QEP, then the chosen indices as minimised (see paretoObjectives)
 };
 
+/// The best design of one structure that a structure-free run has met (DesignSpace::
+/// structureKey()). A run keeps the kMaxStructuresKept best structures, best first.
+struct StructureBest {
+  std::string key;
+  std::string family; ///< the closed-form IK family of the best design (detectIkFamily), or ""
+  int joints = 0;
+  long evaluations = 0; ///< designs of this structure evaluated since it was first kept
+  double fitness = 0.0; ///< the run's scalar fitness (NSGA-II: QEP)
+  Eigen::VectorXd design;
+  DesignEvaluation evaluation;
+};
+inline constexpr std::size_t kMaxStructuresKept = 200;
+
+/// Counts a design (x, its fitness and evaluation) in `structures`: a new structure is added,
+/// a known one counts the evaluation and keeps the better design (the earlier on a tie); the
+/// list stays sorted best first (stable) and at most kMaxStructuresKept long.
+void recordStructure(std::vector<StructureBest>& structures, const DesignSpace& space,
+                     const Eigen::VectorXd& x, double fitness, const DesignEvaluation& e);
+
 struct GenerationReport {
   int generation = 0;
   int generations = 0;
@@ -61,10 +84,11 @@ struct GenerationReport {
   long evaluations = 0;            ///< so far
   double seconds = 0.0;            ///< since the start
   std::vector<ParetoPoint> pareto; ///< NSGA-II: the first non-dominated front of the population
+  std::vector<StructureBest> structures; ///< structure-free runs: the best structures so far
 };
 
-/// Appends a report to a run's history, which keeps the Pareto front of its last generation
-/// only (an NSGA-II front of 100 designs is about 30 kB; kept for every generation, a long run's
+/// Appends a report to a run's history, which keeps the Pareto front and the structures of its
+/// last generation only (an NSGA-II front of 100 designs is about 30 kB; kept for every generation, a long run's
 /// history would grow without need, since only the latest front is shown and stored), and at
 /// most kMaxHistoryKept reports, spread evenly over the run (search/history.hpp).
 void appendToHistory(std::vector<GenerationReport>& history, GenerationReport report);
@@ -79,6 +103,7 @@ struct DesignCheckpoint {
   double bestFitness = 0.0;
   DesignEvaluation best;
   long evaluations = 0;
+  std::vector<StructureBest> structures;
 };
 
 /// Stop and pause, shared with the thread that runs a design optimisation. Every algorithm
@@ -106,6 +131,7 @@ struct DesignResult {
   std::vector<GenerationReport> history;
   bool stopped = false;
   std::vector<ParetoPoint> pareto; ///< NSGA-II: the final non-dominated front
+  std::vector<StructureBest> structures; ///< structure-free runs, best first
   DesignCheckpoint checkpoint;     ///< EvoNorm: to continue this run (see optimizeDesign)
 };
 

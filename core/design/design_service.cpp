@@ -4,7 +4,9 @@
 #include "drive/sizing.hpp"
 #include "trajectory/trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 
@@ -39,10 +41,13 @@ bool canContinue(Algorithm a) {
 }
 
 DesignSpace DesignSettings::space(const Robot& robot) const {
-  if (parameters.empty()) return DesignSpace::thesisDefault(robot);
-  DesignSpace s;
-  s.robot = robot;
-  s.parameters = parameters;
+  DesignSpace s = DesignSpace::thesisDefault(robot);
+  if (!parameters.empty()) s.parameters = parameters;
+  s.choices = choices;
+  s.prismaticLower = prismaticLower;
+  s.prismaticUpper = prismaticUpper;
+  s.revoluteLower = revoluteLower;
+  s.revoluteUpper = revoluteUpper;
   return s;
 }
 
@@ -59,6 +64,8 @@ DesignOptions DesignSettings::options() const {
   o.gci = gci;
   o.path = path;
   o.drives = drives;
+  o.structure = structure;
+  o.structureShare = structureShare;
   return o;
 }
 
@@ -117,6 +124,25 @@ std::vector<Problem> validate(const DesignSettings& s) {
                             "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none",
                      ProblemCode::GciNeedsWeighted, {}});
   }
+  if (s.structure.any()) {
+    for (double w : {s.structure.jointsWeight, s.structure.closedFormWeight})
+      if (!std::isfinite(w) || w < 0.0)
+        out.push_back({"structure.weight", "the weight must be finite and not negative",
+                       ProblemCode::NegativeWeight, {w}});
+    if (s.fitness == FitnessForm::Thesis && s.algorithm != Algorithm::Nsga2)
+      out.push_back({"structure", "the structure's terms belong to the weighted fitness and "
+                                  "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none",
+                     ProblemCode::StructureNeedsWeighted, {}});
+  }
+  if (!s.choices.empty()) {
+    if (s.algorithm == Algorithm::Cmaes)
+      out.push_back({"choices", "CMA-ES has no discrete variables; choose the structure with "
+                                "EvoNorm or NSGA-II",
+                     ProblemCode::ChoicesNeedAlgorithm, {}});
+    if (!(s.structureShare > 0.0 && s.structureShare <= 1.0))
+      out.push_back({"structure.share", "the share per structure must be in (0, 1]",
+                     ProblemCode::NotPositive, {s.structureShare}});
+  }
   return out;
 }
 
@@ -147,6 +173,34 @@ DesignParameter parseDesignParameter(const std::string& name, double lower, doub
   return {joint, quantity, lower, upper};
 }
 
+DesignChoice parseDesignChoice(const std::string& name, std::vector<double> values) {
+  DesignChoice c;
+  c.values = std::move(values);
+  if (name == "joints") {
+    c.kind = ChoiceKind::Joints;
+    return c;
+  }
+  static constexpr std::pair<const char*, ChoiceKind> kKinds[] = {
+      {"type", ChoiceKind::Type}, {"alpha", ChoiceKind::Alpha}, {"a", ChoiceKind::A},
+      {"d", ChoiceKind::D}};
+  for (const auto& [prefix, kind] : kKinds) {
+    const std::string p = prefix;
+    const std::string digits = name.size() > p.size() && name.compare(0, p.size(), p) == 0
+                                   ? name.substr(p.size())
+                                   : "";
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+        digits.size() > 3)
+      continue;
+    c.kind = kind;
+    c.joint = std::stoi(digits) - 1;
+    if (c.joint < 0) throw std::invalid_argument("'" + name + "': joints are numbered from 1");
+    return c;
+  }
+  throw std::invalid_argument("'" + name +
+                              "' is not a choice: expected joints, or type, alpha, a or d "
+                              "followed by the 1-based joint number, e.g. alpha2");
+}
+
 namespace {
 
 /// A checkpoint must be the state of a run of these settings over this space: its population
@@ -172,12 +226,18 @@ std::vector<Problem> checkpointProblems(const DesignCheckpoint& c, const DesignS
                     std::to_string(space.size()));
       break;
     }
-    for (Eigen::Index k = 0; k < x.size(); ++k)
-      if (!(x(k) >= lower(k) && x(k) <= upper(k))) {
+    for (Eigen::Index k = 0; k < x.size(); ++k) {
+      const bool discrete = k >= space.continuousSize();
+      const std::string name =
+          discrete ? space.choices[static_cast<std::size_t>(k - space.continuousSize())].name()
+                   : space.parameters[static_cast<std::size_t>(k)].name();
+      if (!(x(k) >= lower(k) && x(k) <= upper(k)) || (discrete && x(k) != std::round(x(k)))) {
         bad(path + "[" + std::to_string(k) + "]",
-            "is outside the bounds of " + space.parameters[static_cast<std::size_t>(k)].name());
+            discrete ? "is not a level of the choice " + name
+                     : "is outside the bounds of " + name);
         break;
       }
+    }
   }
   for (std::size_t i = 1; i < c.history.size() && out.empty(); ++i)
     if (c.history[i].generation <= c.history[i - 1].generation)
@@ -206,6 +266,21 @@ std::vector<Problem> validate(const DesignJob& job) {
   }
   if (job.task.waypoints.empty())
     out.push_back({"task", "the task has no waypoints", ProblemCode::NoWaypoints, {}});
+  if (!job.settings.choices.empty()) {
+    // Fewer joints than constrained components leaves the task's rows without enough freedom.
+    int rows = 0;
+    for (const Waypoint& w : job.task.waypoints)
+      rows = std::max(rows, w.constrained.count());
+    const DesignSpace space = job.settings.space(job.templ);
+    if (space.problems().empty() && space.minJoints() < rows)
+      out.push_back({"choices",
+                     "a structure with " + std::to_string(space.minJoints()) +
+                         " joints cannot meet the task's " + std::to_string(rows) +
+                         " constrained components; allow at least " + std::to_string(rows) +
+                         " joints",
+                     ProblemCode::TooFewJoints,
+                     {static_cast<double>(space.minJoints()), static_cast<double>(rows)}});
+  }
   if (job.settings.path.use && !job.task.path)
     out.push_back({"path", "path mode needs the task's path: give its segments", ProblemCode::NoPath, {}});
   if (job.settings.drives.use) {
@@ -314,6 +389,7 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
   run.bestDesign = result.bestDesign;
   run.history = result.history;
   run.pareto = result.pareto;
+  run.structures = result.structures;
   if (canContinue(m_job.settings.algorithm)) run.checkpoint = result.checkpoint;
   if (options.drives.use && run.best.pathEvents == 0 && run.bestDesign.size() == m_space.size() &&
       m_space.size() > 0)
@@ -342,6 +418,7 @@ DesignRun DesignService::snapshot() const {
     run.best = last.best;
     run.bestDesign = last.bestDesign;
     run.pareto = last.pareto;
+    run.structures = last.structures;
   }
   if (m_control.keepCheckpoint) {
     // The checkpoint may be a generation ahead of the reports: the run is written as the
@@ -353,6 +430,7 @@ DesignRun DesignService::snapshot() const {
       run.bestFitness = latest->bestFitness;
       run.best = latest->best;
       run.bestDesign = latest->bestDesign;
+      run.structures = latest->structures;
       run.checkpoint = std::move(latest);
     }
   }
@@ -374,6 +452,89 @@ Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<
                          " from '" + templ.name + "' (seed " + std::to_string(run.settings.seed) +
                          ")";
   return designed;
+}
+
+Robot structureRobot(const DesignRun& run, std::size_t index, const Robot& templ,
+                     const std::vector<Robot>& existing) {
+  if (index >= run.structures.size())
+    throw std::out_of_range("the design run has no structure " + std::to_string(index + 1));
+  const StructureBest& b = run.structures[index];
+  const DesignSpace space = run.settings.space(templ);
+  if (b.design.size() != space.size())
+    throw std::invalid_argument("structure " + std::to_string(index + 1) +
+                                " does not belong to this run's design space");
+  Robot designed = space.robotAt(b.design);
+  for (Link& l : designed.links)
+    l.shapes.clear();
+  std::string types;
+  for (const Joint& j : designed.joints)
+    types += j.isRevolute() ? 'R' : 'P';
+  designed.name = uniqueRobotName(templ.name + "-" + types, existing);
+  designed.description = "Best " + b.key + " structure of a " +
+                         std::string(algorithmTitle(run.settings.algorithm)) + " run from '" +
+                         templ.name + "' (seed " + std::to_string(run.settings.seed) + ")";
+  return designed;
+}
+
+Robot genericArm(int joints, double reach) {
+  if (joints < 1 || joints > kMaxJoints)
+    throw std::invalid_argument("a generic arm has 1 to " + std::to_string(kMaxJoints) +
+                                " joints, not " + std::to_string(joints));
+  if (!(reach > 0.0) || reach > kMaxLength)
+    throw std::invalid_argument("a generic arm needs a positive reach");
+  Robot r;
+  r.name = "generic-" + std::to_string(joints);
+  r.description = "Template for structure-free design: " + std::to_string(joints) +
+                  " revolute joints, reach " + std::to_string(reach) + " m";
+  const double a = reach / joints;
+  for (int i = 0; i < joints; ++i) {
+    Joint j;
+    j.name = "q" + std::to_string(i + 1);
+    j.a = a;
+    j.lower = -M_PI;
+    j.upper = M_PI;
+    r.joints.push_back(j);
+    Link l;
+    l.mass = 1.0;
+    l.com = Eigen::Vector3d(-a / 2, 0, 0);
+    // A slender rod of length a along x: I = m a^2 / 12 about y and z.
+    l.inertia = Eigen::Vector3d(1e-4, a * a / 12, a * a / 12).asDiagonal();
+    r.links.push_back(l);
+  }
+  return r;
+}
+
+DesignSettings structureSettings(int minJoints, int maxJoints, double reach, bool types,
+                                 const std::vector<double>& twists) {
+  const Robot r = genericArm(maxJoints, reach);
+  DesignSettings s;
+  s.templateRobot = r.name;
+  s.fitness = FitnessForm::Weighted;
+  s.prismaticLower = 0.0;
+  s.prismaticUpper = reach;
+  const double half = reach / 2;
+  const bool freeTwist = std::any_of(twists.begin(), twists.end(), [](double v) { return std::isnan(v); });
+  for (int i = 0; i < maxJoints; ++i) {
+    s.parameters.push_back({i, DesignQuantity::D, 0.0, half});
+    s.parameters.push_back({i, DesignQuantity::A, 0.0, half});
+    if (freeTwist) s.parameters.push_back({i, DesignQuantity::Alpha, -M_PI / 2, M_PI / 2});
+  }
+  for (int i = 0; i < maxJoints; ++i)
+    s.parameters.push_back({i, DesignQuantity::Mass, 0.25, 4.0});
+  if (minJoints < maxJoints) {
+    DesignChoice c{ChoiceKind::Joints, 0, {}};
+    for (int n = minJoints; n <= maxJoints; ++n)
+      c.values.push_back(n);
+    s.choices.push_back(c);
+  }
+  constexpr double kFree = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < maxJoints; ++i) {
+    if (types) s.choices.push_back({ChoiceKind::Type, i, {0.0, 1.0}});
+    if (!twists.empty()) s.choices.push_back({ChoiceKind::Alpha, i, twists});
+    s.choices.push_back({ChoiceKind::A, i, {kFree, 0.0}});
+    s.choices.push_back({ChoiceKind::D, i, {kFree, 0.0}});
+  }
+  return s;
 }
 
 } // namespace ms

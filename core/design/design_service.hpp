@@ -52,6 +52,14 @@ struct DesignSettings {
   GciTerm gci;   ///< the GCI as a term (weighted fitness, NSGA-II), off by default
   PathTerm path; ///< path mode: designs judged on the task's timed path, off by default
   DriveTerm drives; ///< path mode: each design's drives sized, their mass or utilisation a term
+  /// Structure-free design: the choices (number of joints, joint types, twists and lengths from
+  /// sets), the limits of a joint whose type changes, the selection's share per structure and
+  /// the structure's terms (joints, closed-form IK).
+  std::vector<DesignChoice> choices;
+  double prismaticLower = 0.0, prismaticUpper = 1.0;
+  double revoluteLower = -M_PI, revoluteUpper = M_PI;
+  double structureShare = 0.5;
+  StructureTerm structure;
 
   /// The design space over `templateRobot` (which the caller looks up).
   DesignSpace space(const Robot& templateRobot) const;
@@ -72,6 +80,10 @@ std::vector<Problem> validate(const DesignSettings& settings);
 /// std::invalid_argument saying what is wrong.
 DesignParameter parseDesignParameter(const std::string& name, double lower, double upper);
 
+/// Parses a choice's name ("joints", "type2", "alpha3", "a4", "d5") with its values (see
+/// DesignChoice); throws std::invalid_argument saying what is wrong.
+DesignChoice parseDesignChoice(const std::string& name, std::vector<double> values);
+
 /// A design run as it is stored in the project's "design" section: settings, result and, for
 /// EvoNorm, the checkpoint from which it continues.
 struct DesignRun {
@@ -86,6 +98,8 @@ struct DesignRun {
   std::optional<DesignCheckpoint> checkpoint; ///< EvoNorm only
   /// The best design's drives, sized on its path when the run sizes drives (else empty).
   std::vector<std::optional<Drive>> bestDrives;
+  /// Structure-free runs: the best design of each structure met, best first.
+  std::vector<StructureBest> structures;
 };
 
 /// What a run needs: the settings, the template robot they name, the task, the threads and,
@@ -154,5 +168,22 @@ private:
 /// template's lengths, not the designed ones). Throws std::invalid_argument when the run has no
 /// best design.
 Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<Robot>& existing);
+/// The best design of one of a structure-free run's structures (run.structures[index]), named
+/// "<template>-<joint types>" made unique, e.g. "arm-RRPR"; throws std::out_of_range for an
+/// index the run does not have.
+Robot structureRobot(const DesignRun& run, std::size_t index, const Robot& templ,
+                     const std::vector<Robot>& existing);
+
+/// A template for structure-free design, so a user can start from "some 3 to 6 joints": `joints`
+/// revolute joints (standard DH), a = reach / joints, every twist 0, 1 kg links as slender rods
+/// along x with their centre of mass mid-link, no tool; named "generic-<joints>".
+Robot genericArm(int joints, double reach);
+/// The design space over genericArm() that a structure-free run starts from: the joint count
+/// from minJoints to maxJoints; per joint, its type (revolute or prismatic, when `types`), its
+/// twist from `twists` [rad] (NaN: free within +-90 deg), a and d free in [0, reach / 2] each with
+/// the option 0 (so that a wrist's axes can meet exactly), and the link masses free in
+/// [0.25, 4] kg. Prismatic strokes get [0, reach].
+DesignSettings structureSettings(int minJoints, int maxJoints, double reach, bool types,
+                                 const std::vector<double>& twists);
 
 } // namespace ms

@@ -1,11 +1,15 @@
 #pragma once
 /// \file
-/// The design space of an optimisation: a robot template (joint types fixed) and which of its
-/// quantities are free, with bounds. A design vector maps to a robot and back.
+/// The design space of an optimisation: a robot template, which of its quantities are free,
+/// with bounds, and which are chosen from a set (structure-free design: the number of joints,
+/// a joint's type, a twist or a length from a few values). A design vector holds the continuous
+/// quantities first, then one level (0, 1, ...) per choice, and maps to a robot and back.
 
 #include "model/robot.hpp"
 #include "model/validation.hpp"
 
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,20 +27,67 @@ struct DesignParameter {
   std::string name() const; ///< e.g. "a2", "mass3"
 };
 
+/// What a discrete gene chooses.
+enum class ChoiceKind { Joints, Type, Alpha, A, D };
+
+/// A discrete gene: the number of joints, or one joint's type, twist or length from a set.
+struct DesignChoice {
+  ChoiceKind kind = ChoiceKind::Alpha;
+  int joint = 0; ///< 0-based joint (not used by Joints)
+  /// Joints: the numbers of joints (the template's first ones are kept); Type: 0 revolute,
+  /// 1 prismatic; Alpha [rad], A, D [m]: the values, where NaN stands for "free" (the continuous
+  /// parameter of the same quantity and joint then decides).
+  std::vector<double> values;
+  int levels() const { return static_cast<int>(values.size()); }
+  /// "joints", "type2", "alpha3", "a4", "d5".
+  std::string name() const;
+};
+
+/// The quantity a twist or length choice sets (Alpha, A, D); nullopt for Joints and Type.
+std::optional<DesignQuantity> choiceQuantity(ChoiceKind kind);
+
 struct DesignSpace {
   Robot robot; ///< template: every fixed quantity keeps its value
   std::vector<DesignParameter> parameters;
+  std::vector<DesignChoice> choices;
+  /// Joint limits of a joint whose type a choice turns into the other one (a joint that keeps
+  /// the template's type keeps its limits): [m] for prismatic, [rad] for revolute. Such a joint
+  /// also loses its velocity and effort limits and its drive (their units change).
+  double prismaticLower = 0.0, prismaticUpper = 1.0;
+  double revoluteLower = -M_PI, revoluteUpper = M_PI;
 
-  int size() const { return static_cast<int>(parameters.size()); }
-  /// The template with the free quantities set from x (size size()).
+  /// Continuous quantities and choices.
+  int size() const { return static_cast<int>(parameters.size() + choices.size()); }
+  int continuousSize() const { return static_cast<int>(parameters.size()); }
+  int discreteSize() const { return static_cast<int>(choices.size()); }
+  bool hasChoices() const { return !choices.empty(); }
+  /// The template with the free quantities set from x (size size()) and then the choices
+  /// applied: types, twists and lengths, then the number of joints (the first ones are kept).
   Robot robotAt(const Eigen::Ref<const Eigen::VectorXd>& x) const;
-  /// The free quantities of a robot with the template's structure.
+  /// The free quantities of a robot, and the level of each choice whose value it has (else the
+  /// "free" level, else 0).
   Eigen::VectorXd vectorOf(const Robot& robot) const;
+  /// Bounds; a choice's are 0 and its levels - 1.
   Eigen::VectorXd lower() const;
   Eigen::VectorXd upper() const;
 
-  /// Every problem of the space (invalid template, bounds, a quantity that is a joint variable),
-  /// with paths "template.joints[1].a" or the quantity's name ("a2").
+  /// Which entries of x mean something for its structure: not a quantity or a choice of a joint
+  /// that x leaves out, not d of a joint x makes prismatic (d is its variable), not a continuous
+  /// quantity whose choice takes a fixed value.
+  std::vector<char> activeMask(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  /// x with every inactive entry at its lower bound: equal robots, equal vectors.
+  Eigen::VectorXd canonical(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  /// The structure x chooses, e.g. "RRPR alpha1=90 a3=0" (the joint types, then the value of
+  /// each active twist and length choice, angles in degrees, "free" for the free option).
+  /// Without choices: "" (one structure).
+  std::string structureKey(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  /// Fewest and most joints a design of the space has.
+  int minJoints() const;
+  int maxJoints() const;
+
+  /// Every problem of the space (invalid template, bounds, a quantity that is a joint variable,
+  /// a choice without values or with a value it cannot take), with paths
+  /// "template.joints[1].a" or the quantity's or choice's name ("a2", "type3").
   std::vector<Problem> problems() const;
 
   /// Every quantity of `robot` a design can free, in DH-table order: per joint d (revolute) or

@@ -75,11 +75,14 @@ DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& 
   // are solved from the warm start alone. Random restarts there cost most of such a design's
   // evaluation and rarely change its rank.
   int restarts = -1; // the solver's own count
+  e.joints = robot.dof();
+  e.closedForm = true;
   for (const Waypoint& w : task.waypoints) {
     const IkResult& r =
         havePrevious ? solver.solve(robot, w, std::span<const JointVector>(&previous, 1), restarts)
                      : solver.solve(robot, w, {}, restarts);
     e.ikStarts += r.starts;
+    e.closedForm = e.closedForm && r.closedFormApplies;
     if (r.status != IkStatus::Converged) restarts = 0;
     const PoseError pe = poseError(r.reached, w);
     e.qep += pe.weightedSquared;

@@ -18,6 +18,8 @@ struct DesignEvaluation {
   int reached = 0;                 ///< waypoints within their tolerances
   std::array<double, 6> indices{}; ///< mean of each index over the reached waypoints (NaN: none)
   int ikStarts = 0;                ///< numeric IK starts tried over the waypoints (0: closed form)
+  int joints = 0;                  ///< the design's number of joints
+  bool closedForm = false;         ///< every waypoint is one the closed-form IK solves
   /// The design's GCI when the run asks for it (designGci()); NaN otherwise.
   double gci = std::numeric_limits<double>::quiet_NaN();
   /// Path mode: the events of the task's timed path (trajectory/trajectory.hpp; 0: feasible);

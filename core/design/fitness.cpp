@@ -72,6 +72,8 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Fitnes
   }
   if (s.gci.use) score += s.gci.weight * indexScore(Better::Higher, e.gci);
   if (s.drives.use) score += s.drives.weight * indexScore(Better::Lower, driveValue(e, s.drives));
+  if (s.structure.joints) score += s.structure.jointsWeight * e.joints;
+  if (s.structure.closedForm) score += s.structure.closedFormWeight * (e.closedForm ? 0.0 : 1.0);
   return score;
 }
 
@@ -91,6 +93,8 @@ std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSet
     f.push_back(indexScore(s.directions[k], e.indices[k]));
   }
   if (s.gci.use) f.push_back(indexScore(Better::Higher, e.gci));
+  if (s.structure.joints) f.push_back(e.joints);
+  if (s.structure.closedForm) f.push_back(e.closedForm ? 0.0 : 1.0);
   return f;
 }
 

@@ -79,6 +79,18 @@ struct DriveTerm {
 std::string_view driveObjectiveName(DriveTerm::Objective objective);
 std::optional<DriveTerm::Objective> driveObjectiveFromName(std::string_view name);
 
+/// Structure-free design: the number of joints, and whether every waypoint of the task is one
+/// the closed-form IK solves, as terms of the weighted fitness (w_joints * joints, and
+/// w_closed * 1 for a design without closed-form IK, 0 with it) and as objectives of NSGA-II
+/// (the same values). Like the GCI, not a term of the thesis' form.
+struct StructureTerm {
+  bool joints = false;
+  double jointsWeight = 1.0;
+  bool closedForm = false;
+  double closedFormWeight = 1.0;
+  bool any() const { return joints || closedForm; }
+};
+
 /// Which indices a fitness uses, their weights and directions (kAllIndices order); the
 /// defaults are the thesis' (all six, weight 1, indexDirection()).
 struct FitnessSettings {
@@ -94,6 +106,7 @@ struct FitnessSettings {
   GciTerm gci;
   PathTerm path;
   DriveTerm drives;
+  StructureTerm structure;
 };
 
 /// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
@@ -114,8 +127,9 @@ double weightedFitness(const DesignEvaluation& e, const Task& task,
 double indexScore(Better better, double value);
 
 /// Objectives of NSGA-II, all minimised: QEP (1e300 when infinite), the path's events in path
-/// mode, the drives' objective when they are sized, then indexScore() of each chosen index, then indexScore(Higher, GCI) when the GCI is
-/// used.
+/// mode, the drives' objective when they are sized, then indexScore() of each chosen index, then
+/// indexScore(Higher, GCI) when the GCI is used, then the structure's joints and 0/1 for closed
+/// form when they are asked (StructureTerm).
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& settings);
 
 /// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better

@@ -148,6 +148,10 @@ struct DesignProblem {
     if (!s->multiObjective) return 1;
     return paretoObjectives(DesignEvaluation{}, s->options).size(); // the one rule of the count
   }
+  /// The choices of a structure-free space are the last entries, as pagmo's integer part.
+  pagmo::vector_double::size_type get_nix() const {
+    return static_cast<pagmo::vector_double::size_type>(s->space.discreteSize());
+  }
   std::string get_name() const { return "Manipulator Studio design"; }
 };
 
@@ -193,6 +197,12 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
               ? e.qep
               : shared->scalarFitness(e);
       values.push_back(f);
+      if (space.hasChoices()) {
+        const Eigen::Map<const Eigen::VectorXd> v(x.data(), static_cast<Eigen::Index>(x.size()));
+        // Structures rank by a scalar: NSGA-II's by the weighted fitness of its terms.
+        recordStructure(result.structures, space, v,
+                        multiObjective ? weightedFitness(e, task, o) : f, e);
+      }
       if (f < result.bestFitness) {
         result.bestFitness = f;
         result.bestDesign =
@@ -211,6 +221,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
     r.bestDesign = result.bestDesign;
     r.meanFitness = stats.mean;
     r.spread = stats.spread;
+    r.structures = result.structures;
     if (multiObjective) {
       const auto fronts = std::get<0>(pagmo::fast_non_dominated_sorting(pop.get_f()));
       for (auto i : fronts.front()) {

@@ -2,6 +2,7 @@
 #include "io/drive_json_detail.hpp"
 
 #include <limits>
+#include <tuple>
 #include <stdexcept>
 
 namespace ms {
@@ -34,6 +35,10 @@ json evaluationJson(const DesignEvaluation& e) {
   json out{{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
   if (!std::isnan(e.gci)) out["gci"] = jsonNumber(e.gci);
   if (e.pathEvents >= 0) out["path_events"] = e.pathEvents;
+  if (e.joints > 0) {
+    out["joints"] = e.joints;
+    out["closed_form"] = e.closedForm;
+  }
   if (e.driveFailures >= 0)
     out["drives"] = {{"mass", jsonNumber(e.driveMass)},
                      {"utilisation", jsonNumber(e.driveUtilisation)},
@@ -44,8 +49,11 @@ json evaluationJson(const DesignEvaluation& e) {
 /// Reads evaluationJson()'s object; the indices may also be an array in kAllIndices order, as
 /// checkpoints written before were.
 DesignEvaluation readEvaluation(const Node& node) {
-  node.requireObject({"qep", "reached", "indices", "gci", "path_events", "drives"});
+  node.requireObject({"qep", "reached", "indices", "gci", "path_events", "drives", "joints",
+                      "closed_form"});
   DesignEvaluation e;
+  if (node.has("joints")) e.joints = static_cast<int>(node.key("joints").integer(1, kMaxJoints));
+  if (node.has("closed_form")) e.closedForm = node.key("closed_form").boolean();
   if (node.has("drives")) {
     const Node d = node.key("drives");
     d.requireObject({"mass", "utilisation", "failures"});
@@ -99,6 +107,37 @@ GenerationReport readReport(const Node& node) {
   return g;
 }
 
+json structuresJson(const std::vector<StructureBest>& list) {
+  json out = json::array();
+  for (const StructureBest& b : list)
+    out.push_back({{"key", b.key},
+                   {"family", b.family},
+                   {"joints", b.joints},
+                   {"evaluations", b.evaluations},
+                   {"fitness", jsonNumber(b.fitness)},
+                   {"design", vec(b.design)},
+                   {"evaluation", evaluationJson(b.evaluation)}});
+  return out;
+}
+
+std::vector<StructureBest> readStructures(const Node& node) {
+  std::vector<StructureBest> out;
+  for (std::size_t i = 0, n = node.arraySize(); i < n; ++i) {
+    const Node x = node.at(i);
+    x.requireObject({"key", "family", "joints", "evaluations", "fitness", "design", "evaluation"});
+    StructureBest b;
+    b.key = x.need("key").string();
+    b.family = x.stringOr("family", "");
+    b.joints = static_cast<int>(x.need("joints").integer(1, kMaxJoints));
+    b.evaluations = static_cast<long>(x.need("evaluations").integer(0, 1LL << 62));
+    b.fitness = x.need("fitness").numberOrNull(kInf);
+    b.design = readVector(x.need("design"));
+    b.evaluation = readEvaluation(x.need("evaluation"));
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
 /// The checkpoint as JSON; `withHistory` false leaves out the reports, which a design run
 /// stores once beside it.
 json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
@@ -125,6 +164,7 @@ json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
               {"best_fitness", jsonNumber(c.bestFitness)},
               {"best", evaluationJson(c.best)},
               {"evaluations", c.evaluations}};
+  if (!c.structures.empty()) doc["structures"] = structuresJson(c.structures);
   if (withHistory) {
     json history = json::array();
     for (const GenerationReport& r : c.history)
@@ -137,8 +177,9 @@ json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
 /// Reads checkpointJson(); without a "history" key the reports are `history` (a run's own).
 DesignCheckpoint readCheckpoint(const Node& node, const std::vector<GenerationReport>& history) {
   node.requireObject({"evonorm", "best_so_far", "have_best_so_far", "best_design", "best_fitness",
-                      "best", "evaluations", "history"});
+                      "best", "evaluations", "history", "structures"});
   DesignCheckpoint c;
+  if (node.has("structures")) c.structures = readStructures(node.key("structures"));
   const Node e = node.need("evonorm");
   e.requireObject({"population", "generation", "rng", "best", "best_value", "history"});
   const Node pop = e.need("population");
@@ -243,6 +284,27 @@ json designRunJson(const DesignRun& r) {
                      {"margin", jsonNumber(s.drives.margin)},
                      {"catalogue", s.drives.catalogueFile.empty() ? json(nullptr)
                                                                   : json(s.drives.catalogueFile)}};
+  if (!s.choices.empty() || s.structure.any()) {
+    json choices = json::array();
+    for (const DesignChoice& c : s.choices) {
+      json values = json::array();
+      for (double v : c.values) {
+        if (c.kind == ChoiceKind::Type) values.push_back(v > 0.5 ? "prismatic" : "revolute");
+        else if (std::isnan(v)) values.push_back("free");
+        else values.push_back(jsonNumber(v));
+      }
+      choices.push_back({{"name", c.name()}, {"values", values}});
+    }
+    doc["structure"] = {
+        {"choices", choices},
+        {"prismatic_limits", {jsonNumber(s.prismaticLower), jsonNumber(s.prismaticUpper)}},
+        {"revolute_limits", {jsonNumber(s.revoluteLower), jsonNumber(s.revoluteUpper)}},
+        {"share", jsonNumber(s.structureShare)},
+        {"joints_weight", s.structure.joints ? jsonNumber(s.structure.jointsWeight) : json(nullptr)},
+        {"closed_form_weight",
+         s.structure.closedForm ? jsonNumber(s.structure.closedFormWeight) : json(nullptr)}};
+  }
+  if (!r.structures.empty()) doc["structures"] = structuresJson(r.structures);
   if (!r.bestDrives.empty()) {
     json drives = json::array();
     for (const auto& d : r.bestDrives)
@@ -258,7 +320,7 @@ DesignRun readDesignRun(const Node& node) {
   node.requireObject({"algorithm", "template", "fitness", "population", "generations", "seed",
                       "seeded", "parameters", "indices", "result", "stopped", "best_fitness",
                       "best", "best_design", "history", "pareto_front", "checkpoint", "gci",
-                      "path_mode", "drives", "best_drives"});
+                      "path_mode", "drives", "best_drives", "structure", "structures"});
   DesignRun r;
   DesignSettings& s = r.settings;
   if (node.has("algorithm")) {
@@ -348,6 +410,67 @@ DesignRun readDesignRun(const Node& node) {
     if (d.has("catalogue") && !d.key("catalogue").raw().is_null())
       s.drives.catalogueFile = d.key("catalogue").string();
   }
+  if (node.has("structure")) {
+    const Node st = node.key("structure");
+    st.requireObject({"choices", "prismatic_limits", "revolute_limits", "share", "joints_weight",
+                      "closed_form_weight"});
+    if (st.has("choices")) {
+      const Node list = st.key("choices");
+      for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
+        const Node c = list.at(i);
+        c.requireObject({"name", "values"});
+        const Node vs = c.need("values");
+        std::vector<double> values;
+        std::vector<std::string> words;
+        for (std::size_t j = 0, m = vs.arraySize(); j < m; ++j) {
+          const Node v = vs.at(j);
+          if (v.raw().is_string()) {
+            const std::string w = v.string();
+            if (w == "free") values.push_back(kNaN);
+            else if (w == "revolute") values.push_back(0.0);
+            else if (w == "prismatic") values.push_back(1.0);
+            else v.fail("must be a number, \"free\", \"revolute\" or \"prismatic\", not \"" + w + "\"");
+            words.push_back(w);
+          } else {
+            values.push_back(v.number());
+            words.emplace_back();
+          }
+        }
+        try {
+          DesignChoice choice = parseDesignChoice(c.need("name").string(), values);
+          for (std::size_t j = 0; j < words.size(); ++j) {
+            const bool typeWord = words[j] == "revolute" || words[j] == "prismatic";
+            if ((choice.kind == ChoiceKind::Type) != typeWord)
+              vs.at(j).fail(choice.kind == ChoiceKind::Type
+                                ? "a type is \"revolute\" or \"prismatic\""
+                                : "must be a number or \"free\"");
+          }
+          s.choices.push_back(std::move(choice));
+        } catch (const std::invalid_argument& e) {
+          c.key("name").fail(e.what());
+        }
+      }
+    }
+    auto limits = [&](const char* key, double& lower, double& upper) {
+      if (!st.has(key)) return;
+      const Node l = st.key(key);
+      if (l.arraySize() != 2) l.fail("expected [lower, upper]");
+      lower = l.at(0).number();
+      upper = l.at(1).number();
+    };
+    limits("prismatic_limits", s.prismaticLower, s.prismaticUpper);
+    limits("revolute_limits", s.revoluteLower, s.revoluteUpper);
+    s.structureShare = st.numberOr("share", s.structureShare);
+    for (auto [key, use, weight] :
+         {std::tuple{"joints_weight", &s.structure.joints, &s.structure.jointsWeight},
+          std::tuple{"closed_form_weight", &s.structure.closedForm, &s.structure.closedFormWeight}}) {
+      if (!st.has(key) || st.key(key).raw().is_null()) continue;
+      *use = true;
+      *weight = st.key(key).number();
+      if (*weight < 0.0) st.key(key).fail("the weight must not be negative");
+    }
+  }
+  if (node.has("structures")) r.structures = readStructures(node.key("structures"));
   if (node.has("best_drives")) {
     const Node d = node.key("best_drives");
     for (std::size_t i = 0, n = d.arraySize(); i < n; ++i)

@@ -64,6 +64,14 @@ enum class ProblemCode {
   NoSuchFrame,         ///< values: the frame, the largest frame (the number of joints)
   DrivesNeedPath,      ///< drive sizing in a design run without path mode
   NoCatalogue,         ///< drive sizing without a motor-gearbox pair for some joint's kind
+  // Structure choices (design/design_space.hpp):
+  ChoiceEmpty,          ///< a choice without values
+  ChoiceValue,          ///< values: the value (not one the choice can take)
+  ChoiceNeedsFree,      ///< a "free" option without the continuous quantity it leaves free
+  ChoiceTwice,          ///< two choices of the same quantity
+  TooFewJoints,         ///< values: the fewest joints, the task's constrained components
+  ChoicesNeedAlgorithm, ///< structure choices asked of CMA-ES, which has no discrete variables
+  StructureNeedsWeighted, ///< structure terms asked of the thesis' fitness, which has none
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

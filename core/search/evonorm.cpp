@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -28,17 +29,45 @@ EvoNorm::EvoNorm(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
         "EvoNorm: needs population >= 2, generations >= 1, 0 < selection <= 1");
   for (const Eigen::VectorXd& s : seeds)
     if (s.size() != dim) throw std::invalid_argument("EvoNorm: a seed has the wrong size");
+  if (o.discrete < 0 || o.discrete > dim)
+    throw std::invalid_argument("EvoNorm: more discrete variables than variables");
+  for (Eigen::Index d = firstDiscrete(); d < dim; ++d)
+    if (lower(d) != std::round(lower(d)) || upper(d) != std::round(upper(d)))
+      throw std::invalid_argument("EvoNorm: discrete variable " + std::to_string(d) +
+                                  " needs whole-number bounds");
+  if (!(o.discreteFloor >= 0.0 && o.discreteFloor <= 1.0) ||
+      !(o.maxGroupShare > 0.0 && o.maxGroupShare <= 1.0))
+    throw std::invalid_argument("EvoNorm: needs 0 <= discrete floor <= 1, 0 < group share <= 1");
 
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   m_population.assign(static_cast<std::size_t>(o.population), Eigen::VectorXd(dim));
   for (int i = 0; i < o.population; ++i) {
     if (i < static_cast<int>(seeds.size())) {
       m_population[i] = seeds[i].cwiseMax(lower).cwiseMin(upper);
+      for (Eigen::Index d = firstDiscrete(); d < dim; ++d)
+        m_population[i](d) = std::round(m_population[i](d));
       continue;
     }
-    for (Eigen::Index d = 0; d < dim; ++d)
+    for (Eigen::Index d = 0; d < firstDiscrete(); ++d)
       m_population[i](d) = lower(d) + (upper(d) - lower(d)) * unit(m_rng);
+    for (Eigen::Index d = firstDiscrete(); d < dim; ++d)
+      m_population[i](d) = drawLevel(std::vector<double>(levels(d), 1.0 / levels(d)), d);
   }
+}
+
+int EvoNorm::levels(Eigen::Index d) const {
+  return static_cast<int>(m_upper(d) - m_lower(d)) + 1;
+}
+
+double EvoNorm::drawLevel(const std::vector<double>& p, Eigen::Index d) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double u = unit(m_rng);
+  double cumulative = 0.0;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+    cumulative += p[k];
+    if (u < cumulative) return m_lower(d) + static_cast<double>(k);
+  }
+  return m_upper(d);
 }
 
 EvoNorm::EvoNorm(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
@@ -67,12 +96,20 @@ EvoNormState EvoNorm::state() const {
   return {m_population, m_generation, rng.str(), m_best, m_bestValue, m_history};
 }
 
-void EvoNorm::tell(const std::vector<double>& fitness) {
+void EvoNorm::tell(const std::vector<double>& fitness, const std::vector<std::uint64_t>& group,
+                   const std::vector<std::vector<char>>& active) {
   if (done()) throw std::logic_error("EvoNorm::tell after the last generation");
   const int n = m_options.population;
   if (static_cast<int>(fitness.size()) != n)
     throw std::invalid_argument("EvoNorm::tell: one fitness per individual is needed");
+  if (!group.empty() && static_cast<int>(group.size()) != n)
+    throw std::invalid_argument("EvoNorm::tell: one group per individual is needed");
   const Eigen::Index dim = m_lower.size();
+  if (!active.empty() && static_cast<int>(active.size()) != n)
+    throw std::invalid_argument("EvoNorm::tell: one mask per individual is needed");
+  for (const std::vector<char>& mask : active)
+    if (static_cast<Eigen::Index>(mask.size()) != dim)
+      throw std::invalid_argument("EvoNorm::tell: a mask has the wrong size");
   std::vector<double> value(fitness);
   double sum = 0.0;
   for (double& v : value) {
@@ -92,16 +129,72 @@ void EvoNorm::tell(const std::vector<double>& fitness) {
   // The next generation is drawn even after the last one, so that a saved state can continue
   // a finished run with more generations exactly as a longer run would have gone on.
 
-  // Distribution of the selected individuals (Eqs. 3.2.2, 3.2.3).
   const int selected = std::max(1, static_cast<int>(std::round(m_options.selectionFraction * n)));
+  std::vector<int> chosen; // the selected individuals, best first
+  if (group.empty() || m_options.maxGroupShare >= 1.0) {
+    chosen.assign(order.begin(), order.begin() + selected);
+  } else {
+    const int cap =
+        std::max(1, static_cast<int>(std::floor(m_options.maxGroupShare * selected)));
+    std::map<std::uint64_t, int> taken;
+    std::vector<int> skipped;
+    for (int i : order) {
+      if (static_cast<int>(chosen.size()) == selected) break;
+      int& t = taken[group[static_cast<std::size_t>(i)]];
+      if (t < cap) {
+        ++t;
+        chosen.push_back(i);
+      } else {
+        skipped.push_back(i);
+      }
+    }
+    for (std::size_t k = 0; static_cast<int>(chosen.size()) < selected; ++k)
+      chosen.push_back(skipped[k]);
+  }
+  auto isActive = [&](int i, Eigen::Index d) {
+    return active.empty() || active[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)];
+  };
+
+  // Distribution of the selected individuals (Eqs. 3.2.2, 3.2.3), per variable over those for
+  // which it is active.
+  const Eigen::Index firstD = firstDiscrete();
   Eigen::VectorXd mu = Eigen::VectorXd::Zero(dim), sigma = Eigen::VectorXd::Zero(dim);
-  for (int k = 0; k < selected; ++k)
-    mu += m_population[order[k]];
-  mu /= selected;
-  for (int k = 0; k < selected; ++k)
-    sigma += (m_population[order[k]] - mu).cwiseAbs2();
-  if (m_options.sigmaForm == SigmaForm::StandardDeviation) sigma /= selected;
-  sigma = sigma.cwiseSqrt();
+  for (Eigen::Index d = 0; d < firstD; ++d) {
+    int count = 0;
+    for (int i : chosen)
+      count += isActive(i, d);
+    const bool all = count == 0;
+    if (all) count = selected;
+    for (int i : chosen)
+      if (all || isActive(i, d)) mu(d) += m_population[i](d);
+    mu(d) /= count;
+    for (int i : chosen)
+      if (all || isActive(i, d)) sigma(d) += (m_population[i](d) - mu(d)) * (m_population[i](d) - mu(d));
+    if (m_options.sigmaForm == SigmaForm::StandardDeviation) sigma(d) /= count;
+    sigma(d) = std::sqrt(sigma(d));
+  }
+  // Level frequencies of each discrete variable, mixed with the floor.
+  std::vector<std::vector<double>> frequency, atBest;
+  const double floor = m_options.discreteFloor;
+  for (Eigen::Index d = firstD; d < dim; ++d) {
+    const int L = levels(d);
+    std::vector<double> q(static_cast<std::size_t>(L), 0.0);
+    int count = 0;
+    for (int i : chosen)
+      count += isActive(i, d);
+    const bool all = count == 0;
+    if (all) count = selected;
+    for (int i : chosen)
+      if (all || isActive(i, d)) q[static_cast<std::size_t>(m_population[i](d) - m_lower(d))] += 1.0;
+    std::vector<double> b(static_cast<std::size_t>(L), 0.0);
+    b[static_cast<std::size_t>(m_population[bestIndex](d) - m_lower(d))] = 1.0;
+    for (int k = 0; k < L; ++k) {
+      q[k] = (1.0 - floor) * q[k] / count + floor / L;
+      b[k] = (1.0 - floor) * b[k] + floor / L;
+    }
+    frequency.push_back(std::move(q));
+    atBest.push_back(std::move(b));
+  }
   const Eigen::VectorXd muBest = m_population[bestIndex];
 
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -113,11 +206,16 @@ void EvoNorm::tell(const std::vector<double>& fitness) {
       s += unit(m_rng);
     return s - 6.0;
   };
-  for (Eigen::VectorXd& child : m_population)
-    for (Eigen::Index d = 0; d < dim; ++d) {
+  for (Eigen::VectorXd& child : m_population) {
+    for (Eigen::Index d = 0; d < firstD; ++d) {
       const double center = unit(m_rng) > 0.5 ? mu(d) : muBest(d);
       child(d) = std::clamp(center + sigma(d) * standardNormal(), m_lower(d), m_upper(d));
     }
+    for (Eigen::Index d = firstD; d < dim; ++d) {
+      const auto k = static_cast<std::size_t>(d - firstD);
+      child(d) = drawLevel(unit(m_rng) > 0.5 ? frequency[k] : atBest[k], d);
+    }
+  }
 }
 
 EvoNormResult evoNormMinimize(const std::function<double(const Eigen::VectorXd&)>& f,

@@ -22,6 +22,23 @@
 /// - No elitism: each generation is drawn anew, as the thesis describes; the best individual
 ///   seen so far is kept apart and returned.
 /// - Ties in fitness keep the order of evaluation (stable sort), so results are reproducible.
+///
+/// Mixed variables (structure-free design). The last `discrete` variables are categorical: their
+/// bounds are whole numbers and each value between them is one choice (level). The thesis has
+/// none; this is the natural reading of EvoNorm as an estimation-of-distribution algorithm:
+/// - generation 0 draws each level with equal probability;
+/// - step 3 estimates, per discrete variable, the frequency q_k of each level among the selected;
+/// - step 4 draws each child level, by the same fair coin, from those frequencies or from the
+///   best individual's level (q = 1 there), each mixed with a floor so that no level dies out:
+///   p_k = (1 - floor) q_k + floor / L over the L levels (discreteFloor, 0.1 by default);
+/// - tell() may say which variables mean something for each individual (`active`): a continuous
+///   variable's mu and sigma, and a discrete one's frequencies, are estimated over the selected
+///   individuals for which it is active (over all selected when none is);
+/// - tell() may give each individual a group (its structure): then no group takes more than
+///   maxGroupShare of the selected set while others are there to fill it (the best of each group
+///   in fitness order), so that one structure cannot take over the population at once. The best
+///   individual (mu_best) is the best of all.
+/// With no discrete variable, no groups and no mask, the draws are exactly the continuous ones.
 
 #include <Eigen/Core>
 
@@ -43,6 +60,9 @@ struct EvoNormOptions {
   SigmaForm sigmaForm = SigmaForm::StandardDeviation;
   NormalSampler sampler = NormalSampler::Gaussian;
   std::uint64_t seed = 1;
+  int discrete = 0;           ///< the last `discrete` variables are categorical (see above)
+  double discreteFloor = 0.1; ///< share of a uniform draw in each discrete level's probability
+  double maxGroupShare = 1.0; ///< largest share of the selected set one group may take
 };
 
 struct EvoNormGeneration {
@@ -91,8 +111,11 @@ public:
   bool done() const { return m_generation >= m_options.generations; }
 
   /// Fitness (lower is better; NaN counts as +inf) of each individual of population(); selects
-  /// and draws the next generation.
-  void tell(const std::vector<double>& fitness);
+  /// and draws the next generation. `group` (empty, or one per individual) and `active` (empty,
+  /// or one mask of the dimension per individual, non-zero where the variable matters) as the
+  /// file comment says.
+  void tell(const std::vector<double>& fitness, const std::vector<std::uint64_t>& group = {},
+            const std::vector<std::vector<char>>& active = {});
 
   /// Best individual ever told and its fitness (+inf before the first tell()).
   const Eigen::VectorXd& best() const { return m_best; }
@@ -100,6 +123,11 @@ public:
   const std::vector<EvoNormGeneration>& history() const { return m_history; }
 
 private:
+  Eigen::Index firstDiscrete() const { return m_lower.size() - m_options.discrete; }
+  int levels(Eigen::Index d) const;
+  /// A level of discrete variable d drawn with probabilities p (one per level).
+  double drawLevel(const std::vector<double>& p, Eigen::Index d);
+
   Eigen::VectorXd m_lower, m_upper;
   EvoNormOptions m_options;
   std::mt19937_64 m_rng;
