@@ -54,6 +54,14 @@ struct Options {
   double driveWeight = 1.0;           // design: --drive-weight W
   double driveMargin = 0.2;           // design: --drive-margin M
   std::string catalogue;              // design: --catalogue FILE (added to the bundled one)
+  std::string structure;              // design: --structure MIN..MAX (structure-free design)
+  double reach = 0.0;                 // design: --reach M of the generic arm (0: from the task)
+  std::string twists = "0,90,-90";    // design: --twists DEGREES (structure-free design)
+  bool revoluteOnly = false;          // design: --revolute-only (no type choices)
+  std::vector<std::string> choices;   // design: --choose NAME=V1,V2,... (choices on a template)
+  double jointsWeight = 0.0;          // design: --joints-weight W (0: off)
+  double closedFormWeight = 0.0;      // design: --closed-form-weight W (0: off)
+  std::string structuresOut;          // design: --structures FILE (the structure table)
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
 };
 

@@ -7,6 +7,8 @@
 #include "drive/drive_check.hpp"
 #include "io/design_json.hpp"
 #include "io/drive_catalogue.hpp"
+#include "io/atomic_file.hpp"
+#include "io/structure_export.hpp"
 #include "model/validation.hpp"
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <unistd.h>
 
@@ -29,10 +32,12 @@ extern "C" void onInterrupt(int) {
 /// The design settings: those stored in the project's "design" section (when they are for this
 /// template), then the command line's.
 DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& stored,
-                              const Robot& robot) {
+                              const Robot& robot, const DesignSettings* base) {
   DesignSettings s;
-  if (stored &&
-      (stored->settings.templateRobot.empty() || stored->settings.templateRobot == robot.name))
+  if (base)
+    s = *base;
+  else if (stored &&
+           (stored->settings.templateRobot.empty() || stored->settings.templateRobot == robot.name))
     s = stored->settings;
   s.templateRobot = robot.name;
   const CLI::App& cmd = *o.designCommand;
@@ -110,6 +115,32 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
         s.parameters.push_back(p);
     }
   }
+  for (const std::string& item : o.choices) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw std::invalid_argument("--choose " + item +
+                                  ": expected NAME=V1,V2,..., e.g. alpha2=0,1.5708,free");
+    std::vector<double> values;
+    for (const std::string& v : splitList(item.substr(eq + 1))) {
+      if (v == "free") values.push_back(std::numeric_limits<double>::quiet_NaN());
+      else if (v == "revolute" || v == "R") values.push_back(0.0);
+      else if (v == "prismatic" || v == "P") values.push_back(1.0);
+      else values.push_back(parseList(v, "--choose").at(0));
+    }
+    DesignChoice c = parseDesignChoice(item.substr(0, eq), values);
+    std::erase_if(s.choices, [&](const DesignChoice& d) {
+      return d.kind == c.kind && (c.kind == ChoiceKind::Joints || d.joint == c.joint);
+    });
+    s.choices.push_back(std::move(c));
+  }
+  if (given("--joints-weight")) {
+    s.structure.joints = o.jointsWeight > 0.0;
+    s.structure.jointsWeight = o.jointsWeight;
+  }
+  if (given("--closed-form-weight")) {
+    s.structure.closedForm = o.closedFormWeight > 0.0;
+    s.structure.closedFormWeight = o.closedFormWeight;
+  }
   if (given("--indices")) {
     s.useIndex.fill(false);
     for (const std::string& item : splitList(o.indices)) {
@@ -151,18 +182,58 @@ int runDesign(const Options& o) {
     for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
                                "--free", "--bounds", "--indices", "--gci", "--gci-samples",
                                "--path", "--path-dt", "--drives", "--drive-weight",
-                               "--drive-margin", "--catalogue"})
+                               "--drive-margin", "--catalogue", "--structure", "--reach",
+                               "--twists", "--revolute-only", "--choose", "--joints-weight",
+                               "--closed-form-weight"})
       if (o.designCommand->count(option) > 0)
         throw std::invalid_argument(std::string(option) +
                                     " cannot change a resumed run: it keeps its settings");
     // Continue the run stored in the project: its template, settings and state.
     chosen.robot = stored->settings.templateRobot;
   }
-  Loaded l = load(chosen);
-  requireTask(l, chosen);
+  // Structure-free design starts from a generic arm, which joins the result project as the
+  // run's template (so the run can be resumed and its structures rebuilt).
+  const bool structureFree = o.designCommand->count("--structure") > 0;
+  if (structureFree && o.designCommand->count("--robot") > 0)
+    throw std::invalid_argument("--structure starts from a generic arm: leave out --robot");
+  Loaded l;
+  Robot generic;
+  std::optional<DesignSettings> base;
+  if (structureFree) {
+    l.project = loadProject(o.project);
+    requireTask(l, chosen);
+    const auto dots = o.structure.find("..");
+    int lo = 0, hi = 0;
+    try {
+      lo = std::stoi(o.structure.substr(0, dots));
+      hi = dots == std::string::npos ? lo : std::stoi(o.structure.substr(dots + 2));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--structure " + o.structure +
+                                  ": expected MIN..MAX joints, e.g. 3..6");
+    }
+    if (lo < 1 || hi < lo || hi > kMaxJoints)
+      throw std::invalid_argument("--structure " + o.structure + ": expected 1 <= MIN <= MAX <= " +
+                                  std::to_string(kMaxJoints));
+    double reach = o.reach;
+    if (!(reach > 0.0)) {
+      for (const Waypoint& w : l.project.task.waypoints)
+        reach = std::max(reach, w.position.norm());
+      reach = std::max(1.25 * reach, 0.1);
+    }
+    std::vector<double> twists;
+    for (const std::string& t : splitList(o.twists))
+      twists.push_back(t == "free" ? std::numeric_limits<double>::quiet_NaN()
+                                   : parseList(t, "--twists").at(0) * M_PI / 180.0);
+    base = structureSettings(lo, hi, reach, !o.revoluteOnly, twists);
+    generic = genericArm(hi, reach);
+    generic.name = uniqueRobotName(generic.name, l.project.robots);
+  } else {
+    l = load(chosen);
+    requireTask(l, chosen);
+  }
   if (o.out.empty()) throw std::invalid_argument("design needs --out RESULT.json");
   requireOutput(o.out, o.overwrite);
-  const Robot robot = *l.robot;
+  const Robot robot = structureFree ? generic : *l.robot;
 
   DesignJob job;
   job.templ = robot;
@@ -173,7 +244,7 @@ int runDesign(const Options& o) {
     job.settings.generations = o.generations;
     job.resume = stored->checkpoint;
   } else {
-    job.settings = designSettings(o, stored, robot);
+    job.settings = designSettings(o, stored, robot, base ? &*base : nullptr);
   }
   if (job.settings.drives.use) { // the bundled catalogue, and the run's own file on top
     DriveCatalogue catalogue = bundledDriveCatalogue();
@@ -208,6 +279,7 @@ int runDesign(const Options& o) {
   if (tty) std::fprintf(stderr, "\n");
 
   Project out = l.project;
+  if (structureFree) out.robots.push_back(robot);
   // A resumed run replaces its earlier result robot, never the template it starts from.
   if (o.resume && stored->resultRobot != robot.name)
     std::erase_if(out.robots, [&](const Robot& r) { return r.name == stored->resultRobot; });
@@ -242,6 +314,26 @@ int runDesign(const Options& o) {
                     : ", drives not sized (the path has events)")
             << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
+  if (!run.structures.empty()) {
+    std::cerr << run.structures.size() << " structures kept; the best:\n";
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, run.structures.size()); ++k) {
+      const StructureBest& b = run.structures[k];
+      std::cerr << "  " << k + 1 << ". " << b.key << ": fitness " << text(b.fitness) << ", "
+                << b.evaluation.reached << " of " << l.project.task.waypoints.size()
+                << " reached" << (b.family.empty() ? "" : ", " + b.family) << "\n";
+    }
+  }
+  if (!o.structuresOut.empty()) {
+    requireOutput(o.structuresOut, o.overwrite);
+    const std::string suffix = std::filesystem::path(o.structuresOut).extension().string();
+    const TableFormat format = suffix == ".csv"   ? TableFormat::Csv
+                               : suffix == ".md"  ? TableFormat::Markdown
+                               : suffix == ".tex" ? TableFormat::Latex
+                                                  : TableFormat::Text;
+    writeFileAtomically(o.structuresOut, structureTable(run, robot, format),
+                        outputMode(o.overwrite));
+    std::cerr << "wrote the structure table " << o.structuresOut << "\n";
+  }
   return 0;
 }
 
@@ -300,6 +392,28 @@ void addDesignCommand(CLI::App& app, Options& o) {
       ->check(CLI::NonNegativeNumber);
   des->add_option("--catalogue", o.catalogue,
                   "a drive catalogue file added to the bundled one (for --drives)");
+  des->add_option("--structure", o.structure,
+                  "structure-free design from a generic arm of MIN..MAX joints (e.g. 3..6): the "
+                  "number of joints, each joint's type and twist, and zero or free lengths are "
+                  "chosen by the search (EvoNorm or NSGA-II)");
+  des->add_option("--reach", o.reach,
+                  "reach of the generic arm in m (default: 1.25 x the farthest waypoint)")
+      ->check(CLI::PositiveNumber);
+  des->add_option("--twists", o.twists,
+                  "the twists a joint may take, in degrees, \"free\" for any within +-90 "
+                  "(default 0,90,-90)");
+  des->add_flag("--revolute-only", o.revoluteOnly, "--structure: every joint revolute");
+  des->add_option("--choose", o.choices,
+                  "a choice on the template, NAME=V1,V2,...: joints=3,4, type2=R,P, "
+                  "alpha3=0,1.5708,free (rad), a4=0,free (m); may be repeated");
+  des->add_option("--joints-weight", o.jointsWeight,
+                  "the number of joints as a term (weighted fitness) or objective (NSGA-II)")
+      ->check(CLI::NonNegativeNumber);
+  des->add_option("--closed-form-weight", o.closedFormWeight,
+                  "no closed-form IK for the task as a term or objective")
+      ->check(CLI::NonNegativeNumber);
+  des->add_option("--structures", o.structuresOut,
+                  "write the table of structures met (.csv, .md, .tex or text)");
   des->add_option("-o,--out", o.out,
                   "result project: the input plus the designed robot and the run")
       ->required();

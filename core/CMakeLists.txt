@@ -36,6 +36,7 @@ add_library(ms_core STATIC
   io/trajectory_export.cpp
   io/drive_catalogue.cpp
   io/drive_export.cpp
+  io/structure_export.cpp
   drive/drive_check.cpp
   drive/sizing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_drives.cpp

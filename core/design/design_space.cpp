@@ -217,15 +217,29 @@ std::string DesignSpace::structureKey(const Eigen::Ref<const Eigen::VectorXd>& x
   for (const Joint& j : r.joints)
     key += j.isRevolute() ? 'R' : 'P';
   const int nc = continuousSize();
+  std::vector<std::string> twist(static_cast<std::size_t>(r.dof()), "*");
+  bool anyTwist = false;
+  std::string zero;
   for (int k = 0; k < discreteSize(); ++k) {
     const DesignChoice& c = choices[k];
     if (c.kind == ChoiceKind::Joints || c.kind == ChoiceKind::Type || !active[nc + k]) continue;
     const double v = choiceValue(c, x(nc + k));
-    key += " " + c.name() + "=" +
-           (std::isnan(v) ? std::string("free")
-                          : formatted(c.kind == ChoiceKind::Alpha ? v * 180.0 / M_PI : v));
+    if (c.kind == ChoiceKind::Alpha) {
+      twist[static_cast<std::size_t>(c.joint)] =
+          std::isnan(v) ? "free" : formatted(v * 180.0 / M_PI);
+      anyTwist = true;
+    } else if (v == 0.0) {
+      zero += (zero.empty() ? " zero " : ",") + c.name();
+    } else if (!std::isnan(v)) {
+      zero += (zero.empty() ? " " : ",") + c.name() + "=" + formatted(v);
+    }
   }
-  return key;
+  if (anyTwist) {
+    key += " alpha ";
+    for (std::size_t i = 0; i < twist.size(); ++i)
+      key += (i ? "," : "") + twist[i];
+  }
+  return key + zero;
 }
 
 int DesignSpace::minJoints() const {

@@ -77,9 +77,9 @@ struct DesignSpace {
   std::vector<char> activeMask(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   /// x with every inactive entry at its lower bound: equal robots, equal vectors.
   Eigen::VectorXd canonical(const Eigen::Ref<const Eigen::VectorXd>& x) const;
-  /// The structure x chooses, e.g. "RRPR alpha1=90 a3=0" (the joint types, then the value of
-  /// each active twist and length choice, angles in degrees, "free" for the free option).
-  /// Without choices: "" (one structure).
+  /// The structure x chooses, e.g. "RRPR alpha 90,0,*,0 zero a3,d4": the joint types, the twist
+  /// of each joint in degrees ("*": not chosen, "free": the free option), and the lengths chosen
+  /// zero (a length chosen from other values: "a3=0.2"). Without choices: "" (one structure).
   std::string structureKey(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   /// Fewest and most joints a design of the space has.
   int minJoints() const;

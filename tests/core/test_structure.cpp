@@ -198,8 +198,7 @@ TEST(StructureSpace, ChoicesSetTheRobotAndTheGenesTheyIgnoreAreInactive) {
   EXPECT_EQ(r.joints[3].a, 0.0);
   EXPECT_DOUBLE_EQ(r.joints[0].a, 0.5);
   EXPECT_DOUBLE_EQ(r.joints[0].d, 0.5);
-  EXPECT_EQ(space.structureKey(x), "RPRR alpha1=0 a1=free d1=free alpha2=0 a2=free alpha3=90 "
-                                   "a3=free d3=free alpha4=0 a4=0 d4=free");
+  EXPECT_EQ(space.structureKey(x), "RPRR alpha 0,0,90,0 zero a4");
   // Inactive: d2 (prismatic), a4 (chosen 0), everything of joint 5.
   const std::vector<char> active = space.activeMask(x);
   for (int i = 0; i < nc; ++i) {
@@ -329,7 +328,7 @@ TEST(StructureRun, APlanarTaskFindsAPlanarArm) {
   const DesignRun run = runJob(job);
   ASSERT_FALSE(run.structures.empty());
   const StructureBest& best = run.structures.front();
-  EXPECT_EQ(best.key.substr(0, 21), "RRR alpha1=0 alpha2=0") << best.key;
+  EXPECT_EQ(best.key.substr(0, 14), "RRR alpha 0,0,") << best.key;
   EXPECT_EQ(best.evaluation.reached, 4);
   EXPECT_LT(best.fitness, 1e6); // within the reach constraint
   const Robot robot = structureRobot(run, 0, job.templ, {job.templ});
@@ -340,7 +339,7 @@ TEST(StructureRun, APlanarTaskFindsAPlanarArm) {
   ASSERT_GT(run.structures.size(), 3u);
   int planarCount = 0;
   for (const StructureBest& b : run.structures) {
-    const bool isPlanar = b.key.substr(0, 21) == "RRR alpha1=0 alpha2=0";
+    const bool isPlanar = b.key.substr(0, 14) == "RRR alpha 0,0,";
     planarCount += isPlanar;
     EXPECT_EQ(b.evaluation.closedForm, isPlanar) << b.key;
   }
