@@ -282,6 +282,58 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
   std::remove(file.c_str());
 }
 
+TEST(Cli, StructureFreeDesignFromAGenericArm) {
+  const std::string file = ::testing::TempDir() + "/ms-structure.json";
+  const std::string table = ::testing::TempDir() + "/ms-structures.csv";
+  std::remove(file.c_str());
+  std::remove(table.c_str());
+  const std::string base = "design " + kPlate +
+                           " --structure 3..4 --population 16 --generations 3 --seed 2 "
+                           "--threads 2 --joints-weight 1 ";
+  Result r = run(base + "--structures '" + table + "' -o '" + file + "'", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("structures kept; the best:"), std::string::npos) << r.out;
+  const ms::Project p = ms::loadProject(file);
+  // The generic template joined the project, then the designed robot.
+  ASSERT_EQ(p.robots.size(), 5u);
+  EXPECT_EQ(p.robots[3].name, "generic-4");
+  const ms::DesignRun& run0 = p.designs.back();
+  EXPECT_EQ(run0.settings.templateRobot, "generic-4");
+  ASSERT_FALSE(run0.structures.empty());
+  EXPECT_TRUE(run0.settings.structure.joints);
+  // The designed robot is the run's best design on the template, with its structure.
+  const ms::DesignSpace space = run0.settings.space(p.robots[3]);
+  const ms::Robot best = space.robotAt(run0.bestDesign);
+  ASSERT_EQ(best.dof(), p.robots[4].dof());
+  for (int i = 0; i < best.dof(); ++i) {
+    EXPECT_EQ(best.joints[i].type, p.robots[4].joints[i].type) << i;
+    EXPECT_EQ(best.joints[i].alpha, p.robots[4].joints[i].alpha) << i;
+    EXPECT_EQ(best.joints[i].a, p.robots[4].joints[i].a) << i;
+    EXPECT_EQ(best.joints[i].d, p.robots[4].joints[i].d) << i;
+    EXPECT_EQ(best.links[i].mass, p.robots[4].links[i].mass) << i;
+  }
+  // The table: a header and one CSV line per structure kept.
+  std::ifstream in(table);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line))
+    ++lines;
+  EXPECT_EQ(lines, 1 + static_cast<int>(run0.structures.size()));
+  // --resume continues it; a bad structure, a robot with --structure and CMA-ES are refused.
+  r = run("design '" + file + "' --resume --generations 4 --force -o '" + file + "'", true);
+  EXPECT_EQ(r.status, 0) << r.out;
+  r = run("design " + kPlate + " --structure 4..3 -o /tmp/never.json", true);
+  EXPECT_NE(r.out.find("MIN <= MAX"), std::string::npos) << r.out;
+  r = run("design " + kPlate + " --structure 3..4 --robot 0 -o /tmp/never.json", true);
+  EXPECT_NE(r.out.find("leave out --robot"), std::string::npos) << r.out;
+  r = run("design " + kPlate + " --structure 3..4 --algorithm cmaes -o /tmp/never.json", true);
+  EXPECT_NE(r.out.find("CMA-ES has no discrete variables"), std::string::npos) << r.out;
+  r = run("design " + kPlate + " --robot 0 --choose type9=R,P -o /tmp/never.json", true);
+  EXPECT_NE(r.out.find("type9: there is no joint 9"), std::string::npos) << r.out;
+  std::remove(file.c_str());
+  std::remove(table.c_str());
+}
+
 TEST(Cli, DesignWithTheGciAsATermOrAnObjective) {
   const std::string file = ::testing::TempDir() + "/ms-design-gci.json";
   std::remove(file.c_str());
