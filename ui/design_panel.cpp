@@ -3,6 +3,7 @@
 
 #include "ik/ik_solver.hpp"
 #include "io/drive_catalogue.hpp"
+#include "io/structure_export.hpp"
 #include "model/validation.hpp"
 #include "ui/analysis_model.hpp"
 #include "ui/design_tables.hpp"
@@ -20,6 +21,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLocale>
 #include <QMessageBox>
 #include <QPainter>
@@ -246,6 +248,84 @@ void DesignPanel::buildUi() {
   tables->addTab(m_space, tr("Design space"));
   tables->addTab(indexPage, tr("Indices"));
 
+  // Structure-free design: the search also chooses the number of joints, their types, twists
+  // and which lengths are zero; its structures are listed best first.
+  auto* structurePage = new QWidget(this);
+  auto* structureLayout = new QVBoxLayout(structurePage);
+  structureLayout->setContentsMargins(0, 0, 0, 0);
+  m_structureFree = checkBox(tr("Choose the structure"), "designStructureFree",
+                             tr("The search chooses the number of joints, each joint's type and "
+                                "twist, and whether a free length is exactly 0 (EvoNorm or "
+                                "NSGA-II); the template needs the most joints"));
+  m_minJoints = spin("designMinJoints", 1, kMaxJoints, 3);
+  m_maxJoints = spin("designMaxJoints", 1, kMaxJoints, 6);
+  m_minJoints->setPrefix(tr("joints "));
+  m_maxJoints->setPrefix(tr("to "));
+  m_chooseTypes = checkBox(tr("revolute or prismatic"), "designChooseTypes",
+                           tr("Each joint's type is chosen too"));
+  m_chooseTypes->setChecked(true);
+  m_twists = new QLineEdit(QStringLiteral("0, 90, -90"), this);
+  m_twists->setObjectName("designTwists");
+  m_twists->setToolTip(tr("The twists a joint may take, in degrees, comma separated; \"free\" "
+                          "lets the twist be any value the design space allows"));
+  m_reach = new QDoubleSpinBox(this);
+  m_reach->setObjectName("designReach");
+  m_reach->setRange(0.01, 100.0);
+  m_reach->setDecimals(3);
+  m_reach->setValue(1.0);
+  m_reach->setPrefix(tr("reach "));
+  m_reach->setSuffix(tr(" m"));
+  m_reach->setToolTip(tr("A generic arm's reach; also the stroke of a joint made prismatic"));
+  m_newGeneric = new QPushButton(tr("New Generic Arm"), this);
+  m_newGeneric->setObjectName("designNewGeneric");
+  m_newGeneric->setToolTip(tr("Add a template of the most joints, all revolute, and free its "
+                              "lengths and masses"));
+  m_fewerJoints = checkBox(tr("prefer fewer joints"), "designFewerJoints",
+                           tr("The number of joints as a term of the weighted fitness or an "
+                              "objective of NSGA-II"));
+  m_preferClosedForm = checkBox(tr("prefer closed-form IK"), "designPreferClosedForm",
+                                tr("A design whose IK for the task is not closed form scores 1 "
+                                   "more (weighted fitness) or is dominated (NSGA-II)"));
+  auto* structureRow = new QHBoxLayout;
+  structureRow->addWidget(m_structureFree);
+  structureRow->addWidget(m_minJoints);
+  structureRow->addWidget(m_maxJoints);
+  structureRow->addWidget(m_chooseTypes);
+  structureRow->addStretch();
+  auto* structureRow2 = new QHBoxLayout;
+  structureRow2->addWidget(new QLabel(tr("Twists [°]:"), this));
+  structureRow2->addWidget(m_twists, 1);
+  structureRow2->addWidget(m_reach);
+  structureRow2->addWidget(m_newGeneric);
+  auto* structureRow3 = new QHBoxLayout;
+  structureRow3->addWidget(m_fewerJoints);
+  structureRow3->addWidget(m_preferClosedForm);
+  structureRow3->addStretch();
+  m_structures = new QTableWidget(0, 6, structurePage);
+  m_structures->setObjectName("designStructures");
+  m_structures->setHorizontalHeaderLabels({tr("Structure"), tr("Joints"), tr("IK"),
+                                           tr("Designs"), tr("Fitness"), tr("Reached")});
+  m_structures->verticalHeader()->hide();
+  m_structures->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_structures->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_structures->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_structures->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_addStructure = new QPushButton(tr("Add to Project"), structurePage);
+  m_addStructure->setObjectName("designAddStructure");
+  m_addStructure->setToolTip(tr("Add the selected structure's best design as a robot"));
+  m_exportStructures = new QPushButton(tr("Export Table…"), structurePage);
+  m_exportStructures->setObjectName("designExportStructures");
+  auto* structureButtons = new QHBoxLayout;
+  structureButtons->addStretch();
+  structureButtons->addWidget(m_addStructure);
+  structureButtons->addWidget(m_exportStructures);
+  structureLayout->addLayout(structureRow);
+  structureLayout->addLayout(structureRow2);
+  structureLayout->addLayout(structureRow3);
+  structureLayout->addWidget(m_structures, 1);
+  structureLayout->addLayout(structureButtons);
+  tables->addTab(structurePage, tr("Structure"));
+
   // Every run of the project: click to show one, tick to overlay its convergence.
   auto* runsPage = new QWidget(this);
   auto* runsLayout = new QVBoxLayout(runsPage);
@@ -401,6 +481,32 @@ void DesignPanel::buildUi() {
   connect(m_stop, &QPushButton::clicked, this, &DesignPanel::stopRun);
   connect(m_continue, &QPushButton::clicked, this, [this] { continueRun(); });
   connect(m_add, &QPushButton::clicked, this, [this] { addBestDesign(); });
+  connect(m_newGeneric, &QPushButton::clicked, this, [this] { newGenericArm(); });
+  connect(m_addStructure, &QPushButton::clicked, this, [this] {
+    const auto rows = m_structures->selectionModel()->selectedRows();
+    addStructure(rows.isEmpty() ? 0 : rows.front().row());
+  });
+  connect(m_exportStructures, &QPushButton::clicked, this, [this] {
+    exportWithDialog(this, tr("Export Structure Table"), tableFileFilters(),
+                     [this](const QString& path, QString* error) {
+                       return exportStructures(path, error);
+                     });
+  });
+  connect(m_structures, &QTableWidget::itemSelectionChanged, this, [this] {
+    // The selected structure's best design in 3D.
+    const auto rows = m_structures->selectionModel()->selectedRows();
+    const std::optional<DesignRun> run = structureRun();
+    const Robot* templ = nullptr;
+    for (const Robot& r : m_doc->project().robots)
+      if (run && r.name == run->settings.templateRobot) templ = &r;
+    if (rows.isEmpty() || !run || !templ) return;
+    try {
+      const Robot r = structureRobot(*run, static_cast<std::size_t>(rows.front().row()), *templ,
+                                     m_doc->project().robots);
+      if (validate(r).empty()) emit designToShow(r);
+    } catch (const std::exception&) {
+    }
+  });
   connect(m_logScale, &QCheckBox::toggled, this, [this](bool on) { m_convergence->setLog(on); });
   connect(m_runs, &QTableWidget::itemSelectionChanged, this, [this] {
     const QList<int> chosen = selectedRuns();
@@ -495,6 +601,7 @@ DesignSettings DesignPanel::settings() const {
   s.parameters = m_spaceModel->freeParameters();
   if (s.parameters.empty())
     throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
+  applyStructure(s);
   m_indexModel->apply(s);
   s.gci.use = m_useGci->isChecked();
   s.gci.weight = m_gciWeight->value();
@@ -531,6 +638,164 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_sizeDrives->setChecked(s.drives.use);
   m_driveObjective->setCurrentIndex(
       m_driveObjective->findData(static_cast<int>(s.drives.objective)));
+  // The structure tab from the choices.
+  m_structureFree->setChecked(!s.choices.empty());
+  m_fewerJoints->setChecked(s.structure.joints);
+  m_preferClosedForm->setChecked(s.structure.closedForm);
+  if (!s.choices.empty()) {
+    const Robot* templ = templateRobot();
+    int lo = templ ? templ->dof() : 1, hi = lo;
+    bool types = false;
+    QStringList twists;
+    for (const DesignChoice& c : s.choices) {
+      if (c.kind == ChoiceKind::Joints && !c.values.empty()) {
+        lo = static_cast<int>(*std::min_element(c.values.begin(), c.values.end()));
+        hi = static_cast<int>(*std::max_element(c.values.begin(), c.values.end()));
+      }
+      types = types || c.kind == ChoiceKind::Type;
+      if (c.kind == ChoiceKind::Alpha && twists.isEmpty())
+        for (double v : c.values)
+          twists << (std::isnan(v) ? QStringLiteral("free")
+                                   : QLocale::c().toString(v * 180.0 / M_PI, 'g', 6));
+    }
+    m_minJoints->setValue(lo);
+    m_maxJoints->setValue(hi);
+    m_chooseTypes->setChecked(types);
+    if (!twists.isEmpty()) m_twists->setText(twists.join(QStringLiteral(", ")));
+    m_reach->setValue(s.prismaticUpper);
+  }
+}
+
+void DesignPanel::applyStructure(DesignSettings& s) const {
+  s.structure.joints = m_fewerJoints->isChecked();
+  s.structure.closedForm = m_preferClosedForm->isChecked();
+  s.choices.clear();
+  if (!m_structureFree->isChecked()) return;
+  const Robot* templ = templateRobot();
+  if (!templ) return;
+  const int lo = m_minJoints->value(), hi = m_maxJoints->value();
+  if (lo > hi)
+    throw std::invalid_argument(
+        tr("structure: the fewest joints (%1) exceed the most (%2)").arg(lo).arg(hi).toStdString());
+  if (hi > templ->dof())
+    throw std::invalid_argument(tr("structure: the template '%1' has %2 joints, fewer than the "
+                                   "%3 asked; New Generic Arm makes a template with %3")
+                                    .arg(QString::fromStdString(templ->name))
+                                    .arg(templ->dof())
+                                    .arg(hi)
+                                    .toStdString());
+  std::vector<double> twists;
+  for (const QString& item : m_twists->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+    const QString t = item.trimmed();
+    bool ok = false;
+    const double v = QLocale::c().toDouble(t, &ok);
+    if (t.compare(QStringLiteral("free"), Qt::CaseInsensitive) == 0)
+      twists.push_back(std::numeric_limits<double>::quiet_NaN());
+    else if (ok && std::isfinite(v))
+      twists.push_back(v * M_PI / 180.0);
+    else
+      throw std::invalid_argument(
+          tr("structure: the twist '%1' is not a number of degrees or \"free\"").arg(t).toStdString());
+  }
+  const DesignSettings st =
+      structureSettings(lo, hi, m_reach->value(), m_chooseTypes->isChecked(), twists);
+  auto isFree = [&](int joint, DesignQuantity q) {
+    return std::any_of(s.parameters.begin(), s.parameters.end(), [&](const DesignParameter& p) {
+      return p.joint == joint && p.quantity == q;
+    });
+  };
+  for (DesignChoice c : st.choices) {
+    const auto q = choiceQuantity(c.kind);
+    if (q && !isFree(c.joint, *q)) {
+      // A "free" option needs the quantity free in the design space table: without it, the
+      // length keeps the template's value and a twist takes only the listed values.
+      std::erase_if(c.values, [](double v) { return std::isnan(v); });
+      if (c.kind != ChoiceKind::Alpha) continue; // "0 or the template's value" is not asked
+      if (c.values.empty()) continue;
+    }
+    s.choices.push_back(std::move(c));
+  }
+  s.prismaticLower = st.prismaticLower;
+  s.prismaticUpper = st.prismaticUpper;
+}
+
+bool DesignPanel::newGenericArm() {
+  if (m_controller.running()) return false;
+  Robot r = genericArm(m_maxJoints->value(), m_reach->value());
+  r.name = uniqueRobotName(r.name, m_doc->project().robots);
+  m_doc->addRobot(r, tr("Add Generic Arm"));
+  m_template->setCurrentIndex(m_template->findText(QString::fromStdString(r.name)));
+  const DesignSettings st = structureSettings(m_minJoints->value(), m_maxJoints->value(),
+                                              m_reach->value(), m_chooseTypes->isChecked(), {});
+  fillSpace(r, st.parameters);
+  m_structureFree->setChecked(true);
+  if (m_fitness->currentData().toString() != "weighted") m_fitness->setCurrentIndex(1);
+  emit message(tr("Added the generic arm '%1' as the design's template")
+                   .arg(QString::fromStdString(r.name)));
+  return true;
+}
+
+std::optional<DesignRun> DesignPanel::structureRun() const {
+  if (m_controller.hasRun()) {
+    DesignRun run = m_controller.snapshot();
+    run.settings = m_controller.settings();
+    run.structures = m_structureList;
+    return run;
+  }
+  if (m_stored) return m_stored;
+  return std::nullopt;
+}
+
+void DesignPanel::fillStructures(const std::vector<StructureBest>& structures) {
+  m_structureList = structures;
+  QSignalBlocker block(m_structures);
+  m_structures->setRowCount(static_cast<int>(structures.size()));
+  for (int r = 0; r < static_cast<int>(structures.size()); ++r) {
+    const StructureBest& b = structures[static_cast<std::size_t>(r)];
+    const QStringList cells = {QString::fromStdString(b.key),
+                               QString::number(b.joints),
+                               b.family.empty() ? tr("numeric") : QString::fromStdString(b.family),
+                               QString::number(b.evaluations),
+                               displayNumber(b.fitness),
+                               QString::number(b.evaluation.reached)};
+    for (int c = 0; c < cells.size(); ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      if (c == 2) item->setToolTip(cells[c]);
+      m_structures->setItem(r, c, item);
+    }
+  }
+  m_addStructure->setEnabled(!structures.empty());
+  m_exportStructures->setEnabled(!structures.empty());
+}
+
+bool DesignPanel::addStructure(int row) {
+  const std::optional<DesignRun> run = structureRun();
+  if (!run || row < 0 || row >= static_cast<int>(run->structures.size())) {
+    m_status->setText(tr("There is no structure to add yet."));
+    return false;
+  }
+  const Robot* templ = nullptr;
+  for (const Robot& r : m_doc->project().robots)
+    if (r.name == run->settings.templateRobot) templ = &r;
+  if (!templ) return false;
+  const Robot r = structureRobot(*run, static_cast<std::size_t>(row), *templ, m_doc->project().robots);
+  m_doc->addRobot(r, tr("Add Structure"));
+  emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(r.name)));
+  return true;
+}
+
+bool DesignPanel::exportStructures(const QString& path, QString* error) const {
+  return writeExport(
+      path,
+      [&] {
+        const std::optional<DesignRun> run = structureRun();
+        if (!run || run->structures.empty()) throw std::invalid_argument("no structures yet");
+        for (const Robot& r : m_doc->project().robots)
+          if (r.name == run->settings.templateRobot)
+            return structureTable(*run, r, tableFormatOfSuffix(path));
+        throw std::invalid_argument("the run's template is not in the project");
+      },
+      error);
 }
 
 namespace {
@@ -582,6 +847,7 @@ bool DesignPanel::showRun(int index) {
       setSettings(m_stored->settings);
     appendReports(QVector<GenerationReport>(m_stored->history.begin(), m_stored->history.end()));
     if (!m_stored->pareto.empty()) updatePareto(m_stored->pareto);
+    fillStructures(m_stored->structures);
     m_status->setText(
         m_stored->history.empty()
             ? tr("Run %1: settings only.").arg(index + 1)
@@ -768,6 +1034,7 @@ void DesignPanel::clearPlots() {
   m_front.clear();
   updatePareto({});
   m_progress->setValue(0);
+  fillStructures({});
 }
 
 void DesignPanel::syncVisiblePlots() {
@@ -815,6 +1082,7 @@ void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
   m_plotted += static_cast<int>(batch.size());
   syncVisiblePlots();
   if (!last.pareto.empty()) updatePareto(last.pareto);
+  if (!last.structures.empty()) fillStructures(last.structures);
   m_progress->setValue(static_cast<int>(100.0 * (last.generation + 1) / std::max(1, total)));
   if (m_controller.running()) {
     updateStatus(last);
@@ -1125,7 +1393,8 @@ void DesignPanel::updateButtons() {
   for (QWidget* w : std::initializer_list<QWidget*>{
            m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
            m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep, m_sizeDrives,
-           m_driveObjective})
+           m_driveObjective, m_structureFree, m_minJoints, m_maxJoints, m_chooseTypes, m_twists,
+           m_reach, m_newGeneric, m_fewerJoints, m_preferClosedForm})
     w->setEnabled(!running);
   m_generations->setEnabled(!running);
   const QList<int> chosen = selectedRuns();

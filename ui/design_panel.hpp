@@ -21,6 +21,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
@@ -100,6 +101,18 @@ public:
   /// Writes the visible plot as PNG or SVG (by the suffix).
   bool exportPlot(const QString& path, QString* error = nullptr) const;
 
+  // Structure-free design (the Structure tab).
+  /// Adds a generic arm of the shown most joints and reach to the project (undoable), makes it
+  /// the template and frees its lengths and masses as structureSettings() does.
+  bool newGenericArm();
+  /// The structures of the run shown or running, best first, one row each.
+  QTableWidget* structuresTable() const { return m_structures; }
+  /// Adds the best design of structure `row` to the project (undoable).
+  bool addStructure(int row);
+  /// Writes the structure table (format by the suffix).
+  bool exportStructures(const QString& path, QString* error = nullptr) const;
+  QCheckBox* structureFreeBox() const { return m_structureFree; }
+
 signals:
   /// The design to show over the template in 3D changed (throttled to a few per second).
   void designToShow(const ms::Robot& robot);
@@ -130,6 +143,12 @@ private:
   void updateButtons();
   void updateStatus(const GenerationReport& last);
   const Robot* templateRobot() const;
+  /// The run whose structures the table shows (running, or the one shown).
+  std::optional<DesignRun> structureRun() const;
+  void fillStructures(const std::vector<StructureBest>& structures);
+  /// The structure tab's choices over the template and the free parameters (throws
+  /// std::invalid_argument saying what is wrong).
+  void applyStructure(DesignSettings& s) const;
   void showDesignThrottled(bool force);
 
   ProjectDocument* m_doc;
@@ -161,6 +180,19 @@ private:
   QComboBox* m_driveObjective = nullptr;
   DriveTerm m_drives; ///< the run's drive settings that the panel does not show (weight, margin)
   QDoubleSpinBox* m_pathStep = nullptr;
+  QCheckBox* m_structureFree = nullptr;
+  QSpinBox* m_minJoints = nullptr;
+  QSpinBox* m_maxJoints = nullptr;
+  QCheckBox* m_chooseTypes = nullptr;
+  QLineEdit* m_twists = nullptr;
+  QDoubleSpinBox* m_reach = nullptr;
+  QCheckBox* m_fewerJoints = nullptr;
+  QCheckBox* m_preferClosedForm = nullptr;
+  QPushButton* m_newGeneric = nullptr;
+  QTableWidget* m_structures = nullptr;
+  QPushButton* m_addStructure = nullptr;
+  QPushButton* m_exportStructures = nullptr;
+  std::vector<StructureBest> m_structureList;
   DesignSpaceModel* m_spaceModel = nullptr;
   IndexWeightsModel* m_indexModel = nullptr;
   QTableView* m_space = nullptr;
