@@ -501,8 +501,9 @@ void DesignPanel::buildUi() {
       if (run && r.name == run->settings.templateRobot) templ = &r;
     if (rows.isEmpty() || !run || !templ) return;
     try {
-      const Robot r = structureRobot(*run, static_cast<std::size_t>(rows.front().row()), *templ,
-                                     m_doc->project().robots);
+      Robot r = structureRobot(*run, static_cast<std::size_t>(rows.front().row()), *templ,
+                               m_doc->project().robots);
+      r.name = templ->name; // drawn over its template
       if (validate(r).empty()) emit designToShow(r);
     } catch (const std::exception&) {
     }

@@ -615,9 +615,9 @@ void MainWindow::updateGhost() {
   const Eigen::VectorXd* start = nullptr;
   if (r && w < static_cast<int>(r->analysis.waypoints.size()))
     start = &r->analysis.waypoints[static_cast<std::size_t>(w)].q;
-  // The design is drawn over the robot it was designed from (its template), not over others.
-  const bool own = m_overlay.design() && m_overlay.design()->name == robot->name &&
-                   m_overlay.design()->dof() == robot->dof();
+  // The design is drawn over the robot it was designed from (its template), not over others;
+  // a structure-free design may have fewer joints than its template.
+  const bool own = m_overlay.design() && m_overlay.design()->name == robot->name;
   m_overlay.update(a->showDesign->isChecked() && own,
                    &task.waypoints[static_cast<std::size_t>(w)], start);
 }

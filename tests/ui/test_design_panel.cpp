@@ -27,6 +27,9 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QLabel>
+#include <QDockWidget>
+#include <QLineEdit>
+#include <QTabWidget>
 #include <QSpinBox>
 #include <QAbstractItemModelTester>
 #include <QTableView>
@@ -661,6 +664,89 @@ private slots:
       QCOMPARE(run.history[static_cast<std::size_t>(g)].bestFitness,
                savedFitness[static_cast<std::size_t>(g)]);
     QCOMPARE(panel->plottedGenerations(), saved + 30);
+    w.document()->undoStack()->setClean();
+  }
+
+  void aStructureFreeRunFromAGenericArm() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.resize(1280, 720);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    DesignPanel* panel = w.designPanel();
+    panel->findChild<QSpinBox*>("designMinJoints")->setValue(3);
+    panel->findChild<QSpinBox*>("designMaxJoints")->setValue(4);
+    panel->findChild<QDoubleSpinBox*>("designReach")->setValue(2.5);
+    const std::size_t robotsBefore = w.document()->project().robots.size();
+    QVERIFY(panel->newGenericArm());
+    QCOMPARE(w.document()->project().robots.size(), robotsBefore + 1);
+    QCOMPARE(w.document()->project().robots.back().name, std::string("generic-4"));
+    QVERIFY(panel->structureFreeBox()->isChecked());
+    // A twist that is not a number is refused with what is wrong.
+    auto* twists = panel->findChild<QLineEdit*>("designTwists");
+    twists->setText("0, ninety");
+    try {
+      (void)panel->settings();
+      QFAIL("a bad twist was accepted");
+    } catch (const std::invalid_argument& e) {
+      QVERIFY2(QString(e.what()).contains("ninety"), e.what());
+    }
+    twists->setText("0, 90, -90");
+    DesignSettings s = panel->settings();
+    QCOMPARE(s.templateRobot, std::string("generic-4"));
+    QVERIFY(!s.choices.empty());
+    QCOMPARE(s.choices.front().kind, ChoiceKind::Joints);
+    QCOMPARE(s.choices.front().values, (std::vector<double>{3, 4}));
+    s.algorithm = Algorithm::EvoNorm;
+    s.population = 16;
+    s.generations = 8;
+    s.seed = 4;
+    panel->setSettings(s);
+    QCOMPARE(panel->settings().choices.size(), s.choices.size()); // the tab shows what it runs
+    panel->findChild<QSpinBox*>("designThreads")->setValue(1);
+    QVERIFY(panel->startRun());
+    // The structure changes live in 3D and the table fills while it runs.
+    QTRY_VERIFY_WITH_TIMEOUT(w.view()->hasGhostRobot(), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->controller()->running(), 60000);
+    QCOMPARE(w.document()->designs().size(), std::size_t(1));
+    const DesignRun run = w.document()->designs().back();
+    QVERIFY(!run.structures.empty());
+    QTableWidget* table = panel->structuresTable();
+    QCOMPARE(table->rowCount(), static_cast<int>(run.structures.size()));
+    QCOMPARE(table->item(0, 0)->text(), QString::fromStdString(run.structures[0].key));
+    // Selecting a structure draws its best design over the template.
+    table->selectRow(1 < table->rowCount() ? 1 : 0);
+    QTRY_VERIFY_WITH_TIMEOUT(w.view()->hasGhostRobot(), 5000);
+    if (const QString shots = qEnvironmentVariable("MS_UI_SCREENSHOTS"); !shots.isEmpty()) {
+      for (QTabWidget* tabs : panel->findChildren<QTabWidget*>())
+        for (int i = 0; i < tabs->count(); ++i)
+          if (tabs->tabText(i) == "Structure") tabs->setCurrentIndex(i);
+      table->selectRow(0);
+      // As a user would on a 720-pixel screen: the Optimisation dock made taller.
+      for (QDockWidget* dock : w.findChildren<QDockWidget*>())
+        if (dock->isAncestorOf(panel)) w.resizeDocks({dock}, {430}, Qt::Vertical);
+      QTest::qWait(800);
+      QVERIFY(w.grab().save(shots + "/structure-run.png"));
+    }
+    // The best design of a structure joins the project, with its structure; undo removes it.
+    const std::size_t before = w.document()->project().robots.size();
+    QVERIFY(panel->addStructure(0));
+    const Robot& added = w.document()->project().robots.back();
+    QCOMPARE(w.document()->project().robots.size(), before + 1);
+    QCOMPARE(added.dof(), run.structures[0].joints);
+    QVERIFY(QString::fromStdString(added.name).startsWith("generic-4-"));
+    QVERIFY(validate(added).empty());
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->project().robots.size(), before);
+    QVERIFY(!panel->addStructure(static_cast<int>(run.structures.size()))); // no such row
+    // The table exports, one Markdown row per structure.
+    QTemporaryDir dir;
+    const QString md = dir.filePath("structures.md");
+    QString error;
+    QVERIFY2(panel->exportStructures(md, &error), qPrintable(error));
+    QFile f(md);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(QString::fromUtf8(f.readAll()).count('\n'), 2 + static_cast<int>(run.structures.size()));
     w.document()->undoStack()->setClean();
   }
 
