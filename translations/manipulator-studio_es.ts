@@ -225,6 +225,34 @@
         <source>the drive catalogue has no motor and gearbox for some joint&apos;s kind</source>
         <translation>el catálogo de accionamientos no tiene motor y reductor para el tipo de alguna articulación</translation>
     </message>
+    <message>
+        <source>a choice needs at least one value</source>
+        <translation>una elección necesita al menos un valor</translation>
+    </message>
+    <message>
+        <source>%1 is not a value this choice can take</source>
+        <translation>%1 no es un valor que esta elección pueda tomar</translation>
+    </message>
+    <message>
+        <source>the option &quot;free&quot; needs the quantity to be free with bounds</source>
+        <translation>la opción «free» necesita que la magnitud esté libre con límites</translation>
+    </message>
+    <message>
+        <source>is chosen twice</source>
+        <translation>se elige dos veces</translation>
+    </message>
+    <message>
+        <source>a structure with %1 joints cannot meet the task&apos;s %2 constrained components</source>
+        <translation>una estructura de %1 articulaciones no puede cumplir las %2 componentes restringidas de la tarea</translation>
+    </message>
+    <message>
+        <source>the structure&apos;s terms belong to the weighted fitness and NSGA-II; the thesis&apos; fitness (Eq. 3.3.2) has none</source>
+        <translation>los términos de la estructura pertenecen a la aptitud ponderada y a NSGA-II; la aptitud de la tesis (Ec. 3.3.2) no los tiene</translation>
+    </message>
+    <message>
+        <source>CMA-ES has no discrete variables; choose the structure with EvoNorm or NSGA-II</source>
+        <translation>CMA-ES no tiene variables discretas; elija la estructura con EvoNorm o NSGA-II</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1095,6 +1123,146 @@
     <message>
         <source>Cannot read the run&apos;s drive catalogue: %1</source>
         <translation>No se puede leer el catálogo de accionamientos de la ejecución: %1</translation>
+    </message>
+    <message>
+        <source>Choose the structure</source>
+        <translation>Elegir la estructura</translation>
+    </message>
+    <message>
+        <source>The search chooses the number of joints, each joint&apos;s type and twist, and whether a free length is exactly 0 (EvoNorm or NSGA-II); the template needs the most joints</source>
+        <translation>La búsqueda elige el número de articulaciones, el tipo y la torsión de cada una, y si una longitud libre es exactamente 0 (EvoNorm o NSGA-II); la plantilla necesita el máximo de articulaciones</translation>
+    </message>
+    <message>
+        <source>joints </source>
+        <translation>articulaciones </translation>
+    </message>
+    <message>
+        <source>to </source>
+        <translation>a </translation>
+    </message>
+    <message>
+        <source>revolute or prismatic</source>
+        <translation>rotacional o prismática</translation>
+    </message>
+    <message>
+        <source>Each joint&apos;s type is chosen too</source>
+        <translation>También se elige el tipo de cada articulación</translation>
+    </message>
+    <message>
+        <source>The twists a joint may take, in degrees, comma separated; &quot;free&quot; lets the twist be any value the design space allows</source>
+        <translation>Las torsiones que puede tomar una articulación, en grados, separadas por comas; «free» deja la torsión en cualquier valor que permita el espacio de diseño</translation>
+    </message>
+    <message>
+        <source>reach </source>
+        <translation>alcance </translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>A generic arm&apos;s reach; also the stroke of a joint made prismatic</source>
+        <translation>El alcance de un brazo genérico; también la carrera de una articulación que pasa a ser prismática</translation>
+    </message>
+    <message>
+        <source>New Generic Arm</source>
+        <translation>Nuevo brazo genérico</translation>
+    </message>
+    <message>
+        <source>Add a template of the most joints, all revolute, and free its lengths and masses</source>
+        <translation>Añadir una plantilla con el máximo de articulaciones, todas rotacionales, y liberar sus longitudes y masas</translation>
+    </message>
+    <message>
+        <source>prefer fewer joints</source>
+        <translation>preferir menos articulaciones</translation>
+    </message>
+    <message>
+        <source>The number of joints as a term of the weighted fitness or an objective of NSGA-II</source>
+        <translation>El número de articulaciones como término de la aptitud ponderada o como objetivo de NSGA-II</translation>
+    </message>
+    <message>
+        <source>prefer closed-form IK</source>
+        <translation>preferir CI en forma cerrada</translation>
+    </message>
+    <message>
+        <source>A design whose IK for the task is not closed form scores 1 more (weighted fitness) or is dominated (NSGA-II)</source>
+        <translation>Un diseño cuya CI para la tarea no es en forma cerrada suma 1 (aptitud ponderada) o queda dominado (NSGA-II)</translation>
+    </message>
+    <message>
+        <source>Twists [°]:</source>
+        <translation>Torsiones [°]:</translation>
+    </message>
+    <message>
+        <source>Structure</source>
+        <translation>Estructura</translation>
+    </message>
+    <message>
+        <source>Joints</source>
+        <translation>Articulaciones</translation>
+    </message>
+    <message>
+        <source>IK</source>
+        <translation>CI</translation>
+    </message>
+    <message>
+        <source>Designs</source>
+        <translation>Diseños</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Aptitud</translation>
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation>Alcanzados</translation>
+    </message>
+    <message>
+        <source>Add to Project</source>
+        <translation>Añadir al proyecto</translation>
+    </message>
+    <message>
+        <source>Add the selected structure&apos;s best design as a robot</source>
+        <translation>Añadir como robot el mejor diseño de la estructura seleccionada</translation>
+    </message>
+    <message>
+        <source>Export Table…</source>
+        <translation>Exportar tabla…</translation>
+    </message>
+    <message>
+        <source>Export Structure Table</source>
+        <translation>Exportar la tabla de estructuras</translation>
+    </message>
+    <message>
+        <source>structure: the fewest joints (%1) exceed the most (%2)</source>
+        <translation>estructura: el mínimo de articulaciones (%1) supera el máximo (%2)</translation>
+    </message>
+    <message>
+        <source>structure: the template &apos;%1&apos; has %2 joints, fewer than the %3 asked; New Generic Arm makes a template with %3</source>
+        <translation>estructura: la plantilla «%1» tiene %2 articulaciones, menos que las %3 pedidas; «Nuevo brazo genérico» crea una plantilla con %3</translation>
+    </message>
+    <message>
+        <source>structure: the twist &apos;%1&apos; is not a number of degrees or &quot;free&quot;</source>
+        <translation>estructura: la torsión «%1» no es un número de grados ni «free»</translation>
+    </message>
+    <message>
+        <source>Add Generic Arm</source>
+        <translation>Añadir brazo genérico</translation>
+    </message>
+    <message>
+        <source>Added the generic arm &apos;%1&apos; as the design&apos;s template</source>
+        <translation>Se añadió el brazo genérico «%1» como plantilla del diseño</translation>
+    </message>
+    <message>
+        <source>numeric</source>
+        <translation>numérica</translation>
+    </message>
+    <message>
+        <source>There is no structure to add yet.</source>
+        <translation>Aún no hay ninguna estructura que añadir.</translation>
+    </message>
+    <message>
+        <source>Add Structure</source>
+        <translation>Añadir estructura</translation>
     </message>
 </context>
 <context>
