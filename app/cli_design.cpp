@@ -79,6 +79,22 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
     const DesignSpace defaults = DesignSpace::thesisDefault(robot);
     std::vector<DesignParameter> chosen;
     for (const std::string& name : splitList(o.free)) {
+      // The structure's discrete quantities: the number of joints (1 to the template's, or the
+      // range of --bounds joints=MIN:MAX) and a joint's type.
+      if (name == "joints" || (name.rfind("type", 0) == 0 && name.size() > 4)) {
+        std::vector<double> values;
+        if (name == "joints")
+          for (int n = 1; n <= robot.dof(); ++n)
+            values.push_back(n);
+        else
+          values = {0.0, 1.0};
+        DesignChoice c = parseDesignChoice(name, values);
+        std::erase_if(s.choices, [&](const DesignChoice& d) {
+          return d.kind == c.kind && (c.kind == ChoiceKind::Joints || d.joint == c.joint);
+        });
+        s.choices.push_back(std::move(c));
+        continue;
+      }
       const DesignParameter p = parseDesignParameter(name, 0.0, 0.0);
       const auto found = std::find_if(
           defaults.parameters.begin(), defaults.parameters.end(),
@@ -95,6 +111,7 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
   }
   if (given("--bounds")) {
     if (s.parameters.empty()) s.parameters = DesignSpace::thesisDefault(robot).parameters;
+
     for (const std::string& item : splitList(o.bounds)) {
       const auto eq = item.find('='), colon = item.find(':');
       if (eq == std::string::npos || colon == std::string::npos || colon < eq)
@@ -104,6 +121,17 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
       const std::vector<double> hi = parseList(item.substr(colon + 1), "--bounds");
       if (lo.size() != 1 || hi.size() != 1)
         throw std::invalid_argument("--bounds " + item + ": expected NAME=LOWER:UPPER");
+      if (item.substr(0, eq) == "joints") {
+        if (lo[0] != std::round(lo[0]) || hi[0] != std::round(hi[0]) || lo[0] < 1 || hi[0] < lo[0])
+          throw std::invalid_argument("--bounds " + item +
+                                      ": the joints are whole numbers with 1 <= MIN <= MAX");
+        DesignChoice c{ChoiceKind::Joints, 0, {}};
+        for (double n = lo[0]; n <= hi[0]; n += 1.0)
+          c.values.push_back(n);
+        std::erase_if(s.choices, [](const DesignChoice& d) { return d.kind == ChoiceKind::Joints; });
+        s.choices.push_back(std::move(c));
+        continue;
+      }
       const DesignParameter p = parseDesignParameter(item.substr(0, eq), lo[0], hi[0]);
       const auto found =
           std::find_if(s.parameters.begin(), s.parameters.end(), [&](const DesignParameter& d) {
@@ -362,9 +390,11 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_flag("--jsonl", o.jsonLines, "print one JSON line per generation on stdout");
   des->add_option("--free", o.free,
                   "free quantities, comma separated, e.g. a2,a3,d1,mass2 (default: every DH "
-                  "length and mass, as the thesis)");
+                  "length and mass, as the thesis); joints and type2 free the number of joints "
+                  "and a joint's type");
   des->add_option("--bounds", o.bounds,
-                  "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2 (adds them if not free)");
+                  "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2 (adds them if not free); "
+                  "joints=3:6 the range of the number of joints");
   des->add_option("--indices", o.indices,
                   "indices in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction "
                   "(default: all six, in the thesis' directions)");

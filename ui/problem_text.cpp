@@ -219,6 +219,11 @@ QString problemText(const Problem& p) {
               .arg(v(0))
               .arg(v(1));
     break;
+  case ProblemCode::TooManyLevels:
+    why = QCoreApplication::translate("Problem", "lists %1 values; at most %2 are allowed")
+              .arg(v(0))
+              .arg(v(1));
+    break;
   case ProblemCode::StructureNeedsWeighted:
     why = QCoreApplication::translate("Problem",
                                       "the structure's terms belong to the weighted fitness and "

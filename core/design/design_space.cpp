@@ -286,6 +286,14 @@ std::vector<Problem> DesignSpace::problems() const {
       out.push_back({n, "a choice needs at least one value", ProblemCode::ChoiceEmpty, {}});
       continue;
     }
+    if (c.levels() > kMaxChoiceLevels) {
+      out.push_back({n,
+                     "has " + std::to_string(c.levels()) + " values; at most " +
+                         std::to_string(kMaxChoiceLevels) + " are allowed",
+                     ProblemCode::TooManyLevels,
+                     {static_cast<double>(c.levels()), static_cast<double>(kMaxChoiceLevels)}});
+      continue;
+    }
     for (double v : c.values) {
       bool ok = true;
       switch (c.kind) {

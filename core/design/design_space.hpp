@@ -43,6 +43,9 @@ struct DesignChoice {
   std::string name() const;
 };
 
+/// Most values one choice may list (a larger set is a continuous quantity in disguise).
+inline constexpr int kMaxChoiceLevels = 64;
+
 /// The quantity a twist or length choice sets (Alpha, A, D); nullopt for Joints and Type.
 std::optional<DesignQuantity> choiceQuantity(ChoiceKind kind);
 

@@ -72,6 +72,7 @@ enum class ProblemCode {
   TooFewJoints,         ///< values: the fewest joints, the task's constrained components
   ChoicesNeedAlgorithm, ///< structure choices asked of CMA-ES, which has no discrete variables
   StructureNeedsWeighted, ///< structure terms asked of the thesis' fitness, which has none
+  TooManyLevels,          ///< values: the values a choice lists, the most allowed
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

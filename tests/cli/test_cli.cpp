@@ -328,6 +328,26 @@ TEST(Cli, StructureFreeDesignFromAGenericArm) {
   EXPECT_NE(r.out.find("leave out --robot"), std::string::npos) << r.out;
   r = run("design " + kPlate + " --structure 3..4 --algorithm cmaes -o /tmp/never.json", true);
   EXPECT_NE(r.out.find("CMA-ES has no discrete variables"), std::string::npos) << r.out;
+  // --free and --bounds take the number of joints and the types on a template robot.
+  const std::string freed = ::testing::TempDir() + "/ms-structure-free.json";
+  r = run("design " + kPlate +
+              " --robot angular-6dof --free joints,type3,a2,a3 --bounds joints=3:5 "
+              "--population 8 --generations 2 --fitness weighted --force -o '" + freed + "'",
+          true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  {
+    const ms::Project freedProject = ms::loadProject(freed);
+    const ms::DesignRun& f = freedProject.designs.back();
+    ASSERT_EQ(f.settings.choices.size(), 2u);
+    EXPECT_EQ(f.settings.choices[0].name(), "type3");
+    EXPECT_EQ(f.settings.choices[0].values, (std::vector<double>{0, 1}));
+    EXPECT_EQ(f.settings.choices[1].name(), "joints");
+    EXPECT_EQ(f.settings.choices[1].values, (std::vector<double>{3, 4, 5}));
+    EXPECT_EQ(f.settings.parameters.size(), 2u);
+  }
+  std::remove(freed.c_str());
+  r = run("design " + kPlate + " --robot angular-6dof --free joints --bounds joints=0:2 -o /tmp/never.json", true);
+  EXPECT_NE(r.out.find("1 <= MIN <= MAX"), std::string::npos) << r.out;
   r = run("design " + kPlate + " --robot 0 --choose type9=R,P -o /tmp/never.json", true);
   EXPECT_NE(r.out.find("type9: there is no joint 9"), std::string::npos) << r.out;
   std::remove(file.c_str());

@@ -225,7 +225,8 @@ TEST(StructureSpace, ChoicesAreValidatedWithTheirNames) {
                    {ChoiceKind::Alpha, 2, {0.0, kFree}},
                    {ChoiceKind::A, 5, {0.0}},
                    {ChoiceKind::D, 0, {}},
-                   {ChoiceKind::Type, 1, {0, 1}}};
+                   {ChoiceKind::Type, 1, {0, 1}},
+                   {ChoiceKind::A, 0, std::vector<double>(kMaxChoiceLevels + 1, 0.1)}};
   std::vector<std::pair<std::string, ProblemCode>> got;
   for (const Problem& p : space.problems())
     got.emplace_back(p.path, p.code);
@@ -235,7 +236,8 @@ TEST(StructureSpace, ChoicesAreValidatedWithTheirNames) {
       {"alpha3", ProblemCode::ChoiceNeedsFree},  // alpha3 is not a free quantity
       {"a6", ProblemCode::NoSuchJoint},
       {"d1", ProblemCode::ChoiceEmpty},
-      {"type2", ProblemCode::ChoiceTwice}};
+      {"type2", ProblemCode::ChoiceTwice},
+      {"a1", ProblemCode::TooManyLevels}}; // 65 values
   EXPECT_EQ(got, want);
   EXPECT_EQ(parseDesignChoice("alpha12", {0.0}).joint, 11);
   EXPECT_EQ(parseDesignChoice("type2", {0.0}).kind, ChoiceKind::Type);
