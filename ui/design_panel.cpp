@@ -103,7 +103,8 @@ DesignPanel::DesignPanel(ProjectDocument* doc, QWidget* parent) : QWidget(parent
         QString::fromStdString(robots[static_cast<std::size_t>(index)].name) ==
             m_template->currentText()) {
       try {
-        fillSpace(robots[static_cast<std::size_t>(index)], settings().parameters);
+        const DesignSettings shown = settings();
+        fillSpace(robots[static_cast<std::size_t>(index)], shown.parameters, shown.choices);
       } catch (const std::exception&) {
         fillSpace(robots[static_cast<std::size_t>(index)], {});
       }
@@ -482,6 +483,12 @@ void DesignPanel::buildUi() {
   connect(m_continue, &QPushButton::clicked, this, [this] { continueRun(); });
   connect(m_add, &QPushButton::clicked, this, [this] { addBestDesign(); });
   connect(m_newGeneric, &QPushButton::clicked, this, [this] { newGenericArm(); });
+  // The structure tab writes its choices into the design space table as they change.
+  connect(m_structureFree, &QCheckBox::toggled, this, [this] { applyStructure(); });
+  connect(m_chooseTypes, &QCheckBox::toggled, this, [this] { applyStructure(); });
+  connect(m_twists, &QLineEdit::editingFinished, this, [this] { applyStructure(); });
+  for (QSpinBox* box : {m_minJoints, m_maxJoints})
+    connect(box, &QSpinBox::valueChanged, this, [this] { applyStructure(); });
   connect(m_addStructure, &QPushButton::clicked, this, [this] {
     const auto rows = m_structures->selectionModel()->selectedRows();
     addStructure(rows.isEmpty() ? 0 : rows.front().row());
@@ -580,8 +587,9 @@ void DesignPanel::fillTemplates() {
   updateButtons();
 }
 
-void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen) {
-  m_spaceModel->setTemplate(templ, chosen);
+void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen,
+                            const std::vector<DesignChoice>& choices) {
+  m_spaceModel->setTemplate(templ, chosen, choices);
 }
 
 void DesignPanel::showRejected(const QString& reason) {
@@ -602,7 +610,13 @@ DesignSettings DesignPanel::settings() const {
   s.parameters = m_spaceModel->freeParameters();
   if (s.parameters.empty())
     throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
-  applyStructure(s);
+  s.choices = m_spaceModel->choices();
+  s.structure.joints = m_fewerJoints->isChecked();
+  s.structure.closedForm = m_preferClosedForm->isChecked();
+  if (!s.choices.empty()) {
+    s.prismaticLower = 0.0;
+    s.prismaticUpper = m_reach->value();
+  }
   m_indexModel->apply(s);
   s.gci.use = m_useGci->isChecked();
   s.gci.weight = m_gciWeight->value();
@@ -628,7 +642,7 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_seed->setValue(
       static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
   m_seeded->setChecked(s.seeded);
-  if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters);
+  if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters, s.choices);
   m_indexModel->setSettings(s);
   m_useGci->setChecked(s.gci.use);
   m_gciWeight->setValue(s.gci.weight);
@@ -639,8 +653,11 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_sizeDrives->setChecked(s.drives.use);
   m_driveObjective->setCurrentIndex(
       m_driveObjective->findData(static_cast<int>(s.drives.objective)));
-  // The structure tab from the choices.
-  m_structureFree->setChecked(!s.choices.empty());
+  // The structure tab from the choices (without writing them back into the table).
+  {
+    QSignalBlocker block(m_structureFree);
+    m_structureFree->setChecked(!s.choices.empty());
+  }
   m_fewerJoints->setChecked(s.structure.joints);
   m_preferClosedForm->setChecked(s.structure.closedForm);
   if (!s.choices.empty()) {
@@ -659,6 +676,8 @@ void DesignPanel::setSettings(const DesignSettings& s) {
           twists << (std::isnan(v) ? QStringLiteral("free")
                                    : QLocale::c().toString(v * 180.0 / M_PI, 'g', 6));
     }
+    const QSignalBlocker b1(m_minJoints), b2(m_maxJoints), b3(m_chooseTypes), b4(m_twists),
+        b5(m_reach);
     m_minJoints->setValue(lo);
     m_maxJoints->setValue(hi);
     m_chooseTypes->setChecked(types);
@@ -667,13 +686,9 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   }
 }
 
-void DesignPanel::applyStructure(DesignSettings& s) const {
-  s.structure.joints = m_fewerJoints->isChecked();
-  s.structure.closedForm = m_preferClosedForm->isChecked();
-  s.choices.clear();
-  if (!m_structureFree->isChecked()) return;
+std::vector<DesignChoice> DesignPanel::structureChoices() const {
   const Robot* templ = templateRobot();
-  if (!templ) return;
+  if (!templ) throw std::invalid_argument(tr("Choose a template robot first.").toStdString());
   const int lo = m_minJoints->value(), hi = m_maxJoints->value();
   if (lo > hi)
     throw std::invalid_argument(
@@ -700,24 +715,38 @@ void DesignPanel::applyStructure(DesignSettings& s) const {
   }
   const DesignSettings st =
       structureSettings(lo, hi, m_reach->value(), m_chooseTypes->isChecked(), twists);
+  const std::vector<DesignParameter> free = m_spaceModel->freeParameters();
   auto isFree = [&](int joint, DesignQuantity q) {
-    return std::any_of(s.parameters.begin(), s.parameters.end(), [&](const DesignParameter& p) {
+    return std::any_of(free.begin(), free.end(), [&](const DesignParameter& p) {
       return p.joint == joint && p.quantity == q;
     });
   };
+  std::vector<DesignChoice> out;
   for (DesignChoice c : st.choices) {
     const auto q = choiceQuantity(c.kind);
     if (q && !isFree(c.joint, *q)) {
       // A "free" option needs the quantity free in the design space table: without it, the
       // length keeps the template's value and a twist takes only the listed values.
       std::erase_if(c.values, [](double v) { return std::isnan(v); });
-      if (c.kind != ChoiceKind::Alpha) continue; // "0 or the template's value" is not asked
-      if (c.values.empty()) continue;
+      if (c.kind != ChoiceKind::Alpha || c.values.empty()) continue;
     }
-    s.choices.push_back(std::move(c));
+    out.push_back(std::move(c));
   }
-  s.prismaticLower = st.prismaticLower;
-  s.prismaticUpper = st.prismaticUpper;
+  return out;
+}
+
+bool DesignPanel::applyStructure() {
+  if (!m_structureFree->isChecked()) {
+    m_spaceModel->setChoices({});
+    return true;
+  }
+  try {
+    m_spaceModel->setChoices(structureChoices());
+    return true;
+  } catch (const std::exception& e) {
+    showRejected(QString::fromStdString(e.what()));
+    return false;
+  }
 }
 
 bool DesignPanel::newGenericArm() {
@@ -730,6 +759,7 @@ bool DesignPanel::newGenericArm() {
                                               m_reach->value(), m_chooseTypes->isChecked(), {});
   fillSpace(r, st.parameters);
   m_structureFree->setChecked(true);
+  applyStructure();
   if (m_fitness->currentData().toString() != "weighted") m_fitness->setCurrentIndex(1);
   emit message(tr("Added the generic arm '%1' as the design's template")
                    .arg(QString::fromStdString(r.name)));

@@ -127,7 +127,8 @@ private slots:
 private:
   void buildUi();
   void fillTemplates();
-  void fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen);
+  void fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen,
+                 const std::vector<DesignChoice>& choices = {});
   void loadFromProject();
   void fillRuns();
   void onDesignsChanged();
@@ -146,9 +147,12 @@ private:
   /// The run whose structures the table shows (running, or the one shown).
   std::optional<DesignRun> structureRun() const;
   void fillStructures(const std::vector<StructureBest>& structures);
-  /// The structure tab's choices over the template and the free parameters (throws
-  /// std::invalid_argument saying what is wrong).
-  void applyStructure(DesignSettings& s) const;
+  /// The structure tab's choices over the template and the design space table's free
+  /// quantities (throws std::invalid_argument saying what is wrong).
+  std::vector<DesignChoice> structureChoices() const;
+  /// Puts the structure tab's choices into the design space table (or clears them when the
+  /// tab's box is off); false, with the reason shown, when the tab's values are wrong.
+  bool applyStructure();
   void showDesignThrottled(bool force);
 
   ProjectDocument* m_doc;

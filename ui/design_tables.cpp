@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ms {
 namespace ui {
@@ -31,7 +32,8 @@ bool readLocaleNumber(const QString& text, double& out) {
 
 // --- design space ---------------------------------------------------------------------------
 
-void DesignSpaceModel::setTemplate(const Robot& templ, const std::vector<DesignParameter>& chosen) {
+void DesignSpaceModel::setTemplate(const Robot& templ, const std::vector<DesignParameter>& chosen,
+                                   const std::vector<DesignChoice>& choices) {
   const std::vector<DesignParameter> free =
       chosen.empty() ? DesignSpace::thesisDefault(templ).parameters : chosen;
   beginResetModel();
@@ -48,21 +50,120 @@ void DesignSpaceModel::setTemplate(const Robot& templ, const std::vector<DesignP
     row.free = found != free.end();
     row.name = QString::fromStdString(row.parameter.name());
     row.length = DesignSpace::isLength(templ, row.parameter);
+    switch (q.quantity) {
+    case DesignQuantity::A: row.choiceKind = ChoiceKind::A; break;
+    case DesignQuantity::D: row.choiceKind = ChoiceKind::D; break;
+    case DesignQuantity::Alpha: row.choiceKind = ChoiceKind::Alpha; break;
+    default: break;
+    }
     m_rows.push_back(row);
   }
+  // The structure: the number of joints, then each joint's type.
+  Row joints;
+  joints.choiceKind = ChoiceKind::Joints;
+  joints.name = QStringLiteral("joints");
+  joints.value = templ.dof();
+  m_rows.push_back(joints);
+  for (int i = 0; i < templ.dof(); ++i) {
+    Row type;
+    type.choiceKind = ChoiceKind::Type;
+    type.parameter.joint = i;
+    type.name = QStringLiteral("type%1").arg(i + 1);
+    type.value = templ.joints[static_cast<std::size_t>(i)].isRevolute() ? 0.0 : 1.0;
+    m_rows.push_back(type);
+  }
   endResetModel();
+  setChoices(choices);
 }
 
 std::vector<DesignParameter> DesignSpaceModel::freeParameters() const {
   std::vector<DesignParameter> out;
   for (const Row& r : m_rows)
-    if (r.free) out.push_back(r.parameter);
+    if (r.free && r.choiceKind != ChoiceKind::Joints && r.choiceKind != ChoiceKind::Type)
+      out.push_back(r.parameter);
   return out;
+}
+
+std::vector<DesignChoice> DesignSpaceModel::choices() const {
+  std::vector<DesignChoice> out;
+  for (const Row& r : m_rows)
+    if (r.choiceKind && !r.choices.empty())
+      out.push_back({*r.choiceKind, r.parameter.joint, r.choices});
+  return out;
+}
+
+void DesignSpaceModel::setChoices(const std::vector<DesignChoice>& choices) {
+  for (Row& r : m_rows) {
+    r.choices.clear();
+    for (const DesignChoice& c : choices)
+      if (r.choiceKind == c.kind && (c.kind == ChoiceKind::Joints || c.joint == r.parameter.joint))
+        r.choices = c.values;
+  }
+  if (!m_rows.empty()) emit dataChanged(index(0, Choices), index(rowCount() - 1, Choices));
+}
+
+QString DesignSpaceModel::choicesText(const Row& r) const {
+  QStringList parts;
+  for (double v : r.choices) {
+    if (r.choiceKind == ChoiceKind::Type)
+      parts << (v > 0.5 ? tr("prismatic") : tr("revolute"));
+    else if (std::isnan(v))
+      parts << tr("free");
+    else
+      parts << displayNumber(r.choiceKind == ChoiceKind::Joints ? v : v * factor(r), kEditDigits);
+  }
+  return parts.join(QStringLiteral("; "));
+}
+
+bool DesignSpaceModel::readChoices(const Row& r, const QString& text, std::vector<double>& out) {
+  out.clear();
+  // Values are separated by ';' (a comma may be the decimal separator), or by ',' when the
+  // text has no ';' and the locale's decimal point is not a comma.
+  const QChar separator = text.contains(QLatin1Char(';')) || QLocale().decimalPoint() == QLatin1String(",")
+                              ? QLatin1Char(';')
+                              : QLatin1Char(',');
+  for (const QString& item : text.split(separator, Qt::SkipEmptyParts)) {
+    const QString t = item.trimmed();
+    if (t.isEmpty()) continue;
+    const auto is = [&](const QString& word, const char* english) {
+      return t.compare(word, Qt::CaseInsensitive) == 0 ||
+             t.compare(QLatin1String(english), Qt::CaseInsensitive) == 0;
+    };
+    double v = 0.0;
+    if (r.choiceKind == ChoiceKind::Type) {
+      if (is(tr("revolute"), "revolute") || is(QStringLiteral("R"), "R")) v = 0.0;
+      else if (is(tr("prismatic"), "prismatic") || is(QStringLiteral("P"), "P")) v = 1.0;
+      else {
+        emit rejected(tr("%1, choices: '%2' is not revolute or prismatic").arg(r.name, t));
+        return false;
+      }
+    } else if (r.choiceKind != ChoiceKind::Joints && is(tr("free"), "free")) {
+      v = std::numeric_limits<double>::quiet_NaN();
+    } else if (!readLocaleNumber(t, v)) {
+      emit rejected(tr("%1, choices: '%2' is not a number").arg(label(r), t));
+      return false;
+    } else if (r.choiceKind == ChoiceKind::Joints) {
+      if (v != std::round(v) || v < 1 || v > r.value) {
+        emit rejected(tr("%1, choices: %2 is not a number of joints from 1 to %3")
+                          .arg(r.name, t)
+                          .arg(r.value));
+        return false;
+      }
+    } else {
+      v /= factor(r); // to SI
+    }
+    out.push_back(v);
+  }
+  if (static_cast<int>(out.size()) > kMaxChoiceLevels) {
+    emit rejected(tr("%1, choices: at most %2 values").arg(r.name).arg(kMaxChoiceLevels));
+    return false;
+  }
+  return true;
 }
 
 int DesignSpaceModel::rowOf(const std::string& name) const {
   for (std::size_t i = 0; i < m_rows.size(); ++i)
-    if (m_rows[i].parameter.name() == name) return static_cast<int>(i);
+    if (m_rows[i].name.toStdString() == name) return static_cast<int>(i);
   return -1;
 }
 
@@ -95,11 +196,26 @@ QVariant DesignSpaceModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const Row& r = m_rows[static_cast<std::size_t>(index.row())];
   const int c = index.column();
+  const bool structural = r.choiceKind == ChoiceKind::Joints || r.choiceKind == ChoiceKind::Type;
+  if (role == Qt::ToolTipRole && c == Choices && r.choiceKind)
+    return tr("Structure-free design: the values the search chooses from, separated by ';' "
+              "(\"free\": the free quantity's bounds); empty: no choice");
+  if (structural) {
+    if (role != Qt::DisplayRole && role != Qt::EditRole) return {};
+    if (c == Quantity) return r.name;
+    if (c == Value)
+      return r.choiceKind == ChoiceKind::Joints ? QString::number(static_cast<int>(r.value))
+             : r.value > 0.5                    ? tr("prismatic")
+                                                : tr("revolute");
+    if (c == Choices) return choicesText(r);
+    return {};
+  }
   if (role == Qt::CheckStateRole && c == Free) return r.free ? Qt::Checked : Qt::Unchecked;
   if (role == Qt::TextAlignmentRole && (c == Value || c == Lower || c == Upper))
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole && role != Qt::EditRole) return {};
   switch (c) {
+  case Choices: return r.choiceKind ? choicesText(r) : QString();
   case Quantity: return label(r);
   case Value: return displayNumber(r.value * factor(r), kEditDigits);
   case Lower: return displayNumber(r.parameter.lower * factor(r), kEditDigits);
@@ -112,6 +228,14 @@ bool DesignSpaceModel::setData(const QModelIndex& index, const QVariant& value, 
   if (!index.isValid() || index.row() >= rowCount()) return false;
   Row& r = m_rows[static_cast<std::size_t>(index.row())];
   const int c = index.column();
+  if (c == Choices && role == Qt::EditRole && r.choiceKind) {
+    std::vector<double> values;
+    if (!readChoices(r, value.toString(), values)) return false;
+    r.choices = std::move(values);
+    emit dataChanged(index, index, {Qt::DisplayRole, Qt::EditRole});
+    return true;
+  }
+  if (r.choiceKind == ChoiceKind::Joints || r.choiceKind == ChoiceKind::Type) return false;
   if (c == Free && role == Qt::CheckStateRole) {
     r.free = value.toInt() == Qt::Checked;
     emit dataChanged(index, index, {Qt::CheckStateRole});
@@ -151,6 +275,7 @@ QVariant DesignSpaceModel::headerData(int section, Qt::Orientation orientation, 
   case Free: return tr("Free");
   case Lower: return tr("Lower");
   case Upper: return tr("Upper");
+  case Choices: return tr("Choices");
   default: return {};
   }
 }
@@ -158,6 +283,9 @@ QVariant DesignSpaceModel::headerData(int section, Qt::Orientation orientation, 
 Qt::ItemFlags DesignSpaceModel::flags(const QModelIndex& index) const {
   if (!index.isValid()) return Qt::NoItemFlags;
   Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+  const Row& r = m_rows[static_cast<std::size_t>(index.row())];
+  if (index.column() == Choices && r.choiceKind) return f | Qt::ItemIsEditable;
+  if (r.choiceKind == ChoiceKind::Joints || r.choiceKind == ChoiceKind::Type) return f;
   if (index.column() == Free) f |= Qt::ItemIsUserCheckable;
   if (index.column() == Lower || index.column() == Upper) f |= Qt::ItemIsEditable;
   return f;

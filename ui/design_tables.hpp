@@ -13,6 +13,7 @@
 #include <QStyledItemDelegate>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace ms {
@@ -21,14 +22,23 @@ namespace ui {
 class DesignSpaceModel : public QAbstractTableModel {
   Q_OBJECT
 public:
-  enum Column { Quantity, Value, Free, Lower, Upper, ColumnCount };
+  enum Column { Quantity, Value, Free, Lower, Upper, Choices, ColumnCount };
   using QAbstractTableModel::QAbstractTableModel;
 
   /// Every freeable quantity of `templ`; those in `chosen` (empty: the thesis' choice) free
-  /// with their bounds, the others with the default bounds.
-  void setTemplate(const Robot& templ, const std::vector<DesignParameter>& chosen);
+  /// with their bounds, the others with the default bounds. Then the structure's rows: the
+  /// number of joints and each joint's type. The Choices column holds `choices` (structure-free
+  /// design): a set of values for a, d and alpha ("free" for the free option), of joint counts,
+  /// of types ("revolute; prismatic"), separated by ';'.
+  void setTemplate(const Robot& templ, const std::vector<DesignParameter>& chosen,
+                   const std::vector<DesignChoice>& choices = {});
   /// The free quantities with their bounds (SI).
   std::vector<DesignParameter> freeParameters() const;
+  /// The choices of the Choices column (SI), in the table's order.
+  std::vector<DesignChoice> choices() const;
+  /// Replaces every choice by these (a choice of a quantity the table has no row for is left
+  /// out).
+  void setChoices(const std::vector<DesignChoice>& choices);
   /// The row of a quantity such as "a2", or -1.
   int rowOf(const std::string& name) const;
   /// Lengths in m or mm, angles in rad or deg (the Edit menu's choice); the model keeps SI.
@@ -52,9 +62,16 @@ private:
     bool free = false;
     QString name;        // "a2"
     bool length = false; // else an angle, or a mass
+    /// The choice this row takes: Alpha, A, D for those quantities' rows, Joints and Type for
+    /// the structure's rows (which have no bounds); nullopt for the others.
+    std::optional<ChoiceKind> choiceKind;
+    std::vector<double> choices; ///< SI; NaN: free; empty: no choice
   };
   double factor(const Row& r) const; ///< shown = SI * factor
   QString label(const Row& r) const; ///< "a2 [mm]"
+  QString choicesText(const Row& r) const;
+  /// Reads a Choices cell; false (after rejected()) when a value is not one the row takes.
+  bool readChoices(const Row& r, const QString& text, std::vector<double>& out);
   std::vector<Row> m_rows;
   Units m_units;
 };

@@ -484,7 +484,9 @@ private slots:
     DesignSpaceModel space;
     QAbstractItemModelTester spaceTester(&space, QAbstractItemModelTester::FailureReportingMode::QtTest);
     space.setTemplate(p.robots.at(0), {});
-    QCOMPARE(space.rowCount(), static_cast<int>(DesignSpace::freeableQuantities(p.robots.at(0)).size()));
+    // Every freeable quantity, then the structure's rows: the number of joints and each type.
+    QCOMPARE(space.rowCount(), static_cast<int>(DesignSpace::freeableQuantities(p.robots.at(0)).size()) +
+                                   1 + p.robots.at(0).dof());
     // The thesis' choice is free by default, and what is free is what the run gets.
     const auto defaults = DesignSpace::thesisDefault(p.robots.at(0)).parameters;
     QCOMPARE(space.freeParameters().size(), defaults.size());
@@ -682,21 +684,30 @@ private slots:
     QCOMPARE(w.document()->project().robots.size(), robotsBefore + 1);
     QCOMPARE(w.document()->project().robots.back().name, std::string("generic-4"));
     QVERIFY(panel->structureFreeBox()->isChecked());
-    // A twist that is not a number is refused with what is wrong.
+    // The tab wrote its choices into the design space table, which the run takes.
+    DesignSpaceModel* model = panel->designSpaceModel();
+    const int joints = model->rowOf("joints");
+    QVERIFY(joints >= 0);
+    QCOMPARE(model->index(joints, DesignSpaceModel::Choices).data().toString(), QString("3; 4"));
+    // A twist that is not a number is refused with what is wrong, and the choices stay.
+    const std::size_t choicesBefore = panel->settings().choices.size();
+    QSignalSpy said(panel, &DesignPanel::message);
     auto* twists = panel->findChild<QLineEdit*>("designTwists");
     twists->setText("0, ninety");
-    try {
-      (void)panel->settings();
-      QFAIL("a bad twist was accepted");
-    } catch (const std::invalid_argument& e) {
-      QVERIFY2(QString(e.what()).contains("ninety"), e.what());
-    }
+    emit twists->editingFinished();
+    QCOMPARE(said.size(), 1);
+    QVERIFY2(said.front().front().toString().contains("ninety"),
+             qPrintable(said.front().front().toString()));
+    QCOMPARE(panel->settings().choices.size(), choicesBefore);
     twists->setText("0, 90, -90");
+    emit twists->editingFinished();
     DesignSettings s = panel->settings();
     QCOMPARE(s.templateRobot, std::string("generic-4"));
-    QVERIFY(!s.choices.empty());
-    QCOMPARE(s.choices.front().kind, ChoiceKind::Joints);
-    QCOMPARE(s.choices.front().values, (std::vector<double>{3, 4}));
+    const auto jointsChoice = std::find_if(s.choices.begin(), s.choices.end(), [](const DesignChoice& c) {
+      return c.kind == ChoiceKind::Joints;
+    });
+    QVERIFY(jointsChoice != s.choices.end());
+    QCOMPARE(jointsChoice->values, (std::vector<double>{3, 4}));
     s.algorithm = Algorithm::EvoNorm;
     s.population = 16;
     s.generations = 8;
@@ -748,6 +759,50 @@ private slots:
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(QString::fromUtf8(f.readAll()).count('\n'), 2 + static_cast<int>(run.structures.size()));
     w.document()->undoStack()->setClean();
+  }
+
+  void theDesignSpaceTableTakesTheStructuresChoices() {
+    const Robot templ = genericArm(3, 0.9);
+    DesignSpaceModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setTemplate(templ, {parseDesignParameter("a2", 0.0, 0.4)},
+                      {{ChoiceKind::Alpha, 0, {0.0, M_PI / 2}}});
+    QSignalSpy rejected(&model, &DesignSpaceModel::rejected);
+    const int a2 = model.rowOf("a2"), alpha1 = model.rowOf("alpha1"),
+              joints = model.rowOf("joints"), type3 = model.rowOf("type3"),
+              mass1 = model.rowOf("mass1");
+    QVERIFY(a2 >= 0 && alpha1 >= 0 && joints >= 0 && type3 >= 0 && mass1 >= 0);
+    QCOMPARE(model.index(alpha1, DesignSpaceModel::Choices).data().toString(), QString("0; 90")); // deg
+    QVERIFY(model.setData(model.index(a2, DesignSpaceModel::Choices), "0; free", Qt::EditRole));
+    QVERIFY(model.setData(model.index(joints, DesignSpaceModel::Choices), "2; 3", Qt::EditRole));
+    QVERIFY(model.setData(model.index(type3, DesignSpaceModel::Choices), "R; P", Qt::EditRole));
+    // Refused at the cell, each with its reason: a word, a joint count beyond the template's.
+    QVERIFY(!model.setData(model.index(a2, DesignSpaceModel::Choices), "0; long", Qt::EditRole));
+    QVERIFY(!model.setData(model.index(joints, DesignSpaceModel::Choices), "4", Qt::EditRole));
+    QVERIFY(!model.setData(model.index(type3, DesignSpaceModel::Choices), "R; Q", Qt::EditRole));
+    QCOMPARE(rejected.size(), 3);
+    QVERIFY(rejected.at(1).front().toString().contains("from 1 to 3"));
+    // A mass has no choices, and the structure's rows have no bounds or Free box.
+    QVERIFY(!(model.flags(model.index(mass1, DesignSpaceModel::Choices)) & Qt::ItemIsEditable));
+    QVERIFY(!(model.flags(model.index(joints, DesignSpaceModel::Free)) & Qt::ItemIsUserCheckable));
+    const std::vector<DesignChoice> c = model.choices();
+    QCOMPARE(c.size(), std::size_t(4));
+    QCOMPARE(c[0].name(), std::string("alpha1"));
+    QCOMPARE(c[1].name(), std::string("a2"));
+    QCOMPARE(c[1].values.size(), std::size_t(2));
+    QVERIFY(c[1].values[0] == 0.0 && std::isnan(c[1].values[1]));
+    QCOMPARE(c[2].values, (std::vector<double>{2, 3}));
+    QCOMPARE(c[3].values, (std::vector<double>{0, 1}));
+    QCOMPARE(model.freeParameters().size(), std::size_t(1)); // a2 only: the rows add none
+    // The space these make is valid: "free" on a2, which is free.
+    DesignSpace space;
+    space.robot = templ;
+    space.parameters = model.freeParameters();
+    space.choices = c;
+    QVERIFY(space.problems().empty());
+    // Emptied, a cell has no choice.
+    QVERIFY(model.setData(model.index(a2, DesignSpaceModel::Choices), "", Qt::EditRole));
+    QCOMPARE(model.choices().size(), std::size_t(3));
   }
 
   void theDriveOptionSizesWithTheBundledCatalogue() {
