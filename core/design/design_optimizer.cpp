@@ -77,10 +77,11 @@ void requireRunnable(const DesignSpace& space, const Task& task) {
   if (task.waypoints.empty()) throw std::invalid_argument("the task has no waypoints");
 }
 
-DesignResult optimizeDesign(const DesignSpace& space, const Task& task, const DesignOptions& o,
+DesignResult optimizeDesign(const DesignSpace& given, const Task& task, const DesignOptions& o,
                             const std::function<void(const GenerationReport&)>& onGeneration,
                             RunControl* control, const DesignCheckpoint* resume) {
-  requireRunnable(space, task);
+  requireRunnable(given, task);
+  const DesignSpace space = given.forTask(task); // structures the task cannot tell apart merge
   const double L = o.characteristicLength > 0.0 ? o.characteristicLength : 1.0;
 
   std::vector<Eigen::VectorXd> seeds;

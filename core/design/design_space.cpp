@@ -1,5 +1,6 @@
 #include "design/design_space.hpp"
 
+#include "model/task.hpp"
 #include "model/validation.hpp"
 
 #include <algorithm>
@@ -172,9 +173,10 @@ std::vector<char> DesignSpace::activeMask(const Eigen::Ref<const Eigen::VectorXd
       if (choices[k].kind == kind && choices[k].joint == joint) return k;
     return -1;
   };
+  const auto lastTwist = [&](int joint) { return lastTwistIgnored && joint == r.dof() - 1; };
   for (int i = 0; i < nc; ++i) {
     const DesignParameter& p = parameters[i];
-    if (p.joint >= r.dof()) {
+    if (p.joint >= r.dof() || (p.quantity == DesignQuantity::Alpha && lastTwist(p.joint))) {
       active[i] = 0;
       continue;
     }
@@ -192,7 +194,8 @@ std::vector<char> DesignSpace::activeMask(const Eigen::Ref<const Eigen::VectorXd
   for (int k = 0; k < discreteSize(); ++k) {
     const DesignChoice& c = choices[k];
     if (c.kind == ChoiceKind::Joints) continue;
-    if (c.joint >= r.dof() || (c.kind == ChoiceKind::D && !r.joints[c.joint].isRevolute()))
+    if (c.joint >= r.dof() || (c.kind == ChoiceKind::D && !r.joints[c.joint].isRevolute()) ||
+        (c.kind == ChoiceKind::Alpha && lastTwist(c.joint)))
       active[nc + k] = 0;
   }
   return active;
@@ -240,6 +243,29 @@ std::string DesignSpace::structureKey(const Eigen::Ref<const Eigen::VectorXd>& x
       key += (i ? "," : "") + twist[i];
   }
   return key + zero;
+}
+
+DesignSpace DesignSpace::forTask(const Task& task) const {
+  DesignSpace s = *this;
+  s.lastTwistIgnored = false;
+  if (robot.convention != DhConvention::Standard || task.path) return s;
+  for (const Waypoint& w : task.waypoints)
+    if (w.constrained.anyOrientation()) return s;
+  const Eigen::Vector3d t = robot.tool.translation();
+  if (t.y() != 0.0 || t.z() != 0.0) return s;
+  // Every number of joints the space allows ends at some link: each must be symmetric.
+  for (int n = minJoints(); n <= maxJoints(); ++n) {
+    const Link& l = robot.links.at(static_cast<std::size_t>(n - 1));
+    const Eigen::Matrix3d& I = l.inertia;
+    if (l.com.y() != 0.0 || l.com.z() != 0.0 || I(1, 1) != I(2, 2) || I(0, 1) != 0.0 ||
+        I(0, 2) != 0.0 || I(1, 2) != 0.0)
+      return s;
+    for (const DesignParameter& p : parameters)
+      if (p.joint == n - 1 && (p.quantity == DesignQuantity::ComY || p.quantity == DesignQuantity::ComZ))
+        return s;
+  }
+  s.lastTwistIgnored = true;
+  return s;
 }
 
 int DesignSpace::minJoints() const {

@@ -58,6 +58,19 @@ struct DesignSpace {
   /// also loses its velocity and effort limits and its drive (their units change).
   double prismaticLower = 0.0, prismaticUpper = 1.0;
   double revoluteLower = -M_PI, revoluteUpper = M_PI;
+  /// When the task cannot tell the last joint's twist apart (forTask()): a choice or free
+  /// quantity of the last joint's alpha is then inactive, and structures that differ only there
+  /// are one structure.
+  bool lastTwistIgnored = false;
+
+  /// This space for `task`: lastTwistIgnored set when, in the standard convention, the last
+  /// twist only turns the tool frame about its own x axis and nothing the task or the indices
+  /// see depends on that turn: no orientation row is constrained, there is no timed path (its
+  /// payload turns with the tool), the tool point lies on that x axis, and the last link's
+  /// centre of mass lies on it with an inertia symmetric about it (its y and z centre of mass
+  /// not free). Then the position, the position rows of the Jacobian and the dynamics are the
+  /// same for every value of that twist.
+  DesignSpace forTask(const Task& task) const;
 
   /// Continuous quantities and choices.
   int size() const { return static_cast<int>(parameters.size() + choices.size()); }

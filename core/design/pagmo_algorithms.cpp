@@ -162,7 +162,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
                  RunControl* control) {
   requireRunnable(space, task);
   auto shared = std::make_shared<Shared>();
-  shared->space = space;
+  shared->space = space.forTask(task); // structures the task cannot tell apart merge
   shared->task = task;
   shared->options = o;
   shared->L = o.characteristicLength > 0 ? o.characteristicLength : 1.0;
@@ -200,7 +200,7 @@ DesignResult run(const DesignSpace& space, const Task& task, const DesignOptions
       if (space.hasChoices()) {
         const Eigen::Map<const Eigen::VectorXd> v(x.data(), static_cast<Eigen::Index>(x.size()));
         // Structures rank by a scalar: NSGA-II's by the weighted fitness of its terms.
-        recordStructure(result.structures, space, v,
+        recordStructure(result.structures, shared->space, v,
                         multiObjective ? weightedFitness(e, task, o) : f, e);
       }
       if (f < result.bestFitness) {

@@ -8,6 +8,7 @@
 #include "design/design_service.hpp"
 #include "ik/closed_form_ik.hpp"
 #include "io/design_json.hpp"
+#include "indices/indices.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "search/evonorm.hpp"
 #include "test_support.hpp"
@@ -275,6 +276,73 @@ TEST(StructureSpace, TooFewJointsForTheTaskAndCmaesAreRefusedWithTheReason) {
   problems = validate(job);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].code, ProblemCode::ChoicesNeedAlgorithm);
+}
+
+TEST(StructureSpace, ALastTwistThatATaskCannotSeeIsOneStructure) {
+  // A position task: the last twist only turns the tool frame about its x axis. The rule says
+  // so, and the oracle agrees: at any pose the tool point, the position rows' indices and the
+  // dynamic ones are the same for every value of it.
+  DesignSettings s = structureSettings(3, 3, 0.9, false, {0.0, 90 * kDeg, -90 * kDeg});
+  const Robot templ = genericArm(3, 0.9);
+  const DesignSpace space = s.space(templ);
+  Task task = positions({{0.4, 0.2, 0.1}}, ComponentMask::position());
+  const DesignSpace seen = space.forTask(task);
+  ASSERT_TRUE(seen.lastTwistIgnored);
+  std::mt19937_64 rng(3);
+  Eigen::VectorXd x = space.lower() + 0.5 * (space.upper() - space.lower());
+  const int alpha3 = space.continuousSize() + [&] {
+    for (int k = 0; k < space.discreteSize(); ++k)
+      if (space.choices[k].name() == "alpha3") return k;
+    return -1;
+  }();
+  for (int k = space.continuousSize(); k < space.size(); ++k)
+    x(k) = std::round(x(k));
+  IndexData data;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(3);
+    for (int i = 0; i < 3; ++i)
+      q(i) = uniform(rng, -3, 3);
+    std::array<double, 6> first{};
+    Eigen::Vector3d p0;
+    for (int level = 0; level < 3; ++level) {
+      x(alpha3) = level;
+      const Robot r = space.robotAt(x);
+      const Eigen::Vector3d p = toolPose(r, q).translation();
+      const IndexValues v = evaluateIndices(r, data, q, {ComponentMask::position(), 1.0});
+      for (std::size_t k = 0; k < 6; ++k) {
+        const double value = v.value(kAllIndices[k]);
+        if (level == 0) first[k] = value;
+        else if (!std::isfinite(first[k])) EXPECT_EQ(value, first[k]) << k;
+        else EXPECT_NEAR(value, first[k], 1e-9 * std::max(1.0, std::abs(first[k]))) << k;
+      }
+      if (level == 0) p0 = p;
+      else EXPECT_LT((p - p0).norm(), 1e-12);
+    }
+    // The structures are one: the same key, "*" for the last twist.
+    x(alpha3) = 1;
+    const std::string key = seen.structureKey(x);
+    x(alpha3) = 2;
+    EXPECT_EQ(seen.structureKey(x), key);
+    EXPECT_NE(key.find(",*"), std::string::npos) << key;
+    EXPECT_NE(space.structureKey(x), key); // without the task, they differ
+  }
+  // What makes the twist visible: an orientation row, a tool point off the x axis, a centre of
+  // mass off it, a timed path, the modified convention.
+  Task oriented = task;
+  oriented.waypoints[0].constrained.set(ComponentMask::Yaw);
+  EXPECT_FALSE(space.forTask(oriented).lastTwistIgnored);
+  DesignSpace off = space;
+  off.robot.tool.translation() = Eigen::Vector3d(0.1, 0.0, 0.05);
+  EXPECT_FALSE(off.forTask(task).lastTwistIgnored);
+  off = space;
+  off.robot.links[2].com.y() = 0.01;
+  EXPECT_FALSE(off.forTask(task).lastTwistIgnored);
+  off = space;
+  off.robot.convention = DhConvention::Modified;
+  EXPECT_FALSE(off.forTask(task).lastTwistIgnored);
+  Task timed = task;
+  timed.path.emplace();
+  EXPECT_FALSE(space.forTask(timed).lastTwistIgnored);
 }
 
 // ---- Design runs that must find a structure ---------------------------------------------------
