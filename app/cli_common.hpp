@@ -62,6 +62,7 @@ struct Options {
   double jointsWeight = 0.0;          // design: --joints-weight W (0: off)
   double closedFormWeight = 0.0;      // design: --closed-form-weight W (0: off)
   std::string structuresOut;          // design: --structures FILE (the structure table)
+  bool driveGenes = false;            // design: --drive-genes (drive choices as genes)
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults
 };
 

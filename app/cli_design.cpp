@@ -212,7 +212,7 @@ int runDesign(const Options& o) {
                                "--path", "--path-dt", "--drives", "--drive-weight",
                                "--drive-margin", "--catalogue", "--structure", "--reach",
                                "--twists", "--revolute-only", "--choose", "--joints-weight",
-                               "--closed-form-weight"})
+                               "--closed-form-weight", "--drive-genes"})
       if (o.designCommand->count(option) > 0)
         throw std::invalid_argument(std::string(option) +
                                     " cannot change a resumed run: it keeps its settings");
@@ -280,6 +280,14 @@ int runDesign(const Options& o) {
       catalogue = mergeCatalogues(std::move(catalogue),
                                   loadDriveCatalogue(job.settings.drives.catalogueFile));
     job.settings.drives.catalogue = std::make_shared<const DriveCatalogue>(std::move(catalogue));
+    if (o.driveGenes && !o.resume) {
+      std::erase_if(job.settings.choices,
+                    [](const DesignChoice& c) { return c.kind == ChoiceKind::Drive; });
+      for (DesignChoice& c : driveChoices(robot, *job.settings.drives.catalogue, job.settings.choices))
+        job.settings.choices.push_back(std::move(c));
+    }
+  } else if (o.driveGenes) {
+    throw std::invalid_argument("--drive-genes needs --drives mass|utilisation (and --path)");
   }
   DesignService service(std::move(job)); // throws ValidationError naming every problem
 
@@ -442,6 +450,9 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_option("--closed-form-weight", o.closedFormWeight,
                   "no closed-form IK for the task as a term or objective")
       ->check(CLI::NonNegativeNumber);
+  des->add_flag("--drive-genes", o.driveGenes,
+                "with --drives: each joint's motor and gearbox are genes of the search (checked "
+                "on the path) instead of sized for each design");
   des->add_option("--structures", o.structuresOut,
                   "write the table of structures met (.csv, .md, .tex or text)");
   des->add_option("-o,--out", o.out,

@@ -137,7 +137,8 @@ DesignResult optimizeDesign(const DesignSpace& given, const Task& task, const De
     if (o.gci.use && std::isfinite(e.qep)) e.gci = designGci(robot, task, o.gci.samples, L);
     if (o.path.use && std::isfinite(e.qep))
       evaluatePath(robot, task, o.path.timeStep, L, e,
-                   o.drives.use ? o.drives.catalogue.get() : nullptr, o.drives.margin);
+                   o.drives.use ? o.drives.catalogue.get() : nullptr, o.drives.margin,
+                   !space.hasDriveChoices());
   };
 
   while (!evo.done()) {

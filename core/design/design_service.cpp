@@ -48,6 +48,7 @@ DesignSpace DesignSettings::space(const Robot& robot) const {
   s.prismaticUpper = prismaticUpper;
   s.revoluteLower = revoluteLower;
   s.revoluteUpper = revoluteUpper;
+  s.driveCatalogue = drives.catalogue;
   return s;
 }
 
@@ -134,6 +135,13 @@ std::vector<Problem> validate(const DesignSettings& s) {
                                   "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none",
                      ProblemCode::StructureNeedsWeighted, {}});
   }
+  const bool driveGenes = std::any_of(s.choices.begin(), s.choices.end(), [](const DesignChoice& c) {
+    return c.kind == ChoiceKind::Drive;
+  });
+  if (driveGenes && !s.drives.use)
+    out.push_back({"choices", "drive choices need drive sizing in path mode (--drives): the "
+                              "chosen drives are checked on the path",
+                   ProblemCode::DrivesNeedPath, {}});
   if (!s.choices.empty()) {
     if (s.algorithm == Algorithm::Cmaes)
       out.push_back({"choices", "CMA-ES has no discrete variables; choose the structure with "
@@ -181,8 +189,8 @@ DesignChoice parseDesignChoice(const std::string& name, std::vector<double> valu
     return c;
   }
   static constexpr std::pair<const char*, ChoiceKind> kKinds[] = {
-      {"type", ChoiceKind::Type}, {"alpha", ChoiceKind::Alpha}, {"a", ChoiceKind::A},
-      {"d", ChoiceKind::D}};
+      {"type", ChoiceKind::Type}, {"alpha", ChoiceKind::Alpha}, {"drive", ChoiceKind::Drive},
+      {"a", ChoiceKind::A}, {"d", ChoiceKind::D}};
   for (const auto& [prefix, kind] : kKinds) {
     const std::string p = prefix;
     const std::string digits = name.size() > p.size() && name.compare(0, p.size(), p) == 0
@@ -197,7 +205,7 @@ DesignChoice parseDesignChoice(const std::string& name, std::vector<double> valu
     return c;
   }
   throw std::invalid_argument("'" + name +
-                              "' is not a choice: expected joints, or type, alpha, a or d "
+                              "' is not a choice: expected joints, or type, alpha, a, d or drive "
                               "followed by the 1-based joint number, e.g. alpha2");
 }
 
@@ -393,7 +401,9 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
   if (canContinue(m_job.settings.algorithm)) run.checkpoint = result.checkpoint;
   if (options.drives.use && run.best.pathEvents == 0 && run.bestDesign.size() == m_space.size() &&
       m_space.size() > 0)
-    run.bestDrives = bestDrivesOf(m_space.robotAt(run.bestDesign), task, options);
+    run.bestDrives = m_space.hasDriveChoices() // the drives it chose, else the sized ones
+                         ? m_space.robotAt(run.bestDesign).drives
+                         : bestDrivesOf(m_space.robotAt(run.bestDesign), task, options);
   std::lock_guard<std::mutex> lock(m_mutex);
   m_result = run;
   return run;
@@ -474,6 +484,26 @@ Robot structureRobot(const DesignRun& run, std::size_t index, const Robot& templ
                          std::string(algorithmTitle(run.settings.algorithm)) + " run from '" +
                          templ.name + "' (seed " + std::to_string(run.settings.seed) + ")";
   return designed;
+}
+
+std::vector<DesignChoice> driveChoices(const Robot& templ, const DriveCatalogue& catalogue,
+                                       const std::vector<DesignChoice>& choices) {
+  std::vector<DesignChoice> out;
+  const std::size_t revolute = drivePairs(catalogue, true).size(),
+                    prismatic = drivePairs(catalogue, false).size();
+  for (int i = 0; i < templ.dof(); ++i) {
+    const bool typeChosen = std::any_of(choices.begin(), choices.end(), [&](const DesignChoice& c) {
+      return c.kind == ChoiceKind::Type && c.joint == i;
+    });
+    const std::size_t n = typeChosen ? std::max(revolute, prismatic)
+                          : templ.joints[static_cast<std::size_t>(i)].isRevolute() ? revolute
+                                                                                    : prismatic;
+    DesignChoice c{ChoiceKind::Drive, i, {}};
+    for (std::size_t k = 0; k < n; ++k)
+      c.values.push_back(static_cast<double>(k));
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 Robot genericArm(int joints, double reach) {

@@ -174,6 +174,12 @@ Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<
 Robot structureRobot(const DesignRun& run, std::size_t index, const Robot& templ,
                      const std::vector<Robot>& existing);
 
+/// Drive choices for every joint of `templ` over `catalogue` (DesignChoice Drive): each lists
+/// every pair of drivePairs() for the joint's kind, or for either kind when `choices` changes
+/// its type (the longer list; the shorter is taken modulo its length).
+std::vector<DesignChoice> driveChoices(const Robot& templ, const DriveCatalogue& catalogue,
+                                       const std::vector<DesignChoice>& choices);
+
 /// A template for structure-free design, so a user can start from "some 3 to 6 joints": `joints`
 /// revolute joints (standard DH), a = reach / joints, every twist 0, 1 kg links as slender rods
 /// along x with their centre of mass mid-link, no tool; named "generic-<joints>".

@@ -61,6 +61,7 @@ std::optional<DesignQuantity> choiceQuantity(ChoiceKind kind) {
 std::string DesignChoice::name() const {
   if (kind == ChoiceKind::Joints) return "joints";
   if (kind == ChoiceKind::Type) return "type" + std::to_string(joint + 1);
+  if (kind == ChoiceKind::Drive) return "drive" + std::to_string(joint + 1);
   return designQuantityName(*choiceQuantity(kind)) + std::to_string(joint + 1);
 }
 
@@ -111,6 +112,18 @@ Robot DesignSpace::robotAt(const Eigen::Ref<const Eigen::VectorXd>& x) const {
       joints = static_cast<int>(v);
       continue;
     }
+    if (c.kind == ChoiceKind::Drive) {
+      if (!driveCatalogue) continue;
+      const auto pairs = drivePairs(*driveCatalogue, r.joints.at(c.joint).isRevolute());
+      if (pairs.empty()) continue;
+      const auto& [m, g] = pairs[static_cast<std::size_t>(v) % pairs.size()];
+      if (r.drives.empty()) r.drives.resize(r.joints.size());
+      Drive d;
+      d.motor = driveCatalogue->motors[m];
+      d.gearbox = driveCatalogue->gearboxes[g];
+      r.drives[static_cast<std::size_t>(c.joint)] = d;
+      continue;
+    }
     if (c.kind == ChoiceKind::Type || std::isnan(v)) continue;
     Joint& j = r.joints.at(c.joint);
     if (c.kind == ChoiceKind::D && !j.isRevolute()) continue; // d is the variable
@@ -136,6 +149,7 @@ Eigen::VectorXd DesignSpace::vectorOf(const Robot& r) const {
     if (c.kind == ChoiceKind::Joints) v = r.dof();
     else if (c.joint >= r.dof()) v = std::numeric_limits<double>::quiet_NaN();
     else if (c.kind == ChoiceKind::Type) v = r.joints[c.joint].isRevolute() ? 0.0 : 1.0;
+    else if (c.kind == ChoiceKind::Drive) v = 0.0; // (a robot's drive is not looked up)
     else v = slot(copy, {c.joint, *choiceQuantity(c.kind)});
     int level = -1;
     for (int l = 0; l < c.levels() && level < 0; ++l)
@@ -225,7 +239,9 @@ std::string DesignSpace::structureKey(const Eigen::Ref<const Eigen::VectorXd>& x
   std::string zero;
   for (int k = 0; k < discreteSize(); ++k) {
     const DesignChoice& c = choices[k];
-    if (c.kind == ChoiceKind::Joints || c.kind == ChoiceKind::Type || !active[nc + k]) continue;
+    if (c.kind == ChoiceKind::Joints || c.kind == ChoiceKind::Type ||
+        c.kind == ChoiceKind::Drive || !active[nc + k])
+      continue; // a drive is a component of the structure, not the structure
     const double v = choiceValue(c, x(nc + k));
     if (c.kind == ChoiceKind::Alpha) {
       twist[static_cast<std::size_t>(c.joint)] =
@@ -243,6 +259,11 @@ std::string DesignSpace::structureKey(const Eigen::Ref<const Eigen::VectorXd>& x
       key += (i ? "," : "") + twist[i];
   }
   return key + zero;
+}
+
+bool DesignSpace::hasDriveChoices() const {
+  return std::any_of(choices.begin(), choices.end(),
+                     [](const DesignChoice& c) { return c.kind == ChoiceKind::Drive; });
 }
 
 DesignSpace DesignSpace::forTask(const Task& task) const {
@@ -312,12 +333,13 @@ std::vector<Problem> DesignSpace::problems() const {
       out.push_back({n, "a choice needs at least one value", ProblemCode::ChoiceEmpty, {}});
       continue;
     }
-    if (c.levels() > kMaxChoiceLevels) {
+    const int most = c.kind == ChoiceKind::Drive ? kMaxDriveLevels : kMaxChoiceLevels;
+    if (c.levels() > most) {
       out.push_back({n,
                      "has " + std::to_string(c.levels()) + " values; at most " +
-                         std::to_string(kMaxChoiceLevels) + " are allowed",
+                         std::to_string(most) + " are allowed",
                      ProblemCode::TooManyLevels,
-                     {static_cast<double>(c.levels()), static_cast<double>(kMaxChoiceLevels)}});
+                     {static_cast<double>(c.levels()), static_cast<double>(most)}});
       continue;
     }
     for (double v : c.values) {
@@ -325,6 +347,7 @@ std::vector<Problem> DesignSpace::problems() const {
       switch (c.kind) {
       case ChoiceKind::Joints: ok = v == std::round(v) && v >= 1 && v <= robot.dof(); break;
       case ChoiceKind::Type: ok = v == 0.0 || v == 1.0; break;
+      case ChoiceKind::Drive: ok = v == std::round(v) && v >= 0 && v < kMaxDriveLevels; break;
       case ChoiceKind::Alpha: ok = std::isnan(v) || std::abs(v) <= kMaxAngle; break;
       default: ok = std::isnan(v) || std::abs(v) <= kMaxLength; break;
       }
@@ -333,7 +356,9 @@ std::vector<Problem> DesignSpace::problems() const {
                        ProblemCode::ChoiceValue, {v}});
         continue;
       }
-      if (!std::isnan(v) || c.kind == ChoiceKind::Joints || c.kind == ChoiceKind::Type) continue;
+      if (!std::isnan(v) || c.kind == ChoiceKind::Joints || c.kind == ChoiceKind::Type ||
+          c.kind == ChoiceKind::Drive)
+        continue;
       bool free = false;
       for (const DesignParameter& p : parameters)
         free = free || (p.joint == c.joint && p.quantity == *choiceQuantity(c.kind));
@@ -342,6 +367,11 @@ std::vector<Problem> DesignSpace::problems() const {
                               std::to_string(c.joint + 1) + " free with bounds",
                        ProblemCode::ChoiceNeedsFree, {}});
     }
+    if (c.kind == ChoiceKind::Drive &&
+        (!driveCatalogue || drivePairs(*driveCatalogue, robot.joints[c.joint].isRevolute()).empty()))
+      out.push_back({n, "a drive choice needs a drive catalogue with a motor and gearbox for the "
+                        "joint's kind",
+                     ProblemCode::NoCatalogue, {}});
     if (c.kind == ChoiceKind::D && !robot.joints[c.joint].isRevolute() && !typeChosen(c.joint))
       out.push_back({n, "d is the variable of a prismatic joint; free its offset instead",
                      ProblemCode::PrismaticD, {}});

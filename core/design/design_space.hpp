@@ -9,6 +9,7 @@
 #include "model/validation.hpp"
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ struct DesignParameter {
 };
 
 /// What a discrete gene chooses.
-enum class ChoiceKind { Joints, Type, Alpha, A, D };
+enum class ChoiceKind { Joints, Type, Alpha, A, D, Drive };
 
 /// A discrete gene: the number of joints, or one joint's type, twist or length from a set.
 struct DesignChoice {
@@ -36,15 +37,19 @@ struct DesignChoice {
   int joint = 0; ///< 0-based joint (not used by Joints)
   /// Joints: the numbers of joints (the template's first ones are kept); Type: 0 revolute,
   /// 1 prismatic; Alpha [rad], A, D [m]: the values, where NaN stands for "free" (the continuous
-  /// parameter of the same quantity and joint then decides).
+  /// parameter of the same quantity and joint then decides); Drive: indices into the space's
+  /// drivePairs() for the joint's type (taken modulo their number when a type choice changes
+  /// the joint's kind).
   std::vector<double> values;
   int levels() const { return static_cast<int>(values.size()); }
-  /// "joints", "type2", "alpha3", "a4", "d5".
+  /// "joints", "type2", "alpha3", "a4", "d5", "drive2".
   std::string name() const;
 };
 
-/// Most values one choice may list (a larger set is a continuous quantity in disguise).
+/// Most values one choice may list (a larger set is a continuous quantity in disguise); a drive
+/// choice lists the catalogue's pairs, at most kMaxDriveLevels.
 inline constexpr int kMaxChoiceLevels = 64;
+inline constexpr int kMaxDriveLevels = 100000;
 
 /// The quantity a twist or length choice sets (Alpha, A, D); nullopt for Joints and Type.
 std::optional<DesignQuantity> choiceQuantity(ChoiceKind kind);
@@ -62,6 +67,8 @@ struct DesignSpace {
   /// quantity of the last joint's alpha is then inactive, and structures that differ only there
   /// are one structure.
   bool lastTwistIgnored = false;
+  /// The catalogue of Drive choices (set by the front end with the run's drive catalogue).
+  std::shared_ptr<const DriveCatalogue> driveCatalogue;
 
   /// This space for `task`: lastTwistIgnored set when, in the standard convention, the last
   /// twist only turns the tool frame about its own x axis and nothing the task or the indices
@@ -77,6 +84,8 @@ struct DesignSpace {
   int continuousSize() const { return static_cast<int>(parameters.size()); }
   int discreteSize() const { return static_cast<int>(choices.size()); }
   bool hasChoices() const { return !choices.empty(); }
+  /// Whether some choice picks a joint's drive (the run then checks drives, not sizes them).
+  bool hasDriveChoices() const;
   /// The template with the free quantities set from x (size size()) and then the choices
   /// applied: types, twists and lengths, then the number of joints (the first ones are kept).
   Robot robotAt(const Eigen::Ref<const Eigen::VectorXd>& x) const;

@@ -1,5 +1,6 @@
 #include "design/evaluation.hpp"
 
+#include "drive/drive_check.hpp"
 #include "drive/sizing.hpp"
 #include "kinematics/pose_error.hpp"
 #include "trajectory/trajectory.hpp"
@@ -17,7 +18,7 @@ DesignEvaluation invalidDesignEvaluation() {
 }
 
 void evaluatePath(const Robot& robot, const Task& task, double timeStep, double L,
-                  DesignEvaluation& e, const DriveCatalogue* drives, double margin) {
+                  DesignEvaluation& e, const DriveCatalogue* drives, double margin, bool size) {
   try {
     TrajectoryOptions o;
     o.timeStep = timeStep;
@@ -27,7 +28,18 @@ void evaluatePath(const Robot& robot, const Task& task, double timeStep, double 
     for (std::size_t k = 0; k < 6; ++k)
       e.indices[k] = r.indices[k].defined > 0 ? r.indices[k].mean
                                               : std::numeric_limits<double>::quiet_NaN();
-    if (drives && e.pathEvents == 0) {
+    if (drives && e.pathEvents == 0 && !size) {
+      const DriveReport checked = checkDrives(robot, task.path->payload, r.samples, margin);
+      e.driveMass = checked.driveMass;
+      e.driveUtilisation = checked.worstUtilisation;
+      e.driveFailures = 0;
+      for (int j = 0; j < robot.dof(); ++j) {
+        const auto& u = j < static_cast<int>(checked.joints.size())
+                            ? checked.joints[static_cast<std::size_t>(j)]
+                            : std::optional<DriveUtilisation>{};
+        e.driveFailures += !u || !u->passes(margin);
+      }
+    } else if (drives && e.pathEvents == 0) {
       SizingOptions so;
       so.margin = margin;
       const SizingResult sized = sizeDrives(robot, task.path->payload, r.samples, *drives, so);

@@ -47,9 +47,11 @@ DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& 
 /// plan that cannot be made counts as kUnplannablePath events). With `drives`, a path without
 /// events also sizes the design's drives (drive/sizing.hpp) with `margin` and fills e.drive*.
 inline constexpr int kUnplannablePath = 1000;
+/// With `size` false (a run whose drives are genes) the drives the design has are checked
+/// instead, and a joint without one counts as failing.
 void evaluatePath(const Robot& robot, const Task& task, double timeStep, double characteristicLength,
                   DesignEvaluation& e, const DriveCatalogue* drives = nullptr,
-                  double margin = 0.2);
+                  double margin = 0.2, bool size = true);
 
 /// Gosselin and Angeles' global conditioning index of a design for a task: the mean of 1/CN over
 /// `samples` joint-space samples (workspace/workspace.hpp: two scrambled Sobol replicas of one

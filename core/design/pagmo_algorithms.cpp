@@ -79,7 +79,7 @@ struct Shared {
     if (options.path.use && std::isfinite(e.qep))
       evaluatePath(robot, task, options.path.timeStep, L, e,
                    options.drives.use ? options.drives.catalogue.get() : nullptr,
-                   options.drives.margin);
+                   options.drives.margin, !space.hasDriveChoices());
     return e;
   }
   /// The scalar fitness the options choose (CMA-ES): Eq. 3.3.2 with the best-so-far values,

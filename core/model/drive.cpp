@@ -32,4 +32,13 @@ DrivePlacement drivePlacement(const Robot& robot, int joint) {
   return at;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> drivePairs(const DriveCatalogue& c,
+                                                            bool revolute) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t m = 0; m < c.motors.size(); ++m)
+    for (std::size_t g = 0; g < c.gearboxes.size(); ++g)
+      if (c.gearboxes[g].linear() != revolute) out.emplace_back(m, g);
+  return out;
+}
+
 } // namespace ms

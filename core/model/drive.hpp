@@ -93,4 +93,10 @@ struct DriveCatalogue {
   std::vector<Gearbox> gearboxes;
 };
 
+/// The motor-gearbox pairs of `catalogue` for a revolute (rotary gearboxes) or prismatic
+/// (screws) joint, as (motor, gearbox) indices: every motor with every fitting gearbox, in the
+/// catalogue's order. A design run's drive choice picks one of them.
+std::vector<std::pair<std::size_t, std::size_t>> drivePairs(const DriveCatalogue& catalogue,
+                                                            bool revolute);
+
 } // namespace ms

@@ -348,6 +348,26 @@ TEST(Cli, StructureFreeDesignFromAGenericArm) {
   std::remove(freed.c_str());
   r = run("design " + kPlate + " --robot angular-6dof --free joints --bounds joints=0:2 -o /tmp/never.json", true);
   EXPECT_NE(r.out.find("1 <= MIN <= MAX"), std::string::npos) << r.out;
+  // --drive-genes: each joint's drive is a gene over the bundled catalogue's pairs.
+  const std::string genes = ::testing::TempDir() + "/ms-drive-genes.json";
+  const std::string platePath =
+      std::string("'") + MS_RESOURCE_DIR + "/examples/thesis-plate-path.json'";
+  r = run("design " + platePath +
+              " --robot angular-3dof --path --drives mass --drive-genes --fitness weighted "
+              "--population 8 --generations 2 --force -o '" + genes + "'",
+          true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  {
+    const ms::Project gp = ms::loadProject(genes);
+    const ms::DesignRun& g = gp.designs.back();
+    ASSERT_EQ(g.settings.choices.size(), 3u);
+    EXPECT_EQ(g.settings.choices[2].name(), "drive3");
+    EXPECT_EQ(g.settings.choices[2].values.size(),
+              ms::drivePairs(ms::bundledDriveCatalogue(), true).size());
+  }
+  std::remove(genes.c_str());
+  r = run("design " + platePath + " --robot angular-3dof --drive-genes -o /tmp/never.json", true);
+  EXPECT_NE(r.out.find("--drive-genes needs --drives"), std::string::npos) << r.out;
   r = run("design " + kPlate + " --robot 0 --choose type9=R,P -o /tmp/never.json", true);
   EXPECT_NE(r.out.find("type9: there is no joint 9"), std::string::npos) << r.out;
   std::remove(file.c_str());

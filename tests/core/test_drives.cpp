@@ -598,6 +598,100 @@ TEST(DriveCatalogue, DrivesRoundTripThroughTheProjectFileAndBadOnesNameTheirJoin
 }
 
 
+TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) {
+  // The swing arm on a line, its links fixed; each joint's drive is a gene over the catalogue's
+  // 15 pairs (drivePairs(): motor-major, so pair p is motor p / 3 with gearbox p % 3). The
+  // chosen drives are checked on the path, not sized.
+  SwingCase c;
+  Task task;
+  for (const auto& [x, y] : {std::pair{0.9, 0.0}, std::pair{0.7, 0.3}}) {
+    Waypoint w;
+    w.position = {x, y, 0.0};
+    w.constrained = planeRows();
+    w.tolerance = 1e-4;
+    task.waypoints.push_back(w);
+  }
+  TaskPath path;
+  path.segments.resize(1);
+  path.segments[0].law.speed = 0.5;
+  path.segments[0].law.acceleration = 2.0;
+  task.path = path;
+  Robot templ = c.robot;
+  templ.name = "swing";
+  templ.joints[0].a = 0.7;
+  auto catalogue = std::make_shared<const DriveCatalogue>(c.catalogue);
+  const auto pairs = drivePairs(c.catalogue, true);
+  ASSERT_EQ(pairs.size(), 15u);
+  EXPECT_EQ(pairs[7], (std::pair<std::size_t, std::size_t>{2, 1}));
+
+  // Brute force over the 225 sets: the lightest that passes every check with the margin.
+  IkSolver solver;
+  IndexData data;
+  const DesignEvaluation reach = evaluateDesign(templ, task, solver, data, 1.0);
+  ASSERT_EQ(reach.reached, 2);
+  double lightest = std::numeric_limits<double>::infinity();
+  int passing = 0;
+  for (std::size_t p0 = 0; p0 < pairs.size(); ++p0)
+    for (std::size_t p1 = 0; p1 < pairs.size(); ++p1) {
+      Robot r = templ;
+      r.drives.resize(2);
+      for (int j = 0; j < 2; ++j) {
+        const auto [m, g] = pairs[j == 0 ? p0 : p1];
+        Drive d;
+        d.motor = c.catalogue.motors[m];
+        d.gearbox = c.catalogue.gearboxes[g];
+        r.drives[static_cast<std::size_t>(j)] = d;
+      }
+      DesignEvaluation e = reach;
+      evaluatePath(r, task, 0.05, 0.0, e, catalogue.get(), 0.2, false);
+      ASSERT_EQ(e.pathEvents, 0);
+      if (e.driveFailures != 0) continue;
+      ++passing;
+      lightest = std::min(lightest, e.driveMass);
+    }
+  ASSERT_GT(passing, 0);
+  ASSERT_LT(passing, 225);
+
+  DesignJob job;
+  job.templ = templ;
+  job.task = task;
+  job.threads = 2;
+  job.settings.templateRobot = templ.name;
+  job.settings.fitness = FitnessForm::Weighted;
+  job.settings.useIndex.fill(false);
+  job.settings.path.use = true;
+  job.settings.drives.use = true;
+  job.settings.drives.catalogue = catalogue;
+  job.settings.population = 30;
+  job.settings.generations = 25;
+  job.settings.seed = 2;
+  job.settings.parameters = {DesignParameter{0, DesignQuantity::A, 0.7, 0.7}};
+  std::vector<double> levels;
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    levels.push_back(static_cast<double>(p));
+  job.settings.choices = {{ChoiceKind::Drive, 0, levels}, {ChoiceKind::Drive, 1, levels}};
+  EXPECT_TRUE(validate(job).empty()) << validate(job).front().toString();
+  const DesignRun run = DesignService(job).run();
+  EXPECT_EQ(run.best.driveFailures, 0);
+  EXPECT_EQ(run.best.driveMass, lightest);
+  ASSERT_EQ(run.bestDrives.size(), 2u);
+  EXPECT_EQ(run.bestDrives[0]->mass() + run.bestDrives[1]->mass(), lightest);
+  // The designed robot has the chosen drives; the choices survive the project file.
+  const Robot designed = designedRobot(run, templ, {templ});
+  ASSERT_TRUE(designed.hasDrives());
+  EXPECT_EQ(designed.drive(1)->motor.name, run.bestDrives[1]->motor.name);
+  const DesignRun back = designRunFromJson(designRunToJson(run));
+  ASSERT_EQ(back.settings.choices.size(), 2u);
+  EXPECT_EQ(back.settings.choices[1].name(), "drive2");
+  EXPECT_EQ(back.settings.choices[1].values, levels);
+  // Drive choices need drive sizing (its catalogue, path mode).
+  job.settings.drives.use = false;
+  bool refused = false;
+  for (const Problem& p : validate(job.settings))
+    refused = refused || (p.path == "choices" && p.code == ProblemCode::DrivesNeedPath);
+  EXPECT_TRUE(refused);
+}
+
 TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDrives) {
   // The 2R arm of SwingCase with a free first link: the task (a line from (0.9, 0) to (0.7, 0.3))
   // needs a1 >= 0.5, and a longer link needs heavier drives.
