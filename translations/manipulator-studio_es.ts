@@ -253,6 +253,10 @@
         <source>CMA-ES has no discrete variables; choose the structure with EvoNorm or NSGA-II</source>
         <translation>CMA-ES no tiene variables discretas; elija la estructura con EvoNorm o NSGA-II</translation>
     </message>
+    <message>
+        <source>lists %1 values; at most %2 are allowed</source>
+        <translation>enumera %1 valores; se admiten como máximo %2</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -1264,6 +1268,14 @@
         <source>Add Structure</source>
         <translation>Añadir estructura</translation>
     </message>
+    <message>
+        <source>as genes</source>
+        <translation>como genes</translation>
+    </message>
+    <message>
+        <source>Each joint&apos;s motor and gearbox are genes of the search, checked on the path, instead of the lightest pair sized for each design</source>
+        <translation>El motor y el reductor de cada articulación son genes de la búsqueda, comprobados en el camino, en lugar del par más ligero dimensionado para cada diseño</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::DesignSpaceModel</name>
@@ -1306,6 +1318,42 @@
     <message>
         <source>Upper</source>
         <translation>Superior</translation>
+    </message>
+    <message>
+        <source>prismatic</source>
+        <translation>prismática</translation>
+    </message>
+    <message>
+        <source>revolute</source>
+        <translation>rotacional</translation>
+    </message>
+    <message>
+        <source>free</source>
+        <translation>libre</translation>
+    </message>
+    <message>
+        <source>%1, choices: &apos;%2&apos; is not revolute or prismatic</source>
+        <translation>%1, elecciones: «%2» no es rotacional ni prismática</translation>
+    </message>
+    <message>
+        <source>%1, choices: &apos;%2&apos; is not a number</source>
+        <translation>%1, elecciones: «%2» no es un número</translation>
+    </message>
+    <message>
+        <source>%1, choices: %2 is not a number of joints from 1 to %3</source>
+        <translation>%1, elecciones: %2 no es un número de articulaciones de 1 a %3</translation>
+    </message>
+    <message>
+        <source>%1, choices: at most %2 values</source>
+        <translation>%1, elecciones: como máximo %2 valores</translation>
+    </message>
+    <message>
+        <source>Structure-free design: the values the search chooses from, separated by &apos;;&apos; (&quot;free&quot;: the free quantity&apos;s bounds); empty: no choice</source>
+        <translation>Diseño sin estructura fija: los valores entre los que elige la búsqueda, separados por «;» («libre»: los límites de la magnitud libre); vacío: sin elección</translation>
+    </message>
+    <message>
+        <source>Choices</source>
+        <translation>Elecciones</translation>
     </message>
 </context>
 <context>

@@ -238,11 +238,15 @@ void DesignPanel::buildUi() {
   m_driveObjective->addItem(tr("drive mass"), static_cast<int>(DriveTerm::Objective::Mass));
   m_driveObjective->addItem(tr("worst utilisation"),
                             static_cast<int>(DriveTerm::Objective::Utilisation));
+  m_driveGenes = checkBox(tr("as genes"), "designDriveGenes",
+                          tr("Each joint's motor and gearbox are genes of the search, checked on "
+                             "the path, instead of the lightest pair sized for each design"));
   auto* pathRow = new QHBoxLayout;
   pathRow->addWidget(m_pathMode);
   pathRow->addWidget(m_pathStep);
   pathRow->addWidget(m_sizeDrives);
   pathRow->addWidget(m_driveObjective);
+  pathRow->addWidget(m_driveGenes);
   pathRow->addStretch();
   indexLayout->addLayout(pathRow);
   auto* tables = new QTabWidget(this);
@@ -627,6 +631,11 @@ DesignSettings DesignPanel::settings() const {
   s.drives.use = m_sizeDrives->isChecked();
   s.drives.objective = static_cast<DriveTerm::Objective>(m_driveObjective->currentData().toInt());
   loadRunCatalogue(s.drives);
+  // Drive choices have no row in the table: they follow the box, over the run's catalogue.
+  if (s.drives.use && m_driveGenes->isChecked() && s.drives.catalogue)
+    if (const Robot* templ = templateRobot())
+      for (DesignChoice& c : driveChoices(*templ, *s.drives.catalogue, s.choices))
+        s.choices.push_back(std::move(c));
   return s;
 }
 
@@ -651,12 +660,18 @@ void DesignPanel::setSettings(const DesignSettings& s) {
   m_pathStep->setValue(s.path.timeStep);
   m_drives = s.drives;
   m_sizeDrives->setChecked(s.drives.use);
+  m_driveGenes->setChecked(std::any_of(s.choices.begin(), s.choices.end(), [](const DesignChoice& c) {
+    return c.kind == ChoiceKind::Drive;
+  }));
   m_driveObjective->setCurrentIndex(
       m_driveObjective->findData(static_cast<int>(s.drives.objective)));
   // The structure tab from the choices (without writing them back into the table).
   {
     QSignalBlocker block(m_structureFree);
-    m_structureFree->setChecked(!s.choices.empty());
+    m_structureFree->setChecked(std::any_of(s.choices.begin(), s.choices.end(),
+                                            [](const DesignChoice& c) {
+                                              return c.kind != ChoiceKind::Drive;
+                                            }));
   }
   m_fewerJoints->setChecked(s.structure.joints);
   m_preferClosedForm->setChecked(s.structure.closedForm);
@@ -1423,7 +1438,7 @@ void DesignPanel::updateButtons() {
   m_threads->setEnabled(!running);
   for (QWidget* w : std::initializer_list<QWidget*>{
            m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
-           m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep, m_sizeDrives,
+           m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep, m_sizeDrives, m_driveGenes,
            m_driveObjective, m_structureFree, m_minJoints, m_maxJoints, m_chooseTypes, m_twists,
            m_reach, m_newGeneric, m_fewerJoints, m_preferClosedForm})
     w->setEnabled(!running);

@@ -181,6 +181,7 @@ private:
   QSpinBox* m_gciSamples = nullptr;
   QCheckBox* m_pathMode = nullptr;
   QCheckBox* m_sizeDrives = nullptr;
+  QCheckBox* m_driveGenes = nullptr;
   QComboBox* m_driveObjective = nullptr;
   DriveTerm m_drives; ///< the run's drive settings that the panel does not show (weight, margin)
   QDoubleSpinBox* m_pathStep = nullptr;

@@ -823,6 +823,18 @@ private slots:
     QVERIFY(back.drives.catalogue);
     QCOMPARE(back.drives.catalogue->motors.size(), bundledDriveCatalogue().motors.size());
     QVERIFY(validate(back).empty());
+    QVERIFY(back.choices.empty());
+    // As genes: one drive choice per joint over the catalogue's pairs, shown again as ticked.
+    panel->findChild<QCheckBox*>("designDriveGenes")->setChecked(true);
+    const DesignSettings genes = panel->settings();
+    QCOMPARE(genes.choices.size(), std::size_t(3));
+    QCOMPARE(genes.choices[0].kind, ChoiceKind::Drive);
+    QCOMPARE(genes.choices[0].values.size(), drivePairs(bundledDriveCatalogue(), true).size());
+    QVERIFY(validate(genes).empty());
+    panel->findChild<QCheckBox*>("designDriveGenes")->setChecked(false);
+    panel->setSettings(genes);
+    QVERIFY(panel->findChild<QCheckBox*>("designDriveGenes")->isChecked());
+    QCOMPARE(panel->settings().choices.size(), std::size_t(3)); // not doubled
   }
 };
 
