@@ -823,8 +823,18 @@ bool DesignPanel::addStructure(int row) {
   const Robot* templ = nullptr;
   for (const Robot& r : m_doc->project().robots)
     if (r.name == run->settings.templateRobot) templ = &r;
-  if (!templ) return false;
-  const Robot r = structureRobot(*run, static_cast<std::size_t>(row), *templ, m_doc->project().robots);
+  if (!templ) {
+    m_status->setText(tr("The run's template robot '%1' is no longer in the project.")
+                          .arg(QString::fromStdString(run->settings.templateRobot)));
+    return false;
+  }
+  Robot r;
+  try {
+    r = structureRobot(*run, static_cast<std::size_t>(row), *templ, m_doc->project().robots);
+  } catch (const std::exception& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
   m_doc->addRobot(r, tr("Add Structure"));
   emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(r.name)));
   return true;

@@ -59,6 +59,13 @@ int EvoNorm::levels(Eigen::Index d) const {
   return static_cast<int>(m_upper(d) - m_lower(d)) + 1;
 }
 
+std::size_t EvoNorm::levelOf(double x, Eigen::Index d) const {
+  // Rounded and clamped: a level read back from a file is whole and in range once validated,
+  // and this keeps any other value from indexing out of the table.
+  const long k = std::lround(x - m_lower(d));
+  return static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(levels(d)) - 1));
+}
+
 double EvoNorm::drawLevel(const std::vector<double>& p, Eigen::Index d) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double u = unit(m_rng);
@@ -185,9 +192,9 @@ void EvoNorm::tell(const std::vector<double>& fitness, const std::vector<std::ui
     const bool all = count == 0;
     if (all) count = selected;
     for (int i : chosen)
-      if (all || isActive(i, d)) q[static_cast<std::size_t>(m_population[i](d) - m_lower(d))] += 1.0;
+      if (all || isActive(i, d)) q[levelOf(m_population[i](d), d)] += 1.0;
     std::vector<double> b(static_cast<std::size_t>(L), 0.0);
-    b[static_cast<std::size_t>(m_population[bestIndex](d) - m_lower(d))] = 1.0;
+    b[levelOf(m_population[bestIndex](d), d)] = 1.0;
     for (int k = 0; k < L; ++k) {
       q[k] = (1.0 - floor) * q[k] / count + floor / L;
       b[k] = (1.0 - floor) * b[k] + floor / L;

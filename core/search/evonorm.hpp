@@ -125,6 +125,7 @@ public:
 private:
   Eigen::Index firstDiscrete() const { return m_lower.size() - m_options.discrete; }
   int levels(Eigen::Index d) const;
+  std::size_t levelOf(double x, Eigen::Index d) const;
   /// A level of discrete variable d drawn with probabilities p (one per level).
   double drawLevel(const std::vector<double>& p, Eigen::Index d);
 
