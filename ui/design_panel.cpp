@@ -507,10 +507,8 @@ void DesignPanel::buildUi() {
     // The selected structure's best design in 3D.
     const auto rows = m_structures->selectionModel()->selectedRows();
     const std::optional<DesignRun> run = structureRun();
-    const Robot* templ = nullptr;
-    for (const Robot& r : m_doc->project().robots)
-      if (run && r.name == run->settings.templateRobot) templ = &r;
-    if (rows.isEmpty() || !run || !templ) return;
+    const Robot* templ = run ? projectRobot(run->settings.templateRobot) : nullptr;
+    if (rows.isEmpty() || !templ) return;
     try {
       Robot r = structureRobot(*run, static_cast<std::size_t>(rows.front().row()), *templ,
                                m_doc->project().robots);
@@ -570,6 +568,12 @@ void DesignPanel::buildUi() {
   });
   clearPlots();
   updateButtons();
+}
+
+const Robot* DesignPanel::projectRobot(const std::string& name) const {
+  for (const Robot& r : m_doc->project().robots)
+    if (r.name == name) return &r;
+  return nullptr;
 }
 
 const Robot* DesignPanel::templateRobot() const {
@@ -820,9 +824,7 @@ bool DesignPanel::addStructure(int row) {
     m_status->setText(tr("There is no structure to add yet."));
     return false;
   }
-  const Robot* templ = nullptr;
-  for (const Robot& r : m_doc->project().robots)
-    if (r.name == run->settings.templateRobot) templ = &r;
+  const Robot* templ = projectRobot(run->settings.templateRobot);
   if (!templ) {
     m_status->setText(tr("The run's template robot '%1' is no longer in the project.")
                           .arg(QString::fromStdString(run->settings.templateRobot)));
@@ -846,9 +848,8 @@ bool DesignPanel::exportStructures(const QString& path, QString* error) const {
       [&] {
         const std::optional<DesignRun> run = structureRun();
         if (!run || run->structures.empty()) throw std::invalid_argument("no structures yet");
-        for (const Robot& r : m_doc->project().robots)
-          if (r.name == run->settings.templateRobot)
-            return structureTable(*run, r, tableFormatOfSuffix(path));
+        if (const Robot* templ = projectRobot(run->settings.templateRobot))
+          return structureTable(*run, *templ, tableFormatOfSuffix(path));
         throw std::invalid_argument("the run's template is not in the project");
       },
       error);
@@ -1260,8 +1261,7 @@ std::optional<Robot> DesignPanel::bestRobot() const {
     x = m_controller.bestDesign();
   } else if (m_stored) {
     s = m_stored->settings;
-    for (const Robot& r : m_doc->project().robots)
-      if (r.name == s.templateRobot) templ = &r;
+    templ = projectRobot(s.templateRobot);
     x = m_stored->bestDesign;
   }
   if (m_selectedPareto >= 0 && m_selectedPareto < static_cast<int>(m_front.size()))
@@ -1323,9 +1323,7 @@ bool DesignPanel::continueRun() {
     m_status->setText(tr("The project has no stopped EvoNorm run to continue."));
     return false;
   }
-  const Robot* templ = nullptr;
-  for (const Robot& r : m_doc->project().robots)
-    if (r.name == m_stored->settings.templateRobot) templ = &r;
+  const Robot* templ = projectRobot(m_stored->settings.templateRobot);
   if (!templ) {
     m_status->setText(tr("The run's template robot '%1' is no longer in the project.")
                           .arg(QString::fromStdString(m_stored->settings.templateRobot)));

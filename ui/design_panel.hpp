@@ -144,6 +144,8 @@ private:
   void updateButtons();
   void updateStatus(const GenerationReport& last);
   const Robot* templateRobot() const;
+  /// The project's robot of this name, or null.
+  const Robot* projectRobot(const std::string& name) const;
   /// The run whose structures the table shows (running, or the one shown).
   std::optional<DesignRun> structureRun() const;
   void fillStructures(const std::vector<StructureBest>& structures);

@@ -158,8 +158,15 @@ void EvoNorm::tell(const std::vector<double>& fitness, const std::vector<std::ui
     for (std::size_t k = 0; static_cast<int>(chosen.size()) < selected; ++k)
       chosen.push_back(skipped[k]);
   }
-  auto isActive = [&](int i, Eigen::Index d) {
-    return active.empty() || active[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)];
+  // The selected individuals whose variable d is active (all of them when none is).
+  std::vector<int> counted;
+  auto countedFor = [&](Eigen::Index d) -> const std::vector<int>& {
+    counted.clear();
+    for (int i : chosen)
+      if (active.empty() || active[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)])
+        counted.push_back(i);
+    if (counted.empty()) counted = chosen;
+    return counted;
   };
 
   // Distribution of the selected individuals (Eqs. 3.2.2, 3.2.3), per variable over those for
@@ -167,17 +174,13 @@ void EvoNorm::tell(const std::vector<double>& fitness, const std::vector<std::ui
   const Eigen::Index firstD = firstDiscrete();
   Eigen::VectorXd mu = Eigen::VectorXd::Zero(dim), sigma = Eigen::VectorXd::Zero(dim);
   for (Eigen::Index d = 0; d < firstD; ++d) {
-    int count = 0;
-    for (int i : chosen)
-      count += isActive(i, d);
-    const bool all = count == 0;
-    if (all) count = selected;
-    for (int i : chosen)
-      if (all || isActive(i, d)) mu(d) += m_population[i](d);
-    mu(d) /= count;
-    for (int i : chosen)
-      if (all || isActive(i, d)) sigma(d) += (m_population[i](d) - mu(d)) * (m_population[i](d) - mu(d));
-    if (m_options.sigmaForm == SigmaForm::StandardDeviation) sigma(d) /= count;
+    const std::vector<int>& in = countedFor(d);
+    for (int i : in)
+      mu(d) += m_population[i](d);
+    mu(d) /= static_cast<double>(in.size());
+    for (int i : in)
+      sigma(d) += (m_population[i](d) - mu(d)) * (m_population[i](d) - mu(d));
+    if (m_options.sigmaForm == SigmaForm::StandardDeviation) sigma(d) /= static_cast<double>(in.size());
     sigma(d) = std::sqrt(sigma(d));
   }
   // Level frequencies of each discrete variable, mixed with the floor.
@@ -186,13 +189,10 @@ void EvoNorm::tell(const std::vector<double>& fitness, const std::vector<std::ui
   for (Eigen::Index d = firstD; d < dim; ++d) {
     const int L = levels(d);
     std::vector<double> q(static_cast<std::size_t>(L), 0.0);
-    int count = 0;
-    for (int i : chosen)
-      count += isActive(i, d);
-    const bool all = count == 0;
-    if (all) count = selected;
-    for (int i : chosen)
-      if (all || isActive(i, d)) q[levelOf(m_population[i](d), d)] += 1.0;
+    const std::vector<int>& in = countedFor(d);
+    const double count = static_cast<double>(in.size());
+    for (int i : in)
+      q[levelOf(m_population[i](d), d)] += 1.0;
     std::vector<double> b(static_cast<std::size_t>(L), 0.0);
     b[levelOf(m_population[bestIndex](d), d)] = 1.0;
     for (int k = 0; k < L; ++k) {

@@ -598,11 +598,8 @@ TEST(DriveCatalogue, DrivesRoundTripThroughTheProjectFileAndBadOnesNameTheirJoin
 }
 
 
-TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) {
-  // The swing arm on a line, its links fixed; each joint's drive is a gene over the catalogue's
-  // 15 pairs (drivePairs(): motor-major, so pair p is motor p / 3 with gearbox p % 3). The
-  // chosen drives are checked on the path, not sized.
-  SwingCase c;
+/// The swing arm's task: a line from (0.9, 0) to (0.7, 0.3) at 0.5 m/s, 2 m/s^2.
+Task swingLine() {
   Task task;
   for (const auto& [x, y] : {std::pair{0.9, 0.0}, std::pair{0.7, 0.3}}) {
     Waypoint w;
@@ -616,6 +613,15 @@ TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) 
   path.segments[0].law.speed = 0.5;
   path.segments[0].law.acceleration = 2.0;
   task.path = path;
+  return task;
+}
+
+TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) {
+  // The swing arm on a line, its links fixed; each joint's drive is a gene over the catalogue's
+  // 15 pairs (drivePairs(): motor-major, so pair p is motor p / 3 with gearbox p % 3). The
+  // chosen drives are checked on the path, not sized.
+  SwingCase c;
+  const Task task = swingLine();
   Robot templ = c.robot;
   templ.name = "swing";
   templ.joints[0].a = 0.7;
@@ -696,19 +702,7 @@ TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDr
   // The 2R arm of SwingCase with a free first link: the task (a line from (0.9, 0) to (0.7, 0.3))
   // needs a1 >= 0.5, and a longer link needs heavier drives.
   SwingCase c;
-  Task task;
-  for (const auto& [x, y] : {std::pair{0.9, 0.0}, std::pair{0.7, 0.3}}) {
-    Waypoint w;
-    w.position = {x, y, 0.0};
-    w.constrained = planeRows();
-    w.tolerance = 1e-4;
-    task.waypoints.push_back(w);
-  }
-  TaskPath path;
-  path.segments.resize(1);
-  path.segments[0].law.speed = 0.5;
-  path.segments[0].law.acceleration = 2.0;
-  task.path = path;
+  const Task task = swingLine();
   Robot templ = c.robot;
   templ.name = "swing";
   templ.joints[0].a = 0.8;
