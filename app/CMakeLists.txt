@@ -1,7 +1,7 @@
 find_package(CLI11 2.1 REQUIRED)
 add_executable(manipulator-cli cli_main.cpp cli_common.cpp cli_output.cpp cli_model.cpp
                                cli_analysis.cpp cli_design.cpp cli_workspace.cpp
-                               cli_trajectory.cpp cli_drives.cpp)
+                               cli_trajectory.cpp cli_drives.cpp cli_campaign.cpp)
 target_link_libraries(manipulator-cli PRIVATE ms_core CLI11::CLI11 nlohmann_json::nlohmann_json
                       ms_warnings)
 if(TARGET ms_symbolic) # symbolic verb (core/symbolic)

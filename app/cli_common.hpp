@@ -131,5 +131,6 @@ void addDesignCommand(CLI::App& app, Options& o);    // design
 void addWorkspaceCommand(CLI::App& app, Options& o); // workspace
 void addTrajectoryCommand(CLI::App& app, Options& o); // trajectory
 void addSizeCommand(CLI::App& app, Options& o);       // size
+void addCampaignCommands(CLI::App& app);              // campaign plan|run|job|slurm|status|merge|verify
 
 } // namespace ms::cli

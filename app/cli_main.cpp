@@ -16,6 +16,7 @@
 //                            [--criterion mass|price|rating] [--json] [-o PROJECT [--force]]
 //   manipulator-cli symbolic PROJECT --robot NAME --what fk|jacobian|mass|gravity|tau
 //                            --format latex|c|text [--symbolic-constants] [-o FILE [--force]]
+//   manipulator-cli campaign plan|run|job|slurm|status|merge|verify ... (docs/campaigns.md)
 //   manipulator-cli export-urdf PROJECT [--robot ...] -o ROBOT.urdf [--force]
 //   manipulator-cli import-urdf ROBOT.urdf -o PROJECT.json [--force]
 //
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   addWorkspaceCommand(app, o);
   addTrajectoryCommand(app, o);
   addSizeCommand(app, o);
+  addCampaignCommands(app);
 #ifdef MS_HAVE_SYMBOLIC
   addSymbolicCommand(app);
 #endif

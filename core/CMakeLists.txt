@@ -37,6 +37,9 @@ add_library(ms_core STATIC
   io/drive_catalogue.cpp
   io/drive_export.cpp
   io/structure_export.cpp
+  io/campaign_file.cpp
+  campaign/campaign.cpp
+  campaign/campaign_merge.cpp
   drive/drive_check.cpp
   drive/sizing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_drives.cpp

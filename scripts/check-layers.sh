@@ -24,6 +24,7 @@ declare -A allowed=(
   [workspace]="model kinematics dynamics indices search ik"
   [trajectory]="model kinematics dynamics indices search ik analysis"
   [drive]="model kinematics dynamics indices search ik analysis trajectory"
+  [campaign]="model kinematics dynamics indices search ik analysis design workspace trajectory drive io"
 )
 
 graph=0

@@ -28,6 +28,7 @@ if(MS_BUILD_TESTS)
     core/test_trajectory.cpp
     core/test_drives.cpp
     core/test_structure.cpp
+    core/test_campaign.cpp
   )
   target_link_libraries(ms_core_tests PRIVATE ms_core ms_kdl_oracle GTest::gtest_main ms_warnings)
   target_compile_definitions(ms_core_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")

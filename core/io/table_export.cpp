@@ -56,7 +56,8 @@ std::string escapeMarkdown(const std::string& s) {
 /// \midrule and text a blank line; `alignLeft` are the leading text columns.
 /// Without `bests` no cell is marked: CSV has no "best" column, text no footnote.
 std::string render(const Row& header, const std::vector<Row>& rows, TableFormat format,
-                   int alignLeft, const std::vector<std::size_t>& groupBreaks, bool bests = true) {
+                   int alignLeft, const std::vector<std::size_t>& groupBreaks, bool bests = true,
+                   const std::string& footnote = "(* best of the robots on that row)") {
   std::ostringstream out;
   auto isBreak = [&](std::size_t i) {
     return std::find(groupBreaks.begin(), groupBreaks.end(), i) != groupBreaks.end();
@@ -139,7 +140,7 @@ std::string render(const Row& header, const std::vector<Row>& rows, TableFormat 
       if (i > 0 && isBreak(i)) out << "\n";
       line(rows[i], false);
     }
-    if (bests) out << "(* best of the robots on that row)\n";
+    if (bests) out << footnote << "\n";
     break;
   }
   }
@@ -178,6 +179,23 @@ std::string plainTable(const std::vector<std::string>& header,
   for (const auto& r : rows)
     body.push_back(row(r));
   return render(row(header), body, format, alignLeft, {}, false);
+}
+
+std::string markedTable(const std::vector<std::string>& header,
+                        const std::vector<std::vector<std::string>>& rows,
+                        const std::vector<std::vector<bool>>& best, TableFormat format,
+                        int alignLeft, const std::string& footnote) {
+  Row head;
+  for (const std::string& t : header)
+    head.push_back({t});
+  std::vector<Row> body;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    Row r;
+    for (std::size_t c = 0; c < rows[i].size(); ++c)
+      r.push_back({rows[i][c], i < best.size() && c < best[i].size() && best[i][c]});
+    body.push_back(std::move(r));
+  }
+  return render(head, body, format, alignLeft, {}, true, footnote);
 }
 
 TableFormat tableFormatFromName(const std::string& name) {

@@ -37,6 +37,13 @@ std::string plainTable(const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows, TableFormat format,
                        int alignLeft = 1);
 
+/// A table of texts whose cells with `best` set (rows x columns, missing entries false) are
+/// marked as comparisonTable() marks them; the text format ends with `footnote`.
+std::string markedTable(const std::vector<std::string>& header,
+                        const std::vector<std::vector<std::string>>& rows,
+                        const std::vector<std::vector<bool>>& best, TableFormat format,
+                        int alignLeft, const std::string& footnote);
+
 /// A number as the tables print it: 6 significant digits, "inf", "undefined".
 std::string formatNumber(double value, int digits = 6);
 

@@ -1,0 +1,372 @@
+#include "campaign/campaign.hpp"
+
+#include "design/design_service.hpp"
+#include "io/atomic_file.hpp"
+#include "io/design_json.hpp"
+#include "io/drive_catalogue.hpp"
+#include "io/read_file.hpp"
+#include "search/history.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <sstream>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace ms {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kInput = "input.json";
+constexpr const char* kResult = "result.json";
+constexpr const char* kCheckpoint = "checkpoint.json";
+constexpr const char* kError = "error.json";
+constexpr const char* kLock = "lock";
+
+std::string readText(const fs::path& file) {
+  try {
+    return readFileLimited(file);
+  } catch (const std::runtime_error& e) {
+    throw ProjectError(file.string(), "", e.what());
+  }
+}
+
+/// A job folder's lock, held while the object lives (flock: released by the kernel when the
+/// process ends however it ends, so a killed job never leaves a stale lock).
+class JobLock {
+public:
+  explicit JobLock(const fs::path& file) {
+    m_fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (m_fd < 0)
+      throw std::runtime_error(file.string() + ": cannot open the job's lock: " +
+                               std::strerror(errno));
+    if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(m_fd);
+      m_fd = -1;
+    }
+  }
+  ~JobLock() {
+    if (m_fd >= 0) ::close(m_fd);
+  }
+  JobLock(const JobLock&) = delete;
+  JobLock& operator=(const JobLock&) = delete;
+  bool held() const { return m_fd >= 0; }
+
+private:
+  int m_fd = -1;
+};
+
+/// Whether some process holds the lock file (without creating it).
+bool lockHeld(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  return held;
+}
+
+std::string errorMessage(const fs::path& file) {
+  try {
+    const auto doc = nlohmann::json::parse(readText(file));
+    return doc.at("message").get<std::string>();
+  } catch (const std::exception& e) {
+    return "the job failed; its error.json cannot be read (" + std::string(e.what()) + ")";
+  }
+}
+
+void writeError(const fs::path& folder, const std::string& message) {
+  const nlohmann::json doc{{"message", message}};
+  writeFileAtomically(folder / kError, doc.dump(2) + "\n");
+}
+
+/// The job's DesignJob from its input project (the drive catalogue attached).
+DesignJob designJob(const Project& input, int threads) {
+  if (input.robots.empty() || input.designs.empty())
+    throw std::invalid_argument("the job's input has no template robot or no design run");
+  DesignJob job;
+  job.settings = input.designs.front().settings;
+  job.templ = input.robots.front();
+  job.task = input.task;
+  job.threads = threads;
+  if (job.settings.drives.use) {
+    DriveCatalogue catalogue = bundledDriveCatalogue();
+    if (!job.settings.drives.catalogueFile.empty())
+      catalogue = mergeCatalogues(std::move(catalogue),
+                                  loadDriveCatalogue(job.settings.drives.catalogueFile));
+    job.settings.drives.catalogue = std::make_shared<const DriveCatalogue>(std::move(catalogue));
+  }
+  return job;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+void compareNumber(std::vector<std::string>& out, const std::string& what, double a, double b) {
+  if (!(a == b || (std::isnan(a) && std::isnan(b)))) out.push_back(what + ": " + num(a) + " != " + num(b));
+}
+
+void compareEvaluation(std::vector<std::string>& out, const std::string& what,
+                       const DesignEvaluation& a, const DesignEvaluation& b) {
+  compareNumber(out, what + ".qep", a.qep, b.qep);
+  compareNumber(out, what + ".reached", a.reached, b.reached);
+  for (std::size_t k = 0; k < 6; ++k)
+    compareNumber(out, what + ".indices." + std::string(indexName(kAllIndices[k])), a.indices[k],
+                  b.indices[k]);
+  compareNumber(out, what + ".gci", a.gci, b.gci);
+  compareNumber(out, what + ".path_events", a.pathEvents, b.pathEvents);
+  compareNumber(out, what + ".drive_mass", a.driveMass, b.driveMass);
+  compareNumber(out, what + ".drive_failures", a.driveFailures, b.driveFailures);
+}
+
+void compareVector(std::vector<std::string>& out, const std::string& what,
+                   const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (a.size() != b.size()) {
+    out.push_back(what + ": " + std::to_string(a.size()) + " values != " +
+                  std::to_string(b.size()));
+    return;
+  }
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    compareNumber(out, what + "[" + std::to_string(i) + "]", a(i), b(i));
+}
+
+} // namespace
+
+fs::path jobFolder(const fs::path& dir, const CampaignJob& job) { return dir / "jobs" / job.name; }
+
+void writePlan(const CampaignPlan& plan, const fs::path& dir, const std::string& campaignText) {
+  if (fs::exists(dir / "manifest.json"))
+    throw std::runtime_error(dir.string() +
+                             ": already holds a campaign plan (manifest.json); its jobs may have "
+                             "results, so plan into another folder");
+  fs::create_directories(dir / "jobs");
+  for (const CampaignJob& job : plan.jobs) {
+    const fs::path folder = jobFolder(dir, job);
+    fs::create_directories(folder);
+    saveProject(job.input, folder / kInput, WriteMode::Replace);
+  }
+  writeFileAtomically(dir / "campaign.json", campaignText);
+  // The manifest last: a folder with a manifest has every input.
+  writeFileAtomically(dir / "manifest.json", manifestToJson(plan), WriteMode::NoReplace);
+}
+
+CampaignPlan loadPlan(const fs::path& dir) {
+  const fs::path manifest = dir / "manifest.json";
+  if (!fs::exists(manifest))
+    throw ProjectError(dir.string(), "",
+                       "not a campaign folder: it has no manifest.json (make one with "
+                       "'manipulator-cli campaign plan CAMPAIGN.json -o DIR')");
+  CampaignPlan plan = manifestFromJson(readText(manifest), manifest.string());
+  // A job whose input cannot be read fails on its own; the others still run.
+  for (CampaignJob& job : plan.jobs) {
+    try {
+      job.input = loadProject(jobFolder(dir, job) / kInput);
+      if (job.input.robots.empty() || job.input.designs.empty())
+        throw ProjectError((jobFolder(dir, job) / kInput).string(), "",
+                           "a job's input needs its template robot and its design run");
+    } catch (const std::exception& e) {
+      job.input = Project{};
+      job.inputError = e.what();
+    }
+  }
+  return plan;
+}
+
+std::string_view jobStateName(JobState state) {
+  switch (state) {
+  case JobState::Pending: return "pending";
+  case JobState::Running: return "running";
+  case JobState::Interrupted: return "interrupted";
+  case JobState::Finished: return "finished";
+  case JobState::Failed: return "failed";
+  }
+  return "pending";
+}
+
+JobStatus jobStatus(const fs::path& dir, const CampaignJob& job) {
+  const fs::path folder = jobFolder(dir, job);
+  JobStatus s;
+  if (!job.input.designs.empty()) s.generations = job.input.designs.front().settings.generations;
+  const auto progress = [&](const DesignRun& run) {
+    s.generationsDone = generationsRun(run.history);
+    if (!run.history.empty()) {
+      s.seconds = run.history.back().seconds;
+      s.evaluations = run.history.back().evaluations;
+    }
+  };
+  try {
+    if (fs::exists(folder / kResult)) {
+      Project p = loadProject(folder / kResult);
+      if (p.designs.empty()) throw std::runtime_error("the result has no design run");
+      s.state = JobState::Finished;
+      progress(p.designs.back());
+      s.result = p.designs.back();
+      s.resultProject = std::move(p);
+      return s;
+    }
+    const bool running = lockHeld(folder / kLock);
+    if (!job.inputError.empty() && !running) {
+      s.state = JobState::Failed;
+      s.message = job.inputError;
+      return s;
+    }
+    if (fs::exists(folder / kCheckpoint)) {
+      progress(designRunFromJson(readText(folder / kCheckpoint)));
+      s.state = running ? JobState::Running : JobState::Interrupted;
+      s.message = std::to_string(s.generationsDone) + " of " + std::to_string(s.generations) +
+                  " generations";
+      return s;
+    }
+    if (running) {
+      s.state = JobState::Running;
+      return s;
+    }
+    if (fs::exists(folder / kError)) {
+      s.state = JobState::Failed;
+      s.message = errorMessage(folder / kError);
+    }
+  } catch (const std::exception& e) {
+    s.state = JobState::Failed;
+    s.message = e.what();
+  }
+  return s;
+}
+
+Project jobResultProject(const Project& input, DesignRun run) {
+  Project out = input;
+  if (run.bestDesign.size() > 0) {
+    const Robot designed = designedRobot(run, input.robots.front(), out.robots);
+    out.robots.push_back(designed);
+    run.resultRobot = designed.name;
+  }
+  out.designs = {std::move(run)};
+  return out;
+}
+
+DesignRun runJobInput(const Project& input, int threads) {
+  DesignService service(designJob(input, threads));
+  return service.run();
+}
+
+JobOutcome runJob(const fs::path& dir, const CampaignPlan& plan, std::size_t index,
+                  const JobOptions& options, std::string* message) {
+  if (index >= plan.jobs.size())
+    throw std::out_of_range("the campaign has " + std::to_string(plan.jobs.size()) +
+                            " jobs (indices 0 to " + std::to_string(plan.jobs.size() - 1) +
+                            "), not " + std::to_string(index));
+  const CampaignJob& entry = plan.jobs[index];
+  const fs::path folder = jobFolder(dir, entry);
+  const auto say = [&](std::string text) {
+    if (message) *message = std::move(text);
+  };
+  JobLock lock(folder / kLock);
+  if (!lock.held()) {
+    say("another process is running this job");
+    return JobOutcome::Busy;
+  }
+  if (fs::exists(folder / kResult)) {
+    say("finished before");
+    return JobOutcome::AlreadyFinished;
+  }
+  try {
+    if (!entry.inputError.empty()) throw std::runtime_error(entry.inputError);
+    DesignJob job = designJob(entry.input, options.threads > 0 ? options.threads : plan.threads);
+    std::string resumed;
+    if (fs::exists(folder / kCheckpoint)) {
+      const DesignRun saved = designRunFromJson(readText(folder / kCheckpoint));
+      if (saved.checkpoint && canContinue(job.settings.algorithm)) {
+        job.resume = saved.checkpoint;
+        resumed = " (continued from generation " + std::to_string(generationsRun(saved.history)) +
+                  ")";
+      }
+    }
+    DesignService service(std::move(job));
+    if (options.onService) options.onService(&service);
+    auto last = std::chrono::steady_clock::now();
+    const auto saveCheckpoint = [&](const DesignRun& run) {
+      writeFileAtomically(folder / kCheckpoint, designRunToJson(run));
+      last = std::chrono::steady_clock::now();
+    };
+    DesignRun run = service.run([&](const GenerationReport& r) {
+      // The last generation's state is the result, written below.
+      if (r.generation + 1 >= r.generations) return;
+      const double since =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count();
+      if (since >= options.checkpointSeconds) saveCheckpoint(service.snapshot());
+    });
+    if (options.onService) options.onService(nullptr);
+    if (run.stopped) {
+      saveCheckpoint(run);
+      say("stopped after " + std::to_string(generationsRun(run.history)) + " of " +
+          std::to_string(run.settings.generations) + " generations; its checkpoint is kept");
+      return JobOutcome::Interrupted;
+    }
+    saveProject(jobResultProject(entry.input, std::move(run)), folder / kResult,
+                WriteMode::NoReplace);
+    fs::remove(folder / kCheckpoint);
+    fs::remove(folder / kError);
+    say("finished" + resumed);
+    return JobOutcome::Finished;
+  } catch (const std::exception& e) {
+    if (options.onService) options.onService(nullptr);
+    say(e.what());
+    try {
+      writeError(folder, e.what());
+    } catch (const std::exception&) { // the message still reaches the caller
+    }
+    return JobOutcome::Failed;
+  }
+}
+
+std::vector<std::string> resultDifferences(const DesignRun& a, const DesignRun& b) {
+  std::vector<std::string> out;
+  compareNumber(out, "stopped", a.stopped, b.stopped);
+  compareNumber(out, "best_fitness", a.bestFitness, b.bestFitness);
+  compareVector(out, "best_design", a.bestDesign, b.bestDesign);
+  compareEvaluation(out, "best", a.best, b.best);
+  if (a.history.size() != b.history.size()) {
+    out.push_back("history: " + std::to_string(a.history.size()) + " reports != " +
+                  std::to_string(b.history.size()));
+  } else {
+    for (std::size_t g = 0; g < a.history.size(); ++g) {
+      const std::string at = "history[" + std::to_string(g) + "]";
+      compareNumber(out, at + ".generation", a.history[g].generation, b.history[g].generation);
+      compareNumber(out, at + ".best_fitness", a.history[g].bestFitness, b.history[g].bestFitness);
+      compareNumber(out, at + ".mean_fitness", a.history[g].meanFitness, b.history[g].meanFitness);
+      compareNumber(out, at + ".evaluations", static_cast<double>(a.history[g].evaluations),
+                    static_cast<double>(b.history[g].evaluations));
+    }
+  }
+  if (a.pareto.size() != b.pareto.size()) {
+    out.push_back("pareto_front: " + std::to_string(a.pareto.size()) + " designs != " +
+                  std::to_string(b.pareto.size()));
+  } else {
+    for (std::size_t i = 0; i < a.pareto.size(); ++i)
+      compareVector(out, "pareto_front[" + std::to_string(i) + "]", a.pareto[i].design,
+                    b.pareto[i].design);
+  }
+  if (a.structures.size() != b.structures.size()) {
+    out.push_back("structures: " + std::to_string(a.structures.size()) + " != " +
+                  std::to_string(b.structures.size()));
+  } else {
+    for (std::size_t i = 0; i < a.structures.size(); ++i) {
+      const std::string at = "structures[" + std::to_string(i) + "]";
+      if (a.structures[i].key != b.structures[i].key)
+        out.push_back(at + ".key: " + a.structures[i].key + " != " + b.structures[i].key);
+      compareNumber(out, at + ".fitness", a.structures[i].fitness, b.structures[i].fitness);
+      compareVector(out, at + ".design", a.structures[i].design, b.structures[i].design);
+    }
+  }
+  return out;
+}
+
+} // namespace ms

@@ -1,0 +1,337 @@
+#include "campaign/campaign_merge.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/read_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace ms {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double numberOf(const json& j) { return j.is_number() ? j.get<double>() : kNaN; }
+
+/// The objectives a run's Pareto front is over: fronts of runs with the same key are comparable.
+std::string objectivesKey(const DesignSettings& s) {
+  std::ostringstream k;
+  for (std::size_t i = 0; i < 6; ++i)
+    k << (s.useIndex[i] ? (s.directions[i] == Better::Lower ? 'l' : 'h') : '-');
+  k << (s.gci.use ? "g" : "") << (s.path.use ? "p" : "") << (s.drives.use ? "d" : "")
+    << (s.structure.joints ? "j" : "") << (s.structure.closedForm ? "c" : "");
+  return k.str();
+}
+
+bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
+  bool better = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] > b[i]) return false;
+    better = better || a[i] < b[i];
+  }
+  return better;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s)
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string readText(const fs::path& file) {
+  try {
+    return readFileLimited(file);
+  } catch (const std::runtime_error& e) {
+    throw ProjectError(file.string(), "", e.what());
+  }
+}
+
+} // namespace
+
+std::size_t CampaignSummary::count(JobState state) const {
+  return static_cast<std::size_t>(
+      std::count_if(rows.begin(), rows.end(), [&](const CampaignRow& r) { return r.state == state; }));
+}
+
+CampaignSummary summarizeCampaign(const fs::path& dir, const CampaignPlan& plan) {
+  CampaignSummary s;
+  s.campaign = plan.name;
+  std::vector<Robot> names; // the designed robots so far, for unique names
+  for (const CampaignJob& job : plan.jobs) {
+    JobStatus status = jobStatus(dir, job);
+    CampaignRow r;
+    r.index = job.index;
+    r.job = job.name;
+    r.labels = job.labels;
+    r.state = status.state;
+    r.message = status.message;
+    r.generationsDone = status.generationsDone;
+    r.generations = status.generations;
+    r.seconds = status.seconds;
+    r.evaluations = status.evaluations;
+    r.task = job.input.task;
+    r.waypoints = static_cast<int>(job.input.task.waypoints.size());
+    if (status.result) {
+      const DesignRun& run = *status.result;
+      r.reached = run.best.reached;
+      r.qep = run.best.qep;
+      r.fitness = run.bestFitness;
+      r.indices = run.best.indices;
+      if (status.resultProject)
+        for (const Robot& robot : status.resultProject->robots)
+          if (!run.resultRobot.empty() && robot.name == run.resultRobot) {
+            Robot designed = robot;
+            designed.name = uniqueRobotName(job.name, names);
+            std::string labels;
+            for (const auto& [axis, value] : job.labels)
+              labels += (labels.empty() ? "" : ", ") + axis + " " + value;
+            designed.description = "Campaign " + plan.name + ", job " + job.name + " (" + labels +
+                                   "): " + robot.description;
+            names.push_back(designed);
+            r.designed = std::move(designed);
+          }
+      r.run = *status.result;
+    }
+    s.rows.push_back(std::move(r));
+  }
+  if (!s.rows.empty())
+    for (std::size_t a = 0; a < s.rows.front().labels.size(); ++a) {
+      bool varies = false;
+      for (const CampaignRow& r : s.rows)
+        varies = varies || r.labels[a].second != s.rows.front().labels[a].second;
+      if (varies) s.varying.push_back(s.rows.front().labels[a].first);
+    }
+  return s;
+}
+
+std::string summaryTable(const CampaignSummary& s, TableFormat format) {
+  std::vector<std::string> header{"job"};
+  for (const std::string& axis : s.varying)
+    header.push_back(axis);
+  const std::size_t first = header.size();
+  header.insert(header.end(), {"reached", "QEP", "fitness"});
+  for (Index i : kAllIndices)
+    header.push_back(std::string(indexName(i)));
+
+  std::vector<const CampaignRow*> done;
+  for (const CampaignRow& r : s.rows)
+    if (r.state == JobState::Finished) done.push_back(&r);
+  const auto label = [](const CampaignRow& r, const std::string& axis) {
+    for (const auto& [a, v] : r.labels)
+      if (a == axis) return v;
+    return std::string();
+  };
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::vector<bool>> best(done.size(), std::vector<bool>(header.size(), false));
+  for (const CampaignRow* r : done) {
+    std::vector<std::string> row{r->job};
+    for (const std::string& axis : s.varying)
+      row.push_back(label(*r, axis));
+    row.push_back(std::to_string(r->reached) + "/" + std::to_string(r->waypoints));
+    row.push_back(formatNumber(r->qep));
+    row.push_back(formatNumber(r->fitness));
+    for (double v : r->indices)
+      row.push_back(formatNumber(v));
+    rows.push_back(std::move(row));
+  }
+  // The best of each column: `value` of a row (NaN: none), smaller is better.
+  const auto mark = [&](std::size_t column, auto value, auto group) {
+    std::map<std::string, double> least;
+    for (const CampaignRow* r : done) {
+      const double v = value(*r);
+      if (std::isnan(v)) continue;
+      auto [it, fresh] = least.emplace(group(*r), v);
+      if (!fresh) it->second = std::min(it->second, v);
+    }
+    for (std::size_t i = 0; i < done.size(); ++i) {
+      const double v = value(*done[i]);
+      const auto it = least.find(group(*done[i]));
+      best[i][column] = !std::isnan(v) && it != least.end() && v == it->second;
+    }
+  };
+  const auto all = [](const CampaignRow&) { return std::string(); };
+  mark(first, [](const CampaignRow& r) { return -static_cast<double>(r.reached); }, all);
+  mark(first + 1, [](const CampaignRow& r) { return r.qep; }, all);
+  mark(first + 2, [](const CampaignRow& r) { return r.fitness; },
+       [&](const CampaignRow& r) { return label(r, "fitness"); });
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double sign = indexDirection(kAllIndices[k]) == Better::Lower ? 1.0 : -1.0;
+    mark(first + 3 + k, [&](const CampaignRow& r) { return sign * r.indices[k]; }, all);
+  }
+  return markedTable(header, rows, best, format, static_cast<int>(first),
+                     "(* best of the finished runs in that column; fitness among runs of one "
+                     "fitness form)");
+}
+
+std::string paretoUnionCsv(const CampaignSummary& s) {
+  struct Point {
+    const CampaignRow* row;
+    std::size_t index;
+    const ParetoPoint* point;
+    std::string key;
+  };
+  std::vector<Point> points;
+  for (const CampaignRow& r : s.rows)
+    if (r.state == JobState::Finished && r.run)
+      for (std::size_t i = 0; i < r.run->pareto.size(); ++i)
+        points.push_back({&r, i, &r.run->pareto[i], objectivesKey(r.run->settings)});
+  std::size_t objectives = 0;
+  for (const Point& p : points)
+    objectives = std::max(objectives, p.point->objectives.size());
+  std::ostringstream out;
+  out << "job,point,objectives";
+  for (std::size_t k = 0; k < objectives; ++k)
+    out << ",f" << k + 1;
+  out << ",qep,reached";
+  for (Index i : kAllIndices)
+    out << "," << indexName(i);
+  out << ",non_dominated\n";
+  for (const Point& p : points) {
+    bool dominated = false;
+    for (const Point& q : points)
+      dominated = dominated || (q.key == p.key &&
+                                q.point->objectives.size() == p.point->objectives.size() &&
+                                dominates(q.point->objectives, p.point->objectives));
+    out << csvField(p.row->job) << "," << p.index << "," << p.key;
+    for (std::size_t k = 0; k < objectives; ++k)
+      out << "," << (k < p.point->objectives.size() ? formatNumber(p.point->objectives[k], 17) : "");
+    out << "," << formatNumber(p.point->evaluation.qep, 17) << "," << p.point->evaluation.reached;
+    for (double v : p.point->evaluation.indices)
+      out << "," << formatNumber(v, 17);
+    out << "," << (dominated ? 0 : 1) << "\n";
+  }
+  return out.str();
+}
+
+Project bestDesignsProject(const CampaignSummary& s) {
+  Project p;
+  bool haveTask = false;
+  for (const CampaignRow& r : s.rows) {
+    if (!r.designed) continue;
+    p.robots.push_back(*r.designed);
+    if (!haveTask && r.task) {
+      p.task = *r.task;
+      haveTask = true;
+    }
+  }
+  return p;
+}
+
+std::string summaryToJson(const CampaignSummary& s) {
+  json rows = json::array();
+  for (const CampaignRow& r : s.rows) {
+    json labels = json::object();
+    for (const auto& [axis, value] : r.labels)
+      labels[axis] = value;
+    json indices = json::object();
+    for (std::size_t k = 0; k < 6; ++k)
+      indices[std::string(indexName(kAllIndices[k]))] = number(r.indices[k]);
+    json row{{"index", r.index},
+             {"job", r.job},
+             {"labels", labels},
+             {"state", std::string(jobStateName(r.state))},
+             {"generations_done", r.generationsDone},
+             {"generations", r.generations}};
+    if (!r.message.empty()) row["message"] = r.message;
+    if (r.state == JobState::Finished)
+      row.update(json{{"reached", r.reached},
+                      {"waypoints", r.waypoints},
+                      {"qep", number(r.qep)},
+                      {"fitness", number(r.fitness)},
+                      {"indices", indices}});
+    if (r.designed) row["robot"] = r.designed->name;
+    rows.push_back(std::move(row));
+  }
+  json varying = s.varying;
+  const json doc{{"format", "manipulator-studio-campaign-summary"},
+                 {"campaign", s.campaign},
+                 {"varying", varying},
+                 {"rows", rows}};
+  return doc.dump(2) + "\n";
+}
+
+CampaignSummary summaryFromJson(const std::string& text, const std::string& sourceName) {
+  CampaignSummary s;
+  try {
+    const json doc = json::parse(text);
+    if (doc.at("format").get<std::string>() != "manipulator-studio-campaign-summary")
+      throw std::invalid_argument("format: is not \"manipulator-studio-campaign-summary\"");
+    s.campaign = doc.at("campaign").get<std::string>();
+    s.varying = doc.at("varying").get<std::vector<std::string>>();
+    for (const json& row : doc.at("rows")) {
+      CampaignRow r;
+      r.index = row.at("index").get<std::size_t>();
+      r.job = row.at("job").get<std::string>();
+      for (const char* axis : kCampaignAxes)
+        if (row.at("labels").contains(axis))
+          r.labels.emplace_back(axis, row.at("labels").at(axis).get<std::string>());
+      const std::string state = row.at("state").get<std::string>();
+      for (JobState st : {JobState::Pending, JobState::Running, JobState::Interrupted,
+                          JobState::Finished, JobState::Failed})
+        if (jobStateName(st) == state) r.state = st;
+      r.message = row.value("message", "");
+      r.generationsDone = row.at("generations_done").get<int>();
+      r.generations = row.at("generations").get<int>();
+      if (r.state == JobState::Finished) {
+        r.reached = row.at("reached").get<int>();
+        r.waypoints = row.at("waypoints").get<int>();
+        r.qep = numberOf(row.at("qep"));
+        r.fitness = numberOf(row.at("fitness"));
+        for (std::size_t k = 0; k < 6; ++k)
+          r.indices[k] = numberOf(row.at("indices").at(std::string(indexName(kAllIndices[k]))));
+      }
+      if (row.contains("robot")) {
+        Robot placeholder;
+        placeholder.name = row.at("robot").get<std::string>();
+        r.designed = placeholder; // the robot itself comes from best-designs.json
+      }
+      s.rows.push_back(std::move(r));
+    }
+  } catch (const std::exception& e) {
+    throw ProjectError(sourceName, "", std::string("not a campaign summary: ") + e.what());
+  }
+  return s;
+}
+
+void writeSummary(const CampaignSummary& s, const fs::path& out) {
+  fs::create_directories(out);
+  writeFileAtomically(out / "summary.csv", summaryTable(s, TableFormat::Csv));
+  writeFileAtomically(out / "summary.md", summaryTable(s, TableFormat::Markdown));
+  writeFileAtomically(out / "summary.tex", summaryTable(s, TableFormat::Latex));
+  writeFileAtomically(out / "summary.txt", summaryTable(s, TableFormat::Text));
+  writeFileAtomically(out / "summary.json", summaryToJson(s));
+  const bool fronts = std::any_of(s.rows.begin(), s.rows.end(), [](const CampaignRow& r) {
+    return r.run && !r.run->pareto.empty();
+  });
+  if (fronts) writeFileAtomically(out / "pareto.csv", paretoUnionCsv(s));
+  saveProject(bestDesignsProject(s), out / "best-designs.json", WriteMode::Replace);
+}
+
+CampaignSummary readSummary(const fs::path& out) {
+  CampaignSummary s = summaryFromJson(readText(out / "summary.json"), (out / "summary.json").string());
+  const Project best = loadProject(out / "best-designs.json");
+  for (CampaignRow& r : s.rows) {
+    if (!r.designed) continue;
+    const auto it = std::find_if(best.robots.begin(), best.robots.end(),
+                                 [&](const Robot& robot) { return robot.name == r.designed->name; });
+    if (it == best.robots.end())
+      throw ProjectError((out / "best-designs.json").string(), "",
+                         "has no robot \"" + r.designed->name + "\" of job " + r.job);
+    r.designed = *it;
+    r.task = best.task;
+  }
+  return s;
+}
+
+} // namespace ms

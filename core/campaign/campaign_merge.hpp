@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// A campaign's results in one place: every job's state and best design, the comparison table
+/// of the finished runs (best values marked), the union of their Pareto fronts, and a project
+/// holding each run's designed robot, so a study of hundreds of runs is read like one run.
+///
+///     CampaignSummary s = summarizeCampaign(dir, loadPlan(dir));
+///     writeSummary(s, "summary/");   // summary.{csv,md,tex,txt}, pareto.csv, best-designs.json
+
+#include "campaign/campaign.hpp"
+#include "io/table_export.hpp"
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ms {
+
+/// One job as the summary shows it.
+struct CampaignRow {
+  std::size_t index = 0;
+  std::string job;
+  std::vector<std::pair<std::string, std::string>> labels;
+  JobState state = JobState::Pending;
+  std::string message;
+  int generationsDone = 0, generations = 0;
+  double seconds = 0.0;
+  long evaluations = 0;
+  /// Finished jobs: the run's best.
+  int reached = 0, waypoints = 0;
+  double qep = 0.0, fitness = 0.0;
+  std::array<double, 6> indices{};
+  std::optional<Robot> designed; ///< named after the job (unique in bestDesignsProject)
+  std::optional<DesignRun> run;  ///< the job's run, when read from the campaign folder
+  std::optional<Task> task;      ///< the job's task, when read from the campaign folder
+};
+
+struct CampaignSummary {
+  std::string campaign;
+  std::vector<CampaignRow> rows; ///< every job, in the plan's order
+  /// The axes whose value differs between jobs (the table's label columns).
+  std::vector<std::string> varying;
+  std::size_t count(JobState state) const;
+};
+
+/// Every job's status in `dir`, with the finished ones' results.
+CampaignSummary summarizeCampaign(const std::filesystem::path& dir, const CampaignPlan& plan);
+
+/// The finished runs, one row each: the job, its varying labels, waypoints reached, QEP, the
+/// run's fitness and the six index means of its best design; the best value of each column
+/// marked (most reached, least QEP, each index in its own direction, the least fitness among
+/// runs of one fitness form). Nothing in it depends on wall time, so two merges of the same
+/// campaign run anywhere are equal.
+std::string summaryTable(const CampaignSummary& summary, TableFormat format);
+
+/// The Pareto fronts of the finished NSGA-II runs as CSV, one design a line: job, point, its
+/// objectives, QEP, reached, the indices, and whether it is non-dominated in the union of the
+/// fronts of runs with the same objectives.
+std::string paretoUnionCsv(const CampaignSummary& summary);
+
+/// A project with each finished run's designed robot (named after its job) and the first
+/// finished job's task.
+Project bestDesignsProject(const CampaignSummary& summary);
+
+/// The summary's rows as JSON (no run, no robot: those are in best-designs.json), and back.
+std::string summaryToJson(const CampaignSummary& summary);
+CampaignSummary summaryFromJson(const std::string& text, const std::string& sourceName);
+
+/// Writes into folder `out` (created; existing files of these names are replaced):
+/// summary.csv, summary.md, summary.tex, summary.txt, summary.json, pareto.csv (when a run has
+/// a front) and best-designs.json.
+void writeSummary(const CampaignSummary& summary, const std::filesystem::path& out);
+
+/// Reads a merged summary folder (summary.json and best-designs.json) back: the rows with their
+/// designed robots (the desktop application's view of a summary).
+CampaignSummary readSummary(const std::filesystem::path& out);
+
+} // namespace ms
