@@ -76,11 +76,12 @@ int runPlan(const CampaignOptions& o) {
 }
 
 int runJobVerb(const CampaignOptions& o) {
-  const CampaignPlan plan = loadPlan(o.dir);
+  CampaignPlan plan = loadManifest(o.dir); // this job's input only: many jobs start at once
   if (o.index >= plan.jobs.size())
     throw std::invalid_argument("--index " + std::to_string(o.index) + ": the campaign has " +
                                 std::to_string(plan.jobs.size()) + " jobs (0 to " +
                                 std::to_string(plan.jobs.size() - 1) + ")");
+  loadJobInput(o.dir, plan.jobs[o.index]);
   // SIGTERM (Slurm's time limit, preemption, scancel), SIGINT and SIGHUP stop the run, which
   // keeps its checkpoint; the job continues from it when it runs again.
   for (int sig : {SIGINT, SIGTERM, SIGHUP})
@@ -129,8 +130,13 @@ int runLocal(const CampaignOptions& o) {
             << " worker" << (workers == 1 ? "" : "s") << " of " << threads << " thread"
             << (threads == 1 ? "" : "s") << "\n";
   g_stop = false;
+  // Without SA_RESTART, so that a signal ends the wait for a worker and is forwarded at once.
+  struct sigaction action {};
+  action.sa_handler = onJobSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;
   for (int sig : {SIGINT, SIGTERM, SIGHUP})
-    std::signal(sig, onJobSignal);
+    ::sigaction(sig, &action, nullptr);
 
   const std::string self = selfPath();
   std::map<pid_t, std::size_t> running;
@@ -204,11 +210,23 @@ int runLocal(const CampaignOptions& o) {
     std::signal(sig, SIG_DFL);
 
   std::size_t finished = 0, interrupted = 0;
+  long evaluated = 0; // by the jobs this run finished
   for (const CampaignJob& job : plan.jobs) {
-    const JobState s = jobStatus(o.dir, job).state;
-    finished += s == JobState::Finished;
-    interrupted += s == JobState::Interrupted;
+    const JobStatus s = jobStatus(o.dir, job);
+    finished += s.state == JobState::Finished;
+    interrupted += s.state == JobState::Interrupted;
+    if (s.state == JobState::Finished &&
+        std::find(todo.begin(), todo.end(), job.index) != todo.end())
+      evaluated += s.evaluations;
   }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int used = std::min(cores, workers * threads);
+  if (evaluated > 0 && wall > 0.0)
+    std::cerr << evaluated << " designs in " << formatNumber(wall, 3) << " s on " << used
+              << " core" << (used == 1 ? "" : "s") << ": "
+              << formatNumber(static_cast<double>(evaluated) / wall / used, 4)
+              << " designs per second per core, with each job's start\n";
   std::cerr << finished << " of " << plan.jobs.size() << " jobs finished";
   if (interrupted) std::cerr << ", " << interrupted << " interrupted (run again to continue)";
   if (!failures.empty()) {

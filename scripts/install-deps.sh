@@ -22,6 +22,8 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   # packaging checks (scripts/package.sh)
   dpkg-dev desktop-file-utils appstream groff-base
+  # design campaigns on a real single-node Slurm (tests/slurm/)
+  slurm-wlm munge
 )
 
 missing=()

@@ -55,3 +55,13 @@ endif()
 if(MS_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# A campaign on a real single-node Slurm (munged, slurmctld and slurmd started and stopped by
+# the test; needs root and the packages slurm-wlm and munge, else it reports itself skipped).
+if(MS_BUILD_TESTS)
+  add_test(NAME ms_slurm_campaign
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_campaign.sh
+                   $<TARGET_FILE:manipulator-cli> ${MS_RESOURCE_DIR})
+  set_tests_properties(ms_slurm_campaign PROPERTIES LABELS slurm TIMEOUT 600 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77)
+endif()

@@ -159,25 +159,33 @@ void writePlan(const CampaignPlan& plan, const fs::path& dir, const std::string&
   writeFileAtomically(dir / "manifest.json", manifestToJson(plan), WriteMode::NoReplace);
 }
 
-CampaignPlan loadPlan(const fs::path& dir) {
+CampaignPlan loadManifest(const fs::path& dir) {
   const fs::path manifest = dir / "manifest.json";
   if (!fs::exists(manifest))
     throw ProjectError(dir.string(), "",
                        "not a campaign folder: it has no manifest.json (make one with "
                        "'manipulator-cli campaign plan CAMPAIGN.json -o DIR')");
-  CampaignPlan plan = manifestFromJson(readText(manifest), manifest.string());
+  return manifestFromJson(readText(manifest), manifest.string());
+}
+
+void loadJobInput(const fs::path& dir, CampaignJob& job) {
   // A job whose input cannot be read fails on its own; the others still run.
-  for (CampaignJob& job : plan.jobs) {
-    try {
-      job.input = loadProject(jobFolder(dir, job) / kInput);
-      if (job.input.robots.empty() || job.input.designs.empty())
-        throw ProjectError((jobFolder(dir, job) / kInput).string(), "",
-                           "a job's input needs its template robot and its design run");
-    } catch (const std::exception& e) {
-      job.input = Project{};
-      job.inputError = e.what();
-    }
+  try {
+    job.input = loadProject(jobFolder(dir, job) / kInput);
+    if (job.input.robots.empty() || job.input.designs.empty())
+      throw ProjectError((jobFolder(dir, job) / kInput).string(), "",
+                         "a job's input needs its template robot and its design run");
+    job.inputError.clear();
+  } catch (const std::exception& e) {
+    job.input = Project{};
+    job.inputError = e.what();
   }
+}
+
+CampaignPlan loadPlan(const fs::path& dir) {
+  CampaignPlan plan = loadManifest(dir);
+  for (CampaignJob& job : plan.jobs)
+    loadJobInput(dir, job);
   return plan;
 }
 

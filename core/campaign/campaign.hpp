@@ -33,8 +33,13 @@ class DesignService;
 /// manifest, so a plan never replaces one whose jobs may have results.
 void writePlan(const CampaignPlan& plan, const std::filesystem::path& dir,
                const std::string& campaignText);
-/// The plan in `dir`, with every job's input read; throws ProjectError naming the file.
+/// The plan in `dir`, with every job's input read (a job whose input cannot be read gets its
+/// inputError); throws ProjectError naming the file when the manifest cannot be read.
 CampaignPlan loadPlan(const std::filesystem::path& dir);
+/// The manifest alone (no input read: what one job needs before loadJobInput() of its own).
+CampaignPlan loadManifest(const std::filesystem::path& dir);
+/// Reads `job`'s input into it, or sets its inputError.
+void loadJobInput(const std::filesystem::path& dir, CampaignJob& job);
 
 std::filesystem::path jobFolder(const std::filesystem::path& dir, const CampaignJob& job);
 

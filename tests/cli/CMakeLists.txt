@@ -1,4 +1,4 @@
-add_executable(ms_cli_tests test_cli.cpp)
+add_executable(ms_cli_tests test_cli.cpp test_cli_campaign.cpp)
 target_link_libraries(ms_cli_tests PRIVATE ms_core nlohmann_json::nlohmann_json GTest::gtest_main ms_warnings)
 target_compile_definitions(ms_cli_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}"
                            MS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -11,6 +11,8 @@
 #include "trajectory/trajectory.hpp"
 #include "workspace/workspace.hpp"
 
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -26,28 +28,10 @@
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
-
-/// Runs a shell command line and returns its stdout and exit status.
-Result capture(const std::string& cmd) {
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe))
-    r.out.append(buf.data(), n);
-  const int st = ::pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-/// Runs the CLI with `args` (shell words); stderr is folded into out when `withStderr`.
-Result run(const std::string& args, bool withStderr = false) {
-  return capture(std::string("'") + MS_CLI + "' " + args + (withStderr ? " 2>&1" : " 2>/dev/null"));
-}
+using ms::test::capture;
+using ms::test::Result;
+using ms::test::run;
+using ms::test::shell;
 
 const std::string kPlate = std::string("'") + MS_RESOURCE_DIR + "/examples/thesis-plate.json'";
 const std::string kPuma = std::string("'") + MS_RESOURCE_DIR + "/robots/puma560.json'";
@@ -512,11 +496,6 @@ TEST(Cli, ResumeNeverDeletesTheTemplate) {
   EXPECT_NO_THROW(after.robot("angular-3dof"));
   EXPECT_EQ(after.designs.back().history.size(), 3u);
   std::filesystem::remove_all(dir);
-}
-
-/// Runs a shell script (with $CLI set to the program) and returns its output and status.
-Result shell(const std::string& script) {
-  return capture("CLI='" + std::string(MS_CLI) + "' sh -c '" + script + "' 2>&1");
 }
 
 TEST(CliFaults, SigtermAndSighupStopADesignRunAndWriteItsResult) {
