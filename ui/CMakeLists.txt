@@ -21,6 +21,7 @@ add_library(ms_ui STATIC
   workspace_panel.cpp
   trajectory_panel.cpp
   drives_panel.cpp
+  campaign_dialog.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.
 if(TARGET ms_urdf)

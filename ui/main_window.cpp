@@ -4,6 +4,7 @@
 #include "ui/analysis_model.hpp"
 #include "ui/analysis_panel.hpp"
 #include "ui/analysis_settings.hpp"
+#include "ui/campaign_dialog.hpp"
 #include "ui/comparison_view.hpp"
 #include "ui/design_panel.hpp"
 #ifdef MS_HAVE_SYMBOLIC
@@ -72,7 +73,7 @@ namespace ui {
 
 struct MainWindow::Actions {
   QAction *newProject, *open, *save, *saveAs, *revert, *exportPng, *quit;
-  QAction *importUrdf, *exportUrdf, *symbolic;
+  QAction *importUrdf, *exportUrdf, *symbolic, *openCampaign;
   QAction *undo, *redo, *degrees, *millimetres;
   QAction *removeRobot, *duplicateRobot, *closedFormIk;
   QAction *frames, *ellipsoid, *resetCamera, *restoreLayout, *animate, *showDesign;
@@ -247,6 +248,15 @@ void MainWindow::buildActions() {
   connect(a->revert, &QAction::triggered, this, &MainWindow::revert);
   connect(a->exportPng, &QAction::triggered, this, &MainWindow::exportViewPng);
   connect(a->quit, &QAction::triggered, this, &QWidget::close);
+  a->openCampaign = make(tr("Open &Campaign…"));
+  a->openCampaign->setObjectName("actionOpenCampaign");
+  a->openCampaign->setToolTip(tr("A design campaign's folder or its merged summary: the jobs' "
+                                 "states and best designs"));
+  connect(a->openCampaign, &QAction::triggered, this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Open a Campaign Folder or a Merged Summary"));
+    if (!folder.isEmpty()) openCampaign(folder);
+  });
   a->importUrdf = make(tr("&Import URDF…"));
   a->importUrdf->setObjectName("actionImportUrdf");
   a->exportUrdf = make(tr("E&xport Robot as URDF…"));
@@ -367,6 +377,7 @@ void MainWindow::buildMenus() {
   file->addAction(a->saveAs);
   file->addAction(a->revert);
   file->addSeparator();
+  file->addAction(a->openCampaign);
   file->addAction(a->exportPng);
   file->addAction(a->importUrdf);
   file->addAction(a->exportUrdf);
@@ -620,6 +631,53 @@ void MainWindow::updateGhost() {
   const bool own = m_overlay.design() && m_overlay.design()->name == robot->name;
   m_overlay.update(a->showDesign->isChecked() && own,
                    &task.waypoints[static_cast<std::size_t>(w)], start);
+}
+
+CampaignDialog* MainWindow::openCampaign(const QString& folder) {
+  auto* dialog = new CampaignDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  QString error;
+  if (!dialog->open(folder, &error)) {
+    delete dialog;
+    QMessageBox::warning(this, tr("Cannot open the campaign"), error);
+    log(tr("Cannot open the campaign %1: %2").arg(folder, error));
+    return nullptr;
+  }
+  connect(dialog, &CampaignDialog::addRequested, this, [this, dialog] {
+    const std::vector<CampaignDialog::Chosen> chosen = dialog->chosenDesigns();
+    // A job's task as a file would hold it, to tell whether it is the project's.
+    const auto taskText = [](const Task& t) {
+      Project p;
+      p.task = t;
+      return serializeProject(p);
+    };
+    const std::string projectTask = taskText(m_doc.project().task);
+    QStringList names, otherTask;
+    m_doc.undoStack()->beginMacro(tr("Add %n Campaign Design(s)", "", int(chosen.size())));
+    for (const CampaignDialog::Chosen& c : chosen) {
+      Robot robot = c.robot;
+      robot.name = uniqueRobotName(robot.name, m_doc.project().robots);
+      m_doc.addRobot(robot, tr("Add Campaign Design"));
+      names << QString::fromStdString(robot.name);
+      if (c.task && taskText(*c.task) != projectTask) otherTask << names.back();
+    }
+    m_doc.undoStack()->endMacro();
+    m_comparison->setChosenRobots(names);
+    if (auto* dock = findChild<QDockWidget*>("dockComparison")) {
+      dock->show();
+      dock->raise();
+    }
+    log(tr("Added %n campaign design(s) to the project and the comparison: %1", "",
+           int(names.size()))
+            .arg(names.join(", ")));
+    if (!otherTask.isEmpty())
+      log(tr("Note: %1 were designed for another task than the project's; the Comparison dock "
+             "rates them on the project's task.")
+              .arg(otherTask.join(", ")));
+  });
+  dialog->show();
+  log(tr("Opened the campaign %1: %2").arg(folder, dialog->statusText()));
+  return dialog;
 }
 
 bool MainWindow::importUrdf(const QString& path) {

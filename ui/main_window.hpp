@@ -29,6 +29,7 @@ namespace ui {
 
 class AnalysisModel;
 class AnalysisPanel;
+class CampaignDialog;
 class ComparisonView;
 class DesignPanel;
 class TrajectoryPanel;
@@ -72,6 +73,9 @@ public:
   bool importUrdf(const QString& path);
   /// Writes the current robot as URDF (atomically); on failure shows why.
   bool exportUrdf(const QString& path);
+  /// Opens the campaign dialog on a campaign folder or a merged summary (nullptr, with a message
+  /// shown, when it is neither); its chosen designs join the project and the Comparison dock.
+  CampaignDialog* openCampaign(const QString& folder);
   /// Opens the symbolic model dialog of the current robot (nullptr without GiNaC or a robot).
   SymbolicDialog* openSymbolicModel();
   /// Writes a PNG of the whole window.

@@ -4,6 +4,8 @@
 // stays responsive), shown, exported and cancellable.
 
 #include "ui/analysis_model.hpp"
+#include "ui/campaign_dialog.hpp"
+#include "ui/comparison_view.hpp"
 #include "ui/main_window.hpp"
 #ifdef MS_HAVE_URDF
 #include "ui/urdf_import_dialog.hpp"
@@ -13,6 +15,7 @@
 #include "ui/symbolic_dialog.hpp"
 #include "ui_test_support.hpp"
 
+#include "campaign/campaign_merge.hpp"
 #include "kinematics/forward_kinematics.hpp"
 
 #include <QStandardPaths>
@@ -31,6 +34,8 @@
 #include <QTest>
 #include <QHeaderView>
 #include <QTableView>
+#include <QTableWidget>
+#include <filesystem>
 #include <QTimer>
 
 using namespace ms;
@@ -229,6 +234,86 @@ private slots:
       }
       w.document()->undoStack()->setClean();
     }
+  }
+
+  void aCampaignsJobsAndBestDesignsComeIntoTheProject() {
+    // A campaign of four jobs (two robots x two seeds): three finished, one whose input was
+    // damaged after planning (failed).
+    QTemporaryDir tmp;
+    const std::filesystem::path dir = tmp.filePath("campaign").toStdString();
+    // (No raw string literal: moc does not read them.)
+    const std::string text =
+        "{\"campaign\": \"ui-study\", \"project\": \"" +
+        resource("examples/thesis-plate.json").toStdString() +
+        "\", \"settings\": {\"population\": 8, \"generations\": 3}, \"axes\": "
+        "{\"robot\": [\"angular-3dof\", \"scara-4dof\"], \"seed\": [1, 2]}}";
+    writePlan(parseCampaign(text, "."), dir, text);
+    {
+      QFile damaged(QString::fromStdString((dir / "jobs" / "0001-angular-3dof-s2" / "input.json").string()));
+      QVERIFY(damaged.open(QIODevice::WriteOnly));
+      damaged.write("{");
+    }
+    const CampaignPlan plan = loadPlan(dir);
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i)
+      QCOMPARE(runJob(dir, plan, i) == JobOutcome::Finished, i != 1);
+
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    w.show();
+    const std::size_t robotsBefore = w.document()->project().robots.size();
+    CampaignDialog* d = w.openCampaign(QString::fromStdString(dir.string()));
+    QVERIFY(d);
+    QVERIFY2(d->statusText().contains("4 jobs, 3 finished, 1 failed"), qPrintable(d->statusText()));
+    auto* table = ms::ui::test::child<QTableWidget>(d, "campaignTable");
+    QCOMPARE(table->rowCount(), 4);
+    QCOMPARE(table->item(1, 0)->text(), QString("0001-angular-3dof-s2"));
+    QCOMPARE(table->item(1, 3)->text(), QString("failed")); // job, robot, seed, state
+    QVERIFY(table->item(1, table->columnCount() - 1)->text().contains("input.json"));
+    // The most waypoints reached is bold: every finished job reaches all five.
+    QCOMPARE(table->item(0, 5)->text(), QString("5/5"));
+    QVERIFY(table->item(0, 5)->font().bold());
+
+    auto* add = ms::ui::test::child<QPushButton>(d, "campaignAdd");
+    QVERIFY(!add->isEnabled());
+    d->selectJobs({"0000-angular-3dof-s1", "0001-angular-3dof-s2", "0003-scara-4dof-s2"});
+    QCOMPARE(d->chosenDesigns().size(), std::size_t(2)); // the failed job has no design
+    QVERIFY(add->isEnabled());
+    QCOMPARE(add->text(), QString("&Add 2 to Project and Compare"));
+    if (const QString shots = qEnvironmentVariable("MS_UI_SCREENSHOTS"); !shots.isEmpty()) {
+      d->resize(1100, 300);
+      QTest::qWait(300);
+      QVERIFY(d->grab().save(shots + "/campaign-dialog.png"));
+    }
+    add->click();
+    const Project& p = w.document()->project();
+    QCOMPARE(p.robots.size(), robotsBefore + 2);
+    QCOMPARE(p.robots[robotsBefore].name, std::string("0000-angular-3dof-s1"));
+    QCOMPARE(p.robots[robotsBefore + 1].name, std::string("0003-scara-4dof-s2"));
+    QCOMPARE(p.robots[robotsBefore + 1].dof(), 4);
+    QCOMPARE(w.comparisonView()->chosenRobots(),
+             QStringList({"0000-angular-3dof-s1", "0003-scara-4dof-s2"}));
+    w.document()->undoStack()->undo(); // one step
+    QCOMPARE(w.document()->project().robots.size(), robotsBefore);
+    d->close();
+
+    // The merged summary opens too; it cannot be refreshed.
+    const std::filesystem::path merged = tmp.filePath("summary").toStdString();
+    writeSummary(summarizeCampaign(dir, plan), merged);
+    CampaignDialog* s = w.openCampaign(QString::fromStdString(merged.string()));
+    QVERIFY(s);
+    QVERIFY2(s->statusText().contains("merged summary"), qPrintable(s->statusText()));
+    QVERIFY(!ms::ui::test::child<QPushButton>(s, "campaignRefresh")->isEnabled());
+    s->selectJobs({"0002-scara-4dof-s1"});
+    QCOMPARE(s->chosenDesigns().size(), std::size_t(1));
+    QCOMPARE(s->chosenDesigns()[0].robot.dof(), 4);
+    s->close();
+
+    // A folder that is neither is refused with a message.
+    QString message;
+    answerNextMessageBox(QMessageBox::Ok, &message);
+    QVERIFY(!w.openCampaign(tmp.path()));
+    QVERIFY2(message.contains("neither a campaign folder"), qPrintable(message));
+    w.document()->undoStack()->setClean();
   }
 
   void theSymbolicModelIsMadeInTheBackground() {
