@@ -538,6 +538,105 @@
     </message>
 </context>
 <context>
+    <name>ms::ui::CampaignDialog</name>
+    <message>
+        <source>pending</source>
+        <translation>pendiente</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>en ejecución</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrumpido</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>terminado</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallido</translation>
+    </message>
+    <message>
+        <source>undefined</source>
+        <translation>indefinido</translation>
+    </message>
+    <message>
+        <source>Design Campaign</source>
+        <translation>Campaña de diseño</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh</source>
+        <translation>&amp;Actualizar</translation>
+    </message>
+    <message>
+        <source>&amp;Add to Project and Compare</source>
+        <translation>&amp;Añadir al proyecto y comparar</translation>
+    </message>
+    <message>
+        <source>Adds the selected finished jobs&apos; designed robots to the project (one undo step) and compares them in the Comparison dock, on the project&apos;s task</source>
+        <translation>Añade al proyecto los robots diseñados de los trabajos terminados seleccionados (un solo paso de deshacer) y los compara en el panel Comparación, sobre la tarea del proyecto</translation>
+    </message>
+    <message>
+        <source>%1 is neither a campaign folder (with manifest.json) nor a merged summary (with summary.json).</source>
+        <translation>%1 no es ni una carpeta de campaña (con manifest.json) ni un resumen combinado (con summary.json).</translation>
+    </message>
+    <message>
+        <source>Design Campaign %1</source>
+        <translation>Campaña de diseño %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the campaign again: %1</source>
+        <translation>No se puede volver a leer la campaña: %1</translation>
+    </message>
+    <message>
+        <source>Job</source>
+        <translation>Trabajo</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Generations</source>
+        <translation>Generaciones</translation>
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation>Alcanzados</translation>
+    </message>
+    <message>
+        <source>QEP</source>
+        <translation>QEP</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Aptitud</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Mensaje</translation>
+    </message>
+    <message>
+        <source>Campaign &apos;%1&apos; in %2 (%3): %4 jobs, %5. The best finished value of each column is bold.</source>
+        <translation>Campaña «%1» en %2 (%3): %4 trabajos, %5. El mejor valor terminado de cada columna va en negrita.</translation>
+    </message>
+    <message>
+        <source>campaign folder</source>
+        <translation>carpeta de campaña</translation>
+    </message>
+    <message>
+        <source>merged summary</source>
+        <translation>resumen combinado</translation>
+    </message>
+    <message>
+        <source>&amp;Add %1 to Project and Compare</source>
+        <translation>&amp;Añadir %1 al proyecto y comparar</translation>
+    </message>
+</context>
+<context>
     <name>ms::ui::ComparisonModel</name>
     <message>
         <source>%1
@@ -2193,6 +2292,52 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Drives</source>
         <translation>Accionamientos</translation>
+    </message>
+    <message>
+        <source>Open &amp;Campaign…</source>
+        <translation>Abrir &amp;campaña…</translation>
+    </message>
+    <message>
+        <source>A design campaign&apos;s folder or its merged summary: the jobs&apos; states and best designs</source>
+        <translation>La carpeta de una campaña de diseño o su resumen combinado: el estado de los trabajos y los mejores diseños</translation>
+    </message>
+    <message>
+        <source>Open a Campaign Folder or a Merged Summary</source>
+        <translation>Abrir una carpeta de campaña o un resumen combinado</translation>
+    </message>
+    <message>
+        <source>Cannot open the campaign</source>
+        <translation>No se puede abrir la campaña</translation>
+    </message>
+    <message>
+        <source>Cannot open the campaign %1: %2</source>
+        <translation>No se puede abrir la campaña %1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Add %n Campaign Design(s)</source>
+        <translation>
+            <numerusform>Añadir %n diseño de campaña</numerusform>
+            <numerusform>Añadir %n diseños de campaña</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Add Campaign Design</source>
+        <translation>Añadir un diseño de campaña</translation>
+    </message>
+    <message numerus="yes">
+        <source>Added %n campaign design(s) to the project and the comparison: %1</source>
+        <translation>
+            <numerusform>Se añadió %n diseño de campaña al proyecto y a la comparación: %1</numerusform>
+            <numerusform>Se añadieron %n diseños de campaña al proyecto y a la comparación: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Note: %1 were designed for another task than the project&apos;s; the Comparison dock rates them on the project&apos;s task.</source>
+        <translation>Nota: %1 se diseñaron para otra tarea distinta de la del proyecto; el panel Comparación los valora sobre la tarea del proyecto.</translation>
+    </message>
+    <message>
+        <source>Opened the campaign %1: %2</source>
+        <translation>Abierta la campaña %1: %2</translation>
     </message>
 </context>
 <context>
