@@ -76,16 +76,17 @@ int runPlan(const CampaignOptions& o) {
 }
 
 int runJobVerb(const CampaignOptions& o) {
+  // SIGTERM (Slurm's time limit, preemption, scancel), SIGINT and SIGHUP stop the run, which
+  // keeps its checkpoint; the job continues from it when it runs again. Caught from the start,
+  // so that a signal while the job loads stops it the same way.
+  for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(sig, onJobSignal);
   CampaignPlan plan = loadManifest(o.dir); // this job's input only: many jobs start at once
   if (o.index >= plan.jobs.size())
     throw std::invalid_argument("--index " + std::to_string(o.index) + ": the campaign has " +
                                 std::to_string(plan.jobs.size()) + " jobs (0 to " +
                                 std::to_string(plan.jobs.size() - 1) + ")");
   loadJobInput(o.dir, plan.jobs[o.index]);
-  // SIGTERM (Slurm's time limit, preemption, scancel), SIGINT and SIGHUP stop the run, which
-  // keeps its checkpoint; the job continues from it when it runs again.
-  for (int sig : {SIGINT, SIGTERM, SIGHUP})
-    std::signal(sig, onJobSignal);
   JobOptions options;
   options.threads = o.threads;
   options.checkpointSeconds = o.checkpointSeconds;
@@ -188,7 +189,9 @@ int runLocal(const CampaignOptions& o) {
     const CampaignJob& job = plan.jobs[it->second];
     running.erase(it);
     ++done;
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    // A worker the forwarded signal ended before it caught signals was stopped, not failed.
+    if (forwarded && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) code = kJobInterrupted;
     ++outcomes[code];
     const JobStatus s = jobStatus(o.dir, job);
     const double elapsed =

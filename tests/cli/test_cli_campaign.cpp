@@ -115,15 +115,48 @@ TEST(CliCampaign, ASigtermedCampaignContinuesToTheUninterruptedResult) {
   r = run("campaign run " + q(a) + " --jobs 2", true);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("4 of 4 jobs finished"), std::string::npos) << r.out;
-  const std::string log = readAll(a / "jobs" / "0000-evonorm-s1" / "log");
-  EXPECT_NE(log.find("stopped after"), std::string::npos) << log;
-  EXPECT_NE(log.find("continued from generation"), std::string::npos) << log;
+  // An EvoNorm job that the signal stopped mid-run continued from its checkpoint. (A worker
+  // signalled before its run began just runs again.)
+  std::string logs;
+  bool continued = false;
+  for (const char* job : {"0000-evonorm-s1", "0001-evonorm-s2"}) {
+    const std::string log = readAll(a / "jobs" / job / "log");
+    logs += log;
+    continued = continued || (log.find("stopped after") != std::string::npos &&
+                              log.find("continued from generation") != std::string::npos);
+  }
+  EXPECT_TRUE(continued) << logs;
   // The same campaign, uninterrupted, merges to the same tables.
   ASSERT_EQ(run("campaign run " + q(b) + " --jobs 2").status, 0);
   ASSERT_EQ(run("campaign merge " + q(a) + " -o " + q(base / "sa")).status, 0);
   ASSERT_EQ(run("campaign merge " + q(b) + " -o " + q(base / "sb")).status, 0);
   for (const char* f : {"summary.csv", "summary.json", "pareto.csv", "best-designs.json"})
     EXPECT_EQ(readAll(base / "sa" / f), readAll(base / "sb" / f)) << f;
+}
+
+TEST(CliCampaign, AKilledJobContinuesFromItsLastCheckpoint) {
+  // SIGKILL gives no chance to write anything: the job continues from the checkpoint it wrote
+  // last, and its lock is free again.
+  const fs::path base = freshDir("sigkill");
+  const fs::path file = writeCampaign(base, R"("settings": {"population": 6, "generations": 400})");
+  const fs::path dir = base / "c";
+  ASSERT_EQ(run("campaign plan " + q(file) + " -o " + q(dir)).status, 0);
+  const fs::path job = dir / "jobs" / "0000";
+  const Result killed = shell("\"$CLI\" campaign job " + dir.string() +
+                              " --index 0 --checkpoint-every 0 & pid=$!; while [ ! -s " +
+                              (job / "checkpoint.json").string() +
+                              " ]; do sleep 0.01; done; sleep 0.2; kill -KILL $pid; wait $pid; "
+                              "echo status=$?");
+  EXPECT_NE(killed.out.find("status=137"), std::string::npos) << killed.out;
+  Result r = run("campaign status " + q(dir));
+  EXPECT_NE(r.out.find("interrupted"), std::string::npos) << r.out;
+  r = run("campaign job " + q(dir) + " --index 0", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("continued from generation"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(job / "checkpoint.json"));
+  r = run("campaign verify " + q(dir) + " --sample 1");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("0000: identical"), std::string::npos) << r.out;
 }
 
 TEST(CliCampaign, AFailedJobIsReportedAndDoesNotStopTheOthers) {
