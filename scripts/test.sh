@@ -1,34 +1,38 @@
 #!/usr/bin/env bash
 # Builds Manipulator Studio and runs every test: the layer check, the release build (GUI tests
-# under Xvfb), the core tests again under AddressSanitizer + UndefinedBehaviorSanitizer, a build
-# without the optional libraries, the installed programs and the Debian package
-# (scripts/package.sh), and 30 s of fuzzing for each file reader. Installs the Debian
-# packages it needs.
+# under Xvfb, a design campaign on a real single-node Slurm started by the test), the core
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, a build without the optional
+# libraries, the installed programs and the Debian package (scripts/package.sh), and 30 s of
+# fuzzing for each file reader. Installs the Debian packages it needs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Each stage's start time, so a CI log shows where the time goes.
+stage() { echo "== $(date +%T) $*"; }
+
 scripts/install-deps.sh
 
-echo "== the folders of core/ form the documented dependency graph"
+stage "the folders of core/ form the documented dependency graph"
 scripts/check-layers.sh
 jobs=$(nproc)
 
-echo "== release build and all tests (the desktop application's under a virtual X server)"
+stage "release build and all tests (the desktop application's under a virtual X server)"
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset release -j "$jobs"
 
-echo "== installed programs, desktop files and the Debian package"
+stage "installed programs, desktop files and the Debian package"
 scripts/package.sh build/release
 
-echo "== core tests under ASan + UBSan"
+stage "core tests under ASan + UBSan"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 
-echo "== core and CLI without the URDF and symbolic libraries: the fallback branches compile"
+stage "core and CLI without the URDF and symbolic libraries: the fallback branches compile"
 cmake --preset minimal >/dev/null
 cmake --build --preset minimal -j "$jobs"
 
-echo "== fuzzing the project and URDF readers, 30 s each"
+stage "fuzzing the project and URDF readers, 30 s each"
 scripts/fuzz.sh 30
+stage "done"

@@ -50,7 +50,7 @@ struct CampaignPlan {
 
 /// At most this many jobs in one campaign (a Slurm array's usual MaxArraySize is 1001; larger
 /// studies are several campaigns).
-inline constexpr std::size_t kMaxCampaignJobs = 100000;
+inline constexpr std::size_t kMaxCampaignJobs = 10000;
 
 /// Reads and expands a campaign file; relative paths in it are relative to its folder.
 CampaignPlan readCampaign(const std::filesystem::path& file);

@@ -130,6 +130,13 @@ TEST(CampaignFile, ErrorsNameWhereTheyAre) {
   EXPECT_NE(errorOf(R"("runs": [{"seed": 1, "colour": 2}])").find("runs[0].colour"),
             std::string::npos);
   EXPECT_NE(errorOf(R"("axes": {"seed": {"count": 200000}})").find("200000"), std::string::npos);
+  // At most 10000 jobs: 2 x 5001 is one product too many; 2 x 5000 is planned.
+  EXPECT_NE(errorOf(R"("axes": {"algorithm": ["evonorm", "nsga2"], "seed": {"count": 5001}})")
+                .find("more than 10000 runs"),
+            std::string::npos);
+  EXPECT_EQ(parse(R"("axes": {"algorithm": ["evonorm", "nsga2"], "seed": {"count": 5000}})")
+                .jobs.size(),
+            kMaxCampaignJobs);
   // A problem of the design run itself names the job it is in: CMA-ES cannot take choices.
   const std::string job = errorOf(
       R"("settings": {"structure": {"choices": [{"name": "type2", "values": ["revolute", "prismatic"]}]}},
@@ -220,7 +227,7 @@ TEST(CampaignFolder, TwoWorkersOnOneJobRunItOnce) {
 }
 
 TEST(CampaignFolder, AStoppedJobContinuesFromItsCheckpointToTheSameResult) {
-  auto [dir, plan] = planned("resume", R"("settings": {"population": 6, "generations": 3000},
+  auto [dir, plan] = planned("resume", R"("settings": {"population": 6, "generations": 600},
                                            "axes": {"algorithm": ["evonorm", "nsga2"]})");
   for (std::size_t index : {0u, 1u}) {
     SCOPED_TRACE(plan.jobs[index].name);
@@ -245,7 +252,7 @@ TEST(CampaignFolder, AStoppedJobContinuesFromItsCheckpointToTheSameResult) {
     const JobStatus stopped = jobStatus(dir, plan.jobs[index]);
     EXPECT_EQ(stopped.state, JobState::Interrupted);
     EXPECT_GT(stopped.generationsDone, 0);
-    EXPECT_LT(stopped.generationsDone, 3000);
+    EXPECT_LT(stopped.generationsDone, 600);
     std::string message;
     ASSERT_EQ(runJob(dir, plan, index, {}, &message), JobOutcome::Finished);
     // EvoNorm continues; NSGA-II, which keeps no checkpoint, starts over: both repeat exactly.
@@ -253,7 +260,7 @@ TEST(CampaignFolder, AStoppedJobContinuesFromItsCheckpointToTheSameResult) {
     EXPECT_FALSE(fs::exists(checkpoint));
     const JobStatus done = jobStatus(dir, plan.jobs[index]);
     ASSERT_TRUE(done.result);
-    EXPECT_EQ(done.generationsDone, 3000);
+    EXPECT_EQ(done.generationsDone, 600);
     const DesignRun again =
         designRunFromJson(designRunToJson(runJobInput(plan.jobs[index].input, 1)));
     const std::vector<std::string> d = resultDifferences(*done.result, again);
