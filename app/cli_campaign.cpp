@@ -33,11 +33,11 @@ constexpr int kJobBusy = 73;        // another process runs the job
 constexpr int kJobInterrupted = 75; // stopped by a signal; its checkpoint is kept (EX_TEMPFAIL)
 
 struct CampaignOptions {
-  std::string file, dir, out, partition, time, cli;
+  std::string file, dir, out, partition, time, cli, log;
   std::size_t index = 0;
   int jobs = 0, threads = 0, sample = 3, maxRunning = 0;
   double checkpointSeconds = 10.0;
-  bool submit = false, force = false;
+  bool submit = false, force = false, quietIfBusy = false;
 };
 
 std::atomic<bool> g_stop{false};
@@ -94,11 +94,26 @@ int runJobVerb(const CampaignOptions& o) {
     g_service = s;
     if (s && g_stop) s->stop();
   };
+  // The job's log is written only by the process that holds the job's lock.
+  options.onLocked = [&o] {
+    if (o.log.empty()) return;
+    const int fd = ::open(o.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd < 0) return; // the output stays where it was
+    std::fflush(stdout);
+    std::cerr.flush();
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::close(fd);
+  };
+  const std::string name = plan.jobs[o.index].name;
+  options.onFinish = [&name](JobOutcome, const std::string& text) {
+    std::cerr << name << ": " << text << std::endl; // into the log, while the lock is held
+  };
   std::string message;
   const JobOutcome outcome = runJob(o.dir, plan, o.index, options, &message);
   for (int sig : {SIGINT, SIGTERM, SIGHUP})
     std::signal(sig, SIG_DFL);
-  std::cerr << plan.jobs[o.index].name << ": " << message << "\n";
+  if (outcome == JobOutcome::Busy && !o.quietIfBusy) std::cerr << name << ": " << message << "\n";
   switch (outcome) {
   case JobOutcome::Finished:
   case JobOutcome::AlreadyFinished: return 0;
@@ -150,19 +165,22 @@ int runLocal(const CampaignOptions& o) {
     while (!g_stop && next < todo.size() && static_cast<int>(running.size()) < workers) {
       const CampaignJob& job = plan.jobs[todo[next++]];
       const std::string log = (jobFolder(o.dir, job) / "log").string();
-      const std::vector<std::string> args{self,           "campaign",
-                                          "job",          o.dir,
-                                          "--index",      std::to_string(job.index),
-                                          "--threads",    std::to_string(threads),
-                                          "--checkpoint-every", std::to_string(o.checkpointSeconds)};
+      const std::vector<std::string> args{self,
+                                          "campaign",
+                                          "job",
+                                          o.dir,
+                                          "--index",
+                                          std::to_string(job.index),
+                                          "--threads",
+                                          std::to_string(threads),
+                                          "--checkpoint-every",
+                                          std::to_string(o.checkpointSeconds),
+                                          "--log",
+                                          log,
+                                          "--quiet-if-busy"};
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot start a worker: fork failed");
       if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-        if (fd >= 0) {
-          ::dup2(fd, STDOUT_FILENO);
-          ::dup2(fd, STDERR_FILENO);
-        }
         std::vector<char*> argv;
         for (const std::string& a : args)
           argv.push_back(const_cast<char*>(a.c_str()));
@@ -212,12 +230,13 @@ int runLocal(const CampaignOptions& o) {
   for (int sig : {SIGINT, SIGTERM, SIGHUP})
     std::signal(sig, SIG_DFL);
 
-  std::size_t finished = 0, interrupted = 0;
+  std::size_t finished = 0, interrupted = 0, elsewhere = 0;
   long evaluated = 0; // by the jobs this run finished
   for (const CampaignJob& job : plan.jobs) {
     const JobStatus s = jobStatus(o.dir, job);
     finished += s.state == JobState::Finished;
     interrupted += s.state == JobState::Interrupted;
+    elsewhere += s.state == JobState::Running; // another process holds its lock
     if (s.state == JobState::Finished &&
         std::find(todo.begin(), todo.end(), job.index) != todo.end())
       evaluated += s.evaluations;
@@ -231,6 +250,7 @@ int runLocal(const CampaignOptions& o) {
               << formatNumber(static_cast<double>(evaluated) / wall / used, 4)
               << " designs per second per core, with each job's start\n";
   std::cerr << finished << " of " << plan.jobs.size() << " jobs finished";
+  if (elsewhere) std::cerr << ", " << elsewhere << " running in another process";
   if (interrupted) std::cerr << ", " << interrupted << " interrupted (run again to continue)";
   if (!failures.empty()) {
     std::cerr << ", " << failures.size() << " failed:\n";
@@ -240,7 +260,7 @@ int runLocal(const CampaignOptions& o) {
     std::cerr << "\n";
   }
   if (g_stop) return kJobInterrupted;
-  return failures.empty() && finished == plan.jobs.size() ? 0 : 1;
+  return failures.empty() && finished + elsewhere == plan.jobs.size() ? 0 : 1;
 }
 
 /// "0-3,5,7-9": Slurm's --array list of the indices.
@@ -268,6 +288,10 @@ int runSlurm(const CampaignOptions& o) {
   }
   const fs::path dir = fs::absolute(o.dir).lexically_normal();
   const std::string cli = o.cli.empty() ? selfPath() : o.cli;
+  // #SBATCH lines cannot quote: a path with white space would be cut there.
+  if (dir.string().find_first_of(" \t\n") != std::string::npos)
+    throw std::invalid_argument(dir.string() + ": Slurm's #SBATCH lines cannot hold a path with "
+                                               "spaces; move the campaign folder");
   fs::create_directories(dir / "slurm");
   std::ostringstream s;
   s << "#!/bin/bash\n"
@@ -432,6 +456,10 @@ void addCampaignCommands(CLI::App& app) {
   job->add_option("--checkpoint-every", o.checkpointSeconds,
                   "seconds between checkpoints (default 10)")
       ->check(CLI::NonNegativeNumber);
+  job->add_option("--log", o.log,
+                  "append the job's output to this file once the job is this process's");
+  job->add_flag("--quiet-if-busy", o.quietIfBusy,
+                "say nothing when another process runs the job (the caller reports it)");
   job->callback(verb([] { return runJobVerb(o); }));
 
   CLI::App* slurm = campaign->add_subcommand(

@@ -14,11 +14,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-180}
 build=build/fuzz
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g -O1"
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1 -O1"
 # As MS_SANITIZE does: Eigen and the prebuilt libpagmo must agree on aligned allocation.
 flags="$flags -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 
+# -O1 -g1 as libFuzzer advises (the build type's own -O2 -g compiles a third longer).
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO=-DNDEBUG -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-DNDEBUG \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \

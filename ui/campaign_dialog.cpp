@@ -127,8 +127,8 @@ bool CampaignDialog::open(const QString& folder, QString* error) {
 void CampaignDialog::refresh() {
   if (!m_live) return;
   try {
-    m_plan = loadPlan(m_folder.toStdString());
-    m_summary = summarizeCampaign(m_folder.toStdString(), m_plan);
+    // Only the unfinished jobs: a finished job's result never changes.
+    refreshSummary(m_summary, m_folder.toStdString(), m_plan);
   } catch (const std::exception& e) {
     m_status->setText(tr("Cannot read the campaign again: %1").arg(QString::fromStdString(e.what())));
     m_timer->stop();

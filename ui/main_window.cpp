@@ -637,7 +637,11 @@ CampaignDialog* MainWindow::openCampaign(const QString& folder) {
   auto* dialog = new CampaignDialog(this);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   QString error;
-  if (!dialog->open(folder, &error)) {
+  // Reading every finished job's result takes about a second for 300 jobs.
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const bool opened = dialog->open(folder, &error);
+  QApplication::restoreOverrideCursor();
+  if (!opened) {
     delete dialog;
     QMessageBox::warning(this, tr("Cannot open the campaign"), error);
     log(tr("Cannot open the campaign %1: %2").arg(folder, error));

@@ -80,6 +80,18 @@ std::string errorMessage(const fs::path& file) {
   }
 }
 
+/// A job's checkpoint file; an unreadable one names itself and the way out.
+DesignRun readCheckpointFile(const fs::path& file) {
+  try {
+    return designRunFromJson(readText(file));
+  } catch (const ProjectError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what() +
+                             " (remove the file to start the job over)");
+  }
+}
+
 void writeError(const fs::path& folder, const std::string& message) {
   const nlohmann::json doc{{"message", message}};
   writeFileAtomically(folder / kError, doc.dump(2) + "\n");
@@ -148,15 +160,36 @@ void writePlan(const CampaignPlan& plan, const fs::path& dir, const std::string&
     throw std::runtime_error(dir.string() +
                              ": already holds a campaign plan (manifest.json); its jobs may have "
                              "results, so plan into another folder");
-  fs::create_directories(dir / "jobs");
-  for (const CampaignJob& job : plan.jobs) {
-    const fs::path folder = jobFolder(dir, job);
-    fs::create_directories(folder);
-    saveProject(job.input, folder / kInput, WriteMode::Replace);
+  if (fs::exists(dir) && !fs::is_empty(dir))
+    throw std::runtime_error(dir.string() + ": exists and is not empty; plan into a new or "
+                                            "empty folder");
+  // The whole plan is written beside the folder, then renamed to it: a plan is there complete
+  // or not at all, and of two processes planning into one folder, one wins and one fails.
+  const fs::path absolute = fs::absolute(dir).lexically_normal();
+  const fs::path parent = absolute.parent_path();
+  fs::create_directories(parent);
+  const fs::path partial =
+      parent / (absolute.filename().string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(partial);
+  try {
+    fs::create_directories(partial / "jobs");
+    for (const CampaignJob& job : plan.jobs) {
+      const fs::path folder = jobFolder(partial, job);
+      fs::create_directories(folder);
+      saveProject(job.input, folder / kInput, WriteMode::NoReplace);
+    }
+    writeFileAtomically(partial / "campaign.json", campaignText, WriteMode::NoReplace);
+    writeFileAtomically(partial / "manifest.json", manifestToJson(plan), WriteMode::NoReplace);
+    std::error_code ec;
+    fs::rename(partial, absolute, ec); // replaces an empty folder, never a full one
+    if (ec)
+      throw std::runtime_error(dir.string() + ": cannot be made the campaign folder (" +
+                               ec.message() + "); plan into a new or empty folder");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(partial, ignored);
+    throw;
   }
-  writeFileAtomically(dir / "campaign.json", campaignText);
-  // The manifest last: a folder with a manifest has every input.
-  writeFileAtomically(dir / "manifest.json", manifestToJson(plan), WriteMode::NoReplace);
 }
 
 CampaignPlan loadManifest(const fs::path& dir) {
@@ -228,7 +261,7 @@ JobStatus jobStatus(const fs::path& dir, const CampaignJob& job) {
       return s;
     }
     if (fs::exists(folder / kCheckpoint)) {
-      progress(designRunFromJson(readText(folder / kCheckpoint)));
+      progress(readCheckpointFile(folder / kCheckpoint));
       s.state = running ? JobState::Running : JobState::Interrupted;
       s.message = std::to_string(s.generationsDone) + " of " + std::to_string(s.generations) +
                   " generations";
@@ -273,24 +306,32 @@ JobOutcome runJob(const fs::path& dir, const CampaignPlan& plan, std::size_t ind
                             "), not " + std::to_string(index));
   const CampaignJob& entry = plan.jobs[index];
   const fs::path folder = jobFolder(dir, entry);
+  std::string said;
   const auto say = [&](std::string text) {
+    said = text;
     if (message) *message = std::move(text);
+  };
+  // Each outcome once the lock is held is reported while it is still held.
+  const auto done = [&](JobOutcome outcome) {
+    if (options.onFinish) options.onFinish(outcome, said);
+    return outcome;
   };
   JobLock lock(folder / kLock);
   if (!lock.held()) {
     say("another process is running this job");
     return JobOutcome::Busy;
   }
+  if (options.onLocked) options.onLocked();
   if (fs::exists(folder / kResult)) {
     say("finished before");
-    return JobOutcome::AlreadyFinished;
+    return done(JobOutcome::AlreadyFinished);
   }
   try {
     if (!entry.inputError.empty()) throw std::runtime_error(entry.inputError);
     DesignJob job = designJob(entry.input, options.threads > 0 ? options.threads : plan.threads);
     std::string resumed;
     if (fs::exists(folder / kCheckpoint)) {
-      const DesignRun saved = designRunFromJson(readText(folder / kCheckpoint));
+      const DesignRun saved = readCheckpointFile(folder / kCheckpoint);
       if (saved.checkpoint && canContinue(job.settings.algorithm)) {
         job.resume = saved.checkpoint;
         resumed = " (continued from generation " + std::to_string(generationsRun(saved.history)) +
@@ -316,14 +357,14 @@ JobOutcome runJob(const fs::path& dir, const CampaignPlan& plan, std::size_t ind
       saveCheckpoint(run);
       say("stopped after " + std::to_string(generationsRun(run.history)) + " of " +
           std::to_string(run.settings.generations) + " generations; its checkpoint is kept");
-      return JobOutcome::Interrupted;
+      return done(JobOutcome::Interrupted);
     }
     saveProject(jobResultProject(entry.input, std::move(run)), folder / kResult,
                 WriteMode::NoReplace);
     fs::remove(folder / kCheckpoint);
     fs::remove(folder / kError);
     say("finished" + resumed);
-    return JobOutcome::Finished;
+    return done(JobOutcome::Finished);
   } catch (const std::exception& e) {
     if (options.onService) options.onService(nullptr);
     say(e.what());
@@ -331,7 +372,7 @@ JobOutcome runJob(const fs::path& dir, const CampaignPlan& plan, std::size_t ind
       writeError(folder, e.what());
     } catch (const std::exception&) { // the message still reaches the caller
     }
-    return JobOutcome::Failed;
+    return done(JobOutcome::Failed);
   }
 }
 

@@ -28,9 +28,10 @@ namespace ms {
 
 class DesignService;
 
-/// Writes `plan` into `dir` (created if needed): the manifest, each job's input, and
-/// `campaignText` as campaign.json. Refuses (std::runtime_error) a folder that already holds a
-/// manifest, so a plan never replaces one whose jobs may have results.
+/// Writes `plan` as the folder `dir` (new, or empty): the manifest, each job's input, and
+/// `campaignText` as campaign.json, first beside it and then renamed to it, so that the plan is
+/// there complete or not at all. Refuses (std::runtime_error) a folder that holds anything, so
+/// a plan never replaces one whose jobs may have results.
 void writePlan(const CampaignPlan& plan, const std::filesystem::path& dir,
                const std::string& campaignText);
 /// The plan in `dir`, with every job's input read (a job whose input cannot be read gets its
@@ -74,6 +75,12 @@ struct JobOptions {
   /// Called with the job's service once it exists and before it runs (a signal handler's stop
   /// target), and with nullptr when the run is over.
   std::function<void(DesignService*)> onService;
+  /// Called once the job's lock is held, before anything is written into its folder (the CLI
+  /// sends its output to the job's log there, which only the lock's holder may write).
+  std::function<void()> onLocked;
+  /// Called with the outcome and its message before the lock is released (every outcome but
+  /// Busy).
+  std::function<void(JobOutcome, const std::string&)> onFinish;
 };
 
 /// Runs job `index` of the plan in `dir`: takes its lock (Busy if another process has it),

@@ -64,47 +64,54 @@ std::size_t CampaignSummary::count(JobState state) const {
       std::count_if(rows.begin(), rows.end(), [&](const CampaignRow& r) { return r.state == state; }));
 }
 
+namespace {
+
+/// One job's row from its files (job names are unique, so each designed robot is named after
+/// its job).
+CampaignRow jobRow(const fs::path& dir, const CampaignPlan& plan, const CampaignJob& job) {
+  JobStatus status = jobStatus(dir, job);
+  CampaignRow r;
+  r.index = job.index;
+  r.job = job.name;
+  r.labels = job.labels;
+  r.state = status.state;
+  r.message = status.message;
+  r.generationsDone = status.generationsDone;
+  r.generations = status.generations;
+  r.seconds = status.seconds;
+  r.evaluations = status.evaluations;
+  r.task = job.input.task;
+  r.waypoints = static_cast<int>(job.input.task.waypoints.size());
+  if (status.result) {
+    const DesignRun& run = *status.result;
+    r.reached = run.best.reached;
+    r.qep = run.best.qep;
+    r.fitness = run.bestFitness;
+    r.indices = run.best.indices;
+    if (status.resultProject)
+      for (const Robot& robot : status.resultProject->robots)
+        if (!run.resultRobot.empty() && robot.name == run.resultRobot) {
+          Robot designed = robot;
+          designed.name = job.name;
+          std::string labels;
+          for (const auto& [axis, value] : job.labels)
+            labels += (labels.empty() ? "" : ", ") + axis + " " + value;
+          designed.description = "Campaign " + plan.name + ", job " + job.name + " (" + labels +
+                                 "): " + robot.description;
+          r.designed = std::move(designed);
+        }
+    r.run = *status.result;
+  }
+  return r;
+}
+
+} // namespace
+
 CampaignSummary summarizeCampaign(const fs::path& dir, const CampaignPlan& plan) {
   CampaignSummary s;
   s.campaign = plan.name;
-  std::vector<Robot> names; // the designed robots so far, for unique names
-  for (const CampaignJob& job : plan.jobs) {
-    JobStatus status = jobStatus(dir, job);
-    CampaignRow r;
-    r.index = job.index;
-    r.job = job.name;
-    r.labels = job.labels;
-    r.state = status.state;
-    r.message = status.message;
-    r.generationsDone = status.generationsDone;
-    r.generations = status.generations;
-    r.seconds = status.seconds;
-    r.evaluations = status.evaluations;
-    r.task = job.input.task;
-    r.waypoints = static_cast<int>(job.input.task.waypoints.size());
-    if (status.result) {
-      const DesignRun& run = *status.result;
-      r.reached = run.best.reached;
-      r.qep = run.best.qep;
-      r.fitness = run.bestFitness;
-      r.indices = run.best.indices;
-      if (status.resultProject)
-        for (const Robot& robot : status.resultProject->robots)
-          if (!run.resultRobot.empty() && robot.name == run.resultRobot) {
-            Robot designed = robot;
-            designed.name = uniqueRobotName(job.name, names);
-            std::string labels;
-            for (const auto& [axis, value] : job.labels)
-              labels += (labels.empty() ? "" : ", ") + axis + " " + value;
-            designed.description = "Campaign " + plan.name + ", job " + job.name + " (" + labels +
-                                   "): " + robot.description;
-            names.push_back(designed);
-            r.designed = std::move(designed);
-          }
-      r.run = *status.result;
-    }
-    s.rows.push_back(std::move(r));
-  }
+  for (const CampaignJob& job : plan.jobs)
+    s.rows.push_back(jobRow(dir, plan, job));
   if (!s.rows.empty())
     for (std::size_t a = 0; a < s.rows.front().labels.size(); ++a) {
       bool varies = false;
@@ -113,6 +120,21 @@ CampaignSummary summarizeCampaign(const fs::path& dir, const CampaignPlan& plan)
       if (varies) s.varying.push_back(s.rows.front().labels[a].first);
     }
   return s;
+}
+
+std::size_t refreshSummary(CampaignSummary& summary, const fs::path& dir,
+                           const CampaignPlan& plan) {
+  if (summary.rows.size() != plan.jobs.size()) {
+    summary = summarizeCampaign(dir, plan);
+    return plan.jobs.size();
+  }
+  std::size_t read = 0;
+  for (std::size_t i = 0; i < plan.jobs.size(); ++i)
+    if (summary.rows[i].state != JobState::Finished) {
+      summary.rows[i] = jobRow(dir, plan, plan.jobs[i]);
+      ++read;
+    }
+  return read;
 }
 
 std::string summaryTable(const CampaignSummary& s, TableFormat format) {

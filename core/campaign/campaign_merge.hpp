@@ -47,6 +47,11 @@ struct CampaignSummary {
 
 /// Every job's status in `dir`, with the finished ones' results.
 CampaignSummary summarizeCampaign(const std::filesystem::path& dir, const CampaignPlan& plan);
+/// Reads again the jobs of `summary` (made by summarizeCampaign() from `plan`) that were not
+/// finished: a finished job's result never changes, so a live view of a large campaign reads
+/// only what can have changed. Returns how many jobs it read.
+std::size_t refreshSummary(CampaignSummary& summary, const std::filesystem::path& dir,
+                           const CampaignPlan& plan);
 
 /// The finished runs, one row each: the job, its varying labels, waypoints reached, QEP, the
 /// run's fitness and the six index means of its best design; the best value of each column

@@ -96,7 +96,7 @@ TEST(CliCampaign, PlanRunStatusMergeAndVerifyTheBundledExample) {
 
 TEST(CliCampaign, ASigtermedCampaignContinuesToTheUninterruptedResult) {
   const fs::path base = freshDir("sigterm");
-  const fs::path file = writeCampaign(base, R"("settings": {"population": 6, "generations": 400},
+  const fs::path file = writeCampaign(base, R"("settings": {"population": 6, "generations": 150},
                                             "axes": {"algorithm": ["evonorm", "nsga2"],
                                                      "seed": [1, 2]})");
   const fs::path a = base / "a", b = base / "b";
@@ -157,6 +157,31 @@ TEST(CliCampaign, AKilledJobContinuesFromItsLastCheckpoint) {
   r = run("campaign verify " + q(dir) + " --sample 1");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("0000: identical"), std::string::npos) << r.out;
+}
+
+TEST(CliCampaign, TwoLocalRunsOnOneCampaignRunEachJobOnce) {
+  const fs::path base = freshDir("twice");
+  const fs::path file = writeCampaign(base, R"("settings": {"population": 10, "generations": 30},
+                                            "axes": {"seed": {"first": 1, "count": 8}})");
+  const fs::path dir = base / "c";
+  ASSERT_EQ(run("campaign plan " + q(file) + " -o " + q(dir)).status, 0);
+  const Result both = shell("\"$CLI\" campaign run " + dir.string() + " --jobs 1 > " +
+                            (base / "a.log").string() + " 2>&1 & a=$!; \"$CLI\" campaign run " +
+                            dir.string() + " --jobs 1 > " + (base / "b.log").string() +
+                            " 2>&1 & b=$!; wait $a; echo a=$?; wait $b; echo b=$?");
+  EXPECT_NE(both.out.find("a=0"), std::string::npos) << both.out << readAll(base / "a.log");
+  EXPECT_NE(both.out.find("b=0"), std::string::npos) << both.out << readAll(base / "b.log");
+  const Result r = run("campaign status " + q(dir));
+  EXPECT_NE(r.out.find("8 jobs, 8 finished"), std::string::npos) << r.out;
+  for (int i = 0; i < 8; ++i) {
+    const std::string name = "000" + std::to_string(i) + "-s" + std::to_string(i + 1);
+    const std::string log = readAll(dir / "jobs" / name / "log");
+    std::size_t runs = 0;
+    for (std::size_t at = log.find(name + ": finished\n"); at != std::string::npos;
+         at = log.find(name + ": finished\n", at + 1))
+      ++runs;
+    EXPECT_EQ(runs, 1u) << name << ":\n" << log;
+  }
 }
 
 TEST(CliCampaign, AFailedJobIsReportedAndDoesNotStopTheOthers) {

@@ -177,6 +177,18 @@ TEST(CampaignFolder, AJobRunsOnceAndIsSkippedWhenFinished) {
   auto [dir, plan] = planned("once", R"("settings": {"population": 8, "generations": 3},
                                          "axes": {"seed": [1, 2]})");
   EXPECT_THROW(writePlan(plan, dir, "{}"), std::runtime_error); // never over a plan
+  // Nor into a folder that holds something else; an empty one is fine.
+  const fs::path other = dir.parent_path() / "other";
+  fs::create_directories(other);
+  std::ofstream(other / "notes.txt") << "mine";
+  EXPECT_THROW(writePlan(plan, other, "{}"), std::runtime_error);
+  EXPECT_EQ(std::distance(fs::directory_iterator(other), fs::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.parent_path()), fs::directory_iterator()), 2)
+      << "no partial plan is left beside them";
+  const fs::path empty = dir.parent_path() / "empty";
+  fs::create_directories(empty);
+  EXPECT_NO_THROW(writePlan(plan, empty, "{}"));
+  EXPECT_TRUE(fs::exists(empty / "manifest.json"));
   EXPECT_EQ(jobStatus(dir, plan.jobs[0]).state, JobState::Pending);
   std::string message;
   EXPECT_EQ(runJob(dir, plan, 0, {}, &message), JobOutcome::Finished) << message;
@@ -289,6 +301,21 @@ TEST(CampaignFolder, AFailedJobIsReportedAndTheOthersRun) {
   const CampaignSummary summary = summarizeCampaign(dir, plan);
   EXPECT_EQ(summary.count(JobState::Finished), 2u);
   EXPECT_EQ(summary.count(JobState::Failed), 1u);
+}
+
+TEST(CampaignFolder, ADamagedCheckpointSaysWhichFileAndWhatToDo) {
+  auto [dir, plan] = planned("badcheckpoint", R"("settings": {"population": 8, "generations": 3})");
+  const fs::path checkpoint = jobFolder(dir, plan.jobs[0]) / "checkpoint.json";
+  std::ofstream(checkpoint) << "{\"algorithm\": \"simplex\"}";
+  std::string message;
+  EXPECT_EQ(runJob(dir, plan, 0, {}, &message), JobOutcome::Failed);
+  EXPECT_NE(message.find("checkpoint.json"), std::string::npos) << message;
+  EXPECT_NE(message.find("remove the file to start the job over"), std::string::npos) << message;
+  const JobStatus s = jobStatus(dir, plan.jobs[0]);
+  EXPECT_EQ(s.state, JobState::Failed);
+  EXPECT_NE(s.message.find("checkpoint.json"), std::string::npos) << s.message;
+  fs::remove(checkpoint);
+  EXPECT_EQ(runJob(dir, plan, 0), JobOutcome::Finished);
 }
 
 TEST(CampaignFolder, ADifferenceInAResultIsFound) {
@@ -411,6 +438,14 @@ TEST(CampaignMerge, ASummaryIsWrittenAndReadBack) {
   ASSERT_TRUE(back.rows[1].designed);
   EXPECT_EQ(back.rows[1].designed->joints.size(), 4u);
   EXPECT_EQ(summaryTable(back, TableFormat::Csv), summaryTable(s, TableFormat::Csv));
+
+  // A live view reads again only the jobs that were not finished.
+  CampaignSummary live = s;
+  ASSERT_EQ(runJob(dir, plan, 0), JobOutcome::Finished);
+  EXPECT_EQ(refreshSummary(live, dir, plan), 1u);
+  EXPECT_EQ(live.rows[0].state, JobState::Finished);
+  EXPECT_EQ(live.rows[1].qep, s.rows[1].qep);
+  EXPECT_EQ(refreshSummary(live, dir, plan), 0u);
 }
 
 } // namespace
