@@ -275,11 +275,7 @@ int runDesign(const Options& o) {
     job.settings = designSettings(o, stored, robot, base ? &*base : nullptr);
   }
   if (job.settings.drives.use) { // the bundled catalogue, and the run's own file on top
-    DriveCatalogue catalogue = bundledDriveCatalogue();
-    if (!job.settings.drives.catalogueFile.empty())
-      catalogue = mergeCatalogues(std::move(catalogue),
-                                  loadDriveCatalogue(job.settings.drives.catalogueFile));
-    job.settings.drives.catalogue = std::make_shared<const DriveCatalogue>(std::move(catalogue));
+    loadRunCatalogue(job.settings.drives);
     if (o.driveGenes && !o.resume) {
       std::erase_if(job.settings.choices,
                     [](const DesignChoice& c) { return c.kind == ChoiceKind::Drive; });

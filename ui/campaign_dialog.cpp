@@ -163,24 +163,7 @@ void CampaignDialog::fill() {
   m_table->setHorizontalHeaderLabels(header);
   m_table->setRowCount(static_cast<int>(m_summary.rows.size()));
 
-  // The best finished value of each numeric column (smaller is better after the sign).
-  const auto bestOf = [&](auto value) {
-    double best = std::numeric_limits<double>::quiet_NaN();
-    for (const CampaignRow& r : m_summary.rows)
-      if (r.state == JobState::Finished) {
-        const double v = value(r);
-        if (!std::isnan(v) && !(best <= v)) best = v;
-      }
-    return best;
-  };
-  const double bestReached = bestOf([](const CampaignRow& r) { return -double(r.reached); });
-  const double bestQep = bestOf([](const CampaignRow& r) { return r.qep; });
-  std::array<double, 6> bestIndex{};
-  std::array<double, 6> sign{};
-  for (std::size_t k = 0; k < 6; ++k) {
-    sign[k] = indexDirection(kAllIndices[k]) == Better::Lower ? 1.0 : -1.0;
-    bestIndex[k] = bestOf([&](const CampaignRow& r) { return sign[k] * r.indices[k]; });
-  }
+  const std::vector<RowBests> bests = rowBests(m_summary); // as the merged tables mark them
   QFont bold = m_table->font();
   bold.setBold(true);
 
@@ -209,13 +192,14 @@ void CampaignDialog::fill() {
       if (best) item->setFont(bold);
       m_table->setItem(row, column, item);
     };
+    const RowBests& b = bests[static_cast<std::size_t>(row)];
     put(first + 2, done ? QString("%1/%2").arg(r.reached).arg(r.waypoints) : QString(),
-        done ? r.reached : nan, done && -double(r.reached) == bestReached);
-    put(first + 3, done ? number(r.qep) : QString(), done ? r.qep : nan, done && r.qep == bestQep);
-    put(first + 4, done ? number(r.fitness) : QString(), done ? r.fitness : nan, false);
+        done ? r.reached : nan, b.reached);
+    put(first + 3, done ? number(r.qep) : QString(), done ? r.qep : nan, b.qep);
+    put(first + 4, done ? number(r.fitness) : QString(), done ? r.fitness : nan, b.fitness);
     for (std::size_t k = 0; k < 6; ++k)
       put(first + 5 + static_cast<int>(k), done ? number(r.indices[k]) : QString(),
-          done ? r.indices[k] : nan, done && sign[k] * r.indices[k] == bestIndex[k]);
+          done ? r.indices[k] : nan, b.indices[k]);
     auto* message = new QTableWidgetItem(QString::fromStdString(r.message));
     message->setToolTip(QString::fromStdString(r.message));
     m_table->setItem(row, first + 11, message);

@@ -52,23 +52,6 @@ namespace ui {
 namespace {
 
 /// The bundled drive catalogue, shared by every run that sizes drives.
-std::shared_ptr<const DriveCatalogue> bundledCatalogue() {
-  static const auto catalogue = std::make_shared<const DriveCatalogue>(bundledDriveCatalogue());
-  return catalogue;
-}
-
-/// The catalogue a run that sizes drives uses: the bundled one, with the run's own file (as
-/// the CLI's --catalogue gave it) on top. \throws ProjectError when that file cannot be read.
-void loadRunCatalogue(DriveTerm& drives) {
-  if (!drives.use || drives.catalogue) return;
-  if (drives.catalogueFile.empty()) {
-    drives.catalogue = bundledCatalogue();
-    return;
-  }
-  drives.catalogue = std::make_shared<const DriveCatalogue>(
-      mergeCatalogues(bundledDriveCatalogue(), loadDriveCatalogue(drives.catalogueFile)));
-}
-
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
 

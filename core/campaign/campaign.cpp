@@ -5,6 +5,7 @@
 #include "io/design_json.hpp"
 #include "io/drive_catalogue.hpp"
 #include "io/read_file.hpp"
+#include "io/table_export.hpp"
 #include "search/history.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <cstring>
 #include <fcntl.h>
-#include <sstream>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -28,14 +28,6 @@ constexpr const char* kResult = "result.json";
 constexpr const char* kCheckpoint = "checkpoint.json";
 constexpr const char* kError = "error.json";
 constexpr const char* kLock = "lock";
-
-std::string readText(const fs::path& file) {
-  try {
-    return readFileLimited(file);
-  } catch (const std::runtime_error& e) {
-    throw ProjectError(file.string(), "", e.what());
-  }
-}
 
 /// A job folder's lock, held while the object lives (flock: released by the kernel when the
 /// process ends however it ends, so a killed job never leaves a stale lock).
@@ -73,7 +65,7 @@ bool lockHeld(const fs::path& file) {
 
 std::string errorMessage(const fs::path& file) {
   try {
-    const auto doc = nlohmann::json::parse(readText(file));
+    const auto doc = nlohmann::json::parse(readCampaignFile(file));
     return doc.at("message").get<std::string>();
   } catch (const std::exception& e) {
     return "the job failed; its error.json cannot be read (" + std::string(e.what()) + ")";
@@ -83,7 +75,7 @@ std::string errorMessage(const fs::path& file) {
 /// A job's checkpoint file; an unreadable one names itself and the way out.
 DesignRun readCheckpointFile(const fs::path& file) {
   try {
-    return designRunFromJson(readText(file));
+    return designRunFromJson(readCampaignFile(file));
   } catch (const ProjectError&) {
     throw;
   } catch (const std::exception& e) {
@@ -106,25 +98,12 @@ DesignJob designJob(const Project& input, int threads) {
   job.templ = input.robots.front();
   job.task = input.task;
   job.threads = threads;
-  if (job.settings.drives.use) {
-    DriveCatalogue catalogue = bundledDriveCatalogue();
-    if (!job.settings.drives.catalogueFile.empty())
-      catalogue = mergeCatalogues(std::move(catalogue),
-                                  loadDriveCatalogue(job.settings.drives.catalogueFile));
-    job.settings.drives.catalogue = std::make_shared<const DriveCatalogue>(std::move(catalogue));
-  }
+  loadRunCatalogue(job.settings.drives);
   return job;
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 void compareNumber(std::vector<std::string>& out, const std::string& what, double a, double b) {
-  if (!(a == b || (std::isnan(a) && std::isnan(b)))) out.push_back(what + ": " + num(a) + " != " + num(b));
+  if (!(a == b || (std::isnan(a) && std::isnan(b)))) out.push_back(what + ": " + formatNumber(a, 17) + " != " + formatNumber(b, 17));
 }
 
 void compareEvaluation(std::vector<std::string>& out, const std::string& what,
@@ -154,6 +133,14 @@ void compareVector(std::vector<std::string>& out, const std::string& what,
 } // namespace
 
 fs::path jobFolder(const fs::path& dir, const CampaignJob& job) { return dir / "jobs" / job.name; }
+
+std::string readCampaignFile(const fs::path& file) {
+  try {
+    return readFileLimited(file);
+  } catch (const std::runtime_error& e) {
+    throw ProjectError(file.string(), "", e.what());
+  }
+}
 
 void writePlan(const CampaignPlan& plan, const fs::path& dir, const std::string& campaignText) {
   if (fs::exists(dir / "manifest.json"))
@@ -198,7 +185,7 @@ CampaignPlan loadManifest(const fs::path& dir) {
     throw ProjectError(dir.string(), "",
                        "not a campaign folder: it has no manifest.json (make one with "
                        "'manipulator-cli campaign plan CAMPAIGN.json -o DIR')");
-  return manifestFromJson(readText(manifest), manifest.string());
+  return manifestFromJson(readCampaignFile(manifest), manifest.string());
 }
 
 void loadJobInput(const fs::path& dir, CampaignJob& job) {

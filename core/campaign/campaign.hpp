@@ -43,6 +43,8 @@ CampaignPlan loadManifest(const std::filesystem::path& dir);
 void loadJobInput(const std::filesystem::path& dir, CampaignJob& job);
 
 std::filesystem::path jobFolder(const std::filesystem::path& dir, const CampaignJob& job);
+/// A campaign folder's file as text (at most kMaxFileBytes); throws ProjectError naming it.
+std::string readCampaignFile(const std::filesystem::path& file);
 
 enum class JobState { Pending, Running, Interrupted, Finished, Failed };
 /// "pending", "running", "interrupted", "finished", "failed".

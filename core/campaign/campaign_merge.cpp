@@ -1,7 +1,6 @@
 #include "campaign/campaign_merge.hpp"
 
 #include "io/atomic_file.hpp"
-#include "io/read_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -39,22 +38,6 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
     better = better || a[i] < b[i];
   }
   return better;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s)
-    out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string readText(const fs::path& file) {
-  try {
-    return readFileLimited(file);
-  } catch (const std::runtime_error& e) {
-    throw ProjectError(file.string(), "", e.what());
-  }
 }
 
 } // namespace
@@ -137,6 +120,51 @@ std::size_t refreshSummary(CampaignSummary& summary, const fs::path& dir,
   return read;
 }
 
+namespace {
+
+std::string labelOf(const CampaignRow& r, const std::string& axis) {
+  for (const auto& [a, v] : r.labels)
+    if (a == axis) return v;
+  return std::string();
+}
+
+} // namespace
+
+std::vector<RowBests> rowBests(const CampaignSummary& s) {
+  std::vector<RowBests> best(s.rows.size());
+  // Marks the rows whose `value` (NaN: none; smaller is better) is the least of their group's
+  // finished rows.
+  const auto mark = [&](auto value, auto group, auto flag) {
+    std::map<std::string, double> least;
+    for (const CampaignRow& r : s.rows) {
+      const double v = value(r);
+      if (r.state != JobState::Finished || std::isnan(v)) continue;
+      auto [it, fresh] = least.emplace(group(r), v);
+      if (!fresh) it->second = std::min(it->second, v);
+    }
+    for (std::size_t i = 0; i < s.rows.size(); ++i) {
+      const CampaignRow& r = s.rows[i];
+      const double v = value(r);
+      const auto it = least.find(group(r));
+      flag(best[i]) = r.state == JobState::Finished && !std::isnan(v) && it != least.end() &&
+                      v == it->second;
+    }
+  };
+  const auto all = [](const CampaignRow&) { return std::string(); };
+  mark([](const CampaignRow& r) { return -static_cast<double>(r.reached); }, all,
+       [](RowBests& b) -> bool& { return b.reached; });
+  mark([](const CampaignRow& r) { return r.qep; }, all, [](RowBests& b) -> bool& { return b.qep; });
+  mark([](const CampaignRow& r) { return r.fitness; },
+       [](const CampaignRow& r) { return labelOf(r, "fitness"); },
+       [](RowBests& b) -> bool& { return b.fitness; });
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double sign = indexDirection(kAllIndices[k]) == Better::Lower ? 1.0 : -1.0;
+    mark([&](const CampaignRow& r) { return sign * r.indices[k]; }, all,
+         [k](RowBests& b) -> bool& { return b.indices[k]; });
+  }
+  return best;
+}
+
 std::string summaryTable(const CampaignSummary& s, TableFormat format) {
   std::vector<std::string> header{"job"};
   for (const std::string& axis : s.varying)
@@ -146,50 +174,25 @@ std::string summaryTable(const CampaignSummary& s, TableFormat format) {
   for (Index i : kAllIndices)
     header.push_back(std::string(indexName(i)));
 
-  std::vector<const CampaignRow*> done;
-  for (const CampaignRow& r : s.rows)
-    if (r.state == JobState::Finished) done.push_back(&r);
-  const auto label = [](const CampaignRow& r, const std::string& axis) {
-    for (const auto& [a, v] : r.labels)
-      if (a == axis) return v;
-    return std::string();
-  };
+  const std::vector<RowBests> bests = rowBests(s);
   std::vector<std::vector<std::string>> rows;
-  std::vector<std::vector<bool>> best(done.size(), std::vector<bool>(header.size(), false));
-  for (const CampaignRow* r : done) {
-    std::vector<std::string> row{r->job};
+  std::vector<std::vector<bool>> best;
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const CampaignRow& r = s.rows[i];
+    if (r.state != JobState::Finished) continue;
+    std::vector<std::string> row{r.job};
     for (const std::string& axis : s.varying)
-      row.push_back(label(*r, axis));
-    row.push_back(std::to_string(r->reached) + "/" + std::to_string(r->waypoints));
-    row.push_back(formatNumber(r->qep));
-    row.push_back(formatNumber(r->fitness));
-    for (double v : r->indices)
+      row.push_back(labelOf(r, axis));
+    row.push_back(std::to_string(r.reached) + "/" + std::to_string(r.waypoints));
+    row.push_back(formatNumber(r.qep));
+    row.push_back(formatNumber(r.fitness));
+    for (double v : r.indices)
       row.push_back(formatNumber(v));
     rows.push_back(std::move(row));
-  }
-  // The best of each column: `value` of a row (NaN: none), smaller is better.
-  const auto mark = [&](std::size_t column, auto value, auto group) {
-    std::map<std::string, double> least;
-    for (const CampaignRow* r : done) {
-      const double v = value(*r);
-      if (std::isnan(v)) continue;
-      auto [it, fresh] = least.emplace(group(*r), v);
-      if (!fresh) it->second = std::min(it->second, v);
-    }
-    for (std::size_t i = 0; i < done.size(); ++i) {
-      const double v = value(*done[i]);
-      const auto it = least.find(group(*done[i]));
-      best[i][column] = !std::isnan(v) && it != least.end() && v == it->second;
-    }
-  };
-  const auto all = [](const CampaignRow&) { return std::string(); };
-  mark(first, [](const CampaignRow& r) { return -static_cast<double>(r.reached); }, all);
-  mark(first + 1, [](const CampaignRow& r) { return r.qep; }, all);
-  mark(first + 2, [](const CampaignRow& r) { return r.fitness; },
-       [&](const CampaignRow& r) { return label(r, "fitness"); });
-  for (std::size_t k = 0; k < 6; ++k) {
-    const double sign = indexDirection(kAllIndices[k]) == Better::Lower ? 1.0 : -1.0;
-    mark(first + 3 + k, [&](const CampaignRow& r) { return sign * r.indices[k]; }, all);
+    std::vector<bool> marks(first, false);
+    marks.insert(marks.end(), {bests[i].reached, bests[i].qep, bests[i].fitness});
+    marks.insert(marks.end(), bests[i].indices.begin(), bests[i].indices.end());
+    best.push_back(std::move(marks));
   }
   return markedTable(header, rows, best, format, static_cast<int>(first),
                      "(* best of the finished runs in that column; fitness among runs of one "
@@ -341,7 +344,7 @@ void writeSummary(const CampaignSummary& s, const fs::path& out) {
 }
 
 CampaignSummary readSummary(const fs::path& out) {
-  CampaignSummary s = summaryFromJson(readText(out / "summary.json"), (out / "summary.json").string());
+  CampaignSummary s = summaryFromJson(readCampaignFile(out / "summary.json"), (out / "summary.json").string());
   const Project best = loadProject(out / "best-designs.json");
   for (CampaignRow& r : s.rows) {
     if (!r.designed) continue;

@@ -53,6 +53,16 @@ CampaignSummary summarizeCampaign(const std::filesystem::path& dir, const Campai
 std::size_t refreshSummary(CampaignSummary& summary, const std::filesystem::path& dir,
                            const CampaignPlan& plan);
 
+/// Which of a row's values are the best of the finished runs: the most waypoints reached, the
+/// least QEP, the least fitness among runs of one fitness form, each index in its own direction
+/// (every tie marked). One per row of `summary`; an unfinished row has none. The tables and the
+/// desktop application's campaign view mark these.
+struct RowBests {
+  bool reached = false, qep = false, fitness = false;
+  std::array<bool, 6> indices{};
+};
+std::vector<RowBests> rowBests(const CampaignSummary& summary);
+
 /// The finished runs, one row each: the job, its varying labels, waypoints reached, QEP, the
 /// run's fitness and the six index means of its best design; the best value of each column
 /// marked (most reached, least QEP, each index in its own direction, the least fitness among

@@ -132,13 +132,6 @@ std::string namePart(const std::string& axis, const std::string& label) {
   return label;
 }
 
-DriveCatalogue catalogueOf(const DriveTerm& drives) {
-  DriveCatalogue c = bundledDriveCatalogue();
-  if (!drives.catalogueFile.empty())
-    c = mergeCatalogues(std::move(c), loadDriveCatalogue(drives.catalogueFile));
-  return c;
-}
-
 CampaignPlan readPlan(const Node& root, const std::filesystem::path& folder) {
   root.requireObject({"format", "campaign", "project", "threads", "tasks", "settings", "variants",
                       "axes", "runs"});
@@ -186,9 +179,14 @@ CampaignPlan readPlan(const Node& root, const std::filesystem::path& folder) {
     base = root.key("settings").raw();
     io::readDesignRun(root.key("settings")); // its own errors, with its own path
   }
-  if (base.is_object() && base.contains("drives") && base["drives"].is_object() &&
-      base["drives"].contains("catalogue") && base["drives"]["catalogue"].is_string())
-    base["drives"]["catalogue"] = resolve(base["drives"]["catalogue"].get<std::string>()).string();
+  // A drive catalogue file named in the settings is relative to the campaign file too.
+  const auto resolveCatalogue = [&](json& settings) {
+    if (settings.is_object() && settings.contains("drives") && settings["drives"].is_object() &&
+        settings["drives"].contains("catalogue") && settings["drives"]["catalogue"].is_string())
+      settings["drives"]["catalogue"] =
+          resolve(settings["drives"]["catalogue"].get<std::string>()).string();
+  };
+  resolveCatalogue(base);
   if (!base.contains("template") && !project.robots.empty())
     base["template"] = project.robots.front().name;
 
@@ -204,9 +202,7 @@ CampaignPlan readPlan(const Node& root, const std::filesystem::path& folder) {
       merged.merge_patch(patch.raw());
       io::readDesignRun(Node(merged, patch.path(), ""));
       json p = patch.raw();
-      if (p.contains("drives") && p["drives"].is_object() && p["drives"].contains("catalogue") &&
-          p["drives"]["catalogue"].is_string())
-        p["drives"]["catalogue"] = resolve(p["drives"]["catalogue"].get<std::string>()).string();
+      resolveCatalogue(p);
       variants[it.key()] = p;
     }
   }
@@ -277,7 +273,6 @@ CampaignPlan readPlan(const Node& root, const std::filesystem::path& folder) {
   const std::size_t width = std::max<std::size_t>(4, std::to_string(drafts.size() - 1).size());
 
   std::vector<Problem> problems;
-  std::set<std::string> names;
   std::map<std::string, std::shared_ptr<const DriveCatalogue>> catalogues;
   for (std::size_t i = 0; i < drafts.size(); ++i) {
     CampaignJob job;
@@ -287,8 +282,7 @@ CampaignPlan readPlan(const Node& root, const std::filesystem::path& folder) {
     name.insert(name.begin(), width - name.size(), '0');
     for (std::size_t a = 0; a < varies.size(); ++a)
       if (varies[a]) name += "-" + fileSafe(namePart(job.labels[a].first, job.labels[a].second));
-    job.name = name.substr(0, 200);
-    if (!names.insert(job.name).second) job.name += "-" + std::to_string(i); // cut names
+    job.name = name.substr(0, 200); // unique: it starts with the index
     const DesignRun& run = runs[i];
     const auto robot = std::find_if(project.robots.begin(), project.robots.end(), [&](const Robot& r) {
       return r.name == run.settings.templateRobot;
@@ -310,9 +304,12 @@ CampaignPlan readPlan(const Node& root, const std::filesystem::path& folder) {
     check.templ = *robot;
     check.task = task;
     try {
-      if (check.settings.drives.use) {
+      if (check.settings.drives.use) { // each file read once for the whole plan
         auto& c = catalogues[check.settings.drives.catalogueFile];
-        if (!c) c = std::make_shared<const DriveCatalogue>(catalogueOf(check.settings.drives));
+        if (!c) {
+          loadRunCatalogue(check.settings.drives);
+          c = check.settings.drives.catalogue;
+        }
         check.settings.drives.catalogue = c;
       }
       for (Problem p : validate(check)) {

@@ -221,4 +221,13 @@ DriveCatalogue mergeCatalogues(DriveCatalogue a, const DriveCatalogue& b) {
   return a;
 }
 
+void loadRunCatalogue(DriveTerm& drives) {
+  if (!drives.use || drives.catalogue) return;
+  static const auto bundled = std::make_shared<const DriveCatalogue>(bundledDriveCatalogue());
+  drives.catalogue = drives.catalogueFile.empty()
+                         ? bundled
+                         : std::make_shared<const DriveCatalogue>(mergeCatalogues(
+                               bundledDriveCatalogue(), loadDriveCatalogue(drives.catalogueFile)));
+}
+
 } // namespace ms

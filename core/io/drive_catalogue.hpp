@@ -19,6 +19,7 @@
 /// ("gearboxes[3].ratio: must be positive, not 0"); names must be unique within motors and
 /// within gearboxes; unknown keys are refused.
 
+#include "design/fitness.hpp"
 #include "io/project_file.hpp"
 #include "model/drive.hpp"
 
@@ -42,5 +43,10 @@ const DriveCatalogue& bundledDriveCatalogue();
 /// Every motor and gearbox of `b` added to `a`; an entry whose name `a` already has replaces
 /// it (a user's catalogue overrides the bundled one).
 DriveCatalogue mergeCatalogues(DriveCatalogue a, const DriveCatalogue& b);
+
+/// The catalogue a run that sizes drives uses: the bundled one (shared, read once), with the
+/// run's own file (drives.catalogueFile) on top. Sets drives.catalogue when the run uses drives
+/// and has none yet. \throws ProjectError when that file cannot be read.
+void loadRunCatalogue(DriveTerm& drives);
 
 } // namespace ms

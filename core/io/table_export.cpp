@@ -37,14 +37,6 @@ std::string escapeLatex(const std::string& s) {
   return out;
 }
 
-std::string escapeCsv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s)
-    out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string escapeMarkdown(const std::string& s) {
   std::string out;
   for (char c : s)
@@ -67,10 +59,10 @@ std::string render(const Row& header, const std::vector<Row>& rows, TableFormat 
     auto line = [&](const Row& r, bool head) {
       std::string best;
       for (std::size_t c = 0; c < r.size(); ++c) {
-        out << (c ? "," : "") << escapeCsv(r[c].text);
+        out << (c ? "," : "") << csvField(r[c].text);
         if (r[c].best) best += (best.empty() ? "" : ";") + header[c].text;
       }
-      if (bests) out << "," << (head ? std::string("best") : escapeCsv(best));
+      if (bests) out << "," << (head ? std::string("best") : csvField(best));
       out << "\n";
     };
     line(header, true);
@@ -179,6 +171,14 @@ std::string plainTable(const std::vector<std::string>& header,
   for (const auto& r : rows)
     body.push_back(row(r));
   return render(row(header), body, format, alignLeft, {}, false);
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s)
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 std::string markedTable(const std::vector<std::string>& header,

@@ -44,6 +44,9 @@ std::string markedTable(const std::vector<std::string>& header,
                         const std::vector<std::vector<bool>>& best, TableFormat format,
                         int alignLeft, const std::string& footnote);
 
+/// A CSV field: quoted (with its quotes doubled) when it holds a comma, a quote or a newline.
+std::string csvField(const std::string& text);
+
 /// A number as the tables print it: 6 significant digits, "inf", "undefined".
 std::string formatNumber(double value, int digits = 6);
 
