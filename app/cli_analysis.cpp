@@ -45,7 +45,7 @@ AnalysisOptions analysisOptions(const Options& o, const Robot* robot) {
       }
     if (!found)
       throw std::invalid_argument(
-          "--choose must be best, first, closest or an index (CN, KM, FM, MSV, DM, DI), not '" +
+          "--choose must be best, first, closest or a criterion (" + indexNameList() + "), not '" +
           o.choose + "'");
   }
   if (o.length != "auto") {
@@ -62,7 +62,6 @@ json indicesJson(const IndexValues& v) {
   json out = json::object();
   for (Index i : kAllIndices)
     out[std::string(indexName(i))] = number(v.value(i));
-  out["CN_frobenius"] = number(v.cnFrobenius);
   return out;
 }
 
@@ -98,7 +97,7 @@ json analysisJson(const TaskAnalysis& a, const Task& task) {
   }
   out["waypoints"] = std::move(wps);
   json summary = json::object();
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
     const IndexSummary& s = a.summary[k];
     summary[std::string(indexName(kAllIndices[k]))] = {{"min", number(s.min)},
                                                        {"mean", number(s.mean)},
@@ -112,7 +111,7 @@ json analysisJson(const TaskAnalysis& a, const Task& task) {
 json betterJson() {
   json better = json::object();
   for (Index i : kAllIndices)
-    better[std::string(indexName(i))] = indexDirection(i) == Better::Lower ? "lower" : "higher";
+    better[std::string(indexName(i))] = std::string(betterName(indexDirection(i)));
   return better;
 }
 
@@ -189,7 +188,7 @@ int runCompare(const Options& o) {
       list.push_back(analysisJson(a, project.task));
     }
     for (int w = 0; w < c.waypoints; ++w)
-      for (std::size_t k = 0; k < 6; ++k) {
+      for (std::size_t k = 0; k < kIndexCount; ++k) {
         json who = json::array();
         for (std::size_t r = 0; r < analyses.size(); ++r)
           if (c.best[w][k][r]) who.push_back(analyses[r].robot);
@@ -198,7 +197,7 @@ int runCompare(const Options& o) {
                         {"robots", who}});
       }
     json bestMean = json::object();
-    for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t k = 0; k < kIndexCount; ++k) {
       json who = json::array();
       for (std::size_t r = 0; r < analyses.size(); ++r)
         if (c.bestMean[k][r]) who.push_back(analyses[r].robot);
@@ -222,7 +221,7 @@ int runCompare(const Options& o) {
           p["duration"] = t->duration;
           p["best_duration"] = static_cast<bool>(paths->bestDuration[i]);
           json means = json::object();
-          for (std::size_t k = 0; k < 6; ++k)
+          for (std::size_t k = 0; k < kIndexCount; ++k)
             means[std::string(indexName(kAllIndices[k]))] = {
                 {"mean", number(t->indices[k].mean)}, {"best", static_cast<bool>(paths->bestMean[k][i])}};
           p["indices"] = means;

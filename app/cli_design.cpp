@@ -176,8 +176,8 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
       const std::string name = item.substr(0, colon);
       const auto index = indexFromName(name);
       if (!index)
-        throw std::invalid_argument("--indices: '" + name +
-                                    "' is not an index (CN, KM, FM, MSV, DM, DI)");
+        throw std::invalid_argument("--indices: '" + name + "' is not a criterion (" +
+                                    indexNameList() + ")");
       const auto k = static_cast<std::size_t>(*index);
       s.useIndex[k] = true;
       if (colon != std::string::npos) {
@@ -400,8 +400,8 @@ void addDesignCommand(CLI::App& app, Options& o) {
                   "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2 (adds them if not free); "
                   "joints=3:6 the range of the number of joints");
   des->add_option("--indices", o.indices,
-                  "indices in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction "
-                  "(default: all six, in the thesis' directions)");
+                  "criteria in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction, "
+                  "from " + indexNameList() + " (default: the thesis' six, in their directions)");
   o.designCommand = des;
   des->add_option("--gci", o.gciWeight,
                   "add the GCI over the workspace (or the task's region) with this weight: a "

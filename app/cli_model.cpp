@@ -205,10 +205,8 @@ int runIndices(const Options& o) {
     json indices = json::object(), better = json::object();
     for (Index i : kAllIndices) {
       indices[std::string(indexName(i))] = number(v.value(i));
-      better[std::string(indexName(i))] = indexDirection(i) == Better::Lower ? "lower" : "higher";
+      better[std::string(indexName(i))] = std::string(betterName(indexDirection(i)));
     }
-    indices["CN_frobenius"] = number(v.cnFrobenius);
-    better["CN_frobenius"] = "lower";
     out["indices"] = std::move(indices);
     out["better"] = std::move(better);
     out["singular_values"] = vectorJson(data.sigma);
@@ -229,8 +227,7 @@ int runIndices(const Options& o) {
   Table t({"index", "value", "better", "meaning"}, "lrll");
   for (Index i : kAllIndices)
     t.add({std::string(indexName(i)), text(v.value(i)),
-           indexDirection(i) == Better::Lower ? "lower" : "higher", std::string(indexLongName(i))});
-  t.add({"CN_F", text(v.cnFrobenius), "lower", "condition number, Frobenius form"});
+           std::string(betterName(indexDirection(i))), std::string(indexLongName(i))});
   std::cout << t.str();
   for (const std::string& n : notes)
     std::cout << "note: " << n << '\n';

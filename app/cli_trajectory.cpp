@@ -122,7 +122,7 @@ int runTrajectory(const Options& o, const PathCli& c) {
                         {"effort_margin", j.effortMargin}});
     out["joints"] = std::move(joints);
     json indices = json::object();
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       indices[std::string(indexName(kAllIndices[k]))] = {{"min", number(r.indices[k].min)},
                                                          {"mean", number(r.indices[k].mean)},
                                                          {"max", number(r.indices[k].max)}};
@@ -168,7 +168,7 @@ int runTrajectory(const Options& o, const PathCli& c) {
   }
   std::cout << joints.str() << '\n';
   Table idx({"index", "min", "time mean", "max"}, "lrrr");
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     idx.add({std::string(indexName(kAllIndices[k])), text(r.indices[k].min),
              text(r.indices[k].mean), text(r.indices[k].max)});
   std::cout << idx.str() << '\n';

@@ -12,6 +12,7 @@ add_library(ms_core STATIC
   kinematics/pose_error.cpp
   kinematics/arm_geometry.cpp
   dynamics/dynamics.cpp
+  indices/criteria.cpp
   indices/indices.cpp
   ik/ik_solver.cpp
   ik/closed_form_ik.cpp

@@ -454,6 +454,14 @@
         <translation>isotropía dinámica</translation>
     </message>
     <message>
+        <source>condition number (Frobenius)</source>
+        <translation>número de condición (Frobenius)</translation>
+    </message>
+    <message>
+        <source>inverse condition number</source>
+        <translation>inverso del número de condición</translation>
+    </message>
+    <message>
         <source>Status</source>
         <translation>Estado</translation>
     </message>

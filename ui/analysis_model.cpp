@@ -3,6 +3,7 @@
 #include "ui/units.hpp"
 
 #include <QBrush>
+#include <QCoreApplication>
 #include <QColor>
 #include <QLocale>
 
@@ -23,16 +24,25 @@ QString AnalysisModel::statusText(IkStatus status) {
   return {};
 }
 
+namespace {
+// The long names of the criteria table (indices/indices.hpp), for lupdate to find: the table
+// is the one list, these only mark its strings for translation (test_translations checks that
+// every entry of the table has its Spanish name).
+[[maybe_unused]] constexpr const char* kCriterionLongNames[] = {
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "condition number"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "kinematic manipulability"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "force manipulability"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "minimum singular value"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "dynamic manipulability"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "dynamic isotropy"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "condition number (Frobenius)"),
+    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "inverse condition number"),
+};
+} // namespace
+
 QString AnalysisModel::indexText(Index index) {
-  switch (index) {
-  case Index::CN: return tr("condition number");
-  case Index::KM: return tr("kinematic manipulability");
-  case Index::FM: return tr("force manipulability");
-  case Index::MSV: return tr("minimum singular value");
-  case Index::DM: return tr("dynamic manipulability");
-  case Index::DI: return tr("dynamic isotropy");
-  }
-  return {};
+  const std::string name(indexLongName(index));
+  return QCoreApplication::translate("ms::ui::AnalysisModel", name.c_str());
 }
 
 void AnalysisModel::setResult(std::shared_ptr<const AnalysisResult> result) {
@@ -56,7 +66,7 @@ int AnalysisModel::rowCount(const QModelIndex& parent) const {
 }
 
 int AnalysisModel::columnCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : FirstIndex + dof() + 6;
+  return parent.isValid() ? 0 : FirstIndex + dof() + static_cast<int>(kIndexCount);
 }
 
 QVariant AnalysisModel::headerData(int section, Qt::Orientation orientation, int role) const {

@@ -197,12 +197,12 @@ void CampaignDialog::fill() {
         done ? r.reached : nan, b.reached);
     put(first + 3, done ? number(r.qep) : QString(), done ? r.qep : nan, b.qep);
     put(first + 4, done ? number(r.fitness) : QString(), done ? r.fitness : nan, b.fitness);
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       put(first + 5 + static_cast<int>(k), done ? number(r.indices[k]) : QString(),
           done ? r.indices[k] : nan, b.indices[k]);
     auto* message = new QTableWidgetItem(QString::fromStdString(r.message));
     message->setToolTip(QString::fromStdString(r.message));
-    m_table->setItem(row, first + 11, message);
+    m_table->setItem(row, first + 5 + static_cast<int>(kIndexCount), message);
   }
   m_table->setSortingEnabled(true);
   if (sortColumn >= 0 && sortColumn < m_table->columnCount())

@@ -54,7 +54,7 @@ void ComparisonModel::setAnalyses(std::vector<TaskAnalysis> analyses,
 int ComparisonModel::rowCount(const QModelIndex& parent) const {
   return parent.isValid() || m_analyses.empty()
              ? 0
-             : waypointRows() + 6 + (m_plans.empty() ? 0 : kPathRows);
+             : waypointRows() + kRows + (m_plans.empty() ? 0 : kPathRows);
 }
 
 int ComparisonModel::columnCount(const QModelIndex& parent) const {
@@ -66,15 +66,15 @@ bool ComparisonModel::isBest(int row, int column) const {
   if (r < 0 || r >= static_cast<int>(m_analyses.size()) || row < 0 || row >= rowCount())
     return false;
   const std::size_t robot = static_cast<std::size_t>(r);
-  if (row >= waypointRows() + 6) { // the path rows
-    const int p = row - waypointRows() - 6;
+  if (row >= waypointRows() + kRows) { // the path rows
+    const int p = row - waypointRows() - kRows;
     if (p == 0) return false;
     if (p == 1) return m_paths.bestDuration[robot];
     return m_paths.bestMean[static_cast<std::size_t>(p - 2)][robot];
   }
-  const std::size_t k = static_cast<std::size_t>(row % 6);
+  const std::size_t k = static_cast<std::size_t>(row % kRows);
   if (row >= waypointRows()) return m_comparison.bestMean[k][robot];
-  return m_comparison.best[static_cast<std::size_t>(row / 6)][k][robot];
+  return m_comparison.best[static_cast<std::size_t>(row / kRows)][k][robot];
 }
 
 QVariant ComparisonModel::headerData(int section, Qt::Orientation orientation, int role) const {
@@ -100,14 +100,14 @@ QVariant ComparisonModel::headerData(int section, Qt::Orientation orientation, i
 QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || m_analyses.empty()) return {};
   const int row = index.row(), column = index.column();
-  if (row >= waypointRows() + 6) return pathData(row - waypointRows() - 6, column, role);
+  if (row >= waypointRows() + kRows) return pathData(row - waypointRows() - kRows, column, role);
   const bool mean = row >= waypointRows();
-  const Index k = kAllIndices[static_cast<std::size_t>(row % 6)];
+  const Index k = kAllIndices[static_cast<std::size_t>(row % kRows)];
   if (role == Qt::ToolTipRole && column <= BetterColumn) return AnalysisModel::indexText(k);
   if (column == WaypointColumn) {
     if (role != Qt::DisplayRole) return {};
-    if (row % 6 != 0) return {};
-    return mean ? tr("mean") : QString::number(row / 6 + 1);
+    if (row % kRows != 0) return {};
+    return mean ? tr("mean") : QString::number(row / kRows + 1);
   }
   if (column == IndexColumn) return role == Qt::DisplayRole ? latin1(indexName(k)) : QVariant{};
   if (column == BetterColumn) {
@@ -119,10 +119,10 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
   switch (role) {
   case Qt::DisplayRole: {
     if (mean) {
-      const IndexSummary& s = a.summary[static_cast<std::size_t>(row % 6)];
+      const IndexSummary& s = a.summary[static_cast<std::size_t>(row % kRows)];
       return s.count ? displayNumber(s.mean) : tr("none");
     }
-    const WaypointAnalysis& w = a.waypoints[static_cast<std::size_t>(row / 6)];
+    const WaypointAnalysis& w = a.waypoints[static_cast<std::size_t>(row / kRows)];
     if (w.status != IkStatus::Converged) return AnalysisModel::statusText(w.status);
     return displayNumber(w.indices.value(k));
   }
@@ -155,7 +155,7 @@ QVariant ComparisonModel::pathData(int p, int column, int role) const {
   }
   const std::size_t robot = static_cast<std::size_t>(column - FirstRobot);
   const TrajectoryResult* t = m_paths.results[robot];
-  const bool best = isBest(waypointRows() + 6 + p, column);
+  const bool best = isBest(waypointRows() + kRows + p, column);
   switch (role) {
   case Qt::DisplayRole:
     if (!t) return tr("not planned");

@@ -55,8 +55,9 @@ public:
 
 private:
   QVariant pathData(int pathRow, int column, int role) const;
-  int waypointRows() const { return m_comparison.waypoints * 6; }
-  static constexpr int kPathRows = 8; ///< feasible, duration, the six index means
+  static constexpr int kRows = static_cast<int>(kIndexCount); ///< per waypoint: one per criterion
+  int waypointRows() const { return m_comparison.waypoints * kRows; }
+  static constexpr int kPathRows = 2 + kRows; ///< feasible, duration, each criterion's mean
   std::vector<TaskAnalysis> m_analyses;
   Comparison m_comparison;
   std::vector<std::optional<TrajectoryResult>> m_plans;

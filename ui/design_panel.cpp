@@ -54,6 +54,7 @@ namespace {
 /// The bundled drive catalogue, shared by every run that sizes drives.
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
+constexpr std::size_t kPlotColumns = 4;     // the criteria's plots of the best design, per row
 
 QString latin1(std::string_view s) {
   return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
@@ -399,13 +400,14 @@ void DesignPanel::buildUi() {
 
   auto* indices = new QWidget(this);
   auto* grid = new QGridLayout(indices);
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
     m_indexPlots[k] = std::make_unique<LivePlot>(
         QStringLiteral("%1 (%2)").arg(indexLabel(k), indexDirection(kAllIndices[k]) == Better::Lower
                                                          ? tr("lower is better")
                                                          : tr("higher is better")),
         QStringList{indexLabel(k)}, false, indices);
-    grid->addWidget(m_indexPlots[k]->view, static_cast<int>(k / 3), static_cast<int>(k % 3));
+    grid->addWidget(m_indexPlots[k]->view, static_cast<int>(k / kPlotColumns),
+                    static_cast<int>(k % kPlotColumns));
   }
   m_plots->addTab(indices, tr("Indices of the best"));
 
@@ -435,7 +437,7 @@ void DesignPanel::buildUi() {
   m_paretoY->setObjectName("designParetoY");
   for (QComboBox* c : {m_paretoX, m_paretoY}) {
     c->addItem(tr("QEP"), -1);
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       c->addItem(indexLabel(k), static_cast<int>(k));
   }
   m_paretoY->setCurrentIndex(1);
@@ -1113,7 +1115,7 @@ void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
     const double g = r.generation;
     m_convergence->add(0, g, r.bestFitness);
     m_convergence->add(1, g, r.best.qep);
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       m_indexPlots[k]->add(0, g, r.best.indices[k]);
     m_populationPlot->add(0, g, r.meanFitness);
     m_populationPlot->add(1, g, r.spread);
@@ -1223,7 +1225,7 @@ void DesignPanel::selectParetoPoint(int i) {
          << tr("%1 of %2 waypoints")
                 .arg(p.evaluation.reached)
                 .arg(m_doc->project().task.waypoints.size());
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
   if (!std::isnan(p.evaluation.gci))
     values << QStringLiteral("GCI %1").arg(p.evaluation.gci, 0, 'g', 4);

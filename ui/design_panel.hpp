@@ -219,7 +219,7 @@ private:
   QTabWidget* m_plots = nullptr;
   QCheckBox* m_logScale = nullptr;
   std::unique_ptr<LivePlot> m_convergence;
-  std::array<std::unique_ptr<LivePlot>, 6> m_indexPlots;
+  PerIndex<std::unique_ptr<LivePlot>> m_indexPlots;
   std::unique_ptr<LivePlot> m_populationPlot;
   int m_plotted = 0;   ///< generations received into the plots
   int m_plotTotal = 0; ///< generations the plots span for the shown run

@@ -318,7 +318,7 @@ QString IndexWeightsModel::directionText(Better better) {
 }
 
 int IndexWeightsModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : 6;
+  return parent.isValid() ? 0 : static_cast<int>(kIndexCount);
 }
 
 int IndexWeightsModel::columnCount(const QModelIndex& parent) const {
@@ -326,7 +326,7 @@ int IndexWeightsModel::columnCount(const QModelIndex& parent) const {
 }
 
 QVariant IndexWeightsModel::data(const QModelIndex& index, int role) const {
-  if (!index.isValid() || index.row() >= 6) return {};
+  if (!index.isValid() || index.row() >= static_cast<int>(kIndexCount)) return {};
   const auto k = static_cast<std::size_t>(index.row());
   const int c = index.column();
   if (role == Qt::CheckStateRole && c == Use) return m_use[k] ? Qt::Checked : Qt::Unchecked;
@@ -342,7 +342,7 @@ QVariant IndexWeightsModel::data(const QModelIndex& index, int role) const {
 }
 
 bool IndexWeightsModel::setData(const QModelIndex& index, const QVariant& value, int role) {
-  if (!index.isValid() || index.row() >= 6) return false;
+  if (!index.isValid() || index.row() >= static_cast<int>(kIndexCount)) return false;
   const auto k = static_cast<std::size_t>(index.row());
   const int c = index.column();
   if (c == Use && role == Qt::CheckStateRole) {

@@ -100,9 +100,9 @@ signals:
   void rejected(const QString& reason);
 
 private:
-  std::array<bool, 6> m_use{};
-  std::array<double, 6> m_weights{};
-  std::array<Better, 6> m_directions{};
+  PerIndex<bool> m_use{};
+  PerIndex<double> m_weights{};
+  PerIndex<Better> m_directions{};
 };
 
 /// The direction column's editor: a combo box of "lower ↓" and "higher ↑".

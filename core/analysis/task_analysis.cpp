@@ -21,9 +21,11 @@ double jointDistance(const Robot& robot, const JointVector& a, const Eigen::Vect
   return std::sqrt(d);
 }
 
-std::size_t choose(const Robot& robot, const std::vector<IkSolution>& solutions,
-                   const std::vector<IndexValues>& values, const Eigen::VectorXd* start,
-                   const AnalysisOptions& o) {
+} // namespace
+
+std::size_t chooseSolution(const Robot& robot, const std::vector<IkSolution>& solutions,
+                           const std::vector<IndexValues>& values, const Eigen::VectorXd* start,
+                           const AnalysisOptions& o) {
   const std::size_t count = solutions.size();
   if (count <= 1 || o.choice == SolutionChoice::FirstFound) return 0;
   auto distance = [&](std::size_t i) {
@@ -42,9 +44,11 @@ std::size_t choose(const Robot& robot, const std::vector<IkSolution>& solutions,
         chosen = i;
     return chosen;
   }
-  // BestIndices: count the indices on which each solution is (jointly) best.
+  // BestIndices: count the thesis' six indices on which each solution is (jointly) best.
   std::vector<int> score(count, 0);
-  for (Index k : kAllIndices) {
+  for (const Criterion& c : criteria()) {
+    if (!c.thesis) continue;
+    const Index k = c.id;
     std::size_t top = 0;
     for (std::size_t i = 1; i < count; ++i)
       if (isBetter(k, values[i].value(k), values[top].value(k))) top = i;
@@ -64,8 +68,6 @@ std::size_t choose(const Robot& robot, const std::vector<IkSolution>& solutions,
   }
   return chosen;
 }
-
-} // namespace
 
 TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOptions& o) {
   requireValid(robot);
@@ -140,7 +142,7 @@ TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOpt
       std::vector<IndexValues> values;
       for (const IkSolution& s : r.solutions)
         values.push_back(evaluateIndices(robot, data, s.q, io));
-      const std::size_t c = choose(robot, r.solutions, values, previous ? &*previous : nullptr, o);
+      const std::size_t c = chooseSolution(robot, r.solutions, values, previous ? &*previous : nullptr, o);
       const IkSolution& s = r.solutions[c];
       a.q = s.q;
       a.positionError = s.positionError;
@@ -215,13 +217,13 @@ Comparison compareAnalyses(std::span<const TaskAnalysis> analyses) {
   };
   c.best.resize(static_cast<std::size_t>(c.waypoints));
   for (int w = 0; w < c.waypoints; ++w)
-    for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t k = 0; k < kIndexCount; ++k) {
       const Index index = kAllIndices[k];
       mark([&](std::size_t r) { return analyses[r].waypoints[w].indices.value(index); },
            [&](std::size_t r) { return analyses[r].waypoints[w].status == IkStatus::Converged; },
            index, c.best[w][k]);
     }
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     mark([&](std::size_t r) { return analyses[r].summary[k].mean; },
          [&](std::size_t r) { return analyses[r].summary[k].count > 0; }, kAllIndices[k],
          c.bestMean[k]);

@@ -20,7 +20,7 @@ enum class IkMethod { LevenbergMarquardt, EvoNorm };
 
 /// Which of several IK solutions of a waypoint the analysis uses.
 enum class SolutionChoice {
-  BestIndices,    ///< the solution that is best on most of the six indices (thesis: "the IK with
+  BestIndices,    ///< the solution that is best on most of the thesis' six indices (thesis: "the IK with
                   ///< the best indices"); ties: lower CN, then closer to the previous waypoint
   BestIndex,      ///< the best on AnalysisOptions::preferredIndex
   ClosestToStart, ///< the closest to the warm start (the previous waypoint's solution)
@@ -68,7 +68,7 @@ struct TaskAnalysis {
   double characteristicLength = 1.0;
   bool lengthNeeded = false; ///< some waypoint mixes translation and rotation rows
   bool lengthAutomatic = false;
-  std::array<IndexSummary, 6> summary; ///< in kAllIndices order
+  PerIndex<IndexSummary> summary; ///< in kAllIndices order
   int reachedCount = 0;
   /// The arm's closed-form IK family ("" when none; ik/closed_form_ik.hpp), and the waypoints
   /// solved with it.
@@ -82,6 +82,13 @@ struct TaskAnalysis {
 std::string describeIkSolver(const TaskAnalysis& analysis);
 
 /// Analyses one robot on the task. Throws ValidationError for an invalid robot or task.
+/// The solution of one waypoint that `o.choice` picks among `solutions` (their index values in
+/// `values`; `start`, if any, the warm start that ClosestToStart and the ties measure from).
+/// BestIndices counts the thesis' six indices only, whatever else the criteria table holds.
+std::size_t chooseSolution(const Robot& robot, const std::vector<IkSolution>& solutions,
+                           const std::vector<IndexValues>& values, const Eigen::VectorXd* start,
+                           const AnalysisOptions& o);
+
 TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOptions& options = {});
 
 /// The thesis' comparison tables (4.2.11, 4.3.21): robot x waypoint x index.
@@ -89,9 +96,9 @@ struct Comparison {
   std::vector<const TaskAnalysis*> analyses;
   int waypoints = 0;
   /// best[w][k][r]: robot r has the best value of index k at waypoint w (ties all marked).
-  std::vector<std::array<std::vector<bool>, 6>> best;
+  std::vector<PerIndex<std::vector<bool>>> best;
   /// bestMean[k][r]: robot r has the best mean of index k over the task.
-  std::array<std::vector<bool>, 6> bestMean;
+  PerIndex<std::vector<bool>> bestMean;
 };
 
 /// Marks, per waypoint and index, the robots with the best value among those that reach the

@@ -110,7 +110,7 @@ void compareEvaluation(std::vector<std::string>& out, const std::string& what,
                        const DesignEvaluation& a, const DesignEvaluation& b) {
   compareNumber(out, what + ".qep", a.qep, b.qep);
   compareNumber(out, what + ".reached", a.reached, b.reached);
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     compareNumber(out, what + ".indices." + std::string(indexName(kAllIndices[k])), a.indices[k],
                   b.indices[k]);
   compareNumber(out, what + ".gci", a.gci, b.gci);

@@ -24,7 +24,7 @@ double numberOf(const json& j) { return j.is_number() ? j.get<double>() : kNaN; 
 /// The objectives a run's Pareto front is over: fronts of runs with the same key are comparable.
 std::string objectivesKey(const DesignSettings& s) {
   std::ostringstream k;
-  for (std::size_t i = 0; i < 6; ++i)
+  for (std::size_t i = 0; i < kIndexCount; ++i)
     k << (s.useIndex[i] ? (s.directions[i] == Better::Lower ? 'l' : 'h') : '-');
   k << (s.gci.use ? "g" : "") << (s.path.use ? "p" : "") << (s.drives.use ? "d" : "")
     << (s.structure.joints ? "j" : "") << (s.structure.closedForm ? "c" : "");
@@ -157,7 +157,7 @@ std::vector<RowBests> rowBests(const CampaignSummary& s) {
   mark([](const CampaignRow& r) { return r.fitness; },
        [](const CampaignRow& r) { return labelOf(r, "fitness"); },
        [](RowBests& b) -> bool& { return b.fitness; });
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
     const double sign = indexDirection(kAllIndices[k]) == Better::Lower ? 1.0 : -1.0;
     mark([&](const CampaignRow& r) { return sign * r.indices[k]; }, all,
          [k](RowBests& b) -> bool& { return b.indices[k]; });
@@ -260,7 +260,7 @@ std::string summaryToJson(const CampaignSummary& s) {
     for (const auto& [axis, value] : r.labels)
       labels[axis] = value;
     json indices = json::object();
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       indices[std::string(indexName(kAllIndices[k]))] = number(r.indices[k]);
     json row{{"index", r.index},
              {"job", r.job},
@@ -313,8 +313,11 @@ CampaignSummary summaryFromJson(const std::string& text, const std::string& sour
         r.waypoints = row.at("waypoints").get<int>();
         r.qep = numberOf(row.at("qep"));
         r.fitness = numberOf(row.at("fitness"));
-        for (std::size_t k = 0; k < 6; ++k)
-          r.indices[k] = numberOf(row.at("indices").at(std::string(indexName(kAllIndices[k]))));
+        // A summary merged before a criterion existed does not name it: undefined.
+        const auto& indices = row.at("indices");
+        for (const Criterion& c : criteria())
+          r.indices[slot(c.id)] = indices.contains(c.name) ? numberOf(indices.at(std::string(c.name)))
+                                                           : std::numeric_limits<double>::quiet_NaN();
       }
       if (row.contains("robot")) {
         Robot placeholder;

@@ -31,7 +31,7 @@ struct CampaignRow {
   /// Finished jobs: the run's best.
   int reached = 0, waypoints = 0;
   double qep = 0.0, fitness = 0.0;
-  std::array<double, 6> indices{};
+  PerIndex<double> indices{};
   std::optional<Robot> designed; ///< named after the job (unique in bestDesignsProject)
   std::optional<DesignRun> run;  ///< the job's run, when read from the campaign folder
   std::optional<Task> task;      ///< the job's task, when read from the campaign folder
@@ -59,7 +59,7 @@ std::size_t refreshSummary(CampaignSummary& summary, const std::filesystem::path
 /// desktop application's campaign view mark these.
 struct RowBests {
   bool reached = false, qep = false, fitness = false;
-  std::array<bool, 6> indices{};
+  PerIndex<bool> indices{};
 };
 std::vector<RowBests> rowBests(const CampaignSummary& summary);
 

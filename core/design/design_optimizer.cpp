@@ -96,7 +96,7 @@ DesignResult optimizeDesign(const DesignSpace& given, const Task& task, const De
   const int n = o.evonorm.population;
   std::vector<DesignEvaluation> evals(static_cast<std::size_t>(n));
   std::vector<double> fitness(static_cast<std::size_t>(n));
-  std::array<double, 6> bestSoFar; // NaN: none yet (NaN is never better, anything beats it)
+  PerIndex<double> bestSoFar; // NaN: none yet (NaN is never better, anything beats it)
   bestSoFar.fill(kNaN);
   bool haveBestSoFar = false;
   DesignResult result;

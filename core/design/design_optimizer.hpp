@@ -96,7 +96,7 @@ void appendToHistory(std::vector<GenerationReport>& history, GenerationReport re
 /// The state after a finished generation, from which optimizeDesign() continues exactly.
 struct DesignCheckpoint {
   EvoNormState evonorm;
-  std::array<double, 6> bestSoFar{};
+  PerIndex<double> bestSoFar{};
   bool haveBestSoFar = false;
   std::vector<GenerationReport> history;
   Eigen::VectorXd bestDesign;

@@ -79,7 +79,7 @@ std::vector<Problem> validate(const DesignSettings& s) {
     out.push_back({"generations",
                    "is " + std::to_string(s.generations) + "; it must be at least 1",
                    ProblemCode::TooSmall, {static_cast<double>(s.generations), 1.0}});
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     if (!std::isfinite(s.weights[k]) || s.weights[k] < 0.0)
       out.push_back({"indices[" + std::to_string(k) + "].weight",
                      "the weight must be finite and not negative", ProblemCode::NegativeWeight,

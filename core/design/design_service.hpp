@@ -46,9 +46,9 @@ struct DesignSettings {
   std::uint64_t seed = 1;
   bool seeded = false;                     ///< template robot in the first generation
   std::vector<DesignParameter> parameters; ///< empty: DesignSpace::thesisDefault(template)
-  std::array<bool, 6> useIndex = FitnessSettings{}.useIndex;
-  std::array<double, 6> weights = FitnessSettings{}.weights;
-  std::array<Better, 6> directions = FitnessSettings{}.directions;
+  PerIndex<bool> useIndex = FitnessSettings{}.useIndex;
+  PerIndex<double> weights = FitnessSettings{}.weights;
+  PerIndex<Better> directions = FitnessSettings{}.directions;
   GciTerm gci;   ///< the GCI as a term (weighted fitness, NSGA-II), off by default
   PathTerm path; ///< path mode: designs judged on the task's timed path, off by default
   DriveTerm drives; ///< path mode: each design's drives sized, their mass or utilisation a term

@@ -14,7 +14,10 @@ namespace ms {
 
 DesignEvaluation invalidDesignEvaluation() {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  return {std::numeric_limits<double>::infinity(), 0, {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN}};
+  DesignEvaluation e;
+  e.qep = std::numeric_limits<double>::infinity();
+  e.indices.fill(kNaN);
+  return e;
 }
 
 void evaluatePath(const Robot& robot, const Task& task, double timeStep, double L,
@@ -25,7 +28,7 @@ void evaluatePath(const Robot& robot, const Task& task, double timeStep, double 
     o.characteristicLength = L;
     const TrajectoryResult r = planTrajectory(robot, task, o);
     e.pathEvents = static_cast<int>(std::min<std::size_t>(r.events.size(), kUnplannablePath));
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       e.indices[k] = r.indices[k].defined > 0 ? r.indices[k].mean
                                               : std::numeric_limits<double>::quiet_NaN();
     if (drives && e.pathEvents == 0 && !size) {
@@ -78,8 +81,8 @@ double designGci(const Robot& robot, const Task& task, long samples, double L) {
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
                                 IndexData& data, double L) {
   DesignEvaluation e;
-  std::array<double, 6> sum{};
-  std::array<int, 6> count{};
+  PerIndex<double> sum{};
+  PerIndex<int> count{};
   JointVector previous;
   bool havePrevious = false;
   // Once a waypoint is missed the design carries the miss in its QEP (and in the weighted
@@ -105,14 +108,14 @@ DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& 
     if (r.status != IkStatus::Converged) continue;
     ++e.reached;
     const IndexValues v = evaluateIndices(robot, data, r.best.q, {w.constrained, L});
-    for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t k = 0; k < kIndexCount; ++k) {
       const double x = v.value(kAllIndices[k]);
       if (std::isnan(x)) continue;
       sum[k] += x;
       ++count[k];
     }
   }
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     e.indices[k] = count[k] ? sum[k] / count[k] : std::numeric_limits<double>::quiet_NaN();
   return e;
 }

@@ -16,7 +16,7 @@ namespace ms {
 struct DesignEvaluation {
   double qep = 0.0;                ///< sum over waypoints of the squared (weighted) residual [m^2]
   int reached = 0;                 ///< waypoints within their tolerances
-  std::array<double, 6> indices{}; ///< mean of each index over the reached waypoints (NaN: none)
+  PerIndex<double> indices{}; ///< mean of each criterion over the reached waypoints (NaN: none)
   int ikStarts = 0;                ///< numeric IK starts tried over the waypoints (0: closed form)
   int joints = 0;                  ///< the design's number of joints
   bool closedForm = false;         ///< every waypoint is one the closed-form IK solves

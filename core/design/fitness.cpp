@@ -48,13 +48,14 @@ double driveShortfall(const DesignEvaluation& e) {
 
 } // namespace
 
-double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,
+double thesisFitness(const DesignEvaluation& e, const PerIndex<double>* bestSoFar,
                      const FitnessSettings& s) {
   double fe = e.qep;
   if (!bestSoFar) return fe;
-  for (std::size_t k = 0; k < 6; ++k)
+  constexpr double kPenaltyShare = static_cast<double>(kThesisIndexCount);
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     if (s.useIndex[k])
-      fe += s.weights[k] * metDisc(e.qep / 6.0, s.directions[k], (*bestSoFar)[k], e.indices[k]);
+      fe += s.weights[k] * metDisc(e.qep / kPenaltyShare, s.directions[k], (*bestSoFar)[k], e.indices[k]);
   return fe;
 }
 
@@ -66,7 +67,7 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Fitnes
   if (s.path.use && e.pathEvents != 0) return 1e5 + std::max(e.pathEvents, 1);
   if (s.drives.use && e.driveFailures != 0) return 1e4 + driveShortfall(e);
   double score = 0.0;
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
     if (!s.useIndex[k]) continue;
     score += s.weights[k] * indexScore(s.directions[k], e.indices[k]);
   }
@@ -88,7 +89,7 @@ std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSet
   if (s.drives.use)
     f.push_back(e.driveFailures == 0 ? indexScore(Better::Lower, driveValue(e, s.drives))
                                      : 50.0 + driveShortfall(e));
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
     if (!s.useIndex[k]) continue;
     f.push_back(indexScore(s.directions[k], e.indices[k]));
   }
@@ -98,9 +99,9 @@ std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSet
   return f;
 }
 
-void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e,
+void updateBestSoFar(PerIndex<double>& bestSoFar, const DesignEvaluation& e,
                      const FitnessSettings& s) {
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     if (isBetter(s.directions[k], e.indices[k], bestSoFar[k])) bestSoFar[k] = e.indices[k];
 }
 

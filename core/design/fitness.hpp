@@ -3,7 +3,7 @@
 /// The fitness of a design (to minimise), from its evaluation.
 ///
 /// - FitnessForm::Thesis, Eq. 3.3.2: fe = QEP + sum over the chosen indices k of
-///   w_k MetDisc(QEP / 6, BV_k, AV_k), where MetDisc (Eq. 3.3.1) adds QEP / 6 when the
+///   w_k MetDisc(QEP / 6, BV_k, AV_k) (6: the thesis' six indices, whatever criteria are chosen), where MetDisc (Eq. 3.3.1) adds QEP / 6 when the
 ///   individual's index value AV_k is not better than BV_k in that index's direction
 ///   (isBetter(), the program's one "better than" rule). Readings chosen where the thesis is
 ///   ambiguous: BV_k is, per index, the best value any individual has shown since generation 0,
@@ -91,18 +91,18 @@ struct StructureTerm {
   bool any() const { return joints || closedForm; }
 };
 
-/// Which indices a fitness uses, their weights and directions (kAllIndices order); the
-/// defaults are the thesis' (all six, weight 1, indexDirection()).
+/// Which criteria a fitness uses, their weights and directions (in the criteria table's order,
+/// indices/criteria.hpp); the defaults are the thesis' (its six indices, weight 1, each
+/// criterion's own direction).
 struct FitnessSettings {
   FitnessForm fitness = FitnessForm::Thesis;
-  std::array<bool, 6> useIndex{true, true, true, true, true, true};
-  std::array<double, 6> weights{1, 1, 1, 1, 1, 1};
-  std::array<Better, 6> directions = [] {
-    std::array<Better, 6> d{};
-    for (std::size_t k = 0; k < 6; ++k)
-      d[k] = indexDirection(kAllIndices[k]);
-    return d;
+  PerIndex<bool> useIndex = defaultUse();
+  PerIndex<double> weights = [] {
+    PerIndex<double> w{};
+    w.fill(1.0);
+    return w;
   }();
+  PerIndex<Better> directions = defaultDirections();
   GciTerm gci;
   PathTerm path;
   DriveTerm drives;
@@ -116,7 +116,7 @@ double metDisc(double penalty, Better better, double bestSoFar, double current);
 double metDisc(double penalty, Index index, double bestSoFar, double current);
 
 /// Eq. 3.3.2 for one evaluation, given the best-so-far values (bestSoFar null: generation 0).
-double thesisFitness(const DesignEvaluation& e, const std::array<double, 6>* bestSoFar,
+double thesisFitness(const DesignEvaluation& e, const PerIndex<double>* bestSoFar,
                      const FitnessSettings& settings);
 /// The weighted fitness for one evaluation on `task` (its tolerances set the constraint).
 double weightedFitness(const DesignEvaluation& e, const Task& task,
@@ -134,7 +134,7 @@ std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSet
 
 /// Raises each best-so-far index value (NaN: none yet) to the evaluation's where it is better
 /// in the settings' directions.
-void updateBestSoFar(std::array<double, 6>& bestSoFar, const DesignEvaluation& e,
+void updateBestSoFar(PerIndex<double>& bestSoFar, const DesignEvaluation& e,
                      const FitnessSettings& settings);
 
 } // namespace ms

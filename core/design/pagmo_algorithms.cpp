@@ -61,7 +61,7 @@ struct Shared {
   std::unique_ptr<WorkerPool> pool; ///< batch evaluations, one worker per pool thread
   const StopPause* control = nullptr;
   bool stopped = false; ///< an evaluation was skipped because of a stop: discard the generation
-  std::array<double, 6> bestSoFar{};
+  PerIndex<double> bestSoFar{};
   bool haveBestSoFar = false;
   std::vector<std::pair<pagmo::vector_double, DesignEvaluation>> generationLog;
   std::unordered_map<std::uint64_t, DesignEvaluation> evaluated; ///< by hashOf(x, 0)

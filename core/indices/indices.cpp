@@ -56,50 +56,6 @@ template <typename Matrix, typename Vector> void singularValues(const Matrix& A,
 
 } // namespace
 
-std::string_view indexName(Index index) {
-  switch (index) {
-  case Index::CN: return "CN";
-  case Index::KM: return "KM";
-  case Index::FM: return "FM";
-  case Index::MSV: return "MSV";
-  case Index::DM: return "DM";
-  case Index::DI: return "DI";
-  }
-  return "?";
-}
-
-std::string_view indexLongName(Index index) {
-  switch (index) {
-  case Index::CN: return "condition number";
-  case Index::KM: return "kinematic manipulability";
-  case Index::FM: return "force manipulability";
-  case Index::MSV: return "minimum singular value";
-  case Index::DM: return "dynamic manipulability";
-  case Index::DI: return "dynamic isotropy";
-  }
-  return "?";
-}
-
-Better indexDirection(Index index) {
-  return (index == Index::CN || index == Index::DI) ? Better::Lower : Better::Higher;
-}
-
-std::optional<Index> indexFromName(std::string_view name) {
-  for (Index i : kAllIndices)
-    if (indexName(i) == name) return i;
-  return std::nullopt;
-}
-
-std::string_view betterName(Better better) {
-  return better == Better::Lower ? "lower" : "higher";
-}
-
-std::optional<Better> betterFromName(std::string_view name) {
-  if (name == "lower") return Better::Lower;
-  if (name == "higher") return Better::Higher;
-  return std::nullopt;
-}
-
 bool tiesWith(double a, double b) {
   return a == b || (std::isfinite(a) && std::isfinite(b) &&
                     std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)));
@@ -116,17 +72,7 @@ bool isBetter(Index index, double a, double b) {
   return isBetter(indexDirection(index), a, b);
 }
 
-double IndexValues::value(Index index) const {
-  switch (index) {
-  case Index::CN: return cn;
-  case Index::KM: return km;
-  case Index::FM: return fm;
-  case Index::MSV: return msv;
-  case Index::DM: return dm;
-  case Index::DI: return di;
-  }
-  return kNaN;
-}
+double IndexValues::value(Index index) const { return criterion(index).value(*this); }
 
 bool needsCharacteristicLength(ComponentMask rows) {
   return rows.anyPosition() && rows.anyOrientation();

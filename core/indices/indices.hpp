@@ -23,6 +23,7 @@
 /// det(J J^T) of a 6 x n Jacobian is always zero.
 
 #include "dynamics/dynamics.hpp"
+#include "indices/criteria.hpp"
 #include "model/task.hpp"
 
 #include <array>
@@ -31,22 +32,6 @@
 #include <string_view>
 
 namespace ms {
-
-enum class Index { CN, KM, FM, MSV, DM, DI };
-inline constexpr std::array<Index, 6> kAllIndices = {Index::CN,  Index::KM, Index::FM,
-                                                     Index::MSV, Index::DM, Index::DI};
-enum class Better { Lower, Higher };
-
-/// Short name ("CN", ...), long name and direction of an index.
-std::string_view indexName(Index index);
-std::string_view indexLongName(Index index);
-Better indexDirection(Index index);
-/// The index called `name` ("CN", "KM", ...), if any.
-std::optional<Index> indexFromName(std::string_view name);
-
-/// "lower", "higher": the spelling of a direction in files and on the command line.
-std::string_view betterName(Better better);
-std::optional<Better> betterFromName(std::string_view name);
 
 /// The program's one "better than" rule, for the comparison tables, the solution choice of the
 /// task analysis and MetDisc: equal values up to rounding (1e-9 relative) tie, and a tied value
@@ -86,8 +71,43 @@ struct IndexValues {
   int rank = 0;                      ///< r = min(rows, n)
   IndexFlags flags;
 
+  /// The criterion's value (criterion(index).value).
   double value(Index index) const;
 };
+
+/// The criteria table (indices/criteria.hpp), in Index order: name, long name, unit, definition,
+/// better direction, thesis index, where it applies, and its value at one configuration. Units
+/// are those of position rows and revolute joints (J in m/rad); with mixed rows J is made
+/// homogeneous by the characteristic length and its singular values are in 1/rad. A new
+/// criterion is one entry here (and its Index enumerator) plus its computation in
+/// evaluateIndices() when it needs a field of its own.
+inline constexpr unsigned kEverywhere = kAtWaypoint | kAlongPath | kOverWorkspace | kInDesign;
+inline constexpr PerIndex<Criterion> kCriteria = {{
+    {Index::CN, "CN", "condition number", "1", "sigma_1 / sigma_r (infinite at a singularity)",
+     Better::Lower, true, kEverywhere, [](const IndexValues& v) { return v.cn; }},
+    {Index::KM, "KM", "kinematic manipulability", "(m/rad)^r",
+     "sigma_1 ... sigma_r (Yoshikawa)", Better::Higher, true, kEverywhere,
+     [](const IndexValues& v) { return v.km; }},
+    {Index::FM, "FM", "force manipulability", "(rad/m)^r", "1 / KM", Better::Higher, true,
+     kEverywhere, [](const IndexValues& v) { return v.fm; }},
+    {Index::MSV, "MSV", "minimum singular value", "m/rad", "sigma_r (Klein)", Better::Higher,
+     true, kEverywhere, [](const IndexValues& v) { return v.msv; }},
+    {Index::DM, "DM", "dynamic manipulability", "(kg m rad)^-r",
+     "product of the r singular values of J M^-1 (Yoshikawa)", Better::Higher, true, kEverywhere,
+     [](const IndexValues& v) { return v.dm; }},
+    {Index::DI, "DI", "dynamic isotropy", "1",
+     "s = tr(M^2)/tr(M), E = (M - s 1)/s, DI = 1/2 sum_{i<=j} E_ij^2", Better::Lower, true,
+     kEverywhere, [](const IndexValues& v) { return v.di; }},
+    {Index::CNF, "CN_F", "condition number (Frobenius)", "1",
+     "(1/r) sqrt(tr(A) tr(A^-1)), A = J J^T (J^T J if n < rows)", Better::Lower, false,
+     kAtWaypoint | kAlongPath | kInDesign, [](const IndexValues& v) { return v.cnFrobenius; }},
+    {Index::ICN, "1/CN", "inverse condition number", "1",
+     "1 / CN, 0 at a singularity (CN infinite; the local conditioning index, whose workspace "
+     "mean is the GCI)",
+     Better::Higher, false, kEverywhere,
+     [](const IndexValues& v) { return 1.0 / v.cn; }},
+}};
+
 
 /// Task Jacobian type: at most 6 rows, at most kMaxJoints columns, on the stack.
 using TaskJacobian =

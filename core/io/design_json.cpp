@@ -28,10 +28,21 @@ Eigen::VectorXd readVector(const Node& node) {
   return v;
 }
 
+/// Per-criterion values as an array in table order: all of them, or the thesis' six that files
+/// written before the table grew hold (the others are then left as they are).
+void readIndexArray(const Node& node, PerIndex<double>& out) {
+  const std::size_t n = node.arraySize();
+  if (n != kIndexCount && n != kThesisIndexCount)
+    node.fail("expected " + std::to_string(kIndexCount) + " index values (or " +
+              std::to_string(kThesisIndexCount) + ", as files before CN_F and 1/CN)");
+  for (std::size_t k = 0; k < n; ++k)
+    out[k] = node.at(k).numberOrNull(kNaN);
+}
+
 json evaluationJson(const DesignEvaluation& e) {
   json idx = json::object();
-  for (std::size_t k = 0; k < 6; ++k)
-    idx[std::string(indexName(kAllIndices[k]))] = jsonNumber(e.indices[k]);
+  for (const Criterion& c : criteria())
+    idx[std::string(c.name)] = jsonNumber(e.indices[slot(c.id)]);
   json out{{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
   if (!std::isnan(e.gci)) out["gci"] = jsonNumber(e.gci);
   if (e.pathEvents >= 0) out["path_events"] = e.pathEvents;
@@ -46,8 +57,10 @@ json evaluationJson(const DesignEvaluation& e) {
   return out;
 }
 
-/// Reads evaluationJson()'s object; the indices may also be an array in kAllIndices order, as
-/// checkpoints written before were.
+/// Reads evaluationJson()'s object; the indices may also be an array in table order, as
+/// checkpoints written before were (six values then, the thesis' indices). A criterion that a
+/// file written before it existed does not name is undefined (NaN); the thesis' six are always
+/// there.
 DesignEvaluation readEvaluation(const Node& node) {
   node.requireObject({"qep", "reached", "indices", "gci", "path_events", "drives", "joints",
                       "closed_form"});
@@ -66,14 +79,17 @@ DesignEvaluation readEvaluation(const Node& node) {
   e.qep = node.need("qep").numberOrNull(kInf);
   e.reached = static_cast<int>(node.need("reached").integer(0, 1 << 30));
   const Node idx = node.need("indices");
+  e.indices.fill(kNaN);
   if (idx.raw().is_array()) {
-    if (idx.arraySize() != 6) idx.fail("expected 6 index values");
-    for (std::size_t k = 0; k < 6; ++k)
-      e.indices[k] = idx.at(k).numberOrNull(kNaN);
+    readIndexArray(idx, e.indices);
   } else {
-    idx.requireObject({"CN", "KM", "FM", "MSV", "DM", "DI"});
-    for (std::size_t k = 0; k < 6; ++k)
-      e.indices[k] = idx.need(std::string(indexName(kAllIndices[k]))).numberOrNull(kNaN);
+    std::vector<std::string> names;
+    for (const Criterion& c : criteria())
+      names.emplace_back(c.name);
+    idx.requireObject(std::vector<std::string_view>(names.begin(), names.end()));
+    for (const Criterion& c : criteria())
+      if (c.thesis || idx.has(std::string(c.name)))
+        e.indices[slot(c.id)] = idx.need(std::string(c.name)).numberOrNull(kNaN);
   }
   return e;
 }
@@ -197,10 +213,8 @@ DesignCheckpoint readCheckpoint(const Node& node, const std::vector<GenerationRe
                                  g.at(1).numberOrNull(kInf), g.at(2).numberOrNull(kInf),
                                  g.at(3).numberOrNull(kNaN)});
   }
-  const Node best = node.need("best_so_far");
-  if (best.arraySize() != 6) best.fail("expected 6 index values");
-  for (std::size_t k = 0; k < 6; ++k)
-    c.bestSoFar[k] = best.at(k).numberOrNull(kNaN);
+  c.bestSoFar.fill(kNaN);
+  readIndexArray(node.need("best_so_far"), c.bestSoFar);
   c.haveBestSoFar = node.need("have_best_so_far").boolean();
   if (node.has("history")) {
     const Node reports = node.key("history");
@@ -242,7 +256,7 @@ json designRunJson(const DesignRun& r) {
     parameters.push_back(
         {{"name", p.name()}, {"lower", jsonNumber(p.lower)}, {"upper", jsonNumber(p.upper)}});
   json indices = json::array();
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     indices.push_back({{"index", std::string(indexName(kAllIndices[k]))},
                        {"use", s.useIndex[k]},
                        {"weight", jsonNumber(s.weights[k])},
@@ -366,7 +380,7 @@ DesignRun readDesignRun(const Node& node) {
       const Node indexNode = x.need("index");
       const std::string name = indexNode.string();
       const auto index = indexFromName(name);
-      if (!index) indexNode.fail("'" + name + "' is not an index (CN, KM, FM, MSV, DM, DI)");
+      if (!index) indexNode.fail("'" + name + "' is not a criterion (" + indexNameList() + ")");
       const auto k = static_cast<std::size_t>(*index);
       s.useIndex[k] = x.has("use") ? x.key("use").boolean() : true;
       s.weights[k] = x.numberOr("weight", 1.0);

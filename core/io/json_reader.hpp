@@ -14,6 +14,8 @@
 #include <initializer_list>
 #include <limits>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace ms::io {
 
@@ -64,14 +66,21 @@ public:
   }
 
   const Node& requireObject(std::initializer_list<const char*> allowed) const {
+    return requireObjectOf(allowed);
+  }
+  /// requireObject() with the allowed keys from a table (a vector of names).
+  const Node& requireObject(const std::vector<std::string_view>& allowed) const {
+    return requireObjectOf(allowed);
+  }
+  template <typename Keys> const Node& requireObjectOf(const Keys& allowed) const {
     if (!m_value.is_object()) fail(std::string("expected an object, got ") + typeName(m_value));
     for (auto it = m_value.begin(); it != m_value.end(); ++it) {
       bool known = false;
-      for (const char* a : allowed)
+      for (const auto& a : allowed)
         known = known || it.key() == a;
       if (!known) {
         std::string list;
-        for (const char* a : allowed)
+        for (const auto& a : allowed)
           list += (list.empty() ? "" : ", ") + std::string(a);
         Node(it.value(), m_path.empty() ? it.key() : m_path + "." + it.key(), m_where)
             .fail("unknown key '" + it.key() + "' (expected one of: " + list + ")");

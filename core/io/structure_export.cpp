@@ -36,7 +36,7 @@ std::string structureTable(const DesignRun& run, const Robot& templ, TableFormat
                                     formatNumber(b.fitness),
                                     formatNumber(b.evaluation.qep),
                                     std::to_string(b.evaluation.reached)};
-    for (std::size_t k = 0; k < 6; ++k)
+    for (std::size_t k = 0; k < kIndexCount; ++k)
       row.push_back(formatNumber(b.evaluation.indices[k]));
     row.push_back(structureDimensions(space, b.design));
     rows.push_back(std::move(row));

@@ -215,7 +215,7 @@ std::string comparisonTable(const Comparison& c, TableFormat format, const PathC
   const bool csv = format == TableFormat::Csv;
   for (int w = 0; w <= c.waypoints; ++w) {
     breaks.push_back(rows.size());
-    for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t k = 0; k < kIndexCount; ++k) {
       const Index index = kAllIndices[k];
       Row r{{w < c.waypoints ? std::to_string(w + 1) : std::string("mean")},
             {std::string(indexName(index))},
@@ -255,7 +255,7 @@ std::string comparisonTable(const Comparison& c, TableFormat format, const PathC
     }
     rows.push_back(std::move(feasible));
     rows.push_back(std::move(duration));
-    for (std::size_t k = 0; k < 6; ++k) {
+    for (std::size_t k = 0; k < kIndexCount; ++k) {
       const Index index = kAllIndices[k];
       Row r = pathRow(std::string(indexName(index)) + " mean", directionCell(index, format));
       for (std::size_t i = 0; i < paths->results.size(); ++i) {
@@ -299,7 +299,7 @@ std::string analysisTable(const Robot& robot, const TaskAnalysis& a, TableFormat
     mean.push_back({""});
     max.push_back({""});
   }
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
     min.push_back({formatNumber(a.summary[k].min)});
     mean.push_back({formatNumber(a.summary[k].mean)});
     max.push_back({formatNumber(a.summary[k].max)});

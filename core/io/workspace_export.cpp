@@ -14,7 +14,7 @@ float valueAt(const WorkspaceCloud& c, long point, int quantity) {
 } // namespace
 
 std::string workspaceColumnName(int quantity) {
-  return quantity == 6 ? std::string("inverse_CN") : std::string(workspaceQuantityName(quantity));
+  return quantity == kWorkspaceInverseCn ? std::string("inverse_CN") : std::string(workspaceQuantityName(quantity));
 }
 
 std::string workspaceCloudCsv(const WorkspaceCloud& c) {

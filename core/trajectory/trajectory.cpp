@@ -495,7 +495,7 @@ PathComparison comparePaths(std::vector<const TrajectoryResult*> results) {
       best[r] = usable(r) && !isBetter(better, top, value(r)) && !std::isnan(value(r));
   };
   mark(c.bestDuration, Better::Lower, [&](std::size_t r) { return c.results[r]->duration; });
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     mark(c.bestMean[k], indexDirection(kAllIndices[k]),
          [&](std::size_t r) { return c.results[r]->indices[k].mean; });
   return c;
@@ -732,7 +732,7 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
     out.joints[static_cast<std::size_t>(j)].effortLimit = robot.joints[static_cast<std::size_t>(j)].effortLimit;
   }
   std::vector<double> effortSquared(static_cast<std::size_t>(n), 0.0);
-  std::array<double, 6> indexSum{}, indexWeight{};
+  PerIndex<double> indexSum{}, indexWeight{};
   for (auto& x : out.indices) {
     x.min = std::numeric_limits<double>::infinity();
     x.max = -std::numeric_limits<double>::infinity();
@@ -750,7 +750,7 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
     // Trapezoidal weights over time for the means and the RMS.
     const double w = 0.5 * ((i + 1 < N ? out.samples[i + 1].time : s.time) -
                             (i > 0 ? out.samples[i - 1].time : s.time));
-    for (std::size_t x = 0; x < 6; ++x) {
+    for (std::size_t x = 0; x < kIndexCount; ++x) {
       const double v = s.indices.value(kAllIndices[x]);
       if (std::isnan(v)) continue;
       IndexPathStatistics& st = out.indices[x];
@@ -837,7 +837,7 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
     js.speedMargin = std::isfinite(js.velocityLimit) ? 1.0 - js.peakSpeed / js.velocityLimit : 1.0;
     js.effortMargin = std::isfinite(js.effortLimit) ? 1.0 - js.peakEffort / js.effortLimit : 1.0;
   }
-  for (std::size_t x = 0; x < 6; ++x) {
+  for (std::size_t x = 0; x < kIndexCount; ++x) {
     IndexPathStatistics& st = out.indices[x];
     if (st.defined == 0) {
       st.min = st.max = st.mean = std::numeric_limits<double>::quiet_NaN();

@@ -148,7 +148,7 @@ struct TrajectoryResult {
   double duration = 0.0;
   double characteristicLength = 1.0;
   std::vector<JointPathStatistics> joints;
-  std::array<IndexPathStatistics, 6> indices; ///< kAllIndices order
+  PerIndex<IndexPathStatistics> indices; ///< kAllIndices order
   std::vector<PathEvent> events;
   /// The worst margin over the joints' speed and effort limits, and where: joint, time.
   double worstMargin = 1.0;
@@ -167,7 +167,7 @@ struct TrajectoryResult {
 struct PathComparison {
   std::vector<const TrajectoryResult*> results; ///< per robot; nullptr: not planned
   std::vector<bool> bestDuration;
-  std::array<std::vector<bool>, 6> bestMean;
+  PerIndex<std::vector<bool>> bestMean;
 };
 PathComparison comparePaths(std::vector<const TrajectoryResult*> results);
 

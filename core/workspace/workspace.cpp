@@ -145,8 +145,8 @@ std::vector<double> parseNumbers(const std::string& list, std::size_t count, con
 } // namespace
 
 std::string_view workspaceQuantityName(int k) {
-  static constexpr std::string_view names[] = {"CN", "KM", "FM", "MSV", "DM", "DI", "1/CN"};
-  return k >= 0 && k < kWorkspaceQuantities ? names[k] : "?";
+  return k >= 0 && k < kWorkspaceQuantities ? indexName(kWorkspaceCriteria[static_cast<std::size_t>(k)])
+                                             : "?";
 }
 
 WorkspaceRegion parseWorkspaceRegion(const std::string& text, const Task* task) {
@@ -372,7 +372,7 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
         v = evaluateIndices(robot, d, q, indexOptions);
       } else {
         forwardKinematics(robot, q, d.dyn.kin); // the reachable workspace alone
-        v.cn = v.km = v.fm = v.msv = v.dm = v.di = kNaN;
+        v.cn = v.cnFrobenius = v.km = v.fm = v.msv = v.dm = v.di = kNaN;
       }
       const Eigen::Vector3d p = d.dyn.kin.tool.translation();
       const long index = static_cast<long>(replica) * perReplica + first + k;
@@ -388,9 +388,9 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       }
       ++s.inRegion;
       s.bounds.extend(p);
-      const std::array<double, kWorkspaceQuantities> x{
-          v.cn, v.km, v.fm, v.msv, v.dm, v.di,
-          !o.indices ? kNaN : v.flags.jacobianSingular ? 0.0 : 1.0 / v.cn};
+      std::array<double, kWorkspaceQuantities> x;
+      for (std::size_t c = 0; c < x.size(); ++c)
+        x[c] = v.value(kWorkspaceCriteria[c]);
       for (int c = 0; c < kWorkspaceQuantities; ++c) {
         row[c] = static_cast<float>(x[static_cast<std::size_t>(c)]);
         if (std::isnan(x[static_cast<std::size_t>(c)])) continue;
@@ -400,7 +400,7 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       // KM is |det J| for a square task Jacobian, sqrt(det(J J^T)) otherwise.
       if (o.indices) {
         s.weight += v.km;
-        s.weightedInverseCn += v.km * x[6];
+        s.weightedInverseCn += v.km * x[kWorkspaceInverseCn];
       }
       std::int64_t key;
       if (out.dimensions == 2) {
@@ -473,8 +473,8 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       }
     }
     for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
-      const long count = replicaCount[r][6];
-      perReplicaValue[r] = count ? replicaSum[r][6] / static_cast<double>(count) : kNaN;
+      const long count = replicaCount[r][kWorkspaceInverseCn];
+      perReplicaValue[r] = count ? replicaSum[r][kWorkspaceInverseCn] / static_cast<double>(count) : kNaN;
     }
     res.gciJoint = fromReplicas(perReplicaValue);
     for (std::size_t r = 0; r < perReplicaValue.size(); ++r)

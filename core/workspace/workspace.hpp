@@ -90,9 +90,29 @@ struct Estimate {
   double halfWidth = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The seven per-sample quantities: the six indices, then 1/CN.
-inline constexpr int kWorkspaceQuantities = 7;
-/// "CN", "KM", "FM", "MSV", "DM", "DI", "1/CN".
+/// The per-sample quantities: the criteria that apply over the workspace (kOverWorkspace in the
+/// criteria table), in table order: the six indices, then 1/CN.
+inline constexpr int kWorkspaceQuantities = [] {
+  int n = 0;
+  for (const Criterion& c : kCriteria)
+    n += (c.appliesTo & kOverWorkspace) != 0;
+  return n;
+}();
+inline constexpr std::array<Index, kWorkspaceQuantities> kWorkspaceCriteria = [] {
+  std::array<Index, kWorkspaceQuantities> out{};
+  std::size_t n = 0;
+  for (const Criterion& c : kCriteria)
+    if (c.appliesTo & kOverWorkspace) out[n++] = c.id;
+  return out;
+}();
+/// The quantity that is 1/CN, whose means are the GCI.
+inline constexpr int kWorkspaceInverseCn = [] {
+  for (std::size_t k = 0; k < kWorkspaceCriteria.size(); ++k)
+    if (kWorkspaceCriteria[k] == Index::ICN) return static_cast<int>(k);
+  return -1;
+}();
+static_assert(kWorkspaceInverseCn >= 0, "the GCI needs 1/CN over the workspace");
+/// The criterion's name ("CN", ..., "1/CN").
 std::string_view workspaceQuantityName(int k);
 
 struct QuantityStatistics {

@@ -103,11 +103,15 @@ TEST(Cli, IndicesJsonHasEveryIndexAndDirection) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["rows"], "x,y,z"); // from the position-only task
   EXPECT_EQ(j["rows_source"], "task");
-  for (const char* k : {"CN", "KM", "FM", "MSV", "DM", "DI", "CN_frobenius"}) {
+  for (const char* k : {"CN", "KM", "FM", "MSV", "DM", "DI", "CN_F", "1/CN"}) {
     EXPECT_TRUE(j["indices"].contains(k)) << k;
     EXPECT_TRUE(j["better"].contains(k)) << k;
   }
   EXPECT_EQ(j["better"]["CN"], "lower");
+  EXPECT_EQ(j["better"]["CN_F"], "lower");
+  EXPECT_EQ(j["better"]["1/CN"], "higher");
+  EXPECT_DOUBLE_EQ(j["indices"]["1/CN"].get<double>(), 1.0 / j["indices"]["CN"].get<double>());
+  EXPECT_GE(j["indices"]["CN_F"].get<double>(), 1.0);
   EXPECT_EQ(j["better"]["KM"], "higher");
   EXPECT_NEAR(j["indices"]["FM"].get<double>() * j["indices"]["KM"].get<double>(), 1.0, 1e-12);
   EXPECT_EQ(j["characteristic_length_source"], "unused");

@@ -337,7 +337,7 @@ TEST(CampaignFolder, ADifferenceInAResultIsFound) {
 
 /// A finished row for the merge tests.
 CampaignRow row(const std::string& job, const std::string& fitnessForm, int reached, double qep,
-                double fitness, std::array<double, 6> indices) {
+                double fitness, PerIndex<double> indices) {
   CampaignRow r;
   r.job = job;
   r.labels = {{"fitness", fitnessForm}};
@@ -353,10 +353,10 @@ CampaignRow row(const std::string& job, const std::string& fitnessForm, int reac
 TEST(CampaignMerge, TheBestOfEachColumnIsMarked) {
   CampaignSummary s;
   s.varying = {"fitness"};
-  // CN and DI lower is better; KM, FM, MSV, DM higher.
-  s.rows.push_back(row("a", "thesis", 3, 0.5, 9.0, {2, 1, 1, 1, 1, 1}));
-  s.rows.push_back(row("b", "thesis", 2, 0.1, 7.0, {1, 2, 1, 1, 1, 0.5}));
-  s.rows.push_back(row("c", "weighted", 3, 0.2, 8.0, {3, 1, 3, 2, 2, 1}));
+  // CN, DI and CN_F lower is better; KM, FM, MSV, DM and 1/CN higher.
+  s.rows.push_back(row("a", "thesis", 3, 0.5, 9.0, {2, 1, 1, 1, 1, 1, 1.5, 0.5}));
+  s.rows.push_back(row("b", "thesis", 2, 0.1, 7.0, {1, 2, 1, 1, 1, 0.5, 1.2, 0.3}));
+  s.rows.push_back(row("c", "weighted", 3, 0.2, 8.0, {3, 1, 3, 2, 2, 1, 2.0, 0.9}));
   CampaignRow pending;
   pending.job = "d";
   pending.labels = {{"fitness", "thesis"}};
@@ -369,11 +369,11 @@ TEST(CampaignMerge, TheBestOfEachColumnIsMarked) {
   std::getline(lines, b);
   std::getline(lines, c);
   EXPECT_FALSE(std::getline(lines, extra)) << "an unfinished job is not a row: " << extra;
-  EXPECT_EQ(header, "job,fitness,reached,QEP,fitness,CN,KM,FM,MSV,DM,DI,best");
+  EXPECT_EQ(header, "job,fitness,reached,QEP,fitness,CN,KM,FM,MSV,DM,DI,CN_F,1/CN,best");
   // Most reached: a and c; least QEP: b; least fitness per form: b (thesis), c (weighted).
   EXPECT_EQ(a.substr(a.rfind(',') + 1), "reached") << a;
-  EXPECT_EQ(b.substr(b.rfind(',') + 1), "QEP;fitness;CN;KM;DI") << b;
-  EXPECT_EQ(c.substr(c.rfind(',') + 1), "reached;fitness;FM;MSV;DM") << c;
+  EXPECT_EQ(b.substr(b.rfind(',') + 1), "QEP;fitness;CN;KM;DI;CN_F") << b;
+  EXPECT_EQ(c.substr(c.rfind(',') + 1), "reached;fitness;FM;MSV;DM;1/CN") << c;
   // Markdown: bold.
   EXPECT_NE(summaryTable(s, TableFormat::Markdown).find("| **0.1** |"), std::string::npos);
 }

@@ -82,7 +82,7 @@ TEST(ThesisFitness, MetDiscAndEquation332OnKnownValues) {
   e.qep = 0.6;
   // Better than the best so far on CN, KM, FM; worse on MSV, DM, DI: three penalties of QEP/6.
   e.indices = {1.5, 3.0, 0.5, 0.1, 0.1, 0.9};
-  const std::array<double, 6> best = {2.0, 2.0, 0.4, 0.2, 0.2, 0.5};
+  const PerIndex<double> best = {2.0, 2.0, 0.4, 0.2, 0.2, 0.5};
   EXPECT_NEAR(thesisFitness(e, &best, o), 0.6 + 3 * 0.1, 1e-15);
   EXPECT_EQ(thesisFitness(e, nullptr, o), 0.6); // generation 0: no best so far
   o.useIndex = {true, false, false, false, false, true};
@@ -91,7 +91,7 @@ TEST(ThesisFitness, MetDiscAndEquation332OnKnownValues) {
   DesignOptions reversed;
   reversed.directions[0] = Better::Higher;
   EXPECT_NEAR(thesisFitness(e, &best, reversed), 0.6 + 4 * 0.1, 1e-15);
-  std::array<double, 6> bestSoFar = best;
+  PerIndex<double> bestSoFar = best;
   updateBestSoFar(bestSoFar, e, reversed);
   EXPECT_EQ(bestSoFar[0], 2.0); // CN 1.5 does not replace 2.0 when higher is better
   EXPECT_EQ(bestSoFar[1], 3.0); // KM 3.0 replaces 2.0
@@ -390,7 +390,7 @@ TEST(DesignRun, BadSectionsSayWhere) {
   EXPECT_NE(message(R"({"parameters": [{"name": "b2", "lower": 0, "upper": 1}]})")
                 .find("design.parameters[0]: 'b2' is not a design quantity"),
             std::string::npos);
-  EXPECT_NE(message(R"({"indices": [{"index": "XX"}]})").find("'XX' is not an index"),
+  EXPECT_NE(message(R"({"indices": [{"index": "XX"}]})").find("'XX' is not a criterion (CN, KM, FM, MSV, DM, DI, CN_F, 1/CN)"),
             std::string::npos);
   EXPECT_NE(message(R"({"indices": [{"index": "CN", "better": "up"}]})").find("design.indices[0]"),
             std::string::npos);
@@ -445,12 +445,12 @@ TEST(ThesisFitness, EachIndexIsJudgedInItsOwnDirection) {
   // Against best-so-far values, an individual that ties on five indices and improves the sixth
   // in the thesis' direction pays MetDisc five times; moving that index the other way instead
   // makes it pay six times. A reversed direction for any one index fails here.
-  const std::array<double, 6> bestSoFar{2.0, 0.5, 2.0, 0.3, 0.1, 0.4};
+  const PerIndex<double> bestSoFar{2.0, 0.5, 2.0, 0.3, 0.1, 0.4};
   // The thesis' directions, written out here rather than taken from the code under test:
   // CN lower, KM, FM, MSV and DM higher, DI lower.
   const std::array<double, 6> improving{-0.05, 0.05, 0.05, 0.05, 0.05, -0.05};
   FitnessSettings s;
-  for (std::size_t k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < kThesisIndexCount; ++k) {
     SCOPED_TRACE(std::string(indexName(kAllIndices[k])));
     DesignEvaluation e;
     e.qep = 0.6;

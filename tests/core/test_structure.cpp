@@ -302,14 +302,14 @@ TEST(StructureSpace, ALastTwistThatATaskCannotSeeIsOneStructure) {
     Eigen::VectorXd q(3);
     for (int i = 0; i < 3; ++i)
       q(i) = uniform(rng, -3, 3);
-    std::array<double, 6> first{};
+    PerIndex<double> first{};
     Eigen::Vector3d p0;
     for (int level = 0; level < 3; ++level) {
       x(alpha3) = level;
       const Robot r = space.robotAt(x);
       const Eigen::Vector3d p = toolPose(r, q).translation();
       const IndexValues v = evaluateIndices(r, data, q, {ComponentMask::position(), 1.0});
-      for (std::size_t k = 0; k < 6; ++k) {
+      for (std::size_t k = 0; k < kIndexCount; ++k) {
         const double value = v.value(kAllIndices[k]);
         if (level == 0) first[k] = value;
         else if (!std::isfinite(first[k])) EXPECT_EQ(value, first[k]) << k;

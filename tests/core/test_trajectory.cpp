@@ -492,7 +492,7 @@ TEST(TrajectoryInDesign, PathModeScoresFeasibilityAndThePathsIndexMeans) {
   o.timeStep = 0.05;
   const TrajectoryResult plan = planTrajectory(r, task, o);
   EXPECT_EQ(e.pathEvents, 0);
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < kIndexCount; ++k)
     EXPECT_EQ(e.indices[k], plan.indices[k].mean) << k;
   // Without a path the plan cannot be made: the most events, no index.
   Task bare = task;

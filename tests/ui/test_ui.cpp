@@ -576,6 +576,13 @@ private slots:
       QVERIFY2(refused.last().at(0).toString().contains("es negativa"),
                qPrintable(refused.last().at(0).toString()));
     }
+    // Every criterion of the table has its Spanish long name (a new entry without one fails).
+    for (const Criterion& c : criteria()) {
+      const QString shown = AnalysisModel::indexText(c.id);
+      QVERIFY2(!shown.isEmpty() && shown != QString::fromLatin1(c.longName.data(),
+                                                                 static_cast<int>(c.longName.size())),
+               qPrintable(QStringLiteral("%1 is not translated").arg(shown)));
+    }
     QCoreApplication::removeTranslator(&tr);
   }
 };
