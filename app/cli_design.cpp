@@ -3,6 +3,7 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 
+#include "design/design_request.hpp"
 #include "design/design_service.hpp"
 #include "drive/drive_check.hpp"
 #include "io/design_json.hpp"
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <unistd.h>
 
 namespace ms::cli {
@@ -45,7 +47,7 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
   if (given("--algorithm")) {
     const auto algorithm = algorithmFromName(o.algorithm);
     if (!algorithm)
-      throw std::invalid_argument("--algorithm must be evonorm, nsga2 or cmaes, not '" +
+      throw std::invalid_argument("--algorithm must be " + algorithmNameList() + ", not '" +
                                   o.algorithm + "'");
     s.algorithm = *algorithm;
   }
@@ -230,28 +232,19 @@ int runDesign(const Options& o) {
   if (structureFree) {
     l.project = loadProject(o.project);
     requireTask(l, chosen);
-    const auto dots = o.structure.find("..");
     int lo = 0, hi = 0;
-    try {
-      lo = std::stoi(o.structure.substr(0, dots));
-      hi = dots == std::string::npos ? lo : std::stoi(o.structure.substr(dots + 2));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--structure " + o.structure +
-                                  ": expected MIN..MAX joints, e.g. 3..6");
-    }
-    if (lo < 1 || hi < lo || hi > kMaxJoints)
-      throw std::invalid_argument("--structure " + o.structure + ": expected 1 <= MIN <= MAX <= " +
-                                  std::to_string(kMaxJoints));
-    double reach = o.reach;
-    if (!(reach > 0.0)) {
-      for (const Waypoint& w : l.project.task.waypoints)
-        reach = std::max(reach, w.position.norm());
-      reach = std::max(1.25 * reach, 0.1);
-    }
     std::vector<double> twists;
-    for (const std::string& t : splitList(o.twists))
-      twists.push_back(t == "free" ? std::numeric_limits<double>::quiet_NaN()
-                                   : parseList(t, "--twists").at(0) * M_PI / 180.0);
+    try {
+      std::tie(lo, hi) = parseJointRange(o.structure);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--structure " + std::string(e.what()));
+    }
+    try {
+      twists = parseTwistList(o.twists);
+    } catch (const BadTwist& e) {
+      throw std::invalid_argument("--twists: " + std::string(e.what()));
+    }
+    const double reach = o.reach > 0.0 ? o.reach : defaultReach(l.project.task);
     base = structureSettings(lo, hi, reach, !o.revoluteOnly, twists);
     generic = genericArm(hi, reach);
     generic.name = uniqueRobotName(generic.name, l.project.robots);
@@ -276,12 +269,7 @@ int runDesign(const Options& o) {
   }
   if (job.settings.drives.use) { // the bundled catalogue, and the run's own file on top
     loadRunCatalogue(job.settings.drives);
-    if (o.driveGenes && !o.resume) {
-      std::erase_if(job.settings.choices,
-                    [](const DesignChoice& c) { return c.kind == ChoiceKind::Drive; });
-      for (DesignChoice& c : driveChoices(robot, *job.settings.drives.catalogue, job.settings.choices))
-        job.settings.choices.push_back(std::move(c));
-    }
+    if (o.driveGenes && !o.resume) setDriveChoices(job.settings, robot);
   } else if (o.driveGenes) {
     throw std::invalid_argument("--drive-genes needs --drives mass|utilisation (and --path)");
   }
@@ -377,8 +365,13 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_option("project", o.project, "project file (JSON)")->required();
   des->add_option("--robot", o.robot, "template robot, name or 0-based index");
   des->add_option(
-      "--algorithm", o.algorithm,
-      "evonorm (default), nsga2 (Pareto front over QEP and the indices) or cmaes (either fitness)");
+      "--algorithm", o.algorithm, [] {
+        std::string help;
+        for (const AlgorithmInfo& a : algorithms())
+          help += (help.empty() ? "" : a.id == algorithms().back().id ? " or " : ", ") +
+                  std::string(a.name) + " " + std::string(a.help);
+        return help;
+      }());
   des->add_option("--population", o.population, "individuals per generation (default 100)")
       ->check(CLI::Range(2, 1 << 24));
   des->add_option("--generations", o.generations, "generations (default 100)")

@@ -25,6 +25,8 @@ add_library(ms_core STATIC
   design/fitness.cpp
   design/design_optimizer.cpp
   design/pagmo_algorithms.cpp
+  design/algorithms.cpp
+  design/design_request.cpp
   design/design_service.cpp
   io/atomic_file.cpp
   io/json_reader.cpp

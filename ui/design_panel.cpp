@@ -1,6 +1,7 @@
 #include "ui/design_panel.hpp"
 #include "ui/file_dialogs.hpp"
 
+#include "design/design_request.hpp"
 #include "ik/ik_solver.hpp"
 #include "io/drive_catalogue.hpp"
 #include "io/structure_export.hpp"
@@ -11,6 +12,7 @@
 #include "ui/project_document.hpp"
 #include "ui/units.hpp"
 
+#include <QCoreApplication>
 #include <QCheckBox>
 #include <QColor>
 #include <QComboBox>
@@ -60,6 +62,14 @@ QString latin1(std::string_view s) {
   return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
 }
 
+// The algorithms table's labels (design/algorithms.cpp), for lupdate to find; the table is the
+// one list, these only mark its strings for translation.
+[[maybe_unused]] constexpr const char* kAlgorithmLabels[] = {
+    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "EvoNorm (the thesis)"),
+    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "NSGA-II (Pareto front)"),
+    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "CMA-ES"),
+};
+
 QString indexLabel(std::size_t k) {
   return latin1(indexName(kAllIndices[k]));
 }
@@ -105,9 +115,10 @@ void DesignPanel::buildUi() {
   m_template->setObjectName("designTemplate");
   m_algorithm = new QComboBox(this);
   m_algorithm->setObjectName("designAlgorithm");
-  m_algorithm->addItem(tr("EvoNorm (the thesis)"), static_cast<int>(Algorithm::EvoNorm));
-  m_algorithm->addItem(tr("NSGA-II (Pareto front)"), static_cast<int>(Algorithm::Nsga2));
-  m_algorithm->addItem(tr("CMA-ES"), static_cast<int>(Algorithm::Cmaes));
+  for (const AlgorithmInfo& a : algorithms())
+    m_algorithm->addItem(QCoreApplication::translate("ms::ui::DesignPanel",
+                                                     std::string(a.label).c_str()),
+                         static_cast<int>(a.id));
   m_fitness = new QComboBox(this);
   m_fitness->setObjectName("designFitness");
   m_fitness->addItem(tr("Thesis, Eq. 3.3.2"), "thesis");
@@ -622,9 +633,7 @@ DesignSettings DesignPanel::settings() const {
   loadRunCatalogue(s.drives);
   // Drive choices have no row in the table: they follow the box, over the run's catalogue.
   if (s.drives.use && m_driveGenes->isChecked() && s.drives.catalogue)
-    if (const Robot* templ = templateRobot())
-      for (DesignChoice& c : driveChoices(*templ, *s.drives.catalogue, s.choices))
-        s.choices.push_back(std::move(c));
+    if (const Robot* templ = templateRobot()) setDriveChoices(s, *templ);
   return s;
 }
 
@@ -705,17 +714,12 @@ std::vector<DesignChoice> DesignPanel::structureChoices() const {
                                     .arg(hi)
                                     .toStdString());
   std::vector<double> twists;
-  for (const QString& item : m_twists->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-    const QString t = item.trimmed();
-    bool ok = false;
-    const double v = QLocale::c().toDouble(t, &ok);
-    if (t.compare(QStringLiteral("free"), Qt::CaseInsensitive) == 0)
-      twists.push_back(std::numeric_limits<double>::quiet_NaN());
-    else if (ok && std::isfinite(v))
-      twists.push_back(v * M_PI / 180.0);
-    else
-      throw std::invalid_argument(
-          tr("structure: the twist '%1' is not a number of degrees or \"free\"").arg(t).toStdString());
+  try {
+    twists = parseTwistList(m_twists->text().toStdString());
+  } catch (const BadTwist& e) {
+    throw std::invalid_argument(tr("structure: the twist '%1' is not a number of degrees or \"free\"")
+                                    .arg(QString::fromStdString(e.item))
+                                    .toStdString());
   }
   const DesignSettings st =
       structureSettings(lo, hi, m_reach->value(), m_chooseTypes->isChecked(), twists);
@@ -1236,25 +1240,29 @@ void DesignPanel::selectParetoPoint(int i) {
   showDesignThrottled(true);
 }
 
-std::optional<Robot> DesignPanel::bestRobot() const {
-  Eigen::VectorXd x;
-  DesignSettings s;
-  const Robot* templ = nullptr;
+std::optional<DesignPanel::ShownDesign> DesignPanel::shownDesign() const {
+  ShownDesign d;
   if (m_controller.hasRun()) {
-    s = m_controller.settings();
-    templ = &m_controller.templateRobot();
-    x = m_controller.bestDesign();
+    d.settings = m_controller.settings();
+    d.templ = &m_controller.templateRobot();
+    d.design = m_controller.bestDesign();
   } else if (m_stored) {
-    s = m_stored->settings;
-    templ = projectRobot(s.templateRobot);
-    x = m_stored->bestDesign;
+    d.settings = m_stored->settings;
+    d.templ = projectRobot(d.settings.templateRobot);
+    d.design = m_stored->bestDesign;
   }
   if (m_selectedPareto >= 0 && m_selectedPareto < static_cast<int>(m_front.size()))
-    x = m_front[static_cast<std::size_t>(m_selectedPareto)].design;
-  if (!templ) return std::nullopt;
-  const DesignSpace space = s.space(*templ);
-  if (x.size() != space.size() || space.size() == 0) return std::nullopt;
-  return space.robotAt(x);
+    d.design = m_front[static_cast<std::size_t>(m_selectedPareto)].design;
+  if (!d.templ) return std::nullopt;
+  const DesignSpace space = d.settings.space(*d.templ);
+  if (d.design.size() != space.size() || space.size() == 0) return std::nullopt;
+  return d;
+}
+
+std::optional<Robot> DesignPanel::bestRobot() const {
+  const std::optional<ShownDesign> d = shownDesign();
+  if (!d) return std::nullopt;
+  return d->settings.space(*d->templ).robotAt(d->design);
 }
 
 void DesignPanel::showDesignThrottled(bool force) {
@@ -1380,20 +1388,20 @@ void DesignPanel::recordRun() {
 }
 
 bool DesignPanel::addBestDesign() {
-  const std::optional<Robot> best = bestRobot();
-  if (!best) {
+  const std::optional<ShownDesign> shown = shownDesign();
+  if (!shown) {
     m_status->setText(tr("There is no design to add yet."));
     return false;
   }
   DesignRun run = m_controller.snapshot();
   if (run.history.empty() && m_stored) run = *m_stored;
-  Robot r = *best;
-  // The best design's drives, sized on its path (a run that sizes drives keeps them).
-  if (m_selectedPareto < 0 && run.bestDrives.size() == r.joints.size()) r.drives = run.bestDrives;
-  const std::string name = uniqueRobotName(best->name + "-designed", m_doc->project().robots);
-  r.name = name;
-  r.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
-                  " from '" + best->name + "' (seed " + std::to_string(run.settings.seed) + ")";
+  // As the CLI and campaigns make it: the best design's drives, sized on its path (a run that
+  // sizes drives keeps them), the template's meshes dropped.
+  const Robot r = designedRobotAt(shown->settings, shown->design, *shown->templ,
+                                  m_doc->project().robots,
+                                  m_selectedPareto < 0 ? run.bestDrives
+                                                       : std::vector<std::optional<Drive>>{});
+  const std::string name = r.name;
   if (m_selectedPareto < 0) run.resultRobot = name;
   if (run.history.empty()) {
     m_doc->addRobot(r, tr("Add Designed Robot"));

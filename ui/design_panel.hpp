@@ -84,6 +84,14 @@ public:
   bool finishBeforeClosing(bool ask = true);
 
   /// The best design so far as a robot (the template when there is none).
+  /// The design the panel shows: the run's best, or the selected Pareto point, with the
+  /// settings and template it belongs to.
+  struct ShownDesign {
+    DesignSettings settings;
+    const Robot* templ = nullptr;
+    Eigen::VectorXd design;
+  };
+  std::optional<ShownDesign> shownDesign() const;
   std::optional<Robot> bestRobot() const;
   /// Generations shown in the convergence plot.
   int plottedGenerations() const;

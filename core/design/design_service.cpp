@@ -1,5 +1,7 @@
 #include "design/design_service.hpp"
 
+#include "design/design_request.hpp"
+
 #include "analysis/task_analysis.hpp"
 #include "drive/sizing.hpp"
 #include "trajectory/trajectory.hpp"
@@ -11,34 +13,6 @@
 #include <string_view>
 
 namespace ms {
-
-std::string_view algorithmName(Algorithm a) {
-  switch (a) {
-  case Algorithm::EvoNorm: return "evonorm";
-  case Algorithm::Nsga2: return "nsga2";
-  case Algorithm::Cmaes: return "cmaes";
-  }
-  return "evonorm";
-}
-
-std::optional<Algorithm> algorithmFromName(std::string_view name) {
-  for (Algorithm a : kAllAlgorithms)
-    if (algorithmName(a) == name) return a;
-  return std::nullopt;
-}
-
-std::string_view algorithmTitle(Algorithm a) {
-  switch (a) {
-  case Algorithm::EvoNorm: return "EvoNorm";
-  case Algorithm::Nsga2: return "NSGA-II";
-  case Algorithm::Cmaes: return "CMA-ES";
-  }
-  return "EvoNorm";
-}
-
-bool canContinue(Algorithm a) {
-  return a == Algorithm::EvoNorm;
-}
 
 DesignSpace DesignSettings::space(const Robot& robot) const {
   DesignSpace s = DesignSpace::thesisDefault(robot);
@@ -72,6 +46,11 @@ DesignOptions DesignSettings::options() const {
 
 std::vector<Problem> validate(const DesignSettings& s) {
   std::vector<Problem> out;
+  // What the algorithm supports, from the algorithms table: the thesis' scalar fitness has no
+  // path, GCI or structure term, which a multi-objective algorithm takes as objectives.
+  const AlgorithmInfo& algorithm = algorithmInfo(s.algorithm);
+  const bool thesisScalar = s.fitness == FitnessForm::Thesis && !algorithm.multiObjective;
+  const std::string objectives = algorithmTitlesWhere(&AlgorithmInfo::multiObjective);
   if (s.population < 2)
     out.push_back({"population", "is " + std::to_string(s.population) + "; it must be at least 2",
                    ProblemCode::TooSmall, {static_cast<double>(s.population), 2.0}});
@@ -88,9 +67,9 @@ std::vector<Problem> validate(const DesignSettings& s) {
     if (!(s.path.timeStep > 0.0) || !std::isfinite(s.path.timeStep) || s.path.timeStep > 10.0)
       out.push_back({"path.time_step", "the time step must be positive (at most 10 s)",
                      ProblemCode::NotPositive, {s.path.timeStep}});
-    if (s.fitness == FitnessForm::Thesis && s.algorithm != Algorithm::Nsga2)
-      out.push_back({"path", "path mode needs the weighted fitness or NSGA-II; the thesis' "
-                             "fitness (Eq. 3.3.2) has no path term",
+    if (thesisScalar)
+      out.push_back({"path", "path mode needs the weighted fitness or " + objectives +
+                                 "; the thesis' fitness (Eq. 3.3.2) has no path term",
                      ProblemCode::PathNeedsWeighted, {}});
   }
   if (s.drives.use) {
@@ -120,9 +99,9 @@ std::vector<Problem> validate(const DesignSettings& s) {
                          std::to_string(kMaxGciSamples) + " per design",
                      ProblemCode::TooLarge,
                      {static_cast<double>(s.gci.samples), static_cast<double>(kMaxGciSamples)}});
-    if (s.fitness == FitnessForm::Thesis && s.algorithm != Algorithm::Nsga2)
-      out.push_back({"gci", "the GCI is a term of the weighted fitness and an objective of "
-                            "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none",
+    if (thesisScalar)
+      out.push_back({"gci", "the GCI is a term of the weighted fitness and an objective of " +
+                                objectives + "; the thesis' fitness (Eq. 3.3.2) has none",
                      ProblemCode::GciNeedsWeighted, {}});
   }
   if (s.structure.any()) {
@@ -130,9 +109,9 @@ std::vector<Problem> validate(const DesignSettings& s) {
       if (!std::isfinite(w) || w < 0.0)
         out.push_back({"structure.weight", "the weight must be finite and not negative",
                        ProblemCode::NegativeWeight, {w}});
-    if (s.fitness == FitnessForm::Thesis && s.algorithm != Algorithm::Nsga2)
-      out.push_back({"structure", "the structure's terms belong to the weighted fitness and "
-                                  "NSGA-II; the thesis' fitness (Eq. 3.3.2) has none",
+    if (thesisScalar)
+      out.push_back({"structure", "the structure's terms belong to the weighted fitness and " +
+                                      objectives + "; the thesis' fitness (Eq. 3.3.2) has none",
                      ProblemCode::StructureNeedsWeighted, {}});
   }
   const bool driveGenes = std::any_of(s.choices.begin(), s.choices.end(), [](const DesignChoice& c) {
@@ -143,9 +122,10 @@ std::vector<Problem> validate(const DesignSettings& s) {
                               "chosen drives are checked on the path",
                    ProblemCode::DrivesNeedPath, {}});
   if (!s.choices.empty()) {
-    if (s.algorithm == Algorithm::Cmaes)
-      out.push_back({"choices", "CMA-ES has no discrete variables; choose the structure with "
-                                "EvoNorm or NSGA-II",
+    if (!algorithm.discrete)
+      out.push_back({"choices", std::string(algorithm.title) +
+                                    " has no discrete variables; choose the structure with " +
+                                    algorithmTitlesWhere(&AlgorithmInfo::discrete),
                      ProblemCode::ChoicesNeedAlgorithm, {}});
     if (!(s.structureShare > 0.0 && s.structureShare <= 1.0))
       out.push_back({"structure.share", "the share per structure must be in (0, 1]",
@@ -311,7 +291,8 @@ std::vector<Problem> validate(const DesignJob& job) {
   if (job.resume) {
     if (!canContinue(job.settings.algorithm))
       out.push_back({"algorithm",
-                     "only EvoNorm runs can be continued, not " +
+                     "only " + algorithmTitlesWhere(&AlgorithmInfo::resumable) +
+                         " runs can be continued, not " +
                          std::string(algorithmTitle(job.settings.algorithm)) + " runs",
                      ProblemCode::CannotContinue, {}});
     for (Problem& p : checkpointProblems(*job.resume, job.settings, job.settings.space(job.templ)))
@@ -375,19 +356,10 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
     if (onGeneration) onGeneration(r);
   };
   const Task& task = m_job.task;
-  DesignResult result;
-  switch (m_job.settings.algorithm) {
-  case Algorithm::Nsga2:
-    result = optimizeDesignNsga2(m_space, task, options, report, &m_control);
-    break;
-  case Algorithm::Cmaes:
-    result = optimizeDesignCmaes(m_space, task, options, report, &m_control);
-    break;
-  case Algorithm::EvoNorm:
-    result = optimizeDesign(m_space, task, options, report, &m_control,
-                            m_job.resume ? &*m_job.resume : nullptr);
-    break;
-  }
+  const AlgorithmInfo& algorithm = algorithmInfo(m_job.settings.algorithm);
+  const DesignResult result =
+      algorithm.run(m_space, task, options, report, &m_control,
+                    algorithm.resumable && m_job.resume ? &*m_job.resume : nullptr);
   DesignRun run;
   run.settings = m_job.settings;
   run.settings.parameters = m_space.parameters; // the space actually used, written out in full
@@ -448,20 +420,8 @@ DesignRun DesignService::snapshot() const {
 }
 
 Robot designedRobot(const DesignRun& run, const Robot& templ, const std::vector<Robot>& existing) {
-  const DesignSpace space = run.settings.space(templ);
-  if (run.bestDesign.size() != space.size() || space.size() == 0)
-    throw std::invalid_argument("the design run has no best design yet");
-  Robot designed = space.robotAt(run.bestDesign);
-  if (run.bestDrives.size() == designed.joints.size()) designed.drives = run.bestDrives;
-  // A template's meshes (kept from a URDF) fit its own link lengths, not the designed ones: the
-  // designed robot is drawn and exported from its DH geometry.
-  for (Link& l : designed.links)
-    l.shapes.clear();
-  designed.name = uniqueRobotName(templ.name + "-designed", existing);
-  designed.description = "Designed by " + std::string(algorithmTitle(run.settings.algorithm)) +
-                         " from '" + templ.name + "' (seed " + std::to_string(run.settings.seed) +
-                         ")";
-  return designed;
+  if (run.bestDesign.size() == 0) throw std::invalid_argument("the design run has no best design yet");
+  return designedRobotAt(run.settings, run.bestDesign, templ, existing, run.bestDrives);
 }
 
 Robot structureRobot(const DesignRun& run, std::size_t index, const Robot& templ,

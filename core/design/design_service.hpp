@@ -9,6 +9,7 @@
 ///     DesignRun run = service.run(onReport);  // on a worker thread; pause(), stop() from others
 ///     Robot designed = designedRobot(run, job.templ, project.robots);
 
+#include "design/algorithms.hpp"
 #include "design/design_optimizer.hpp"
 #include "model/validation.hpp"
 
@@ -22,18 +23,6 @@
 #include <vector>
 
 namespace ms {
-
-enum class Algorithm { EvoNorm, Nsga2, Cmaes };
-inline constexpr std::array<Algorithm, 3> kAllAlgorithms = {Algorithm::EvoNorm, Algorithm::Nsga2,
-                                                            Algorithm::Cmaes};
-
-/// "evonorm", "nsga2", "cmaes": the spelling in files and on the command line.
-std::string_view algorithmName(Algorithm algorithm);
-std::optional<Algorithm> algorithmFromName(std::string_view name);
-/// "EvoNorm", "NSGA-II", "CMA-ES": the spelling in text for people.
-std::string_view algorithmTitle(Algorithm algorithm);
-/// Only EvoNorm keeps a checkpoint from which a stopped or finished run continues exactly.
-bool canContinue(Algorithm algorithm);
 
 /// The settings of a run: what the user chose. Threads are not part of it (the result does not
 /// depend on them).

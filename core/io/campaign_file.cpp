@@ -61,7 +61,7 @@ AxisValue readAxisValue(const std::string& axis, const Node& node,
     v.patch = found->second;
   } else if (axis == "algorithm") {
     v.label = node.string();
-    if (!algorithmFromName(v.label)) node.fail("must be evonorm, nsga2 or cmaes, not '" + v.label + "'");
+    if (!algorithmFromName(v.label)) node.fail("must be " + algorithmNameList() + ", not '" + v.label + "'");
     v.patch = {{"algorithm", v.label}};
   } else if (axis == "fitness") {
     v.label = node.string();

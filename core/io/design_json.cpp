@@ -341,7 +341,7 @@ DesignRun readDesignRun(const Node& node) {
     const Node a = node.key("algorithm");
     const std::string name = a.string();
     const auto algorithm = algorithmFromName(name);
-    if (!algorithm) a.fail("must be evonorm, nsga2 or cmaes, not '" + name + "'");
+    if (!algorithm) a.fail("must be " + algorithmNameList() + ", not '" + name + "'");
     s.algorithm = *algorithm;
   }
   s.templateRobot = node.stringOr("template", "");

@@ -199,7 +199,7 @@ TEST(Cli, CompareFormatsAndOutputFile) {
   ASSERT_EQ(r.status, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["robots"].size(), 3u);
-  EXPECT_EQ(j["best"].size(), 30u); // 5 waypoints x 6 indices
+  EXPECT_EQ(j["best"].size(), 40u); // 5 waypoints x 8 criteria
 
   const std::string file = ::testing::TempDir() + "/ms-compare.csv";
   std::remove(file.c_str());
@@ -1013,7 +1013,7 @@ TEST(Cli, TrajectoryJsonEqualsTheCoreAndAnInfeasiblePathExitsWith3) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "t,segment,reached,x,y,z,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2,CN,KM,FM,MSV,DM,DI");
+  EXPECT_EQ(line, "t,segment,reached,x,y,z,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2,CN,KM,FM,MSV,DM,DI,CN_F,1/CN");
   r = run("trajectory '" + file + "' -o '" + csv + "'", true);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("exists; pass --force to replace it"), std::string::npos) << r.out;

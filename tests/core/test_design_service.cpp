@@ -10,6 +10,7 @@
 #include "search/worker_pool.hpp"
 #include "test_support.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -121,6 +122,51 @@ TEST(DesignService, ValidatesTheJobWithCodesAndPaths) {
   EXPECT_EQ(problems[0].code, ProblemCode::NoSuchJoint);
   EXPECT_EQ(problems[0].path, "a6");
   EXPECT_EQ(problems[1].code, ProblemCode::BoundsOrder);
+}
+
+TEST(DesignService, TheAlgorithmsTableSaysWhatEachSupports) {
+  // Written out here, not taken from the table under test.
+  struct Expected {
+    Algorithm id;
+    const char* name;
+    const char* title;
+    bool multiObjective, discrete, resumable;
+  };
+  const Expected expected[] = {{Algorithm::EvoNorm, "evonorm", "EvoNorm", false, true, true},
+                               {Algorithm::Nsga2, "nsga2", "NSGA-II", true, true, false},
+                               {Algorithm::Cmaes, "cmaes", "CMA-ES", false, false, false}};
+  ASSERT_EQ(algorithms().size(), std::size(expected));
+  for (std::size_t i = 0; i < std::size(expected); ++i) {
+    const AlgorithmInfo& a = algorithms()[i];
+    SCOPED_TRACE(expected[i].name);
+    EXPECT_EQ(a.id, expected[i].id);
+    EXPECT_EQ(a.id, kAllAlgorithms[i]);
+    EXPECT_EQ(a.name, expected[i].name);
+    EXPECT_EQ(a.title, expected[i].title);
+    EXPECT_EQ(a.multiObjective, expected[i].multiObjective);
+    EXPECT_EQ(a.discrete, expected[i].discrete);
+    EXPECT_EQ(a.resumable, expected[i].resumable);
+    EXPECT_NE(a.run, nullptr);
+    EXPECT_FALSE(a.label.empty());
+  }
+  EXPECT_EQ(algorithmNameList(), "evonorm, nsga2 or cmaes");
+  EXPECT_EQ(algorithmTitlesWhere(&AlgorithmInfo::discrete), "EvoNorm or NSGA-II");
+  EXPECT_EQ(algorithmTitlesWhere(&AlgorithmInfo::resumable), "EvoNorm");
+  // The validation asks the capability: path mode with the thesis' fitness is refused for the
+  // scalar algorithms and taken by the multi-objective one, naming it.
+  DesignSettings s;
+  s.path.use = true;
+  for (const AlgorithmInfo& a : algorithms()) {
+    s.algorithm = a.id;
+    const std::vector<Problem> problems = validate(s);
+    const auto path = std::find_if(problems.begin(), problems.end(),
+                                   [](const Problem& p) { return p.path == "path"; });
+    EXPECT_EQ(path != problems.end(), !a.multiObjective) << a.name;
+    if (path != problems.end()) {
+      EXPECT_EQ(path->message, "path mode needs the weighted fitness or NSGA-II; the thesis' "
+                               "fitness (Eq. 3.3.2) has no path term");
+    }
+  }
 }
 
 TEST(DesignService, AlgorithmAndDirectionNamesRoundTrip) {

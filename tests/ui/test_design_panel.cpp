@@ -505,7 +505,7 @@ private slots:
 
     IndexWeightsModel indices;
     QAbstractItemModelTester indexTester(&indices, QAbstractItemModelTester::FailureReportingMode::QtTest);
-    QCOMPARE(indices.rowCount(), 6);
+    QCOMPARE(indices.rowCount(), 8); // one per criterion
     DesignSettings s;
     s.useIndex[1] = false;
     s.weights[3] = 0.25;
@@ -561,8 +561,8 @@ private slots:
                        fake("B", IkStatus::Converged, 3.0, 4.0),     // best KM, MSV, DM
                        fake("C", IkStatus::Converged, 2.5, 0.5),     // best FM (1/KM)
                        fake("D", IkStatus::Unreachable, 1.0, 9.0)}); // does not reach
-    // Rows: waypoint 1's six indices, then the six means; columns: waypoint, index, better, A..D.
-    QCOMPARE(model.rowCount(), 12);
+    // Rows: waypoint 1's 8 criteria, then the 8 means; columns: waypoint, index, better, A..D.
+    QCOMPARE(model.rowCount(), 16);
     QCOMPARE(model.columnCount(), ComparisonModel::FirstRobot + 4);
     const int a = ComparisonModel::FirstRobot, b = a + 1, c = a + 2, d = a + 3;
     const int cn = 0, km = 1, fm = 2;
@@ -571,7 +571,7 @@ private slots:
     QVERIFY(model.isBest(km, b));
     QVERIFY(!model.isBest(km, d)); // 9 would win, but D does not reach the waypoint
     QVERIFY(model.isBest(fm, c));
-    QVERIFY(model.isBest(6 + km, b)); // the mean row
+    QVERIFY(model.isBest(8 + km, b)); // the mean row
     // The best cell is bold on a background; the others are plain.
     QVERIFY(model.data(model.index(km, b), Qt::FontRole).value<QFont>().bold());
     QVERIFY(model.data(model.index(km, b), Qt::BackgroundRole).isValid());
@@ -590,7 +590,7 @@ private slots:
     QSignalSpy updated(view, &ComparisonView::updated);
     view->setChosenRobots({"angular-3dof", "scara-4dof"});
     QTRY_VERIFY_WITH_TIMEOUT(!view->busy() && view->model()->analyses().size() == 2, 20000);
-    QCOMPARE(view->model()->rowCount(), 5 * 6 + 6);
+    QCOMPARE(view->model()->rowCount(), 5 * 8 + 8); // 8 criteria per waypoint and mean
     QTemporaryDir dir;
     const QString md = dir.filePath("comparison.md");
     QVERIFY(view->exportTable(md));

@@ -166,8 +166,8 @@ private slots:
     QTRY_VERIFY_WITH_TIMEOUT(!view->busy() && view->model()->rowCount() > 0, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(view->model()->pathComparison() != nullptr, 60000);
     ComparisonModel* m = view->model();
-    const int waypointRows = 5 * 6 + 6;
-    QCOMPARE(m->rowCount(), waypointRows + 8);
+    const int waypointRows = 5 * 8 + 8; // 5 waypoints and the means, 8 criteria each
+    QCOMPARE(m->rowCount(), waypointRows + 10); // feasible, duration, 8 criteria's means
     QCOMPARE(m->data(m->index(waypointRows, ComparisonModel::WaypointColumn), Qt::DisplayRole).toString(),
              QStringLiteral("path"));
     QCOMPARE(m->data(m->index(waypointRows, ComparisonModel::FirstRobot), Qt::DisplayRole).toString(),

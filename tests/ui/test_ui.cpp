@@ -111,7 +111,7 @@ private slots:
     r->analysis = analyzeTask(r->robot, r->task);
     analysis.setResult(r);
     QCOMPARE(analysis.rowCount(), 5);
-    QCOMPARE(analysis.columnCount(), AnalysisModel::FirstIndex + 6 + 6);
+    QCOMPARE(analysis.columnCount(), AnalysisModel::FirstIndex + 6 + 8); // 6 joints, 8 criteria
   }
 
   void drivesFollowTheirJointsWhenJointsAreAddedMovedOrRemoved() {
