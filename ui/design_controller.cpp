@@ -51,7 +51,7 @@ bool DesignController::start(const DesignSettings& settings, const Robot& templ,
   try {
     service = std::make_shared<DesignService>(std::move(job));
   } catch (const ValidationError& e) {
-    m_error = firstProblemText(e.problems());
+    m_error = problemsText(e.problems());
     return false;
   } catch (const std::exception& e) {
     m_error = QString::fromStdString(e.what());

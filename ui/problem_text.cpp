@@ -2,6 +2,7 @@
 
 #include "ui/units.hpp"
 
+#include <QStringList>
 #include <QCoreApplication>
 #include <QLocale>
 #include <QRegularExpression>
@@ -272,8 +273,11 @@ QString problemPath(const std::string& path) {
   return out.replace(QLatin1Char('.'), QStringLiteral(", "));
 }
 
-QString firstProblemText(const std::vector<Problem>& problems) {
-  return problems.empty() ? QString() : problemText(problems.front());
+QString problemsText(const std::vector<Problem>& problems) {
+  QStringList lines;
+  for (const Problem& p : problems)
+    lines << problemText(p);
+  return lines.join(QLatin1Char('\n'));
 }
 
 } // namespace ui

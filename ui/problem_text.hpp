@@ -18,8 +18,9 @@ QString problemText(const Problem& problem);
 /// is "link 2, mass", "task.waypoints[0].position" is "task, waypoint 1, position").
 QString problemPath(const std::string& path);
 
-/// The first problem of a list, or an empty string.
-QString firstProblemText(const std::vector<Problem>& problems);
+/// Every problem of a list, one per line (an empty string for none): the user sees all that
+/// keeps an edit or a run from going through, not only the first.
+QString problemsText(const std::vector<Problem>& problems);
 
 } // namespace ui
 } // namespace ms

@@ -342,7 +342,7 @@ std::optional<QString> JointTableModel::apply(int row, int column, const QVarian
     break;
   default: return tr("This column cannot be edited.");
   }
-  const QString problem = firstProblemText(validate(robot));
+  const QString problem = problemsText(validate(robot));
   if (!problem.isEmpty()) return problem;
   m_doc->editRobot(r, robot, what);
   return std::nullopt;
@@ -457,7 +457,7 @@ std::optional<QString> LinkTableModel::apply(int row, int column, const QVariant
     l.inertia(r, c) = v;
     l.inertia(c, r) = v;
   }
-  const QString problem = firstProblemText(validate(robot));
+  const QString problem = problemsText(validate(robot));
   if (!problem.isEmpty()) return problem;
   m_doc->editRobot(m_doc->currentRobot(), robot,
                    tr("Edit %1 of link %2")
@@ -556,7 +556,7 @@ std::optional<QString> WaypointTableModel::apply(int row, int column, const QVar
     (column == Tolerance ? w.tolerance : w.orientationTolerance) = si.toDouble();
     break;
   }
-  const QString problem = firstProblemText(validate(task));
+  const QString problem = problemsText(validate(task));
   if (!problem.isEmpty()) return problem;
   m_doc->editTask(task, tr("Edit waypoint %1").arg(row + 1));
   return std::nullopt;

@@ -357,7 +357,7 @@ void TrajectoryPanel::applyEdits() {
     path.payload.com(c) = m_payloadCom[static_cast<std::size_t>(c)]->value();
   if (problem.isEmpty()) {
     const std::vector<Problem> problems = validate(task);
-    if (!problems.empty()) problem = problemText(problems.front());
+    if (!problems.empty()) problem = problemsText(problems);
   }
   if (!problem.isEmpty()) {
     emit message(problem);
@@ -401,7 +401,7 @@ void TrajectoryPanel::replan() {
     try {
       o.result = std::make_shared<const TrajectoryResult>(planTrajectory(robot, task, options));
     } catch (const ValidationError& e) {
-      o.error = problemText(e.problems().front());
+      o.error = problemsText(e.problems());
     } catch (const std::exception& e) {
       o.error = QString::fromStdString(e.what());
     }

@@ -170,6 +170,21 @@ private slots:
     w.document()->undoStack()->setClean();
   }
 
+  void aRunThatCannotStartSaysEveryProblem() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    DesignPanel* panel = w.designPanel();
+    DesignSettings s = panel->settings();
+    s.population = 1;  // one problem
+    s.generations = 0; // and another
+    const Project& p = w.document()->project();
+    QVERIFY(!panel->controller()->start(s, p.robots.front(), p.task, 1));
+    const QStringList lines = panel->controller()->lastError().split(QLatin1Char('\n'));
+    QCOMPARE(lines.size(), 2);
+    QVERIFY2(lines[0].contains("1") && lines[1].contains("0"),
+             qPrintable(panel->controller()->lastError()));
+  }
+
   void aPauseStopsTheClockAndTheEta() {
     MainWindow w;
     QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
