@@ -565,6 +565,17 @@ private slots:
     QTRY_VERIFY_WITH_TIMEOUT(panel->progressBar()->value() >= 40, 60000);
     QTest::qWait(600); // the 3D overlay follows within half a second
     QVERIFY(w.grab().save(QString::fromLocal8Bit(dir) + "/design-run.png"));
+    // And the plots of the best design's criteria, one per entry of the criteria table.
+    bool shown = false;
+    for (QTabWidget* tabs : panel->findChildren<QTabWidget*>())
+      for (int i = 0; i < tabs->count(); ++i)
+        if (tabs->tabText(i) == "Indices of the best") {
+          tabs->setCurrentIndex(i);
+          shown = true;
+        }
+    QVERIFY(shown);
+    QTest::qWait(300);
+    QVERIFY(panel->grab().save(QString::fromLocal8Bit(dir) + "/design-indices.png"));
     panel->stopRun();
     QVERIFY(panel->controller()->wait(2000));
     w.document()->undoStack()->setClean();
