@@ -2,8 +2,8 @@
 //
 //   manipulator-studio [PROJECT] [--screenshot OUT.png] [--language en|es]
 
-#include "ui/main_window.hpp"
-#include "ui/robot_view.hpp"
+#include "ui/window/main_window.hpp"
+#include "ui/view3d/robot_view.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -1,36 +1,39 @@
-# The desktop application's library: Qt 6 Widgets models, windows and the VTK view.
+# The desktop application's library: Qt 6 Widgets models, windows and the VTK view, in feature
+# folders (scripts/check-layers.sh checks that each uses only those before it: common, view3d,
+# robot, analysis, design, trajectory, drives, workspace, window).
 set(CMAKE_AUTOMOC ON)
 add_library(ms_ui STATIC
-  project_document.cpp
-  table_models.cpp
-  units.hpp
-  file_dialogs.cpp
-  problem_text.cpp
-  analysis_runner.cpp
-  analysis_model.cpp
-  analysis_panel.cpp
-  design_overlay.cpp
-  main_window.cpp
-  vtk_host_widget.cpp
-  robot_view.cpp
-  design_controller.cpp
-  design_panel.cpp
-  design_tables.cpp
-  live_plot.cpp
-  comparison_view.cpp
-  workspace_panel.cpp
-  trajectory_panel.cpp
-  drives_panel.cpp
-  campaign_dialog.cpp
+  common/file_dialogs.cpp
+  common/live_plot.cpp
+  common/problem_text.cpp
+  common/project_document.cpp
+  common/units.hpp
+  view3d/robot_scene.cpp
+  view3d/robot_view.cpp
+  view3d/vtk_host_widget.cpp
+  robot/table_models.cpp
+  analysis/analysis_model.cpp
+  analysis/analysis_panel.cpp
+  analysis/analysis_runner.cpp
+  analysis/comparison_view.cpp
+  design/campaign_dialog.cpp
+  design/design_controller.cpp
+  design/design_overlay.cpp
+  design/design_panel.cpp
+  design/design_tables.cpp
+  trajectory/trajectory_panel.cpp
+  drives/drives_panel.cpp
+  workspace/workspace_panel.cpp
+  window/main_window.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.
 if(TARGET ms_urdf)
-  target_sources(ms_ui PRIVATE urdf_import_dialog.cpp)
+  target_sources(ms_ui PRIVATE robot/urdf_import_dialog.cpp)
   target_link_libraries(ms_ui PUBLIC ms_urdf)
   target_compile_definitions(ms_ui PUBLIC MS_HAVE_URDF)
 endif()
 if(TARGET ms_symbolic)
-  target_sources(ms_ui PRIVATE symbolic_dialog.cpp)
+  target_sources(ms_ui PRIVATE robot/symbolic_dialog.cpp)
   target_link_libraries(ms_ui PRIVATE ms_symbolic)
   target_compile_definitions(ms_ui PUBLIC MS_HAVE_SYMBOLIC)
 endif()

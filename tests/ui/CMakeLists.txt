@@ -18,6 +18,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_robot_view.cpp)
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
 endif()
 
+# The robot scene rendered offscreen without a widget (VTK's own window; X with GLX).
+add_executable(ms_robot_scene_tests test_robot_scene.cpp)
+target_link_libraries(ms_robot_scene_tests PRIVATE ms_ui ${VTK_LIBRARIES} GTest::gtest_main ms_warnings)
+vtk_module_autoinit(TARGETS ms_robot_scene_tests MODULES ${VTK_LIBRARIES})
+target_compile_definitions(ms_robot_scene_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")
+gtest_discover_tests(ms_robot_scene_tests PROPERTIES LABELS "ui;rendering" DISCOVERY_TIMEOUT 60)
+
 add_executable(ms_design_panel_tests test_design_panel.cpp)
 target_link_libraries(ms_design_panel_tests PRIVATE ms_ui Qt6::Test ms_warnings)
 target_compile_definitions(ms_design_panel_tests PRIVATE MS_RESOURCE_DIR="${MS_RESOURCE_DIR}")

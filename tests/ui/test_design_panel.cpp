@@ -4,11 +4,11 @@
 // mid-way continues after reopening with its history intact.
 
 #include "../core/fake_analysis.hpp"
-#include "ui/comparison_view.hpp"
-#include "ui/design_panel.hpp"
-#include "ui/design_tables.hpp"
-#include "ui/main_window.hpp"
-#include "ui/robot_view.hpp"
+#include "ui/analysis/comparison_view.hpp"
+#include "ui/design/design_panel.hpp"
+#include "ui/design/design_tables.hpp"
+#include "ui/window/main_window.hpp"
+#include "ui/view3d/robot_view.hpp"
 #include "ui_test_support.hpp"
 
 #include "io/drive_catalogue.hpp"

@@ -3,10 +3,10 @@
 // the margin), a drive chosen in the table is undoable, the torque-speed chart holds the path's
 // operating points, and the table exports.
 
-#include "ui/drives_panel.hpp"
-#include "ui/main_window.hpp"
-#include "ui/project_document.hpp"
-#include "ui/trajectory_panel.hpp"
+#include "ui/drives/drives_panel.hpp"
+#include "ui/window/main_window.hpp"
+#include "ui/common/project_document.hpp"
+#include "ui/trajectory/trajectory_panel.hpp"
 
 #include "io/drive_catalogue.hpp"
 #include "io/project_file.hpp"

@@ -3,7 +3,7 @@
 // Set MS_VIEW_SCREENSHOT to a .png path to keep the default render.
 
 #include "io/project_file.hpp"
-#include "ui/robot_view.hpp"
+#include "ui/view3d/robot_view.hpp"
 
 #include <QStandardPaths>
 #include <QApplication>

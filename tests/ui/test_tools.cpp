@@ -3,16 +3,16 @@
 // message and nothing changes, and the symbolic model is generated in the background (the UI
 // stays responsive), shown, exported and cancellable.
 
-#include "ui/analysis_model.hpp"
-#include "ui/campaign_dialog.hpp"
-#include "ui/comparison_view.hpp"
-#include "ui/main_window.hpp"
+#include "ui/analysis/analysis_model.hpp"
+#include "ui/design/campaign_dialog.hpp"
+#include "ui/analysis/comparison_view.hpp"
+#include "ui/window/main_window.hpp"
 #ifdef MS_HAVE_URDF
-#include "ui/urdf_import_dialog.hpp"
+#include "ui/robot/urdf_import_dialog.hpp"
 #endif
-#include "ui/project_document.hpp"
-#include "ui/robot_view.hpp"
-#include "ui/symbolic_dialog.hpp"
+#include "ui/common/project_document.hpp"
+#include "ui/view3d/robot_view.hpp"
+#include "ui/robot/symbolic_dialog.hpp"
 #include "ui_test_support.hpp"
 
 #include "campaign/campaign_merge.hpp"

@@ -2,11 +2,11 @@
 // the segments are edited undoably and bad values refused, a joint's velocity limit shows as
 // marked samples and events, and Add / Remove Path are undoable.
 
-#include "ui/comparison_view.hpp"
-#include "ui/main_window.hpp"
-#include "ui/project_document.hpp"
-#include "ui/robot_view.hpp"
-#include "ui/trajectory_panel.hpp"
+#include "ui/analysis/comparison_view.hpp"
+#include "ui/window/main_window.hpp"
+#include "ui/common/project_document.hpp"
+#include "ui/view3d/robot_view.hpp"
+#include "ui/trajectory/trajectory_panel.hpp"
 
 #include "io/project_file.hpp"
 #include "ui_test_support.hpp"

@@ -3,10 +3,10 @@
 // runs and Stop ends it early, the task region is stored undoably, and the exported .vtp is read
 // back by VTK's own XML reader.
 
-#include "ui/main_window.hpp"
-#include "ui/project_document.hpp"
-#include "ui/robot_view.hpp"
-#include "ui/workspace_panel.hpp"
+#include "ui/window/main_window.hpp"
+#include "ui/common/project_document.hpp"
+#include "ui/view3d/robot_view.hpp"
+#include "ui/workspace/workspace_panel.hpp"
 
 #include "io/project_file.hpp"
 #include "ui_test_support.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Helpers shared by the desktop application's tests.
 
-#include "ui/trajectory_panel.hpp"
+#include "ui/trajectory/trajectory_panel.hpp"
 
 #include <QApplication>
 #include <QMessageBox>

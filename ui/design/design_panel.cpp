@@ -1,0 +1,1478 @@
+#include "ui/design/design_panel.hpp"
+#include "ui/common/file_dialogs.hpp"
+
+#include "design/design_request.hpp"
+#include "ik/ik_solver.hpp"
+#include "io/drive_catalogue.hpp"
+#include "io/structure_export.hpp"
+#include "model/validation.hpp"
+#include "ui/analysis/analysis_model.hpp"
+#include "ui/design/design_tables.hpp"
+#include "ui/common/live_plot.hpp"
+#include "ui/common/project_document.hpp"
+#include "ui/common/units.hpp"
+
+#include <QCoreApplication>
+#include <QCheckBox>
+#include <QColor>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QSvgGenerator>
+#include <QTabWidget>
+#include <QTableView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QLogValueAxis>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace ms {
+namespace ui {
+
+namespace {
+
+/// The bundled drive catalogue, shared by every run that sizes drives.
+
+constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
+constexpr std::size_t kPlotColumns = 4;     // the criteria's plots of the best design, per row
+
+QString latin1(std::string_view s) {
+  return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
+}
+
+// The algorithms table's labels (design/algorithms.cpp), for lupdate to find; the table is the
+// one list, these only mark its strings for translation.
+[[maybe_unused]] constexpr const char* kAlgorithmLabels[] = {
+    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "EvoNorm (the thesis)"),
+    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "NSGA-II (Pareto front)"),
+    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "CMA-ES"),
+};
+
+QString indexLabel(std::size_t k) {
+  return latin1(indexName(kAllIndices[k]));
+}
+
+} // namespace
+
+DesignPanel::DesignPanel(ProjectDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
+  setObjectName("designPanel");
+  buildUi();
+  connect(&m_controller, &DesignController::reports, this, &DesignPanel::appendReports);
+  connect(&m_controller, &DesignController::finished, this, &DesignPanel::onFinished);
+  connect(&m_controller, &DesignController::failed, this, [this](const QString& m) {
+    m_status->setText(tr("The run failed: %1").arg(m));
+    emit message(tr("Design run failed: %1").arg(m));
+    updateButtons();
+    emit runningChanged(false);
+  });
+  connect(doc, &ProjectDocument::projectReset, this, &DesignPanel::loadFromProject);
+  connect(doc, &ProjectDocument::robotsChanged, this, &DesignPanel::fillTemplates);
+  connect(doc, &ProjectDocument::designChanged, this, &DesignPanel::onDesignsChanged);
+  connect(doc, &ProjectDocument::robotChanged, this, [this](int index) {
+    if (m_controller.running()) return;
+    const auto& robots = m_doc->project().robots;
+    if (index >= 0 && index < static_cast<int>(robots.size()) &&
+        QString::fromStdString(robots[static_cast<std::size_t>(index)].name) ==
+            m_template->currentText()) {
+      try {
+        const DesignSettings shown = settings();
+        fillSpace(robots[static_cast<std::size_t>(index)], shown.parameters, shown.choices);
+      } catch (const std::exception&) {
+        fillSpace(robots[static_cast<std::size_t>(index)], {});
+      }
+    }
+  });
+  loadFromProject();
+}
+
+DesignPanel::~DesignPanel() = default;
+
+void DesignPanel::buildUi() {
+  // --- settings ---
+  m_template = new QComboBox(this);
+  m_template->setObjectName("designTemplate");
+  m_algorithm = new QComboBox(this);
+  m_algorithm->setObjectName("designAlgorithm");
+  for (const AlgorithmInfo& a : algorithms())
+    m_algorithm->addItem(QCoreApplication::translate("ms::ui::DesignPanel",
+                                                     std::string(a.label).c_str()),
+                         static_cast<int>(a.id));
+  m_fitness = new QComboBox(this);
+  m_fitness->setObjectName("designFitness");
+  m_fitness->addItem(tr("Thesis, Eq. 3.3.2"), "thesis");
+  m_fitness->addItem(tr("Weighted log indices"), "weighted");
+  m_fitness->setToolTip(tr("The thesis' fitness stops telling designs apart once QEP is 0; the "
+                           "weighted form keeps rewarding the indices."));
+  auto spin = [this](const char* name, int lo, int hi, int value) {
+    auto* s = new QSpinBox(this);
+    s->setObjectName(name);
+    s->setRange(lo, hi);
+    s->setValue(value);
+    return s;
+  };
+  m_population = spin("designPopulation", 4, 100000, 100);
+  m_generations = spin("designGenerations", 1, 1000000, 100);
+  m_seed = spin("designSeed", 0, std::numeric_limits<int>::max(), 1);
+  m_threads = spin("designThreads", 0, 256, 0);
+  m_threads->setSpecialValueText(tr("all cores"));
+  m_seeded = new QCheckBox(tr("Seed with the template"), this);
+  m_seeded->setObjectName("designSeeded");
+
+  // Two columns of label and field, so the design space table gets the height.
+  auto* form = new QGridLayout;
+  const auto field = [&](int row, int column, const QString& label, QWidget* w) {
+    auto* l = new QLabel(label, this);
+    l->setBuddy(w);
+    form->addWidget(l, row, 2 * column);
+    form->addWidget(w, row, 2 * column + 1);
+  };
+  field(0, 0, tr("&Template:"), m_template);
+  field(0, 1, tr("&Algorithm:"), m_algorithm);
+  field(1, 0, tr("&Fitness:"), m_fitness);
+  form->addWidget(m_seeded, 1, 2, 1, 2);
+  field(2, 0, tr("&Population:"), m_population);
+  field(2, 1, tr("&Generations:"), m_generations);
+  field(3, 0, tr("S&eed:"), m_seed);
+  field(3, 1, tr("T&hreads:"), m_threads);
+  form->setColumnStretch(1, 1);
+  form->setColumnStretch(3, 1);
+
+  m_spaceModel = new DesignSpaceModel(this);
+  m_space = new QTableView(this);
+  m_space->setObjectName("designSpace");
+  m_space->setModel(m_spaceModel);
+  m_space->verticalHeader()->hide();
+  m_space->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_indexModel = new IndexWeightsModel(this);
+  m_indices = new QTableView(this);
+  m_indices->setObjectName("designIndices");
+  m_indices->setModel(m_indexModel);
+  m_indices->setItemDelegateForColumn(IndexWeightsModel::Direction, new DirectionDelegate(m_indices));
+  m_indices->verticalHeader()->hide();
+  m_indices->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  for (auto* model : {static_cast<QAbstractItemModel*>(m_spaceModel),
+                      static_cast<QAbstractItemModel*>(m_indexModel)})
+    connect(model, SIGNAL(rejected(QString)), this, SLOT(showRejected(QString)));
+  // The GCI over the workspace (or the task region) as one more term or objective.
+  m_useGci = new QCheckBox(tr("GCI over the workspace"), this);
+  m_useGci->setObjectName("designUseGci");
+  m_useGci->setToolTip(tr("Gosselin and Angeles' global conditioning index (the mean of 1/CN "
+                          "over joint space, in the task region when the task has one): a term "
+                          "of the weighted fitness and an objective of NSGA-II"));
+  m_gciWeight = new QDoubleSpinBox(this);
+  m_gciWeight->setObjectName("designGciWeight");
+  m_gciWeight->setRange(0.0, 1000.0);
+  m_gciWeight->setDecimals(3);
+  m_gciWeight->setValue(1.0);
+  m_gciWeight->setPrefix(tr("weight "));
+  m_gciSamples = new QSpinBox(this);
+  m_gciSamples->setObjectName("designGciSamples");
+  m_gciSamples->setRange(static_cast<int>(kMinGciSamples), 100000);
+  m_gciSamples->setValue(static_cast<int>(GciTerm{}.samples));
+  m_gciSamples->setSuffix(tr(" samples"));
+  m_gciSamples->setToolTip(tr("Joint-space samples per design"));
+  auto* indexPage = new QWidget(this);
+  auto* indexLayout = new QVBoxLayout(indexPage);
+  indexLayout->setContentsMargins(0, 0, 0, 0);
+  indexLayout->addWidget(m_indices, 1);
+  auto* gciRow = new QHBoxLayout;
+  gciRow->addWidget(m_useGci);
+  gciRow->addWidget(m_gciWeight);
+  gciRow->addWidget(m_gciSamples);
+  gciRow->addStretch();
+  indexLayout->addLayout(gciRow);
+  // Path mode: the designs judged on the task's timed path.
+  const auto checkBox = [this](const QString& text, const char* name, const QString& tip) {
+    auto* box = new QCheckBox(text, this);
+    box->setObjectName(name);
+    box->setToolTip(tip);
+    return box;
+  };
+  m_pathMode = checkBox(tr("Judge each design on the task's timed path"), "designPathMode",
+                        tr("A feasible path (no branch jump, singularity or limit) becomes a "
+                           "constraint of the weighted fitness or an objective of NSGA-II, and "
+                           "the indices are the path's time means (the Trajectory dock shows "
+                           "the path)"));
+  m_pathStep = new QDoubleSpinBox(this);
+  m_pathStep->setObjectName("designPathStep");
+  m_pathStep->setRange(0.001, 10.0);
+  m_pathStep->setDecimals(3);
+  m_pathStep->setValue(PathTerm{}.timeStep);
+  m_pathStep->setPrefix(tr("time step "));
+  m_pathStep->setSuffix(tr(" s"));
+  // Path mode can size each design's drives (drive/sizing.hpp) from the bundled catalogue.
+  m_sizeDrives = checkBox(tr("Size drives, minimise"), "designSizeDrives",
+                          tr("Path mode: each design's lightest drives from the bundled "
+                             "catalogue that pass every check with a 20 % margin; their total "
+                             "mass or worst utilisation becomes a term of the weighted fitness "
+                             "or an objective of NSGA-II"));
+  m_driveObjective = new QComboBox(this);
+  m_driveObjective->setObjectName("designDriveObjective");
+  m_driveObjective->addItem(tr("drive mass"), static_cast<int>(DriveTerm::Objective::Mass));
+  m_driveObjective->addItem(tr("worst utilisation"),
+                            static_cast<int>(DriveTerm::Objective::Utilisation));
+  m_driveGenes = checkBox(tr("as genes"), "designDriveGenes",
+                          tr("Each joint's motor and gearbox are genes of the search, checked on "
+                             "the path, instead of the lightest pair sized for each design"));
+  auto* pathRow = new QHBoxLayout;
+  pathRow->addWidget(m_pathMode);
+  pathRow->addWidget(m_pathStep);
+  pathRow->addWidget(m_sizeDrives);
+  pathRow->addWidget(m_driveObjective);
+  pathRow->addWidget(m_driveGenes);
+  pathRow->addStretch();
+  indexLayout->addLayout(pathRow);
+  auto* tables = new QTabWidget(this);
+  tables->addTab(m_space, tr("Design space"));
+  tables->addTab(indexPage, tr("Indices"));
+
+  // Structure-free design: the search also chooses the number of joints, their types, twists
+  // and which lengths are zero; its structures are listed best first.
+  auto* structurePage = new QWidget(this);
+  auto* structureLayout = new QVBoxLayout(structurePage);
+  structureLayout->setContentsMargins(0, 0, 0, 0);
+  m_structureFree = checkBox(tr("Choose the structure"), "designStructureFree",
+                             tr("The search chooses the number of joints, each joint's type and "
+                                "twist, and whether a free length is exactly 0 (EvoNorm or "
+                                "NSGA-II); the template needs the most joints"));
+  m_minJoints = spin("designMinJoints", 1, kMaxJoints, 3);
+  m_maxJoints = spin("designMaxJoints", 1, kMaxJoints, 6);
+  m_minJoints->setPrefix(tr("joints "));
+  m_maxJoints->setPrefix(tr("to "));
+  m_chooseTypes = checkBox(tr("revolute or prismatic"), "designChooseTypes",
+                           tr("Each joint's type is chosen too"));
+  m_chooseTypes->setChecked(true);
+  m_twists = new QLineEdit(QStringLiteral("0, 90, -90"), this);
+  m_twists->setObjectName("designTwists");
+  m_twists->setToolTip(tr("The twists a joint may take, in degrees, comma separated; \"free\" "
+                          "lets the twist be any value the design space allows"));
+  m_reach = new QDoubleSpinBox(this);
+  m_reach->setObjectName("designReach");
+  m_reach->setRange(0.01, 100.0);
+  m_reach->setDecimals(3);
+  m_reach->setValue(1.0);
+  m_reach->setPrefix(tr("reach "));
+  m_reach->setSuffix(tr(" m"));
+  m_reach->setToolTip(tr("A generic arm's reach; also the stroke of a joint made prismatic"));
+  m_newGeneric = new QPushButton(tr("New Generic Arm"), this);
+  m_newGeneric->setObjectName("designNewGeneric");
+  m_newGeneric->setToolTip(tr("Add a template of the most joints, all revolute, and free its "
+                              "lengths and masses"));
+  m_fewerJoints = checkBox(tr("prefer fewer joints"), "designFewerJoints",
+                           tr("The number of joints as a term of the weighted fitness or an "
+                              "objective of NSGA-II"));
+  m_preferClosedForm = checkBox(tr("prefer closed-form IK"), "designPreferClosedForm",
+                                tr("A design whose IK for the task is not closed form scores 1 "
+                                   "more (weighted fitness) or is dominated (NSGA-II)"));
+  auto* structureRow = new QHBoxLayout;
+  structureRow->addWidget(m_structureFree);
+  structureRow->addWidget(m_minJoints);
+  structureRow->addWidget(m_maxJoints);
+  structureRow->addWidget(m_chooseTypes);
+  structureRow->addStretch();
+  auto* structureRow2 = new QHBoxLayout;
+  structureRow2->addWidget(new QLabel(tr("Twists [°]:"), this));
+  structureRow2->addWidget(m_twists, 1);
+  structureRow2->addWidget(m_reach);
+  structureRow2->addWidget(m_newGeneric);
+  auto* structureRow3 = new QHBoxLayout;
+  structureRow3->addWidget(m_fewerJoints);
+  structureRow3->addWidget(m_preferClosedForm);
+  structureRow3->addStretch();
+  m_structures = new QTableWidget(0, 6, structurePage);
+  m_structures->setObjectName("designStructures");
+  m_structures->setHorizontalHeaderLabels({tr("Structure"), tr("Joints"), tr("IK"),
+                                           tr("Designs"), tr("Fitness"), tr("Reached")});
+  m_structures->verticalHeader()->hide();
+  m_structures->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_structures->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_structures->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_structures->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_addStructure = new QPushButton(tr("Add to Project"), structurePage);
+  m_addStructure->setObjectName("designAddStructure");
+  m_addStructure->setToolTip(tr("Add the selected structure's best design as a robot"));
+  m_exportStructures = new QPushButton(tr("Export Table…"), structurePage);
+  m_exportStructures->setObjectName("designExportStructures");
+  auto* structureButtons = new QHBoxLayout;
+  structureButtons->addStretch();
+  structureButtons->addWidget(m_addStructure);
+  structureButtons->addWidget(m_exportStructures);
+  structureLayout->addLayout(structureRow);
+  structureLayout->addLayout(structureRow2);
+  structureLayout->addLayout(structureRow3);
+  structureLayout->addWidget(m_structures, 1);
+  structureLayout->addLayout(structureButtons);
+  tables->addTab(structurePage, tr("Structure"));
+
+  // Every run of the project: click to show one, tick to overlay its convergence.
+  auto* runsPage = new QWidget(this);
+  auto* runsLayout = new QVBoxLayout(runsPage);
+  runsLayout->setContentsMargins(0, 0, 0, 0);
+  m_runs = new QTableWidget(0, 7, runsPage);
+  m_runs->setObjectName("designRuns");
+  m_runs->setHorizontalHeaderLabels({tr("Run"), tr("Algorithm"), tr("Template"),
+                                     tr("Generations"), tr("Best fitness"), tr("QEP [m²]"),
+                                     tr("Designed robot")});
+  m_runs->horizontalHeaderItem(0)->setToolTip(
+      tr("Tick a run to draw its best fitness in the convergence plot over the shown run's"));
+  m_runs->verticalHeader()->hide();
+  m_runs->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_runs->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_runs->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_runs->horizontalHeader()->setStretchLastSection(true);
+  m_compareRuns = new QPushButton(tr("Compare"), runsPage);
+  m_compareRuns->setObjectName("designCompareRuns");
+  m_compareRuns->setToolTip(tr("Compare the selected runs' designed robots and their templates "
+                               "in the Comparison dock"));
+  m_deleteRun = new QPushButton(tr("Delete"), runsPage);
+  m_deleteRun->setObjectName("designDeleteRun");
+  m_deleteRun->setToolTip(tr("Remove the selected runs from the project (their robots stay)"));
+  auto* runButtons = new QHBoxLayout;
+  runButtons->addStretch();
+  runButtons->addWidget(m_compareRuns);
+  runButtons->addWidget(m_deleteRun);
+  runsLayout->addWidget(m_runs, 1);
+  runsLayout->addLayout(runButtons);
+  tables->addTab(runsPage, tr("Runs"));
+
+  // --- run controls ---
+  m_start = new QPushButton(tr("Start"), this);
+  m_start->setObjectName("designStart");
+  m_pause = new QPushButton(tr("Pause"), this);
+  m_pause->setObjectName("designPause");
+  m_stop = new QPushButton(tr("Stop"), this);
+  m_stop->setObjectName("designStop");
+  m_continue = new QPushButton(tr("Continue"), this);
+  m_continue->setObjectName("designContinue");
+  m_continue->setToolTip(tr("Continue the project's stopped EvoNorm run up to Generations"));
+  m_add = new QPushButton(tr("Add Best Design to Project"), this);
+  m_add->setObjectName("designAdd");
+  m_progress = new QProgressBar(this);
+  m_progress->setObjectName("designProgress");
+  m_progress->setRange(0, 100);
+  m_progress->setValue(0);
+  m_status = new QLabel(tr("Choose a template robot and press Start."), this);
+  m_status->setObjectName("designStatus");
+  m_status->setWordWrap(true);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_start);
+  buttons->addWidget(m_pause);
+  buttons->addWidget(m_stop);
+  buttons->addWidget(m_continue);
+
+  auto* left = new QWidget(this);
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(0, 0, 0, 0);
+  leftLayout->addLayout(form);
+  leftLayout->addWidget(tables, 1);
+  leftLayout->addLayout(buttons);
+  leftLayout->addWidget(m_progress);
+  leftLayout->addWidget(m_status);
+  leftLayout->addWidget(m_add);
+
+  // --- plots ---
+  m_plots = new QTabWidget(this);
+  m_plots->setObjectName("designPlots");
+  auto* convergence = new QWidget(this);
+  auto* convergenceLayout = new QVBoxLayout(convergence);
+  m_convergence = std::make_unique<LivePlot>(
+      tr("Best fitness and its QEP per generation"),
+      QStringList{tr("best fitness"), tr("QEP of the best [m²]")}, true, convergence);
+  m_convergence->view->setObjectName("designConvergence");
+  m_logScale = new QCheckBox(tr("Logarithmic scale"), convergence);
+  m_logScale->setObjectName("designLogScale");
+  m_logScale->setChecked(true);
+  m_convergence->setLog(true);
+  convergenceLayout->addWidget(m_convergence->view, 1);
+  convergenceLayout->addWidget(m_logScale);
+  m_plots->addTab(convergence, tr("Convergence"));
+
+  auto* indices = new QWidget(this);
+  auto* grid = new QGridLayout(indices);
+  for (std::size_t k = 0; k < kIndexCount; ++k) {
+    m_indexPlots[k] = std::make_unique<LivePlot>(
+        QStringLiteral("%1 (%2)").arg(indexLabel(k), indexDirection(kAllIndices[k]) == Better::Lower
+                                                         ? tr("lower is better")
+                                                         : tr("higher is better")),
+        QStringList{indexLabel(k)}, false, indices);
+    grid->addWidget(m_indexPlots[k]->view, static_cast<int>(k / kPlotColumns),
+                    static_cast<int>(k % kPlotColumns));
+  }
+  m_plots->addTab(indices, tr("Indices of the best"));
+
+  m_populationPlot =
+      std::make_unique<LivePlot>(tr("Fitness of each generation"),
+                                 QStringList{tr("mean"), tr("standard deviation")}, false, this);
+  m_plots->addTab(m_populationPlot->view, tr("Population"));
+
+  auto* pareto = new QWidget(this);
+  auto* paretoLayout = new QVBoxLayout(pareto);
+  m_paretoView = new QChartView(new QChart, pareto);
+  m_paretoView->setObjectName("designParetoView");
+  m_paretoView->chart()->setTitle(tr("NSGA-II: the non-dominated designs of the last generation"));
+  m_paretoView->chart()->legend()->hide();
+  m_paretoView->setRenderHint(QPainter::Antialiasing);
+  m_paretoSeries = new QScatterSeries;
+  m_paretoSeries->setMarkerSize(9);
+  m_paretoView->chart()->addSeries(m_paretoSeries);
+  m_paretoSelected = new QScatterSeries; // the clicked design, drawn over its point
+  m_paretoSelected->setMarkerSize(15);
+  m_paretoSelected->setColor(QColor(230, 120, 20));
+  m_paretoSelected->setBorderColor(Qt::black);
+  m_paretoView->chart()->addSeries(m_paretoSelected);
+  m_paretoX = new QComboBox(pareto);
+  m_paretoY = new QComboBox(pareto);
+  m_paretoX->setObjectName("designParetoX");
+  m_paretoY->setObjectName("designParetoY");
+  for (QComboBox* c : {m_paretoX, m_paretoY}) {
+    c->addItem(tr("QEP"), -1);
+    for (std::size_t k = 0; k < kIndexCount; ++k)
+      c->addItem(indexLabel(k), static_cast<int>(k));
+  }
+  m_paretoY->setCurrentIndex(1);
+  m_paretoInfo = new QLabel(tr("Click a point to show that design in 3D."), pareto);
+  m_paretoInfo->setWordWrap(true);
+  auto* axes = new QHBoxLayout;
+  axes->addWidget(new QLabel(tr("x:"), pareto));
+  axes->addWidget(m_paretoX);
+  axes->addWidget(new QLabel(tr("y:"), pareto));
+  axes->addWidget(m_paretoY);
+  axes->addStretch();
+  paretoLayout->addLayout(axes);
+  paretoLayout->addWidget(m_paretoView, 1);
+  paretoLayout->addWidget(m_paretoInfo);
+  m_plots->addTab(pareto, tr("Pareto front"));
+
+  auto* exportPlotButton = new QPushButton(tr("Export Plot…"), this);
+  exportPlotButton->setObjectName("designExportPlot");
+  m_plots->setCornerWidget(exportPlotButton);
+
+  auto* splitter = new QSplitter(this);
+  splitter->addWidget(left);
+  splitter->addWidget(m_plots);
+  splitter->setStretchFactor(1, 3);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(splitter);
+
+  connect(m_start, &QPushButton::clicked, this, [this] { startRun(); });
+  connect(m_pause, &QPushButton::clicked, this, &DesignPanel::togglePause);
+  connect(m_stop, &QPushButton::clicked, this, &DesignPanel::stopRun);
+  connect(m_continue, &QPushButton::clicked, this, [this] { continueRun(); });
+  connect(m_add, &QPushButton::clicked, this, [this] { addBestDesign(); });
+  connect(m_newGeneric, &QPushButton::clicked, this, [this] { newGenericArm(); });
+  // The structure tab writes its choices into the design space table as they change.
+  connect(m_structureFree, &QCheckBox::toggled, this, [this] { applyStructure(); });
+  connect(m_chooseTypes, &QCheckBox::toggled, this, [this] { applyStructure(); });
+  connect(m_twists, &QLineEdit::editingFinished, this, [this] { applyStructure(); });
+  for (QSpinBox* box : {m_minJoints, m_maxJoints})
+    connect(box, &QSpinBox::valueChanged, this, [this] { applyStructure(); });
+  connect(m_addStructure, &QPushButton::clicked, this, [this] {
+    const auto rows = m_structures->selectionModel()->selectedRows();
+    addStructure(rows.isEmpty() ? 0 : rows.front().row());
+  });
+  connect(m_exportStructures, &QPushButton::clicked, this, [this] {
+    exportWithDialog(this, tr("Export Structure Table"), tableFileFilters(),
+                     [this](const QString& path, QString* error) {
+                       return exportStructures(path, error);
+                     });
+  });
+  connect(m_structures, &QTableWidget::itemSelectionChanged, this, [this] {
+    // The selected structure's best design in 3D.
+    const auto rows = m_structures->selectionModel()->selectedRows();
+    const std::optional<DesignRun> run = structureRun();
+    const Robot* templ = run ? projectRobot(run->settings.templateRobot) : nullptr;
+    if (rows.isEmpty() || !templ) return;
+    try {
+      Robot r = structureRobot(*run, static_cast<std::size_t>(rows.front().row()), *templ,
+                               m_doc->project().robots);
+      r.name = templ->name; // drawn over its template
+      if (validate(r).empty()) emit designToShow(r);
+    } catch (const std::exception&) {
+    }
+  });
+  connect(m_logScale, &QCheckBox::toggled, this, [this](bool on) { m_convergence->setLog(on); });
+  connect(m_runs, &QTableWidget::itemSelectionChanged, this, [this] {
+    const QList<int> chosen = selectedRuns();
+    if (!m_fillingRuns && chosen.size() == 1 && chosen.front() != m_runIndex) showRun(chosen.front());
+    updateButtons();
+  });
+  connect(m_runs, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+    if (m_fillingRuns || item->column() != 0) return;
+    QList<int> ticked;
+    for (int r = 0; r < m_runs->rowCount(); ++r)
+      if (m_runs->item(r, 0)->checkState() == Qt::Checked) ticked << r;
+    setOverlaidRuns(ticked);
+  });
+  connect(m_compareRuns, &QPushButton::clicked, this, [this] { compareRuns(selectedRuns()); });
+  connect(m_deleteRun, &QPushButton::clicked, this, [this] {
+    QList<int> chosen = selectedRuns();
+    std::sort(chosen.begin(), chosen.end(), std::greater<>());
+    for (int i : chosen) // the last first, so the others keep their indices
+      deleteRun(i);
+  });
+  connect(m_plots, &QTabWidget::currentChanged, this, &DesignPanel::syncVisiblePlots);
+  connect(m_template, &QComboBox::currentTextChanged, this, [this] {
+    if (const Robot* r = templateRobot()) fillSpace(*r, {});
+  });
+  for (QComboBox* c : {m_paretoX, m_paretoY})
+    connect(c, &QComboBox::currentIndexChanged, this, [this] { updatePareto(m_front); });
+  connect(m_paretoSeries, &QScatterSeries::clicked, this, [this](const QPointF& p) {
+    // The nearest point on screen.
+    const QPointF at = m_paretoView->chart()->mapToPosition(p, m_paretoSeries);
+    int best = -1;
+    double bestDistance = 0.0;
+    const auto points = m_paretoSeries->points();
+    for (int i = 0; i < points.size(); ++i) {
+      const QPointF q = m_paretoView->chart()->mapToPosition(points[i], m_paretoSeries);
+      const double d = QLineF(at, q).length();
+      if (best < 0 || d < bestDistance) {
+        best = i;
+        bestDistance = d;
+      }
+    }
+    if (best >= 0) selectParetoPoint(best);
+  });
+  connect(exportPlotButton, &QPushButton::clicked, this, [this] {
+    const QString path = saveFileName(this, tr("Export Plot"), "plot.png",
+                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!exportPlot(path, &error)) QMessageBox::warning(this, tr("Export Plot"), error);
+  });
+  clearPlots();
+  updateButtons();
+}
+
+const Robot* DesignPanel::projectRobot(const std::string& name) const {
+  for (const Robot& r : m_doc->project().robots)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+const Robot* DesignPanel::templateRobot() const {
+  for (const Robot& r : m_doc->project().robots)
+    if (QString::fromStdString(r.name) == m_template->currentText()) return &r;
+  return nullptr;
+}
+
+void DesignPanel::fillTemplates() {
+  const QString current = m_template->currentText();
+  QSignalBlocker block(m_template);
+  m_template->clear();
+  for (const Robot& r : m_doc->project().robots)
+    m_template->addItem(QString::fromStdString(r.name));
+  const int found = m_template->findText(current);
+  m_template->setCurrentIndex(found >= 0 ? found : (m_template->count() ? 0 : -1));
+  if (found < 0)
+    if (const Robot* r = templateRobot()) fillSpace(*r, {});
+  updateButtons();
+}
+
+void DesignPanel::fillSpace(const Robot& templ, const std::vector<DesignParameter>& chosen,
+                            const std::vector<DesignChoice>& choices) {
+  m_spaceModel->setTemplate(templ, chosen, choices);
+}
+
+void DesignPanel::showRejected(const QString& reason) {
+  m_status->setText(reason);
+  emit message(reason);
+}
+
+DesignSettings DesignPanel::settings() const {
+  DesignSettings s;
+  s.algorithm = static_cast<Algorithm>(m_algorithm->currentData().toInt());
+  s.templateRobot = m_template->currentText().toStdString();
+  s.fitness = m_fitness->currentData().toString() == "weighted" ? FitnessForm::Weighted
+                                                                : FitnessForm::Thesis;
+  s.population = m_population->value();
+  s.generations = m_generations->value();
+  s.seed = static_cast<std::uint64_t>(m_seed->value());
+  s.seeded = m_seeded->isChecked();
+  s.parameters = m_spaceModel->freeParameters();
+  if (s.parameters.empty())
+    throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
+  s.choices = m_spaceModel->choices();
+  s.structure.joints = m_fewerJoints->isChecked();
+  s.structure.closedForm = m_preferClosedForm->isChecked();
+  if (!s.choices.empty()) {
+    s.prismaticLower = 0.0;
+    s.prismaticUpper = m_reach->value();
+  }
+  m_indexModel->apply(s);
+  s.gci.use = m_useGci->isChecked();
+  s.gci.weight = m_gciWeight->value();
+  s.gci.samples = m_gciSamples->value();
+  s.path.use = m_pathMode->isChecked();
+  s.path.timeStep = m_pathStep->value();
+  s.drives = m_drives;
+  s.drives.use = m_sizeDrives->isChecked();
+  s.drives.objective = static_cast<DriveTerm::Objective>(m_driveObjective->currentData().toInt());
+  loadRunCatalogue(s.drives);
+  // Drive choices have no row in the table: they follow the box, over the run's catalogue.
+  if (s.drives.use && m_driveGenes->isChecked() && s.drives.catalogue)
+    if (const Robot* templ = templateRobot()) setDriveChoices(s, *templ);
+  return s;
+}
+
+void DesignPanel::setSettings(const DesignSettings& s) {
+  {
+    QSignalBlocker block(m_template);
+    m_template->setCurrentIndex(m_template->findText(QString::fromStdString(s.templateRobot)));
+  }
+  m_algorithm->setCurrentIndex(m_algorithm->findData(static_cast<int>(s.algorithm)));
+  m_fitness->setCurrentIndex(s.fitness == FitnessForm::Weighted ? 1 : 0);
+  m_population->setValue(s.population);
+  m_generations->setValue(s.generations);
+  m_seed->setValue(
+      static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
+  m_seeded->setChecked(s.seeded);
+  if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters, s.choices);
+  m_indexModel->setSettings(s);
+  m_useGci->setChecked(s.gci.use);
+  m_gciWeight->setValue(s.gci.weight);
+  m_gciSamples->setValue(static_cast<int>(std::min<long>(s.gci.samples, 100000)));
+  m_pathMode->setChecked(s.path.use);
+  m_pathStep->setValue(s.path.timeStep);
+  m_drives = s.drives;
+  m_sizeDrives->setChecked(s.drives.use);
+  m_driveGenes->setChecked(std::any_of(s.choices.begin(), s.choices.end(), [](const DesignChoice& c) {
+    return c.kind == ChoiceKind::Drive;
+  }));
+  m_driveObjective->setCurrentIndex(
+      m_driveObjective->findData(static_cast<int>(s.drives.objective)));
+  // The structure tab from the choices (without writing them back into the table).
+  {
+    QSignalBlocker block(m_structureFree);
+    m_structureFree->setChecked(std::any_of(s.choices.begin(), s.choices.end(),
+                                            [](const DesignChoice& c) {
+                                              return c.kind != ChoiceKind::Drive;
+                                            }));
+  }
+  m_fewerJoints->setChecked(s.structure.joints);
+  m_preferClosedForm->setChecked(s.structure.closedForm);
+  if (!s.choices.empty()) {
+    const Robot* templ = templateRobot();
+    int lo = templ ? templ->dof() : 1, hi = lo;
+    bool types = false;
+    QStringList twists;
+    for (const DesignChoice& c : s.choices) {
+      if (c.kind == ChoiceKind::Joints && !c.values.empty()) {
+        lo = static_cast<int>(*std::min_element(c.values.begin(), c.values.end()));
+        hi = static_cast<int>(*std::max_element(c.values.begin(), c.values.end()));
+      }
+      types = types || c.kind == ChoiceKind::Type;
+      if (c.kind == ChoiceKind::Alpha && twists.isEmpty())
+        for (double v : c.values)
+          twists << (std::isnan(v) ? QStringLiteral("free")
+                                   : QLocale::c().toString(v * 180.0 / M_PI, 'g', 6));
+    }
+    const QSignalBlocker b1(m_minJoints), b2(m_maxJoints), b3(m_chooseTypes), b4(m_twists),
+        b5(m_reach);
+    m_minJoints->setValue(lo);
+    m_maxJoints->setValue(hi);
+    m_chooseTypes->setChecked(types);
+    if (!twists.isEmpty()) m_twists->setText(twists.join(QStringLiteral(", ")));
+    m_reach->setValue(s.prismaticUpper);
+  }
+}
+
+std::vector<DesignChoice> DesignPanel::structureChoices() const {
+  const Robot* templ = templateRobot();
+  if (!templ) throw std::invalid_argument(tr("Choose a template robot first.").toStdString());
+  const int lo = m_minJoints->value(), hi = m_maxJoints->value();
+  if (lo > hi)
+    throw std::invalid_argument(
+        tr("structure: the fewest joints (%1) exceed the most (%2)").arg(lo).arg(hi).toStdString());
+  if (hi > templ->dof())
+    throw std::invalid_argument(tr("structure: the template '%1' has %2 joints, fewer than the "
+                                   "%3 asked; New Generic Arm makes a template with %3")
+                                    .arg(QString::fromStdString(templ->name))
+                                    .arg(templ->dof())
+                                    .arg(hi)
+                                    .toStdString());
+  std::vector<double> twists;
+  try {
+    twists = parseTwistList(m_twists->text().toStdString());
+  } catch (const BadTwist& e) {
+    throw std::invalid_argument(tr("structure: the twist '%1' is not a number of degrees or \"free\"")
+                                    .arg(QString::fromStdString(e.item))
+                                    .toStdString());
+  }
+  const DesignSettings st =
+      structureSettings(lo, hi, m_reach->value(), m_chooseTypes->isChecked(), twists);
+  const std::vector<DesignParameter> free = m_spaceModel->freeParameters();
+  auto isFree = [&](int joint, DesignQuantity q) {
+    return std::any_of(free.begin(), free.end(), [&](const DesignParameter& p) {
+      return p.joint == joint && p.quantity == q;
+    });
+  };
+  std::vector<DesignChoice> out;
+  for (DesignChoice c : st.choices) {
+    const auto q = choiceQuantity(c.kind);
+    if (q && !isFree(c.joint, *q)) {
+      // A "free" option needs the quantity free in the design space table: without it, the
+      // length keeps the template's value and a twist takes only the listed values.
+      std::erase_if(c.values, [](double v) { return std::isnan(v); });
+      if (c.kind != ChoiceKind::Alpha || c.values.empty()) continue;
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+bool DesignPanel::applyStructure() {
+  if (!m_structureFree->isChecked()) {
+    m_spaceModel->setChoices({});
+    return true;
+  }
+  try {
+    m_spaceModel->setChoices(structureChoices());
+    return true;
+  } catch (const std::exception& e) {
+    showRejected(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool DesignPanel::newGenericArm() {
+  if (m_controller.running()) return false;
+  Robot r = genericArm(m_maxJoints->value(), m_reach->value());
+  r.name = uniqueRobotName(r.name, m_doc->project().robots);
+  m_doc->addRobot(r, tr("Add Generic Arm"));
+  m_template->setCurrentIndex(m_template->findText(QString::fromStdString(r.name)));
+  const DesignSettings st = structureSettings(m_minJoints->value(), m_maxJoints->value(),
+                                              m_reach->value(), m_chooseTypes->isChecked(), {});
+  fillSpace(r, st.parameters);
+  m_structureFree->setChecked(true);
+  applyStructure();
+  if (m_fitness->currentData().toString() != "weighted") m_fitness->setCurrentIndex(1);
+  emit message(tr("Added the generic arm '%1' as the design's template")
+                   .arg(QString::fromStdString(r.name)));
+  return true;
+}
+
+std::optional<DesignRun> DesignPanel::structureRun() const {
+  if (m_controller.hasRun()) {
+    DesignRun run = m_controller.snapshot();
+    run.settings = m_controller.settings();
+    run.structures = m_structureList;
+    return run;
+  }
+  if (m_stored) return m_stored;
+  return std::nullopt;
+}
+
+void DesignPanel::fillStructures(const std::vector<StructureBest>& structures) {
+  m_structureList = structures;
+  QSignalBlocker block(m_structures);
+  m_structures->setRowCount(static_cast<int>(structures.size()));
+  for (int r = 0; r < static_cast<int>(structures.size()); ++r) {
+    const StructureBest& b = structures[static_cast<std::size_t>(r)];
+    const QStringList cells = {QString::fromStdString(b.key),
+                               QString::number(b.joints),
+                               b.family.empty() ? tr("numeric") : QString::fromStdString(b.family),
+                               QString::number(b.evaluations),
+                               displayNumber(b.fitness),
+                               QString::number(b.evaluation.reached)};
+    for (int c = 0; c < cells.size(); ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      if (c == 2) item->setToolTip(cells[c]);
+      m_structures->setItem(r, c, item);
+    }
+  }
+  m_addStructure->setEnabled(!structures.empty());
+  m_exportStructures->setEnabled(!structures.empty());
+}
+
+bool DesignPanel::addStructure(int row) {
+  const std::optional<DesignRun> run = structureRun();
+  if (!run || row < 0 || row >= static_cast<int>(run->structures.size())) {
+    m_status->setText(tr("There is no structure to add yet."));
+    return false;
+  }
+  const Robot* templ = projectRobot(run->settings.templateRobot);
+  if (!templ) {
+    m_status->setText(tr("The run's template robot '%1' is no longer in the project.")
+                          .arg(QString::fromStdString(run->settings.templateRobot)));
+    return false;
+  }
+  Robot r;
+  try {
+    r = structureRobot(*run, static_cast<std::size_t>(row), *templ, m_doc->project().robots);
+  } catch (const std::exception& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  m_doc->addRobot(r, tr("Add Structure"));
+  emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(r.name)));
+  return true;
+}
+
+bool DesignPanel::exportStructures(const QString& path, QString* error) const {
+  return writeExport(
+      path,
+      [&] {
+        const std::optional<DesignRun> run = structureRun();
+        if (!run || run->structures.empty()) throw std::invalid_argument("no structures yet");
+        if (const Robot* templ = projectRobot(run->settings.templateRobot))
+          return structureTable(*run, *templ, tableFormatOfSuffix(path));
+        throw std::invalid_argument("the run's template is not in the project");
+      },
+      error);
+}
+
+namespace {
+
+/// Whether two runs are the same run (as far as the panel needs to know after an undo).
+bool sameRun(const DesignRun& a, const DesignRun& b) {
+  return a.settings.algorithm == b.settings.algorithm && a.settings.seed == b.settings.seed &&
+         a.settings.templateRobot == b.settings.templateRobot &&
+         a.history.size() == b.history.size() && a.resultRobot == b.resultRobot &&
+         (a.history.empty() || a.history.back().generation == b.history.back().generation);
+}
+
+} // namespace
+
+void DesignPanel::loadFromProject() {
+  if (m_controller.running()) return;
+  m_controller.reset(); // the last run belonged to the previous project
+  fillTemplates();
+  m_overlaid.clear();
+  m_runIndex = -1;
+  m_stored.reset();
+  fillRuns();
+  const int runs = static_cast<int>(m_doc->designs().size());
+  if (runs > 0) {
+    showRun(runs - 1); // the latest
+  } else {
+    m_recorded = false;
+    m_selectedPareto = -1;
+    m_add->setText(tr("Add Best Design to Project"));
+    clearPlots();
+    if (const Robot* r = templateRobot()) fillSpace(*r, {});
+    updateButtons();
+  }
+}
+
+bool DesignPanel::showRun(int index) {
+  const auto& runs = m_doc->designs();
+  if (m_controller.running() || index < 0 || index >= static_cast<int>(runs.size())) return false;
+  m_controller.reset(); // the panel now shows a run of the project, not the last one run here
+  m_runIndex = index;
+  m_stored = runs[static_cast<std::size_t>(index)];
+  m_recorded = true;
+  m_selectedPareto = -1;
+  m_add->setText(tr("Add Best Design to Project"));
+  clearPlots();
+  try {
+    if (!m_stored->settings.templateRobot.empty() &&
+        m_template->findText(QString::fromStdString(m_stored->settings.templateRobot)) >= 0)
+      setSettings(m_stored->settings);
+    appendReports(QVector<GenerationReport>(m_stored->history.begin(), m_stored->history.end()));
+    if (!m_stored->pareto.empty()) updatePareto(m_stored->pareto);
+    fillStructures(m_stored->structures);
+    m_status->setText(
+        m_stored->history.empty()
+            ? tr("Run %1: settings only.").arg(index + 1)
+            : tr("Run %1: %n generation(s)%2.", nullptr, generationsRun(m_stored->history))
+                  .arg(index + 1)
+                  .arg(m_stored->checkpoint ? tr("; Continue runs it further") : QString()));
+  } catch (const std::exception& e) {
+    m_stored.reset();
+    m_runIndex = -1;
+    m_status->setText(tr("Run %1 is not usable: %2")
+                          .arg(index + 1)
+                          .arg(QString::fromStdString(e.what())));
+  }
+  {
+    QSignalBlocker block(m_runs);
+    m_fillingRuns = true;
+    m_runs->selectRow(index);
+    m_fillingRuns = false;
+  }
+  drawOverlays();
+  updateButtons();
+  return m_stored.has_value();
+}
+
+void DesignPanel::fillRuns() {
+  m_fillingRuns = true;
+  const auto& runs = m_doc->designs();
+  const QLocale locale;
+  m_runs->setRowCount(static_cast<int>(runs.size()));
+  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
+    const DesignRun& run = runs[static_cast<std::size_t>(i)];
+    const bool ran = !run.history.empty();
+    const QString generations =
+        ran ? QString::number(generationsRun(run.history)) +
+                  (run.stopped ? tr(" (stopped)") : QString())
+            : tr("not run");
+    const QStringList cells{
+        QString::number(i + 1),
+        latin1(algorithmTitle(run.settings.algorithm)),
+        QString::fromStdString(run.settings.templateRobot),
+        generations,
+        ran ? locale.toString(run.bestFitness, 'g', 4) : QString(),
+        ran ? locale.toString(run.best.qep, 'g', 3) : QString(),
+        QString::fromStdString(run.resultRobot)};
+    for (int c = 0; c < cells.size(); ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      if (c == 0) {
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(m_overlaid.contains(i) ? Qt::Checked : Qt::Unchecked);
+      }
+      m_runs->setItem(i, c, item);
+    }
+  }
+  if (m_runIndex >= 0 && m_runIndex < m_runs->rowCount()) m_runs->selectRow(m_runIndex);
+  m_fillingRuns = false;
+}
+
+void DesignPanel::onDesignsChanged() {
+  const auto& runs = m_doc->designs();
+  const int n = static_cast<int>(runs.size());
+  m_overlaid.erase(std::remove_if(m_overlaid.begin(), m_overlaid.end(), [n](int i) { return i >= n; }),
+                   m_overlaid.end());
+  // An undo or a delete may have taken the shown run away or moved it.
+  const bool shownIsThere =
+      m_runIndex >= 0 && m_runIndex < n && m_stored &&
+      sameRun(runs[static_cast<std::size_t>(m_runIndex)], *m_stored);
+  if (!m_controller.running() && m_runIndex >= 0 && !shownIsThere) {
+    m_runIndex = -1;
+    fillRuns();
+    if (n > 0)
+      showRun(n - 1);
+    else
+      loadFromProject();
+    return;
+  }
+  if (shownIsThere) m_stored = runs[static_cast<std::size_t>(m_runIndex)];
+  if (m_controller.running() && m_runIndex >= n) m_runIndex = -1; // recorded anew next time
+  fillRuns();
+  drawOverlays();
+  updateButtons();
+}
+
+QList<int> DesignPanel::selectedRuns() const {
+  QList<int> rows;
+  for (const QModelIndex& i : m_runs->selectionModel()->selectedRows())
+    rows << i.row();
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+bool DesignPanel::deleteRun(int index) {
+  if (index < 0 || index >= static_cast<int>(m_doc->designs().size())) return false;
+  if (m_controller.running() && index == m_runIndex) {
+    m_status->setText(tr("Run %1 is running; stop it first.").arg(index + 1));
+    return false;
+  }
+  const bool shown = index == m_runIndex;
+  if (m_runIndex > index) --m_runIndex; // the shown run moves up
+  if (shown) {
+    m_runIndex = -1;
+    m_stored.reset();
+  }
+  QList<int> overlaid;
+  for (int i : m_overlaid)
+    if (i != index) overlaid << (i > index ? i - 1 : i);
+  m_overlaid = overlaid;
+  m_doc->removeDesign(index, tr("Delete Design Run %1").arg(index + 1));
+  emit message(tr("Deleted design run %1").arg(index + 1));
+  return true;
+}
+
+void DesignPanel::compareRuns(const QList<int>& chosen) {
+  QStringList names;
+  for (int index : chosen) {
+    if (index < 0 || index >= static_cast<int>(m_doc->designs().size())) continue;
+    DesignRun run = m_doc->designs()[static_cast<std::size_t>(index)];
+    const auto& robots = m_doc->project().robots;
+    const auto named = [&robots](const std::string& name) {
+      return !name.empty() && std::any_of(robots.begin(), robots.end(),
+                                          [&](const Robot& r) { return r.name == name; });
+    };
+    if (!named(run.settings.templateRobot)) continue;
+    names << QString::fromStdString(run.settings.templateRobot);
+    if (!named(run.resultRobot) && run.bestDesign.size() > 0) {
+      const Robot* templ = nullptr;
+      for (const Robot& r : robots)
+        if (r.name == run.settings.templateRobot) templ = &r;
+      try {
+        const Robot designed = designedRobot(run, *templ, robots);
+        if (!validate(designed).empty()) continue;
+        run.resultRobot = designed.name;
+        m_doc->addRobotAndDesign(designed, index, run, tr("Add Designed Robot"));
+      } catch (const std::exception& e) {
+        emit message(tr("Run %1: %2").arg(index + 1).arg(QString::fromStdString(e.what())));
+        continue;
+      }
+    }
+    if (named(run.resultRobot)) names << QString::fromStdString(run.resultRobot);
+  }
+  names.removeDuplicates();
+  if (names.isEmpty()) {
+    m_status->setText(tr("The selected runs have no designed robot to compare."));
+    return;
+  }
+  emit compareRobots(names);
+}
+
+void DesignPanel::setOverlaidRuns(const QList<int>& runs) {
+  m_overlaid.clear();
+  for (int i : runs)
+    if (i >= 0 && i < static_cast<int>(m_doc->designs().size()) && !m_overlaid.contains(i))
+      m_overlaid << i;
+  fillRuns();
+  drawOverlays();
+}
+
+void DesignPanel::resetPlots(int generations) {
+  m_plotTotal = generations;
+  m_convergence->reset(generations);
+  for (auto& p : m_indexPlots)
+    p->reset(generations);
+  m_populationPlot->reset(generations);
+  drawOverlays();
+}
+
+void DesignPanel::drawOverlays() {
+  m_convergence->removeExtraSeries();
+  int longest = m_plotTotal;
+  for (int i : m_overlaid) {
+    if (i == m_runIndex || i >= static_cast<int>(m_doc->designs().size())) continue;
+    const DesignRun& run = m_doc->designs()[static_cast<std::size_t>(i)];
+    const std::size_t s = m_convergence->addExtraSeries(tr("run %1: best fitness").arg(i + 1));
+    for (const GenerationReport& r : run.history)
+      m_convergence->add(s, r.generation, r.bestFitness);
+    if (!run.history.empty()) longest = std::max(longest, run.history.back().generation + 1);
+  }
+  m_convergence->setGenerations(longest);
+  m_convergence->sync();
+}
+
+void DesignPanel::clearPlots() {
+  resetPlots(m_generations->value());
+  m_plotted = 0;
+  m_front.clear();
+  updatePareto({});
+  m_progress->setValue(0);
+  fillStructures({});
+}
+
+void DesignPanel::syncVisiblePlots() {
+  // Only the visible charts take the new points; the others catch up when shown.
+  QWidget* page = m_plots->currentWidget();
+  if (page && page->isAncestorOf(m_convergence->view)) m_convergence->sync();
+  if (page && page->isAncestorOf(m_indexPlots[0]->view))
+    for (auto& p : m_indexPlots)
+      p->sync();
+  if (page == m_populationPlot->view) m_populationPlot->sync();
+}
+
+void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
+  if (batch.isEmpty()) return;
+  const GenerationReport& last = batch.back();
+  const int total = last.generations > 0 ? last.generations : m_generations->value();
+  if (m_plotted == 0 || total != m_plotTotal) {
+    if (m_plotted == 0) {
+      resetPlots(total);
+    } else {
+      m_plotTotal = total;
+      for (auto& p : m_indexPlots)
+        p->setGenerations(total);
+      m_populationPlot->setGenerations(total);
+      drawOverlays(); // the convergence plot spans the overlaid runs too
+    }
+  }
+  // A logarithmic axis cannot show the weighted fitness once it turns negative.
+  if (m_logScale->isChecked() &&
+      std::any_of(batch.begin(), batch.end(),
+                  [](const GenerationReport& r) { return !(r.bestFitness > 0); })) {
+    m_logScale->setChecked(false);
+    emit message(tr("The best fitness is not positive: the convergence plot is now linear."));
+  }
+  for (const GenerationReport& r : batch) {
+    const double g = r.generation;
+    m_convergence->add(0, g, r.bestFitness);
+    m_convergence->add(1, g, r.best.qep);
+    for (std::size_t k = 0; k < kIndexCount; ++k)
+      m_indexPlots[k]->add(0, g, r.best.indices[k]);
+    m_populationPlot->add(0, g, r.meanFitness);
+    m_populationPlot->add(1, g, r.spread);
+  }
+  if (m_plotted == 0) m_add->setEnabled(true); // there is a best design from now on
+  m_plotted += static_cast<int>(batch.size());
+  syncVisiblePlots();
+  if (!last.pareto.empty()) updatePareto(last.pareto);
+  if (!last.structures.empty()) fillStructures(last.structures);
+  m_progress->setValue(static_cast<int>(100.0 * (last.generation + 1) / std::max(1, total)));
+  if (m_controller.running()) {
+    updateStatus(last);
+    showDesignThrottled(false);
+  }
+}
+
+void DesignPanel::updateStatus(const GenerationReport& r) {
+  const int done = r.generation + 1;
+  const int total = r.generations > 0 ? r.generations : m_generations->value();
+  // The time this run has been running (a continued run starts later than 0; pauses do not
+  // count), over the generations it has done.
+  const double perGeneration =
+      m_controller.activeSeconds() / std::max(1, done - m_firstGeneration);
+  const QString when = m_controller.paused()
+                           ? tr("paused")
+                           : tr("ETA %1 s").arg(perGeneration * (total - done), 0, 'f', 1);
+  m_status->setText(tr("Generation %1 of %2 · best fitness %3 · QEP %4 · %5 of %6 waypoints · "
+                       "%7 designs/s · %8")
+                        .arg(done)
+                        .arg(total)
+                        .arg(r.bestFitness, 0, 'g', 4)
+                        .arg(r.best.qep, 0, 'g', 3)
+                        .arg(r.best.reached)
+                        .arg(m_controller.task().waypoints.size())
+                        .arg(m_controller.evaluationsPerSecond(), 0, 'f', 0)
+                        .arg(when));
+}
+
+void DesignPanel::updatePareto(const std::vector<ParetoPoint>& front) {
+  m_front = front;
+  const int xi = m_paretoX->currentData().toInt(), yi = m_paretoY->currentData().toInt();
+  auto value = [](const ParetoPoint& p, int i) {
+    return i < 0 ? p.evaluation.qep : p.evaluation.indices[static_cast<std::size_t>(i)];
+  };
+  QList<QPointF> points;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const ParetoPoint& p : front) {
+    const double x = value(p, xi), y = value(p, yi);
+    points.append(QPointF(x, y));
+    if (std::isfinite(x) && std::isfinite(y)) {
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  QChart* chart = m_paretoView->chart();
+  for (QAbstractAxis* axis : chart->axes())
+    chart->removeAxis(axis), delete axis;
+  m_paretoSeries->replace(points);
+  auto* x = new QValueAxis;
+  auto* y = new QValueAxis;
+  x->setTitleText(m_paretoX->currentText());
+  y->setTitleText(m_paretoY->currentText());
+  x->setLabelFormat("%.3g");
+  y->setLabelFormat("%.3g");
+  if (std::isfinite(x0)) {
+    // A margin around the points, not below zero: QEP and every index are >= 0.
+    const auto range = [](QValueAxis* axis, double lo, double hi) {
+      const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(lo) * 0.05 + 1e-12;
+      axis->setRange(lo >= 0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad);
+    };
+    range(x, x0, x1);
+    range(y, y0, y1);
+  }
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  for (QScatterSeries* series : {m_paretoSeries, m_paretoSelected}) {
+    series->attachAxis(x);
+    series->attachAxis(y);
+  }
+  if (m_selectedPareto >= static_cast<int>(front.size())) m_selectedPareto = -1;
+  highlightParetoPoint();
+}
+
+void DesignPanel::highlightParetoPoint() {
+  const auto points = m_paretoSeries->points();
+  if (m_selectedPareto >= 0 && m_selectedPareto < points.size())
+    m_paretoSelected->replace(QList<QPointF>{points[m_selectedPareto]});
+  else
+    m_paretoSelected->clear();
+}
+
+std::optional<QPointF> DesignPanel::highlightedParetoPoint() const {
+  if (m_paretoSelected->count() == 0) return std::nullopt;
+  return m_paretoSelected->at(0);
+}
+
+int DesignPanel::paretoPoints() const {
+  return static_cast<int>(m_paretoSeries->count());
+}
+
+void DesignPanel::selectParetoPoint(int i) {
+  if (i < 0 || i >= static_cast<int>(m_front.size())) return;
+  m_selectedPareto = i;
+  highlightParetoPoint();
+  const ParetoPoint& p = m_front[static_cast<std::size_t>(i)];
+  QStringList values;
+  values << tr("QEP %1").arg(p.evaluation.qep, 0, 'g', 3)
+         << tr("%1 of %2 waypoints")
+                .arg(p.evaluation.reached)
+                .arg(m_doc->project().task.waypoints.size());
+  for (std::size_t k = 0; k < kIndexCount; ++k)
+    values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
+  if (!std::isnan(p.evaluation.gci))
+    values << QStringLiteral("GCI %1").arg(p.evaluation.gci, 0, 'g', 4);
+  if (p.evaluation.pathEvents >= 0) values << tr("%n path event(s)", nullptr, p.evaluation.pathEvents);
+  m_add->setText(tr("Add the Selected Design to Project"));
+  m_paretoInfo->setText(
+      tr("Design %1 of the front: %2.").arg(i + 1).arg(values.join(QStringLiteral(", "))));
+  showDesignThrottled(true);
+}
+
+std::optional<DesignPanel::ShownDesign> DesignPanel::shownDesign() const {
+  ShownDesign d;
+  if (m_controller.hasRun()) {
+    d.settings = m_controller.settings();
+    d.templ = &m_controller.templateRobot();
+    d.design = m_controller.bestDesign();
+  } else if (m_stored) {
+    d.settings = m_stored->settings;
+    d.templ = projectRobot(d.settings.templateRobot);
+    d.design = m_stored->bestDesign;
+  }
+  if (m_selectedPareto >= 0 && m_selectedPareto < static_cast<int>(m_front.size()))
+    d.design = m_front[static_cast<std::size_t>(m_selectedPareto)].design;
+  if (!d.templ) return std::nullopt;
+  const DesignSpace space = d.settings.space(*d.templ);
+  if (d.design.size() != space.size() || space.size() == 0) return std::nullopt;
+  return d;
+}
+
+std::optional<Robot> DesignPanel::bestRobot() const {
+  const std::optional<ShownDesign> d = shownDesign();
+  if (!d) return std::nullopt;
+  return d->settings.space(*d->templ).robotAt(d->design);
+}
+
+void DesignPanel::showDesignThrottled(bool force) {
+  if (!force && m_sinceShown.isValid() && m_sinceShown.elapsed() < kShowEveryMilliseconds) return;
+  m_sinceShown.restart();
+  if (const auto r = bestRobot(); r && validate(*r).empty()) emit designToShow(*r);
+}
+
+int DesignPanel::plottedGenerations() const {
+  return m_plotted;
+}
+
+bool DesignPanel::startRun() {
+  const Robot* templ = templateRobot();
+  if (!templ) {
+    m_status->setText(tr("Choose a template robot first."));
+    return false;
+  }
+  DesignSettings s;
+  try {
+    s = settings();
+  } catch (const std::exception& e) {
+    m_status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  if (!m_controller.start(s, *templ, m_doc->project().task, m_threads->value())) {
+    m_status->setText(m_controller.lastError());
+    return false;
+  }
+  m_firstGeneration = 0;
+  m_stored.reset();
+  m_runIndex = -1; // recorded as a new run after the project's others
+  m_runs->clearSelection();
+  m_recorded = false;
+  m_selectedPareto = -1;
+  m_add->setText(tr("Add Best Design to Project"));
+  clearPlots();
+  m_status->setText(tr("Running…"));
+  emit message(tr("Design run started: %1 from '%2', %3 x %4, seed %5")
+                   .arg(m_algorithm->currentText(), m_template->currentText())
+                   .arg(s.population)
+                   .arg(s.generations)
+                   .arg(s.seed));
+  updateButtons();
+  emit runningChanged(true);
+  return true;
+}
+
+bool DesignPanel::continueRun() {
+  if (!m_stored || !m_stored->checkpoint) {
+    m_status->setText(tr("The project has no stopped EvoNorm run to continue."));
+    return false;
+  }
+  const Robot* templ = projectRobot(m_stored->settings.templateRobot);
+  if (!templ) {
+    m_status->setText(tr("The run's template robot '%1' is no longer in the project.")
+                          .arg(QString::fromStdString(m_stored->settings.templateRobot)));
+    return false;
+  }
+  DesignSettings s = m_stored->settings; // a continued run keeps its settings
+  s.generations = m_generations->value();
+  try {
+    loadRunCatalogue(s.drives);
+  } catch (const std::exception& e) {
+    m_status->setText(tr("Cannot read the run's drive catalogue: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  if (!m_controller.start(s, *templ, m_doc->project().task, m_threads->value(),
+                          m_stored->checkpoint)) {
+    m_status->setText(m_controller.lastError());
+    return false;
+  }
+  m_firstGeneration = generationsRun(m_stored->checkpoint->history);
+  m_recorded = false;
+  m_status->setText(tr("Continuing…"));
+  emit message(tr("Design run continued to %1 generations").arg(s.generations));
+  updateButtons();
+  emit runningChanged(true);
+  return true;
+}
+
+void DesignPanel::setUnits(const Units& units) {
+  m_spaceModel->setUnits(units);
+}
+
+void DesignPanel::togglePause() {
+  if (!m_controller.running()) return;
+  if (m_controller.paused())
+    m_controller.resume();
+  else
+    m_controller.pause();
+  updateButtons();
+  if (m_controller.hasRun()) updateStatus(m_controller.history().back());
+}
+
+void DesignPanel::stopRun() {
+  m_controller.stop();
+}
+
+void DesignPanel::onFinished(bool stopped) {
+  const DesignRun run = m_controller.snapshot();
+  m_status->setText(
+      (stopped
+           ? tr("Stopped after %n generation(s). ", nullptr, generationsRun(run.history))
+           : tr("Finished %n generation(s). ", nullptr, generationsRun(run.history))) +
+      tr("Best fitness %1, QEP %2.").arg(run.bestFitness, 0, 'g', 4).arg(run.best.qep, 0, 'g', 3));
+  emit message(m_status->text());
+  recordRun();
+  showDesignThrottled(true);
+  updateButtons();
+  emit runningChanged(false);
+}
+
+void DesignPanel::recordRun() {
+  DesignRun run = m_controller.snapshot();
+  if (run.history.empty()) return;
+  if (m_stored && !m_stored->resultRobot.empty()) run.resultRobot = m_stored->resultRobot;
+  // The panel knows the run as the project will hold it before the project tells it.
+  if (m_runIndex < 0) m_runIndex = static_cast<int>(m_doc->designs().size());
+  m_stored = run;
+  m_doc->setDesign(m_runIndex, run, tr("Record Design Run"));
+  if (!m_controller.running()) m_recorded = true;
+}
+
+bool DesignPanel::addBestDesign() {
+  const std::optional<ShownDesign> shown = shownDesign();
+  if (!shown) {
+    m_status->setText(tr("There is no design to add yet."));
+    return false;
+  }
+  DesignRun run = m_controller.snapshot();
+  if (run.history.empty() && m_stored) run = *m_stored;
+  // As the CLI and campaigns make it: the best design's drives, sized on its path (a run that
+  // sizes drives keeps them), the template's meshes dropped.
+  const Robot r = designedRobotAt(shown->settings, shown->design, *shown->templ,
+                                  m_doc->project().robots,
+                                  m_selectedPareto < 0 ? run.bestDrives
+                                                       : std::vector<std::optional<Drive>>{});
+  const std::string name = r.name;
+  if (m_selectedPareto < 0) run.resultRobot = name;
+  if (run.history.empty()) {
+    m_doc->addRobot(r, tr("Add Designed Robot"));
+  } else {
+    if (m_runIndex < 0) m_runIndex = static_cast<int>(m_doc->designs().size());
+    if (!m_controller.running()) m_stored = run;
+    m_doc->addRobotAndDesign(r, m_runIndex, run, tr("Add Designed Robot"));
+  }
+  emit message(tr("Added the robot '%1' to the project").arg(QString::fromStdString(name)));
+  return true;
+}
+
+bool DesignPanel::finishBeforeClosing(bool ask) {
+  if (!m_controller.running()) return true;
+  if (ask) {
+    const auto answer = QMessageBox::question(
+        this, tr("Design run in progress"),
+        tr("A design run is in progress. Stop it? The best design so far is kept in the project."),
+        QMessageBox::Yes | QMessageBox::No);
+    if (answer != QMessageBox::Yes) return false;
+  }
+  m_controller.stop();
+  m_controller.wait(-1); // stop acts within one evaluation; a run never outlives its project
+  return true;
+}
+
+void DesignPanel::updateButtons() {
+  const bool running = m_controller.running();
+  m_start->setEnabled(!running && m_template->count() > 0);
+  m_pause->setEnabled(running);
+  m_pause->setText(m_controller.paused() ? tr("Resume") : tr("Pause"));
+  m_stop->setEnabled(running);
+  m_continue->setEnabled(!running && m_stored && m_stored->checkpoint.has_value());
+  m_add->setEnabled(m_controller.hasRun() || (m_stored && m_stored->bestDesign.size() > 0));
+  m_threads->setEnabled(!running);
+  for (QWidget* w : std::initializer_list<QWidget*>{
+           m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
+           m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep, m_sizeDrives, m_driveGenes,
+           m_driveObjective, m_structureFree, m_minJoints, m_maxJoints, m_chooseTypes, m_twists,
+           m_reach, m_newGeneric, m_fewerJoints, m_preferClosedForm})
+    w->setEnabled(!running);
+  m_generations->setEnabled(!running);
+  const QList<int> chosen = selectedRuns();
+  m_compareRuns->setEnabled(!chosen.isEmpty());
+  m_deleteRun->setEnabled(!chosen.isEmpty() && !(running && chosen.contains(m_runIndex)));
+  m_runs->setEnabled(true);
+}
+
+bool DesignPanel::exportPlot(const QString& path, QString* error) const {
+  QWidget* page = m_plots->currentWidget();
+  const bool svg = QFileInfo(path).suffix().compare("svg", Qt::CaseInsensitive) == 0;
+  bool ok = false;
+  if (svg) {
+    QSvgGenerator generator;
+    generator.setFileName(path + ".part");
+    generator.setSize(page->size());
+    generator.setViewBox(QRect(QPoint(0, 0), page->size()));
+    generator.setTitle(m_plots->tabText(m_plots->currentIndex()));
+    {
+      QPainter painter;
+      ok = painter.begin(&generator);
+      if (ok) page->render(&painter);
+    }
+    ok = ok && (!QFileInfo::exists(path) || QFile::remove(path)) &&
+         QFile::rename(path + ".part", path);
+  } else {
+    ok = page->grab().save(path, "PNG");
+  }
+  if (!ok && error) *error = tr("Cannot write %1").arg(path);
+  return ok;
+}
+
+} // namespace ui
+} // namespace ms
