@@ -248,7 +248,7 @@ void addAnalysis(CLI::App* cmd, Options& o) {
   cmd->add_option("--format", o.format, "table format: text (default), csv, md, tex");
   cmd->add_option("--choose", o.choose,
                   "which IK solution per waypoint: best (best on most indices, default), first, "
-                  "closest, or an index name");
+                  "closest, or a criterion (" + indexNameList() + ")");
   cmd->add_option("--method", o.method,
                   "IK method: lm (Levenberg-Marquardt, default) or evonorm (as the thesis)");
   cmd->add_flag("--numeric-ik", o.numericIk,

@@ -1,4 +1,5 @@
-// manipulator-cli: the design core from the command line. Each verb group lives in its own
+// manipulator-cli: the design core from the command line. The program is a library (cli_app.hpp:
+// ms::cli::run, callable in process); each verb group lives in its own
 // file (cli_model.cpp, cli_analysis.cpp, cli_design.cpp, cli_urdf.cpp, cli_symbolic.cpp) and
 // every verb runs as its subcommand's callback (cli_common.hpp: verb()).
 //
@@ -22,42 +23,8 @@
 //
 // docs/cli.md describes every verb and option.
 
-#include "cli_common.hpp"
-#ifdef MS_HAVE_SYMBOLIC
-#include "cli_symbolic.hpp"
-#endif
-#ifdef MS_HAVE_URDF
-#include "cli_urdf.hpp"
-#endif
+#include "cli_app.hpp"
 
 int main(int argc, char** argv) {
-  using namespace ms::cli;
-  CLI::App app{"manipulator-cli: kinematics, dynamics, performance indices and design of the "
-               "robots in a Manipulator Studio project"};
-  app.set_version_flag("--version", "manipulator-cli " MS_VERSION);
-  app.require_subcommand(1);
-  Options o;
-  addModelCommands(app, o);
-  addAnalysisCommands(app, o);
-  addDesignCommand(app, o);
-  addWorkspaceCommand(app, o);
-  addTrajectoryCommand(app, o);
-  addSizeCommand(app, o);
-  addCampaignCommands(app);
-#ifdef MS_HAVE_SYMBOLIC
-  addSymbolicCommand(app);
-#endif
-#ifdef MS_HAVE_URDF
-  addUrdfCommands(app);
-#endif
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // How every verb ends (verb() in cli_common.hpp): success, or its exit status.
-    if (e.get_name() == "RuntimeError") return e.get_exit_code();
-    // Help and version exit 0; any other command-line error is reported and exits 2.
-    const int status = app.exit(e);
-    return status == 0 ? 0 : 2;
-  }
-  return 0;
+  return ms::cli::run(argc, argv);
 }
