@@ -19,6 +19,9 @@ add_library(ms_core STATIC
   ik/evonorm_ik.cpp
   analysis/task_analysis.cpp
   workspace/workspace.cpp
+  trajectory/time_law.cpp
+  trajectory/trapezoid_law.cpp
+  trajectory/quintic_law.cpp
   trajectory/trajectory.cpp
   design/design_space.cpp
   design/evaluation.cpp

@@ -140,8 +140,10 @@ Link readLink(const Node& node) {
   return l;
 }
 
-/// {"segments": [{"type": "ptp"|"lin"|"circ", "speed", "acceleration", "duration", "quintic",
-/// "via"}], "payload": {"mass", "com", "inertia"}, "start": [q...]}.
+/// {"segments": [{"type": "ptp"|"lin"|"circ", "speed", "acceleration", "duration", "law",
+/// "via"}], "payload": {"mass", "com", "inertia"}, "start": [q...]}. "law" names a time law of
+/// trajectory/time_law.hpp ("trapezoid" by default); "quintic": true is its earlier spelling of
+/// "law": "quintic".
 TaskPath readPath(const Node& node) {
   node.requireObject({"segments", "payload", "start"});
   TaskPath path;
@@ -149,7 +151,8 @@ TaskPath readPath(const Node& node) {
     const Node list = node.key("segments");
     for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
       const Node s = list.at(i);
-      s.requireObject({"type", "speed", "acceleration", "duration", "quintic", "via", "blend"});
+      s.requireObject(
+          {"type", "speed", "acceleration", "duration", "law", "quintic", "via", "blend"});
       PathSegment seg;
       const std::string type = s.stringOr("type", "lin");
       const auto kind = segmentKindFromName(type);
@@ -158,7 +161,24 @@ TaskPath readPath(const Node& node) {
       seg.law.speed = s.numberOr("speed", seg.law.speed);
       seg.law.acceleration = s.numberOr("acceleration", seg.law.acceleration);
       seg.law.duration = s.numberOr("duration", 0.0);
-      if (s.has("quintic")) seg.law.quintic = s.key("quintic").boolean();
+      if (s.has("law")) {
+        const Node l = s.key("law");
+        const std::string name = l.string();
+        const auto law = timeLawFromName(name);
+        if (!law) {
+          std::string names;
+          for (const TimeLawInfo* t : timeLaws())
+            names += (names.empty() ? "\"" : ", \"") + std::string(t->name) + "\"";
+          l.fail("must be " + names + ", not \"" + name + "\"");
+        }
+        seg.law.kind = *law;
+      }
+      if (s.has("quintic")) {
+        const bool quintic = s.key("quintic").boolean();
+        if (s.has("law") && quintic != (seg.law.kind == TimeLawKind::Quintic))
+          s.key("quintic").fail("contradicts \"law\" (write only \"law\")");
+        if (quintic) seg.law.kind = TimeLawKind::Quintic;
+      }
       seg.blend = s.numberOr("blend", 0.0);
       if (seg.kind == SegmentKind::Circ) {
         if (!s.has("via")) s.fail("a \"circ\" segment needs its \"via\" point");
@@ -414,7 +434,7 @@ json taskJson(const Task& t) {
              {"speed", s.law.speed},
              {"acceleration", s.law.acceleration}};
       if (s.law.duration > 0.0) o["duration"] = s.law.duration;
-      if (s.law.quintic) o["quintic"] = true;
+      if (s.law.kind != TimeLawKind::Trapezoid) o["law"] = std::string(timeLaw(s.law.kind).name);
       if (s.kind == SegmentKind::Circ) o["via"] = vec(s.via);
       if (s.blend != 0.0) o["blend"] = s.blend;
       segments.push_back(std::move(o));

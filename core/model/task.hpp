@@ -74,7 +74,13 @@ enum class SegmentKind {
   Circ, ///< a circular arc through `via` for the position, slerp for the orientation
 };
 
-/// The time law of a segment: rest to rest, a trapezoidal speed profile (or a quintic one).
+/// The time laws (trajectory/time_law.hpp has their table).
+enum class TimeLawKind {
+  Trapezoid, ///< a trapezoidal speed profile
+  Quintic,   ///< the path parameter as 10 tau^3 - 15 tau^4 + 6 tau^5 (continuous acceleration)
+};
+
+/// The time law of a segment: rest to rest, by default a trapezoidal speed profile.
 struct TimeLaw {
   /// Peak speed and acceleration: along the path [m/s, m/s^2] for LIN and CIRC (along the
   /// orientation's rotation angle [rad/s, rad/s^2] when the position does not move), of every
@@ -82,9 +88,7 @@ struct TimeLaw {
   double speed = 0.25;
   double acceleration = 1.0;
   double duration = 0.0; ///< > 0: the segment takes this long, and speed and acceleration are unused
-  /// The path parameter as the quintic 10 tau^3 - 15 tau^4 + 6 tau^5 (continuous acceleration)
-  /// instead of the trapezoid.
-  bool quintic = false;
+  TimeLawKind kind = TimeLawKind::Trapezoid;
 };
 
 struct PathSegment { ///< from waypoint i to waypoint i + 1

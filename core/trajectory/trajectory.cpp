@@ -19,7 +19,6 @@ namespace {
 
 using std::numbers::pi;
 constexpr long kMaxSamples = 1'000'000;
-const double kQuinticPeakAcceleration = 10.0 / std::sqrt(3.0); // 5.7735
 
 std::string segmentName(int k) {
   return "segment " + std::to_string(k + 1) + " (waypoints " + std::to_string(k + 1) + " to " +
@@ -349,94 +348,6 @@ std::string_view pathEventName(PathEvent::Kind kind) {
   case PathEvent::Kind::EffortLimit: return "effort limit";
   }
   return "?";
-}
-
-MotionProfile MotionProfile::trapezoid(double D, double v, double a) {
-  MotionProfile p;
-  p.distance = std::max(D, 0.0);
-  if (p.distance == 0.0) return p;
-  if (!(v > 0.0) || !(a > 0.0) || !std::isfinite(v) || !std::isfinite(a))
-    throw std::invalid_argument("a trapezoidal profile needs a positive, finite speed and "
-                                "acceleration");
-  p.acceleration = a;
-  if (p.distance >= v * v / a) {
-    p.rampTime = v / a;
-    p.peakSpeed = v;
-    p.duration = p.distance / v + v / a;
-  } else {
-    p.rampTime = std::sqrt(p.distance / a);
-    p.peakSpeed = a * p.rampTime;
-    p.duration = 2.0 * p.rampTime;
-  }
-  return p;
-}
-
-MotionProfile MotionProfile::quinticProfile(double D, double v, double a) {
-  MotionProfile p;
-  p.quintic = true;
-  p.distance = std::max(D, 0.0);
-  if (p.distance == 0.0) return p;
-  if (!(v > 0.0) || !(a > 0.0) || !std::isfinite(v) || !std::isfinite(a))
-    throw std::invalid_argument("a quintic profile needs a positive, finite speed and "
-                                "acceleration");
-  p.duration = std::max(1.875 * p.distance / v, std::sqrt(kQuinticPeakAcceleration * p.distance / a));
-  p.peakSpeed = 1.875 * p.distance / p.duration;
-  p.acceleration = kQuinticPeakAcceleration * p.distance / (p.duration * p.duration);
-  return p;
-}
-
-MotionProfile MotionProfile::of(const TimeLaw& law, double D) {
-  if (!(law.duration > 0.0))
-    return law.quintic ? quinticProfile(D, law.speed, law.acceleration)
-                       : trapezoid(D, law.speed, law.acceleration);
-  MotionProfile p;
-  p.quintic = law.quintic;
-  p.distance = std::max(D, 0.0);
-  p.duration = law.duration;
-  if (law.quintic) {
-    p.peakSpeed = 1.875 * p.distance / p.duration;
-    p.acceleration = kQuinticPeakAcceleration * p.distance / (p.duration * p.duration);
-  } else {
-    p.rampTime = p.duration / 3.0;
-    p.peakSpeed = 1.5 * p.distance / p.duration;
-    p.acceleration = p.peakSpeed / p.rampTime;
-  }
-  return p;
-}
-
-double MotionProfile::position(double t) const {
-  if (duration <= 0.0) return distance;
-  t = std::clamp(t, 0.0, duration);
-  if (quintic) {
-    const double u = t / duration;
-    return distance * u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-  }
-  if (t < rampTime) return 0.5 * acceleration * t * t;
-  if (t <= duration - rampTime) return 0.5 * acceleration * rampTime * rampTime + peakSpeed * (t - rampTime);
-  const double r = duration - t;
-  return distance - 0.5 * acceleration * r * r;
-}
-
-double MotionProfile::speed(double t) const {
-  if (duration <= 0.0 || t <= 0.0 || t >= duration) return 0.0;
-  if (quintic) {
-    const double u = t / duration;
-    return distance / duration * 30.0 * u * u * (1.0 - u) * (1.0 - u);
-  }
-  if (t < rampTime) return acceleration * t;
-  if (t <= duration - rampTime) return peakSpeed;
-  return acceleration * (duration - t);
-}
-
-double MotionProfile::accelerationAt(double t) const {
-  if (duration <= 0.0 || t < 0.0 || t > duration) return 0.0;
-  if (quintic) {
-    const double u = t / duration;
-    return distance / (duration * duration) * 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u);
-  }
-  if (t < rampTime) return acceleration;
-  if (t <= duration - rampTime) return 0.0;
-  return -acceleration;
 }
 
 Robot withPayload(const Robot& robot, const Payload& payload) {

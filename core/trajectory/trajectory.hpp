@@ -5,7 +5,7 @@
 /// speeds, accelerations and torques (with the payload) and the six indices along it, and every
 /// place where the path fails reported with its time, never smoothed over.
 ///
-/// Time law. Each segment goes from rest to rest over a distance D: the path length (LIN, CIRC;
+/// Time law (the table of laws is trajectory/time_law.hpp). Each segment goes from rest to rest over a distance D: the path length (LIN, CIRC;
 /// the rotation angle when the position does not move) or, for PTP, the normalised parameter
 /// 0 to 1 whose speed and acceleration bounds are the tightest of speed_j / |dq_j| and
 /// acceleration_j / |dq_j| over the joints (so every joint stays within its own bounds and all
@@ -50,6 +50,7 @@
 #include "ik/ik_solver.hpp"
 #include "model/robot.hpp"
 #include "model/task.hpp"
+#include "trajectory/time_law.hpp"
 
 #include <optional>
 #include <string>
@@ -61,25 +62,6 @@ namespace ms {
 /// "ptp", "lin", "circ".
 std::string_view segmentKindName(SegmentKind kind);
 std::optional<SegmentKind> segmentKindFromName(std::string_view name);
-
-/// A rest-to-rest motion over `distance` (see the file comment).
-struct MotionProfile {
-  double distance = 0.0;
-  double duration = 0.0;
-  double peakSpeed = 0.0;
-  double acceleration = 0.0; ///< trapezoid: the acceleration of its ramps
-  double rampTime = 0.0;     ///< trapezoid: the duration of each ramp
-  bool quintic = false;
-
-  static MotionProfile trapezoid(double distance, double speed, double acceleration);
-  static MotionProfile quinticProfile(double distance, double speed, double acceleration);
-  /// The profile of the law over `distance` (its duration, or its bounds).
-  static MotionProfile of(const TimeLaw& law, double distance);
-  /// Travelled distance, speed and acceleration at time t (clamped to [0, duration]).
-  double position(double t) const;
-  double speed(double t) const;
-  double accelerationAt(double t) const;
-};
 
 /// The robot with the payload merged into its last link (mass, centre of mass and inertia,
 /// combined about the new centre by the parallel-axis theorem): the body the indices see.

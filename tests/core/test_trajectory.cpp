@@ -98,6 +98,44 @@ TEST(Trajectory, TheProfilesTimesAndPeaksAreTheirClosedForms) {
   EXPECT_DOUBLE_EQ(d.peakSpeed, 1.0); // 1.5 D / T
   EXPECT_NEAR(d.position(3.0), 2.0, 1e-15);
   EXPECT_THROW(MotionProfile::trapezoid(1.0, 0.0, 1.0), std::invalid_argument);
+  // Every law of the table is rest to rest over its distance, in its duration: zero speed at
+  // both ends, the whole distance at the end, a speed that integrates to the distance and an
+  // acceleration that integrates to the speed; over a given duration and within bounds.
+  ASSERT_EQ(timeLaws().size(), kTimeLawCount);
+  for (const TimeLawInfo* info : timeLaws()) {
+    SCOPED_TRACE(std::string(info->name));
+    EXPECT_EQ(timeLawFromName(info->name), info->kind);
+    EXPECT_EQ(&timeLaw(info->kind), info);
+    TimeLaw given;
+    given.kind = info->kind;
+    given.duration = 2.0;
+    for (const MotionProfile& m : {MotionProfile::bounded(info->kind, 0.8, 0.5, 0.7),
+                                   MotionProfile::of(given, 0.8)}) {
+      ASSERT_GT(m.duration, 0.0);
+      EXPECT_EQ(m.law, info->kind);
+      EXPECT_EQ(m.speed(0.0), 0.0);
+      EXPECT_EQ(m.speed(m.duration), 0.0);
+      EXPECT_NEAR(m.position(m.duration), 0.8, 1e-15);
+      double distance = 0.0, speed = 0.0, vmax = 0.0, amax = 0.0;
+      const int n = 20000;
+      const double h = m.duration / n;
+      for (int i = 0; i < n; ++i) {
+        const double t = (i + 0.5) * h; // midpoint rule
+        distance += m.speed(t) * h;
+        speed += m.accelerationAt(t) * h;
+        vmax = std::max(vmax, m.speed(t));
+        amax = std::max(amax, std::abs(m.accelerationAt(t)));
+        EXPECT_NEAR(m.position(t + 0.5 * h) - m.position(t - 0.5 * h), m.speed(t) * h, 1e-7);
+      }
+      EXPECT_NEAR(distance, 0.8, 1e-6);
+      EXPECT_NEAR(speed, 0.0, 1e-6);
+      EXPECT_NEAR(vmax, m.peakSpeed, 1e-4);
+      EXPECT_NEAR(amax, m.acceleration, 1e-3);
+    }
+    EXPECT_LE(MotionProfile::bounded(info->kind, 0.8, 0.5, 0.7).peakSpeed, 0.5 + 1e-12);
+    EXPECT_LE(MotionProfile::bounded(info->kind, 0.8, 0.5, 0.7).acceleration, 0.7 + 1e-12);
+  }
+  EXPECT_FALSE(timeLawFromName("Quintic"));
 }
 
 TEST(Trajectory, APendulumsTorqueOnAPtpMoveIsItsFormula) {
@@ -418,7 +456,7 @@ TEST(Trajectory, ThePathRoundTripsThroughTheProjectFileAndBadOnesAreRefused) {
   a.kind = SegmentKind::Ptp;
   a.law.speed = 1.5;
   a.law.acceleration = 3;
-  a.law.quintic = true;
+  a.law.kind = TimeLawKind::Quintic;
   PathSegment b;
   b.kind = SegmentKind::Circ;
   b.via = {0.3, 0.8, 0.0};
@@ -433,7 +471,8 @@ TEST(Trajectory, ThePathRoundTripsThroughTheProjectFileAndBadOnesAreRefused) {
   ASSERT_TRUE(q.task.path);
   ASSERT_EQ(q.task.path->segments.size(), 2u);
   EXPECT_EQ(q.task.path->segments[0].kind, SegmentKind::Ptp);
-  EXPECT_TRUE(q.task.path->segments[0].law.quintic);
+  EXPECT_EQ(q.task.path->segments[0].law.kind, TimeLawKind::Quintic);
+  EXPECT_EQ(q.task.path->segments[1].law.kind, TimeLawKind::Trapezoid);
   EXPECT_EQ(q.task.path->segments[0].law.speed, 1.5);
   EXPECT_EQ(q.task.path->segments[1].kind, SegmentKind::Circ);
   EXPECT_EQ(q.task.path->segments[1].law.duration, 2.5);
@@ -464,6 +503,22 @@ TEST(Trajectory, ThePathRoundTripsThroughTheProjectFileAndBadOnesAreRefused) {
   EXPECT_TRUE(fails(R"({"segments": [{}], "payload": {"mass": -1}})", "task.path.payload.mass", "negative"));
   EXPECT_TRUE(fails(R"({"segments": [{}], "payload": {"mass": 1, "inertia": {"ixx": 1}}})",
                     "task.path.payload.inertia", "triangle inequality"));
+  // The time law by name, from the table; "quintic": true is the earlier spelling.
+  EXPECT_TRUE(fails(R"({"segments": [{"law": "sine"}]})", "task.path.segments[0].law",
+                    "must be \"trapezoid\", \"quintic\", not \"sine\""));
+  EXPECT_TRUE(fails(R"({"segments": [{"law": "trapezoid", "quintic": true}]})",
+                    "task.path.segments[0].quintic", "contradicts"));
+  const auto lawOf = [](const std::string& segment) {
+    const std::string text = R"({"schema_version": 1, "task": {"waypoints": [{"position": [1, 0, 0]},
+        {"position": [0, 1, 0]}], "path": {"segments": [)" + segment + "]}}}";
+    return parseProject(text, "t.json").task.path->segments.at(0).law.kind;
+  };
+  EXPECT_EQ(lawOf("{}"), TimeLawKind::Trapezoid);
+  EXPECT_EQ(lawOf(R"({"law": "quintic"})"), TimeLawKind::Quintic);
+  EXPECT_EQ(lawOf(R"({"quintic": true})"), TimeLawKind::Quintic);
+  EXPECT_EQ(lawOf(R"({"quintic": false})"), TimeLawKind::Trapezoid);
+  EXPECT_EQ(lawOf(R"({"law": "quintic", "quintic": true})"), TimeLawKind::Quintic);
+  EXPECT_NE(serializeProject(q).find(R"("law": "quintic")"), std::string::npos);
 }
 
 } // namespace

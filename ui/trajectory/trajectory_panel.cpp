@@ -276,7 +276,7 @@ void TrajectoryPanel::fillFromTask() {
       set(Blend, number(s.blend));
       auto* quintic = new QTableWidgetItem;
       quintic->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable);
-      quintic->setCheckState(s.law.quintic ? Qt::Checked : Qt::Unchecked);
+      quintic->setCheckState(s.law.kind == TimeLawKind::Quintic ? Qt::Checked : Qt::Unchecked);
       m_segments->setItem(i, Quintic, quintic);
       for (int c = 0; c < 3; ++c) {
         set(ViaX + c, s.kind == SegmentKind::Circ ? number(s.via(c)) : QString());
@@ -344,7 +344,8 @@ void TrajectoryPanel::applyEdits() {
     read(Acceleration, s.law.acceleration, tr("the acceleration"));
     read(Duration, s.law.duration, tr("the duration"));
     read(Blend, s.blend, tr("the blend"));
-    if (const QTableWidgetItem* q = m_segments->item(i, Quintic)) s.law.quintic = q->checkState() == Qt::Checked;
+    if (const QTableWidgetItem* q = m_segments->item(i, Quintic))
+      s.law.kind = q->checkState() == Qt::Checked ? TimeLawKind::Quintic : TimeLawKind::Trapezoid;
     if (s.kind == SegmentKind::Circ) {
       const QTableWidgetItem* x = m_segments->item(i, ViaX);
       if (x && !x->text().isEmpty())
