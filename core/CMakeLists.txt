@@ -31,6 +31,7 @@ add_library(ms_core STATIC
   design/algorithms.cpp
   design/design_request.cpp
   design/design_service.cpp
+  project/project.cpp
   io/atomic_file.cpp
   io/json_reader.cpp
   io/read_file.cpp

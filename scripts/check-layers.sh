@@ -22,13 +22,14 @@ declare -A allowed=(
   [ik]="model kinematics search"
   [analysis]="model kinematics dynamics indices search ik"
   [design]="model kinematics dynamics indices search ik analysis workspace trajectory drive"
-  [io]="model kinematics dynamics indices search ik analysis design workspace trajectory drive"
-  [urdf]="model kinematics dynamics io"
-  [symbolic]="model kinematics io"
+  [project]="model kinematics dynamics indices search ik analysis design workspace trajectory drive"
+  [io]="model kinematics dynamics indices search ik analysis design workspace trajectory drive project"
+  [urdf]="model kinematics dynamics project io"
+  [symbolic]="model kinematics project io"
   [workspace]="model kinematics dynamics indices search ik"
   [trajectory]="model kinematics dynamics indices search ik analysis"
   [drive]="model kinematics dynamics indices search ik analysis trajectory"
-  [campaign]="model kinematics dynamics indices search ik analysis design workspace trajectory drive io"
+  [campaign]="model kinematics dynamics indices search ik analysis design workspace trajectory drive project io"
 )
 
 graph=0

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The project file: one JSON document with a schema version, one or more robots and a task.
+/// The project file: one JSON document with a schema version, one or more robots and a task;
+/// the Project it holds is project/project.hpp's.
 ///
 /// Layout (schema_version 1; SI units, angles in radians):
 ///
@@ -27,10 +28,8 @@
 /// errors (a typo must not be ignored); unknown top-level keys are kept and written back, so
 /// newer sections survive.
 
-#include "design/design_service.hpp"
 #include "io/atomic_file.hpp"
-#include "model/robot.hpp"
-#include "model/task.hpp"
+#include "project/project.hpp"
 
 #include <filesystem>
 #include <map>
@@ -42,21 +41,6 @@
 namespace ms {
 
 inline constexpr int kProjectSchemaVersion = 1;
-
-struct Project {
-  std::vector<Robot> robots;
-  Task task;
-  /// The design runs, oldest first (each its settings, and its result once it has run): the
-  /// "designs" section, read as strictly as the rest (io/design_json.hpp). A file of an earlier
-  /// version holds at most one run as its "design" section, read as the only run.
-  std::vector<DesignRun> designs;
-  /// Top-level keys this version does not know, as JSON text, written back on save.
-  std::map<std::string, std::string> extra;
-
-  /// The robot called `nameOrIndex`, or the one at that 0-based index; throws
-  /// std::invalid_argument listing the robots when there is none.
-  const Robot& robot(const std::string& nameOrIndex) const;
-};
 
 /// A project that cannot be read: `where` is the file (and line:column for syntax errors),
 /// `path` the JSON path of the bad value ("robots[0].links[2].mass").
