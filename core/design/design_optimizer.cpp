@@ -136,9 +136,7 @@ DesignResult optimizeDesign(const DesignSpace& given, const Task& task, const De
                                 : invalidDesignEvaluation();
     if (o.gci.use && std::isfinite(e.qep)) e.gci = designGci(robot, task, o.gci.samples, L);
     if (o.path.use && std::isfinite(e.qep))
-      evaluatePath(robot, task, o.path.timeStep, L, e,
-                   o.drives.use ? o.drives.catalogue.get() : nullptr, o.drives.margin,
-                   !space.hasDriveChoices());
+      applyPath(evaluatePath(robot, task, pathOptions(o, L, space.hasDriveChoices())), e);
   };
 
   while (!evo.done()) {

@@ -20,42 +20,54 @@ DesignEvaluation invalidDesignEvaluation() {
   return e;
 }
 
-void evaluatePath(const Robot& robot, const Task& task, double timeStep, double L,
-                  DesignEvaluation& e, const DriveCatalogue* drives, double margin, bool size) {
+PathEvaluation evaluatePath(const Robot& robot, const Task& task, const PathEvaluationOptions& po) {
+  PathEvaluation out;
+  out.indices.fill(std::numeric_limits<double>::quiet_NaN());
   try {
     TrajectoryOptions o;
-    o.timeStep = timeStep;
-    o.characteristicLength = L;
+    o.timeStep = po.timeStep;
+    o.characteristicLength = po.characteristicLength;
     const TrajectoryResult r = planTrajectory(robot, task, o);
-    e.pathEvents = static_cast<int>(std::min<std::size_t>(r.events.size(), kUnplannablePath));
+    out.events = static_cast<int>(std::min<std::size_t>(r.events.size(), kUnplannablePath));
     for (std::size_t k = 0; k < kIndexCount; ++k)
-      e.indices[k] = r.indices[k].defined > 0 ? r.indices[k].mean
-                                              : std::numeric_limits<double>::quiet_NaN();
-    if (drives && e.pathEvents == 0 && !size) {
-      const DriveReport checked = checkDrives(robot, task.path->payload, r.samples, margin);
-      e.driveMass = checked.driveMass;
-      e.driveUtilisation = checked.worstUtilisation;
-      e.driveFailures = 0;
+      if (r.indices[k].defined > 0) out.indices[k] = r.indices[k].mean;
+    if (out.events != 0) return out;
+    if (po.drives == PathDrives::Check) {
+      const DriveReport checked = checkDrives(robot, task.path->payload, r.samples, po.margin);
+      PathDriveOutcome d{checked.driveMass, checked.worstUtilisation, 0};
       for (int j = 0; j < robot.dof(); ++j) {
         const auto& u = j < static_cast<int>(checked.joints.size())
                             ? checked.joints[static_cast<std::size_t>(j)]
                             : std::optional<DriveUtilisation>{};
-        e.driveFailures += !u || !u->passes(margin);
+        d.failures += !u || !u->passes(po.margin);
       }
-    } else if (drives && e.pathEvents == 0) {
+      out.drives = d;
+    } else if (po.drives == PathDrives::Size) {
+      if (!po.catalogue) throw std::invalid_argument("drive sizing needs a catalogue");
       SizingOptions so;
-      so.margin = margin;
-      const SizingResult sized = sizeDrives(robot, task.path->payload, r.samples, *drives, so);
-      e.driveMass = sized.report.driveMass;
-      e.driveUtilisation = sized.report.worstUtilisation;
-      e.driveFailures = 0;
+      so.margin = po.margin;
+      const SizingResult sized = sizeDrives(robot, task.path->payload, r.samples, *po.catalogue, so);
+      PathDriveOutcome d{sized.report.driveMass, sized.report.worstUtilisation, 0};
       for (const JointSizing& j : sized.joints)
-        e.driveFailures += j.sized && !j.found;
-      if (!sized.converged) e.driveFailures = std::max(e.driveFailures, 1);
+        d.failures += j.sized && !j.found;
+      if (!sized.converged) d.failures = std::max(d.failures, 1);
+      out.drives = d;
     }
   } catch (const std::exception&) {
-    e.pathEvents = kUnplannablePath;
-    e.indices.fill(std::numeric_limits<double>::quiet_NaN());
+    out.events = kUnplannablePath;
+    out.indices.fill(std::numeric_limits<double>::quiet_NaN());
+    out.drives.reset();
+  }
+  return out;
+}
+
+void applyPath(const PathEvaluation& path, DesignEvaluation& e) {
+  e.pathEvents = path.events;
+  e.indices = path.indices;
+  if (path.drives) {
+    e.driveMass = path.drives->mass;
+    e.driveUtilisation = path.drives->utilisation;
+    e.driveFailures = path.drives->failures;
   }
 }
 

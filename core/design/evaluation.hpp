@@ -10,6 +10,7 @@
 
 #include <array>
 #include <limits>
+#include <optional>
 
 namespace ms {
 
@@ -42,16 +43,47 @@ DesignEvaluation invalidDesignEvaluation();
 DesignEvaluation evaluateDesign(const Robot& robot, const Task& task, IkSolver& solver,
                                 IndexData& data, double characteristicLength);
 
-/// Path mode: plans the task's timed path for the design at `timeStep` (the task must have one)
-/// and replaces e's indices by the path's time means; e.pathEvents counts the path's events (a
-/// plan that cannot be made counts as kUnplannablePath events). With `drives`, a path without
-/// events also sizes the design's drives (drive/sizing.hpp) with `margin` and fills e.drive*.
+/// Path mode: a plan that cannot be made counts as this many events.
 inline constexpr int kUnplannablePath = 1000;
-/// With `size` false (a run whose drives are genes) the drives the design has are checked
-/// instead, and a joint without one counts as failing.
-void evaluatePath(const Robot& robot, const Task& task, double timeStep, double characteristicLength,
-                  DesignEvaluation& e, const DriveCatalogue* drives = nullptr,
-                  double margin = 0.2, bool size = true);
+
+/// What the drives of a design do on its path.
+enum class PathDrives {
+  None,  ///< not looked at
+  Size,  ///< sized from the catalogue (drive/sizing.hpp): the lightest pairs that pass
+  Check, ///< the drives the design has are checked (a run whose drives are genes); a joint
+         ///< without one fails
+};
+
+struct PathEvaluationOptions {
+  double timeStep = 0.05;           ///< [s]
+  double characteristicLength = 0.0; ///< for mixed rows; 0: the task analysis' choice
+  PathDrives drives = PathDrives::None;
+  const DriveCatalogue* catalogue = nullptr; ///< PathDrives::Size: the catalogue to size from
+  double margin = 0.2;                       ///< the drives' safety margin
+};
+
+/// The drives' outcome on a path.
+struct PathDriveOutcome {
+  double mass = 0.0;        ///< [kg], of the sized or checked drives
+  double utilisation = 0.0; ///< the worst
+  int failures = 0;         ///< joints without a passing drive (at least 1 for a sizing that did not converge)
+};
+
+/// A design's timed path: its events, the criteria's time means and, when asked and the path
+/// has no event, what the drives do.
+struct PathEvaluation {
+  int events = 0;           ///< capped at kUnplannablePath, which a plan that cannot be made has
+  PerIndex<double> indices; ///< time means (NaN: undefined, or no plan)
+  std::optional<PathDriveOutcome> drives;
+};
+
+/// Plans the task's timed path for the design (the task must have one; without, or when the
+/// plan fails, the evaluation has kUnplannablePath events and no index).
+PathEvaluation evaluatePath(const Robot& robot, const Task& task, const PathEvaluationOptions& options);
+
+/// A design's evaluation in path mode: `path` replaces e's indices and sets its path events and
+/// drive fields (left unset without a drive outcome).
+void applyPath(const PathEvaluation& path, DesignEvaluation& e);
 
 /// Gosselin and Angeles' global conditioning index of a design for a task: the mean of 1/CN over
 /// `samples` joint-space samples (workspace/workspace.hpp: two scrambled Sobol replicas of one

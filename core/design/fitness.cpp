@@ -48,6 +48,18 @@ double driveShortfall(const DesignEvaluation& e) {
 
 } // namespace
 
+PathEvaluationOptions pathOptions(const FitnessSettings& s, double L, bool driveGenes) {
+  PathEvaluationOptions o;
+  o.timeStep = s.path.timeStep;
+  o.characteristicLength = L;
+  if (s.drives.use && s.drives.catalogue) {
+    o.drives = driveGenes ? PathDrives::Check : PathDrives::Size;
+    o.catalogue = s.drives.catalogue.get();
+    o.margin = s.drives.margin;
+  }
+  return o;
+}
+
 double thesisFitness(const DesignEvaluation& e, const PerIndex<double>* bestSoFar,
                      const FitnessSettings& s) {
   double fe = e.qep;

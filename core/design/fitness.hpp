@@ -109,6 +109,11 @@ struct FitnessSettings {
   StructureTerm structure;
 };
 
+/// How a design run with these settings evaluates a design's path (path mode): its time step,
+/// the drives sized from the run's catalogue, or checked when they are genes (`driveGenes`).
+PathEvaluationOptions pathOptions(const FitnessSettings& settings, double characteristicLength,
+                                  bool driveGenes);
+
 /// MetDisc (thesis Eq. 3.3.1, direction-aware): `penalty` unless `current` is better than
 /// `bestSoFar` in direction `better`.
 double metDisc(double penalty, Better better, double bestSoFar, double current);

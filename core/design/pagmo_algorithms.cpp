@@ -77,9 +77,7 @@ struct Shared {
     DesignEvaluation e = evaluateDesign(robot, task, ik, d, L);
     if (options.gci.use) e.gci = designGci(robot, task, options.gci.samples, L);
     if (options.path.use && std::isfinite(e.qep))
-      evaluatePath(robot, task, options.path.timeStep, L, e,
-                   options.drives.use ? options.drives.catalogue.get() : nullptr,
-                   options.drives.margin, !space.hasDriveChoices());
+      applyPath(evaluatePath(robot, task, pathOptions(options, L, space.hasDriveChoices())), e);
     return e;
   }
   /// The scalar fitness the options choose (CMA-ES): Eq. 3.3.2 with the best-so-far values,

@@ -2,6 +2,7 @@
 // generic arm's reach, drive choices as genes, the designed robot of a design vector.
 
 #include "design/design_request.hpp"
+#include "design/fitness.hpp"
 #include "io/drive_catalogue.hpp"
 #include "io/project_file.hpp"
 #include "test_support.hpp"
@@ -104,6 +105,24 @@ TEST(DesignRequest, TheDesignedRobotDropsMeshesAndTakesFittingDrives) {
   const Robot unfit = designedRobotAt(s, x, templ, {}, std::vector<std::optional<Drive>>(2, drives[1]));
   EXPECT_EQ(unfit.drives.size(), templ.drives.size());
   EXPECT_THROW(designedRobotAt(s, Eigen::VectorXd::Zero(2), templ, {}), std::invalid_argument);
+}
+
+TEST(DesignRequest, PathModeOptionsFollowTheRunsDriveSettings) {
+  DesignSettings s;
+  s.path.use = true;
+  s.path.timeStep = 0.02;
+  EXPECT_EQ(pathOptions(s.options(), 0.7, false).drives, PathDrives::None);
+  EXPECT_EQ(pathOptions(s.options(), 0.7, false).timeStep, 0.02);
+  EXPECT_EQ(pathOptions(s.options(), 0.7, false).characteristicLength, 0.7);
+  s.drives.use = true;
+  s.drives.margin = 0.3;
+  EXPECT_EQ(pathOptions(s.options(), 0.7, false).drives, PathDrives::None) << "no catalogue yet";
+  loadRunCatalogue(s.drives);
+  const PathEvaluationOptions sized = pathOptions(s.options(), 0.7, false);
+  EXPECT_EQ(sized.drives, PathDrives::Size);
+  EXPECT_EQ(sized.catalogue, s.drives.catalogue.get());
+  EXPECT_EQ(sized.margin, 0.3);
+  EXPECT_EQ(pathOptions(s.options(), 0.7, true).drives, PathDrives::Check); // drives as genes
 }
 
 } // namespace

@@ -649,7 +649,9 @@ TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) 
         r.drives[static_cast<std::size_t>(j)] = d;
       }
       DesignEvaluation e = reach;
-      evaluatePath(r, task, 0.05, 0.0, e, catalogue.get(), 0.2, false);
+      PathEvaluationOptions po;
+      po.drives = PathDrives::Check;
+      applyPath(evaluatePath(r, task, po), e);
       ASSERT_EQ(e.pathEvents, 0);
       if (e.driveFailures != 0) continue;
       ++passing;
@@ -719,7 +721,10 @@ TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDr
     IndexData data;
     e = evaluateDesign(r, task, solver, data, 1.0);
     if (e.reached < 2) continue;
-    evaluatePath(r, task, 0.05, 0.0, e, catalogue.get(), 0.2);
+    PathEvaluationOptions po;
+    po.drives = PathDrives::Size;
+    po.catalogue = catalogue.get();
+    applyPath(evaluatePath(r, task, po), e);
     if (e.pathEvents != 0 || e.driveFailures != 0) continue;
     lightest = std::min(lightest, e.driveMass);
     if (k == 50) templMass = e.driveMass;

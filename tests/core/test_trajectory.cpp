@@ -541,8 +541,11 @@ Robot heavy2R(double m2) {
 TEST(TrajectoryInDesign, PathModeScoresFeasibilityAndThePathsIndexMeans) {
   const Task task = pathTask({planar(1.2, 0.3), planar(1.0, 0.6)}, SegmentKind::Lin, 0.25, 1.0);
   const Robot r = heavy2R(1.0);
+  const PathEvaluation path = evaluatePath(r, task, {});
+  EXPECT_FALSE(path.drives) << "not asked";
   DesignEvaluation e;
-  evaluatePath(r, task, 0.05, 0.0, e);
+  applyPath(path, e);
+  EXPECT_EQ(e.driveFailures, -1); // not sized
   TrajectoryOptions o;
   o.timeStep = 0.05;
   const TrajectoryResult plan = planTrajectory(r, task, o);
@@ -553,7 +556,7 @@ TEST(TrajectoryInDesign, PathModeScoresFeasibilityAndThePathsIndexMeans) {
   Task bare = task;
   bare.path.reset();
   DesignEvaluation none;
-  evaluatePath(r, bare, 0.05, 0.0, none);
+  applyPath(evaluatePath(r, bare, {}), none);
   EXPECT_EQ(none.pathEvents, kUnplannablePath);
   EXPECT_TRUE(std::isnan(none.indices[0]));
 
