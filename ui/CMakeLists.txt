@@ -24,6 +24,7 @@ add_library(ms_ui STATIC
   trajectory/trajectory_panel.cpp
   drives/drives_panel.cpp
   workspace/workspace_panel.cpp
+  window/dock_registry.cpp
   window/main_window.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.

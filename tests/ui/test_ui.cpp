@@ -21,6 +21,7 @@
 #include <QAbstractItemModelTester>
 #include <QAction>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -33,6 +34,7 @@
 #include <QtCharts/QValueAxis>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTabWidget>
 #include <QTest>
 #include <QTranslator>
 
@@ -112,6 +114,33 @@ private slots:
     analysis.setResult(r);
     QCOMPARE(analysis.rowCount(), 5);
     QCOMPARE(analysis.columnCount(), AnalysisModel::FirstIndex + 6 + 8); // 6 joints, 8 criteria
+  }
+
+  void theDocksAreMadeFromTheirTableAndTheBottomOnesShareOneTabStack() {
+    MainWindow w;
+    const char* ids[] = {"dockRobot",       "dockDynamics",   "dockTask",      "dockAnalysis",
+                         "dockLog",         "dockOptimisation", "dockComparison", "dockWorkspace",
+                         "dockTrajectory",  "dockDrives"};
+    QCOMPARE(w.findChildren<QDockWidget*>().size(), static_cast<qsizetype>(std::size(ids)));
+    for (const char* id : ids) {
+      auto* d = w.findChild<QDockWidget*>(id);
+      QVERIFY2(d, id);
+      QVERIFY2(d->widget() && d->widget()->objectName() == QString(id) + "Scroll", id);
+    }
+    // The bottom docks are one tab stack, in the table's order, the Optimisation dock in front.
+    QDockWidget* log = w.findChild<QDockWidget*>("dockLog");
+    QStringList stack;
+    for (QDockWidget* d : w.tabifiedDockWidgets(log))
+      stack << d->objectName();
+    QCOMPARE(stack, QStringList({"dockOptimisation", "dockComparison", "dockWorkspace",
+                                 "dockTrajectory", "dockDrives"}));
+    QCOMPARE(w.dockWidgetArea(log), Qt::BottomDockWidgetArea);
+    QCOMPARE(w.dockWidgetArea(w.findChild<QDockWidget*>("dockRobot")), Qt::LeftDockWidgetArea);
+    QVERIFY(w.tabifiedDockWidgets(w.findChild<QDockWidget*>("dockRobot")).isEmpty());
+    // The Task dock holds the path editor the Trajectory dock gave it.
+    auto* taskTabs = w.findChild<QTabWidget*>("taskTabs");
+    QVERIFY(taskTabs);
+    QCOMPARE(taskTabs->count(), 2);
   }
 
   void drivesFollowTheirJointsWhenJointsAreAddedMovedOrRemoved() {

@@ -1,4 +1,5 @@
 #include "ui/window/main_window.hpp"
+
 #include "ui/common/file_dialogs.hpp"
 
 #include "ui/analysis/analysis_model.hpp"
@@ -116,17 +117,6 @@ QString fromJsonString(const std::string& json) {
   const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString("[" + json + "]"));
   return d.isArray() && !d.array().isEmpty() ? d.array().first().toString() : QString();
 }
-
-/// A dock's scroll area: as large as its content wants when there is room (the docks' first
-/// layout is the one they had without it), as small as a scroll bar needs when there is not.
-class DockScrollArea : public QScrollArea {
-public:
-  QSize sizeHint() const override {
-    if (!widget()) return QScrollArea::sizeHint();
-    const int frame = 2 * frameWidth();
-    return widget()->sizeHint() + QSize(frame, frame);
-  }
-};
 
 int selectedRow(QTableView* t) {
   const QModelIndexList rows = t->selectionModel()->selectedRows();
@@ -449,21 +439,6 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::buildDocks() {
-  auto dock = [this](const QString& title, const char* name, QWidget* content,
-                     Qt::DockWidgetArea area) {
-    auto* d = new QDockWidget(title, this);
-    d->setObjectName(name);
-    // Each dock scrolls when the window is smaller than its content wants, so that no dock
-    // sets the window's minimum size (a 1280x720 screen holds the whole window).
-    auto* scroll = new DockScrollArea;
-    scroll->setObjectName(QString(name) + "Scroll");
-    scroll->setWidget(content);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    d->setWidget(scroll);
-    addDockWidget(area, d);
-    return d;
-  };
   auto rowButtons = [this](EditableTableModel* model, QTableView* table, QHBoxLayout* row) {
     auto* add = new QPushButton(tr("Add"));
     auto* remove = new QPushButton(tr("Remove"));
@@ -488,103 +463,133 @@ void MainWindow::buildDocks() {
   };
 
   // Robot: selector and DH table.
-  auto* robotPane = new QWidget;
-  auto* rl = new QVBoxLayout(robotPane);
-  m_robotSelector = new QComboBox;
-  connect(m_robotSelector, &QComboBox::activated, this,
-          [this](int i) { m_doc.setCurrentRobot(i); });
-  rl->addWidget(m_robotSelector);
-  m_jointTable = makeTableView(m_jointModel, robotPane);
-  m_jointTable->setItemDelegateForColumn(JointTableModel::Type,
-                                         new JointTypeDelegate(m_jointTable));
-  rl->addWidget(m_jointTable);
-  auto* jb = new QHBoxLayout;
-  rowButtons(m_jointModel, m_jointTable, jb);
-  rl->addLayout(jb);
-  dock(tr("Robot (DH table)"), "dockRobot", robotPane, Qt::LeftDockWidgetArea);
+  auto robotPane = [this, rowButtons] {
+    auto* pane = new QWidget;
+    auto* rl = new QVBoxLayout(pane);
+    m_robotSelector = new QComboBox;
+    connect(m_robotSelector, &QComboBox::activated, this,
+            [this](int i) { m_doc.setCurrentRobot(i); });
+    rl->addWidget(m_robotSelector);
+    m_jointTable = makeTableView(m_jointModel, pane);
+    m_jointTable->setItemDelegateForColumn(JointTableModel::Type,
+                                           new JointTypeDelegate(m_jointTable));
+    rl->addWidget(m_jointTable);
+    auto* jb = new QHBoxLayout;
+    rowButtons(m_jointModel, m_jointTable, jb);
+    rl->addLayout(jb);
+    return pane;
+  };
 
-  m_linkTable = makeTableView(m_linkModel, this);
-  dock(tr("Dynamics (links)"), "dockDynamics", m_linkTable, Qt::LeftDockWidgetArea);
-
-  auto* taskPane = new QWidget;
-  auto* tl = new QVBoxLayout(taskPane);
-  m_waypointTable = makeTableView(m_waypointModel, taskPane);
-  tl->addWidget(m_waypointTable);
-  auto* tb = new QHBoxLayout;
-  rowButtons(m_waypointModel, m_waypointTable, tb);
-  auto* importCsv = new QPushButton(tr("Import CSV…"));
-  auto* exportCsv = new QPushButton(tr("Export CSV…"));
-  auto* csv = new QHBoxLayout; // a row of its own, so that the dock is as narrow as the others
-  csv->addWidget(importCsv);
-  csv->addWidget(exportCsv);
-  csv->addStretch();
-  connect(importCsv, &QPushButton::clicked, this, &MainWindow::importWaypoints);
-  connect(exportCsv, &QPushButton::clicked, this, &MainWindow::exportWaypoints);
-  tl->addLayout(tb);
-  tl->addLayout(csv);
-  // The task: its waypoints, and (a tab added with the Trajectory dock) its timed path.
-  auto* taskTabs = new QTabWidget;
-  taskTabs->setObjectName("taskTabs");
-  taskTabs->setDocumentMode(true);
-  taskTabs->addTab(taskPane, tr("Waypoints"));
-  dock(tr("Task (waypoints)"), "dockTask", taskTabs, Qt::RightDockWidgetArea);
+  // The task: its waypoints, and (a tab the Trajectory dock adds) its timed path.
+  QTabWidget* taskTabs = nullptr;
+  auto taskPane = [this, rowButtons, &taskTabs] {
+    auto* pane = new QWidget;
+    auto* tl = new QVBoxLayout(pane);
+    m_waypointTable = makeTableView(m_waypointModel, pane);
+    tl->addWidget(m_waypointTable);
+    auto* tb = new QHBoxLayout;
+    rowButtons(m_waypointModel, m_waypointTable, tb);
+    auto* importCsv = new QPushButton(tr("Import CSV…"));
+    auto* exportCsv = new QPushButton(tr("Export CSV…"));
+    auto* csv = new QHBoxLayout; // a row of its own, so that the dock is as narrow as the others
+    csv->addWidget(importCsv);
+    csv->addWidget(exportCsv);
+    csv->addStretch();
+    connect(importCsv, &QPushButton::clicked, this, &MainWindow::importWaypoints);
+    connect(exportCsv, &QPushButton::clicked, this, &MainWindow::exportWaypoints);
+    tl->addLayout(tb);
+    tl->addLayout(csv);
+    taskTabs = new QTabWidget;
+    taskTabs->setObjectName("taskTabs");
+    taskTabs->setDocumentMode(true);
+    taskTabs->addTab(pane, tr("Waypoints"));
+    return taskTabs;
+  };
 
   // Analysis: status, waypoint slider, per-waypoint table, plot of one index.
-  m_analysisPanel = new AnalysisPanel(m_analysisModel, this);
-  connect(m_analysisPanel, &AnalysisPanel::waypointChanged, this, &MainWindow::showWaypoint);
-  dock(tr("Analysis"), "dockAnalysis", m_analysisPanel, Qt::RightDockWidgetArea);
+  auto analysisPane = [this] {
+    m_analysisPanel = new AnalysisPanel(m_analysisModel, this);
+    connect(m_analysisPanel, &AnalysisPanel::waypointChanged, this, &MainWindow::showWaypoint);
+    return m_analysisPanel;
+  };
 
-  m_log = new QPlainTextEdit;
-  m_log->setReadOnly(true);
-  m_log->setMaximumBlockCount(2000);
-  auto* logDock = dock(tr("Log"), "dockLog", m_log, Qt::BottomDockWidgetArea);
+  auto logPane = [this] {
+    m_log = new QPlainTextEdit;
+    m_log->setReadOnly(true);
+    m_log->setMaximumBlockCount(2000);
+    return m_log;
+  };
 
-  // Optimisation and comparison, tabbed with the log at the bottom.
-  m_designPanel = new DesignPanel(&m_doc, this);
-  m_designPanel->setUnits(m_units);
-  connect(m_designPanel, &DesignPanel::message, this, &MainWindow::log);
-  connect(m_designPanel, &DesignPanel::designToShow, this, [this](const Robot& r) {
-    m_overlay.setDesign(r);
-    updateGhost();
+  auto designPane = [this] {
+    m_designPanel = new DesignPanel(&m_doc, this);
+    m_designPanel->setUnits(m_units);
+    connect(m_designPanel, &DesignPanel::message, this, &MainWindow::log);
+    connect(m_designPanel, &DesignPanel::designToShow, this, [this](const Robot& r) {
+      m_overlay.setDesign(r);
+      updateGhost();
+    });
+    connect(m_designPanel, &DesignPanel::runningChanged, this, [this](bool running) {
+      if (running) m_overlay.setDesign(std::nullopt);
+      statusBar()->showMessage(running ? tr("Design run in progress") : tr("Design run ended"),
+                               4000);
+    });
+    connect(m_designPanel, &DesignPanel::compareRobots, this, [this](const QStringList& names) {
+      m_comparison->setChosenRobots(names);
+      if (QDockWidget* d = m_docks.dock("dockComparison")) {
+        d->show();
+        d->raise();
+      }
+      log(tr("Comparing %1").arg(names.join(QStringLiteral(", "))));
+    });
+    return m_designPanel;
+  };
+
+  auto comparisonPane = [this] {
+    m_comparison = new ComparisonView(&m_doc, this);
+    return m_comparison;
+  };
+
+  auto workspacePane = [this] {
+    m_workspacePanel = new WorkspacePanel(&m_doc, m_view, this);
+    connect(m_workspacePanel, &WorkspacePanel::message, this, &MainWindow::log);
+    return m_workspacePanel;
+  };
+
+  auto trajectoryPane = [this, &taskTabs] {
+    m_trajectoryPanel = new TrajectoryPanel(&m_doc, m_view, this);
+    // The path is part of the task: its editor is the Task dock's second tab.
+    taskTabs->addTab(m_trajectoryPanel->takePathEditor(), tr("Path"));
+    connect(m_trajectoryPanel, &TrajectoryPanel::message, this, &MainWindow::log);
+    return m_trajectoryPanel;
+  };
+
+  auto drivesPane = [this] {
+    m_drivesPanel = new DrivesPanel(&m_doc, m_trajectoryPanel, this);
+    connect(m_drivesPanel, &DrivesPanel::message, this, &MainWindow::log);
+    return m_drivesPanel;
+  };
+
+  // The docks: id, title, area, tab group, content, in the order they are made and tabbed.
+  // Later entries may use what earlier ones made (the Trajectory dock adds its path editor to
+  // the Task dock's tabs; the Drives dock follows the Trajectory dock's plan).
+  m_docks.addAll({
+      {"dockRobot", tr("Robot (DH table)"), Qt::LeftDockWidgetArea, "", robotPane},
+      {"dockDynamics", tr("Dynamics (links)"), Qt::LeftDockWidgetArea, "",
+       [this] { return m_linkTable = makeTableView(m_linkModel, this); }},
+      {"dockTask", tr("Task (waypoints)"), Qt::RightDockWidgetArea, "", taskPane},
+      {"dockAnalysis", tr("Analysis"), Qt::RightDockWidgetArea, "", analysisPane},
+      {"dockLog", tr("Log"), Qt::BottomDockWidgetArea, "bottom", logPane},
+      {"dockOptimisation", tr("Optimisation"), Qt::BottomDockWidgetArea, "bottom", designPane},
+      {"dockComparison", tr("Comparison"), Qt::BottomDockWidgetArea, "bottom", comparisonPane},
+      {"dockWorkspace", tr("Workspace"), Qt::BottomDockWidgetArea, "bottom", workspacePane},
+      {"dockTrajectory", tr("Trajectory"), Qt::BottomDockWidgetArea, "bottom", trajectoryPane},
+      {"dockDrives", tr("Drives"), Qt::BottomDockWidgetArea, "bottom", drivesPane},
   });
-  connect(m_designPanel, &DesignPanel::runningChanged, this, [this](bool running) {
-    if (running) m_overlay.setDesign(std::nullopt);
-    statusBar()->showMessage(running ? tr("Design run in progress") : tr("Design run ended"), 4000);
-  });
-  auto* designDock =
-      dock(tr("Optimisation"), "dockOptimisation", m_designPanel, Qt::BottomDockWidgetArea);
-  m_comparison = new ComparisonView(&m_doc, this);
-  auto* comparisonDock =
-      dock(tr("Comparison"), "dockComparison", m_comparison, Qt::BottomDockWidgetArea);
+  m_docks.dock("dockOptimisation")->raise();
+
   connect(&m_overlay, &DesignOverlay::poseReady, this,
           [this](const Robot& design, const Eigen::VectorXd& q) { m_view->setGhostRobot(design, q); });
   connect(&m_overlay, &DesignOverlay::cleared, this, [this] { m_view->clearGhostRobot(); });
-  connect(m_designPanel, &DesignPanel::compareRobots, this,
-          [this, comparisonDock](const QStringList& names) {
-            m_comparison->setChosenRobots(names);
-            comparisonDock->show();
-            comparisonDock->raise();
-            log(tr("Comparing %1").arg(names.join(QStringLiteral(", "))));
-          });
-  m_workspacePanel = new WorkspacePanel(&m_doc, m_view, this);
-  connect(m_workspacePanel, &WorkspacePanel::message, this, &MainWindow::log);
-  auto* workspaceDock =
-      dock(tr("Workspace"), "dockWorkspace", m_workspacePanel, Qt::BottomDockWidgetArea);
-  tabifyDockWidget(logDock, designDock);
-  tabifyDockWidget(designDock, comparisonDock);
-  m_trajectoryPanel = new TrajectoryPanel(&m_doc, m_view, this);
-  // The path is part of the task: its editor is the Task dock's second tab.
-  taskTabs->addTab(m_trajectoryPanel->takePathEditor(), tr("Path"));
-  connect(m_trajectoryPanel, &TrajectoryPanel::message, this, &MainWindow::log);
-  auto* trajectoryDock =
-      dock(tr("Trajectory"), "dockTrajectory", m_trajectoryPanel, Qt::BottomDockWidgetArea);
-  tabifyDockWidget(comparisonDock, workspaceDock);
-  tabifyDockWidget(workspaceDock, trajectoryDock);
-  m_drivesPanel = new DrivesPanel(&m_doc, m_trajectoryPanel, this);
-  connect(m_drivesPanel, &DrivesPanel::message, this, &MainWindow::log);
-  auto* drivesDock = dock(tr("Drives"), "dockDrives", m_drivesPanel, Qt::BottomDockWidgetArea);
-  tabifyDockWidget(trajectoryDock, drivesDock);
-  designDock->raise();
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
     m_overlay.setDesign(std::nullopt);
     updateGhost();
@@ -598,7 +603,7 @@ void MainWindow::restoreDefaultLayout() {
   // tables on the left and the task's on the right each about a quarter of the width, the bottom
   // docks a third of the height (less on a small screen), the tables above shared so that each
   // shows several rows.
-  const auto dockNamed = [this](const char* name) { return findChild<QDockWidget*>(name); };
+  const auto dockNamed = [this](const char* name) { return m_docks.dock(name); };
   QDockWidget* robot = dockNamed("dockRobot");
   QDockWidget* dynamics = dockNamed("dockDynamics");
   QDockWidget* task = dockNamed("dockTask");
@@ -667,7 +672,7 @@ CampaignDialog* MainWindow::openCampaign(const QString& folder) {
     }
     m_doc.undoStack()->endMacro();
     m_comparison->setChosenRobots(names);
-    if (auto* dock = findChild<QDockWidget*>("dockComparison")) {
+    if (auto* dock = m_docks.dock("dockComparison")) {
       dock->show();
       dock->raise();
     }

@@ -2,6 +2,7 @@
 // The main window: the 3D view in the centre; docks for the robot (DH table and dynamics), the
 // task, the analysis and a log; File, Edit, Robot, View and Language menus.
 
+#include "ui/window/dock_registry.hpp"
 #include "ui/analysis/analysis_runner.hpp"
 #include "ui/design/design_overlay.hpp"
 #include "ui/common/project_document.hpp"
@@ -152,6 +153,7 @@ private:
   QTimer m_autosaveTimer;
   QTimer m_animation;
   QByteArray m_defaultState;
+  DockRegistry m_docks{this}; ///< the docks, by id (buildDocks() has their table)
   bool m_fitAfterAnalysis = true;
 
   struct Actions;
