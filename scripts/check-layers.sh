@@ -36,29 +36,39 @@ graph=0
 [ "${1:-}" = "--graph" ] && graph=1
 bad=0
 declare -A edges=()
-for dir in */; do
-  folder=${dir%/}
-  if [ -z "${allowed[$folder]+set}" ]; then
-    echo "core/$folder: a folder the layer table of scripts/check-layers.sh does not know" >&2
-    bad=1
-    continue
-  fi
-  while IFS= read -r hit; do
-    file=${hit%%:*}
-    rest=${hit#*:}
-    line=${rest%%:*}
-    target=$(sed -E 's/^[0-9]+:[[:space:]]*#[[:space:]]*include[[:space:]]+"([^/"]+)\/.*/\1/' <<<"$rest")
-    [ "$target" = "$folder" ] && continue
-    edges["$folder -> $target"]=1
-    case " ${allowed[$folder]} " in
-    *" $target "*) ;;
-    *)
-      echo "core/$file:$line: $folder/ includes $target/, which it may not use" >&2
+
+# check TREE PREFIX TABLE: every folder of the current directory (the tree TREE, "core" or
+# "ui") is in the associative array named TABLE, and its `#include "PREFIXfolder/..."` name
+# itself or a folder TABLE allows it.
+check() {
+  local tree=$1 prefix=$2
+  local -n table=$3
+  local dir folder hit file rest line target
+  for dir in */; do
+    folder=${dir%/}
+    if [ -z "${table[$folder]+set}" ]; then
+      echo "$tree/$folder: a folder the layer table of scripts/check-layers.sh does not know" >&2
       bad=1
-      ;;
-    esac
-  done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]+"[^/"]+/' "$folder" || true)
-done
+      continue
+    fi
+    while IFS= read -r hit; do
+      file=${hit%%:*}
+      rest=${hit#*:}
+      line=${rest%%:*}
+      target=$(sed -E "s/^[0-9]+:[[:space:]]*#[[:space:]]*include[[:space:]]+\"${prefix//\//\\/}([^/\"]+)\\/.*/\\1/" <<<"$rest")
+      [ "$target" = "$folder" ] && continue
+      edges["$prefix$folder -> $prefix$target"]=1
+      case " ${table[$folder]} " in
+      *" $target "*) ;;
+      *)
+        echo "$tree/$file:$line: $prefix$folder/ includes $prefix$target/, which it may not use" >&2
+        bad=1
+        ;;
+      esac
+    done < <(grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]+\"$prefix[^/\"]+/" "$folder" || true)
+  done
+}
+check core "" allowed
 
 # No Qt, VTK or front-end header anywhere in core.
 if grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](Q[A-Za-z]+|qt[a-z]*/|vtk|ui/|app/)' . >&2; then
@@ -79,29 +89,7 @@ declare -A uiAllowed=(
   [window]="common view3d robot analysis design trajectory drives workspace"
 )
 cd "$root/ui"
-for dir in */; do
-  folder=${dir%/}
-  if [ -z "${uiAllowed[$folder]+set}" ]; then
-    echo "ui/$folder: a folder the ui layer table of scripts/check-layers.sh does not know" >&2
-    bad=1
-    continue
-  fi
-  while IFS= read -r hit; do
-    file=${hit%%:*}
-    rest=${hit#*:}
-    line=${rest%%:*}
-    target=$(sed -E 's/^[0-9]+:[[:space:]]*#[[:space:]]*include[[:space:]]+"ui\/([^/"]+)\/.*/\1/' <<<"$rest")
-    [ "$target" = "$folder" ] && continue
-    edges["ui/$folder -> ui/$target"]=1
-    case " ${uiAllowed[$folder]} " in
-    *" $target "*) ;;
-    *)
-      echo "ui/$file:$line: ui/$folder/ includes ui/$target/, which it may not use" >&2
-      bad=1
-      ;;
-    esac
-  done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]+"ui/[^/"]+/' "$folder" || true)
-done
+check ui "ui/" uiAllowed
 # Every ui source is in a feature folder.
 if ls ./*.cpp ./*.hpp >/dev/null 2>&1; then
   echo "ui/: sources outside the feature folders: $(ls ./*.cpp ./*.hpp | tr '\n' ' ')" >&2

@@ -28,18 +28,11 @@ DesignSpace DesignSettings::space(const Robot& robot) const {
 
 DesignOptions DesignSettings::options() const {
   DesignOptions o;
+  static_cast<FitnessSettings&>(o) = *this; // the fitness part, whole
   o.evonorm.population = population;
   o.evonorm.generations = generations;
   o.evonorm.seed = seed;
-  o.fitness = fitness;
   o.seedWithTemplate = seeded;
-  o.useIndex = useIndex;
-  o.weights = weights;
-  o.directions = directions;
-  o.gci = gci;
-  o.path = path;
-  o.drives = drives;
-  o.structure = structure;
   o.structureShare = structureShare;
   return o;
 }

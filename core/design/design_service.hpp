@@ -25,30 +25,23 @@
 namespace ms {
 
 /// The settings of a run: what the user chose. Threads are not part of it (the result does not
-/// depend on them).
-struct DesignSettings {
+/// depend on them). The fitness part (form, criteria with weights and directions, the GCI, path,
+/// drive and structure terms) is the FitnessSettings it derives from, not a copy of its fields.
+struct DesignSettings : FitnessSettings {
   Algorithm algorithm = Algorithm::EvoNorm;
   std::string templateRobot; ///< name of the robot the design starts from
-  FitnessForm fitness = FitnessForm::Thesis;
   int population = 100;
   int generations = 100;
   std::uint64_t seed = 1;
   bool seeded = false;                     ///< template robot in the first generation
   std::vector<DesignParameter> parameters; ///< empty: DesignSpace::thesisDefault(template)
-  PerIndex<bool> useIndex = FitnessSettings{}.useIndex;
-  PerIndex<double> weights = FitnessSettings{}.weights;
-  PerIndex<Better> directions = FitnessSettings{}.directions;
-  GciTerm gci;   ///< the GCI as a term (weighted fitness, NSGA-II), off by default
-  PathTerm path; ///< path mode: designs judged on the task's timed path, off by default
-  DriveTerm drives; ///< path mode: each design's drives sized, their mass or utilisation a term
   /// Structure-free design: the choices (number of joints, joint types, twists and lengths from
-  /// sets), the limits of a joint whose type changes, the selection's share per structure and
-  /// the structure's terms (joints, closed-form IK).
+  /// sets), the limits of a joint whose type changes and the selection's share per structure
+  /// (the structure's terms, joints and closed-form IK, are FitnessSettings::structure).
   std::vector<DesignChoice> choices;
   double prismaticLower = 0.0, prismaticUpper = 1.0;
   double revoluteLower = -M_PI, revoluteUpper = M_PI;
   double structureShare = 0.5;
-  StructureTerm structure;
 
   /// The design space over `templateRobot` (which the caller looks up).
   DesignSpace space(const Robot& templateRobot) const;
