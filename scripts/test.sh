@@ -12,7 +12,7 @@ stage() { echo "== $(date +%T) $*"; }
 
 scripts/install-deps.sh
 
-stage "the folders of core/ form the documented dependency graph"
+stage "the folders of core/ and of ui/ form the documented dependency graphs"
 scripts/check-layers.sh
 jobs=$(nproc)
 
