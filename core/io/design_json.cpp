@@ -83,10 +83,13 @@ DesignEvaluation readEvaluation(const Node& node) {
   if (idx.raw().is_array()) {
     readIndexArray(idx, e.indices);
   } else {
-    std::vector<std::string> names;
-    for (const Criterion& c : criteria())
-      names.emplace_back(c.name);
-    idx.requireObject(std::vector<std::string_view>(names.begin(), names.end()));
+    static const std::vector<std::string_view> names = [] {
+      std::vector<std::string_view> n;
+      for (const Criterion& c : criteria())
+        n.push_back(c.name); // the table's own storage: no copy per evaluation read
+      return n;
+    }();
+    idx.requireObject(names);
     for (const Criterion& c : criteria())
       if (c.thesis || idx.has(std::string(c.name)))
         e.indices[slot(c.id)] = idx.need(std::string(c.name)).numberOrNull(kNaN);

@@ -1254,15 +1254,15 @@ std::optional<DesignPanel::ShownDesign> DesignPanel::shownDesign() const {
   if (m_selectedPareto >= 0 && m_selectedPareto < static_cast<int>(m_front.size()))
     d.design = m_front[static_cast<std::size_t>(m_selectedPareto)].design;
   if (!d.templ) return std::nullopt;
-  const DesignSpace space = d.settings.space(*d.templ);
-  if (d.design.size() != space.size() || space.size() == 0) return std::nullopt;
+  d.space = d.settings.space(*d.templ);
+  if (d.design.size() != d.space.size() || d.space.size() == 0) return std::nullopt;
   return d;
 }
 
 std::optional<Robot> DesignPanel::bestRobot() const {
   const std::optional<ShownDesign> d = shownDesign();
   if (!d) return std::nullopt;
-  return d->settings.space(*d->templ).robotAt(d->design);
+  return d->space.robotAt(d->design);
 }
 
 void DesignPanel::showDesignThrottled(bool force) {

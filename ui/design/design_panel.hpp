@@ -89,6 +89,7 @@ public:
   struct ShownDesign {
     DesignSettings settings;
     const Robot* templ = nullptr;
+    DesignSpace space; ///< settings.space(*templ), made once
     Eigen::VectorXd design;
   };
   std::optional<ShownDesign> shownDesign() const;
