@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,34 +34,21 @@ struct Options {
   std::string out;             // compare: output file
   int restarts = 24;
   std::uint64_t seed = 1;
-  // design
-  std::string algorithm = "evonorm";
-  std::string fitness = "thesis";
-  int population = 100;
-  int generations = 100;
+  // design: the settings fields' option texts and flags, by field name (design/design_fields.hpp)
+  std::map<std::string, std::string> designFields;
+  std::map<std::string, bool> designFlags;
   int threads = 0;
-  bool seeded = false;
   bool jsonLines = false;
   bool degrees = false;
   bool asJson = false;
   bool overwrite = false;
   bool resume = false;
   std::string free, bounds, indices; // design: design space and index set
-  double gciWeight = 1.0;             // design: --gci WEIGHT
-  long gciSamples = 1024;             // design: --gci-samples N
-  bool pathMode = false;              // design: --path
-  double pathStep = 0.05;             // design: --path-dt S
-  std::string drives;                 // design: --drives mass|utilisation
-  double driveWeight = 1.0;           // design: --drive-weight W
-  double driveMargin = 0.2;           // design: --drive-margin M
-  std::string catalogue;              // design: --catalogue FILE (added to the bundled one)
   std::string structure;              // design: --structure MIN..MAX (structure-free design)
   double reach = 0.0;                 // design: --reach M of the generic arm (0: from the task)
   std::string twists = "0,90,-90";    // design: --twists DEGREES (structure-free design)
   bool revoluteOnly = false;          // design: --revolute-only (no type choices)
   std::vector<std::string> choices;   // design: --choose NAME=V1,V2,... (choices on a template)
-  double jointsWeight = 0.0;          // design: --joints-weight W (0: off)
-  double closedFormWeight = 0.0;      // design: --closed-form-weight W (0: off)
   std::string structuresOut;          // design: --structures FILE (the structure table)
   bool driveGenes = false;            // design: --drive-genes (drive choices as genes)
   const CLI::App* designCommand = nullptr; // design: to tell given options from defaults

@@ -3,6 +3,7 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 
+#include "design/design_fields.hpp"
 #include "design/design_request.hpp"
 #include "design/design_service.hpp"
 #include "drive/drive_check.hpp"
@@ -31,51 +32,32 @@ extern "C" void onInterrupt(int) {
   if (g_service) g_service->stop(); // atomic stores: safe in a signal handler
 }
 
+/// The settings fields given on the command line (their options come from the field table), in
+/// the table's order.
+std::vector<FieldOverride> givenFields(const Options& o) {
+  std::vector<FieldOverride> out;
+  for (const SettingsField& f : settingsFields()) {
+    if (f.flag.empty() || o.designCommand->count(std::string(f.flag)) == 0) continue;
+    const std::string name(f.name);
+    out.push_back({&f, f.kind == FieldKind::Flag ? (o.designFlags.at(name) ? "true" : "false")
+                                                 : o.designFields.at(name)});
+  }
+  return out;
+}
+
+/// The options of a new run that are not settings fields: the lists of the design space,
+/// choices and criteria, and the structure-free set-up (a resumed run refuses them too).
+constexpr const char* kRequestOptions[] = {"--free",  "--bounds",        "--indices",
+                                           "--structure", "--reach",     "--twists",
+                                           "--revolute-only", "--choose", "--drive-genes"};
+
 /// The design settings: those stored in the project's "design" section (when they are for this
-/// template), then the command line's.
+/// template) or `base`, then the command line's fields (requestedSettings()), then its lists.
 DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& stored,
                               const Robot& robot, const DesignSettings* base) {
-  DesignSettings s;
-  if (base)
-    s = *base;
-  else if (stored &&
-           (stored->settings.templateRobot.empty() || stored->settings.templateRobot == robot.name))
-    s = stored->settings;
-  s.templateRobot = robot.name;
+  DesignSettings s = requestedSettings(robot.name, stored, givenFields(o), base);
   const CLI::App& cmd = *o.designCommand;
   const auto given = [&](const char* option) { return cmd.count(option) > 0; };
-  if (given("--algorithm")) {
-    const auto algorithm = algorithmFromName(o.algorithm);
-    if (!algorithm)
-      throw std::invalid_argument("--algorithm must be " + algorithmNameList() + ", not '" +
-                                  o.algorithm + "'");
-    s.algorithm = *algorithm;
-  }
-  if (given("--fitness")) {
-    const auto fitness = fitnessFromName(o.fitness);
-    if (!fitness) throw std::invalid_argument("--fitness must be thesis or weighted");
-    s.fitness = *fitness;
-  }
-  if (given("--population")) s.population = o.population;
-  if (given("--generations")) s.generations = o.generations;
-  if (given("--seed")) s.seed = o.seed;
-  if (given("--seeded")) s.seeded = o.seeded;
-  if (given("--gci")) {
-    s.gci.use = o.gciWeight > 0.0;
-    s.gci.weight = o.gciWeight;
-  }
-  if (given("--gci-samples")) s.gci.samples = o.gciSamples;
-  if (given("--path")) s.path.use = o.pathMode;
-  if (given("--path-dt")) s.path.timeStep = o.pathStep;
-  if (given("--drives")) {
-    const auto objective = driveObjectiveFromName(o.drives);
-    if (!objective) throw std::invalid_argument("--drives must be mass or utilisation");
-    s.drives.use = true;
-    s.drives.objective = *objective;
-  }
-  if (given("--drive-weight")) s.drives.weight = o.driveWeight;
-  if (given("--drive-margin")) s.drives.margin = o.driveMargin;
-  if (given("--catalogue")) s.drives.catalogueFile = o.catalogue;
 
   if (given("--free")) {
     const DesignSpace defaults = DesignSpace::thesisDefault(robot);
@@ -163,14 +145,6 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
     });
     s.choices.push_back(std::move(c));
   }
-  if (given("--joints-weight")) {
-    s.structure.joints = o.jointsWeight > 0.0;
-    s.structure.jointsWeight = o.jointsWeight;
-  }
-  if (given("--closed-form-weight")) {
-    s.structure.closedForm = o.closedFormWeight > 0.0;
-    s.structure.closedFormWeight = o.closedFormWeight;
-  }
   if (given("--indices")) {
     s.useIndex.fill(false);
     for (const std::string& item : splitList(o.indices)) {
@@ -204,20 +178,8 @@ int runDesign(const Options& o) {
     if (!stored)
       throw std::invalid_argument(o.project + ": there is no design run to resume (the project "
                                               "has no \"designs\" section)");
-    if (!stored->checkpoint)
-      throw std::invalid_argument(
-          o.project + ": the design run has no checkpoint (only EvoNorm runs can be resumed)");
     if (o.designCommand->count("--generations") == 0)
       throw std::invalid_argument("--resume needs --generations, the number of generations in all");
-    for (const char* option : {"--algorithm", "--fitness", "--population", "--seed", "--seeded",
-                               "--free", "--bounds", "--indices", "--gci", "--gci-samples",
-                               "--path", "--path-dt", "--drives", "--drive-weight",
-                               "--drive-margin", "--catalogue", "--structure", "--reach",
-                               "--twists", "--revolute-only", "--choose", "--joints-weight",
-                               "--closed-form-weight", "--drive-genes"})
-      if (o.designCommand->count(option) > 0)
-        throw std::invalid_argument(std::string(option) +
-                                    " cannot change a resumed run: it keeps its settings");
     // Continue the run stored in the project: its template, settings and state.
     chosen.robot = stored->settings.templateRobot;
   }
@@ -261,8 +223,25 @@ int runDesign(const Options& o) {
   job.task = l.project.task;
   job.threads = o.threads;
   if (o.resume) {
-    job.settings = stored->settings;
-    job.settings.generations = o.generations;
+    // The stored run's settings with the new total: any other setting given is refused.
+    std::vector<std::string> changed;
+    int generations = stored->settings.generations;
+    for (const FieldOverride& f : givenFields(o)) {
+      if (f.field->name != "generations") {
+        changed.emplace_back(f.field->flag);
+        continue;
+      }
+      DesignSettings total;
+      applyOverrides(total, {f});
+      generations = total.generations;
+    }
+    for (const char* option : kRequestOptions)
+      if (o.designCommand->count(option) > 0) changed.emplace_back(option);
+    try {
+      job.settings = resumedSettings(*stored, generations, changed);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(o.project + ": " + e.what());
+    }
     job.resume = stored->checkpoint;
   } else {
     job.settings = designSettings(o, stored, robot, base ? &*base : nullptr);
@@ -313,10 +292,13 @@ int runDesign(const Options& o) {
     added = " with the run's settings only (stopped before its first generation finished)";
   }
   // A new run joins the project's earlier runs; a resumed one replaces the run it continues.
-  if (o.resume)
+  if (o.resume) {
+    run.id = stored->id; // a resumed run keeps its id
     out.designs.back() = run;
-  else
+  } else {
+    run.id = uniqueRunId(run.id, out.designs);
     out.designs.push_back(run);
+  }
   saveProject(out, o.out, outputMode(o.overwrite));
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
@@ -364,26 +346,52 @@ void addDesignCommand(CLI::App& app, Options& o) {
       "design", "optimise the robot's DH parameters and masses for the task (EvoNorm, NSGA-II or CMA-ES)");
   des->add_option("project", o.project, "project file (JSON)")->required();
   des->add_option("--robot", o.robot, "template robot, name or 0-based index");
-  des->add_option(
-      "--algorithm", o.algorithm, [] {
-        std::string help;
-        for (const AlgorithmInfo& a : algorithms())
-          help += (help.empty() ? "" : a.id == algorithms().back().id ? " or " : ", ") +
-                  std::string(a.name) + " " + std::string(a.help);
-        return help;
-      }());
-  des->add_option("--population", o.population, "individuals per generation (default 100)")
-      ->check(CLI::Range(2, 1 << 24));
-  des->add_option("--generations", o.generations, "generations (default 100)")
-      ->check(CLI::Range(1, 1 << 24));
-  des->add_option("--seed", o.seed,
-                  "random seed (default 1); the result is the same at any thread count")
-      ->check(kNotNegative);
+  // Every settings field with an option, from the field table (design/design_fields.hpp).
+  const DesignSettings defaults;
+  for (const SettingsField& f : settingsFields()) {
+    if (f.flag.empty()) continue;
+    std::string help(f.help);
+    // A weight or word that switches its term on: off unless given.
+    const bool off = !f.switchOf.empty() && !std::get<bool>(settingsField(f.switchOf)->get(defaults));
+    if (f.kind == FieldKind::Word) {
+      bool saysDefault = false;
+      help += ": ";
+      for (const FieldWord& w : f.words) {
+        help += std::string(&w == &f.words.front() ? "" : &w == &f.words.back() ? " or " : ", ") +
+                std::string(w.name) + (w.help.empty() ? "" : " " + std::string(w.help));
+        saysDefault = saysDefault || w.help.find("default") != std::string_view::npos;
+      }
+      if (!saysDefault && !off) help += " (default " + fieldText(f, defaults) + ")";
+    } else if (f.kind != FieldKind::Flag && f.kind != FieldKind::Text && !off) {
+      help += " (default " + fieldText(f, defaults) + ")";
+    }
+    if (off) help += f.kind == FieldKind::Real ? " (0 or by default: off)" : " (by default: off)";
+    const std::string flag(f.flag), name(f.name);
+    if (f.kind == FieldKind::Flag) {
+      des->add_flag(flag, o.designFlags[name], help);
+      continue;
+    }
+    // Checked as the command line is read (a usage error, exit status 2), as the files are.
+    const CLI::Validator inRange(
+        [&f](std::string& value) -> std::string {
+          try {
+            parseField(f, value);
+            return {};
+          } catch (const std::invalid_argument& e) {
+            return e.what();
+          }
+        },
+        "");
+    des->add_option(flag, o.designFields[name], help)
+        ->check(inRange)
+        ->type_name(f.kind == FieldKind::Integer ? "INT"
+                    : f.kind == FieldKind::Real  ? "NUMBER"
+                    : f.kind == FieldKind::Word  ? "WORD"
+                                                 : "TEXT");
+  }
   des->add_option("--threads", o.threads,
                   "threads (default: all cores; at most 4 per core are started)")
       ->check(CLI::Range(0, 1 << 16));
-  des->add_option("--fitness", o.fitness, "thesis (Eq. 3.3.2, default) or weighted");
-  des->add_flag("--seeded", o.seeded, "put the template robot into the first generation");
   des->add_flag("--jsonl", o.jsonLines, "print one JSON line per generation on stdout");
   des->add_option("--free", o.free,
                   "free quantities, comma separated, e.g. a2,a3,d1,mass2 (default: every DH "
@@ -396,29 +404,6 @@ void addDesignCommand(CLI::App& app, Options& o) {
                   "criteria in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction, "
                   "from " + indexNameList() + " (default: the thesis' six, in their directions)");
   o.designCommand = des;
-  des->add_option("--gci", o.gciWeight,
-                  "add the GCI over the workspace (or the task's region) with this weight: a "
-                  "term of the weighted fitness, an objective of NSGA-II (0: off)")
-      ->check(CLI::NonNegativeNumber);
-  des->add_option("--gci-samples", o.gciSamples,
-                  "joint-space samples of the GCI per design (default 1024)");
-  des->add_flag("--path", o.pathMode,
-                "path mode: judge each design on the task's timed path (feasibility as a "
-                "constraint of the weighted fitness or an objective of NSGA-II, the path's "
-                "index means)");
-  des->add_option("--path-dt", o.pathStep, "time step of path mode in seconds (default 0.05)")
-      ->check(CLI::PositiveNumber);
-  des->add_option("--drives", o.drives,
-                  "path mode: size each design's drives from the catalogue and minimise their "
-                  "total mass or worst utilisation (mass|utilisation): a term of the weighted "
-                  "fitness, an objective of NSGA-II");
-  des->add_option("--drive-weight", o.driveWeight, "weight of the drives' term (default 1)")
-      ->check(CLI::NonNegativeNumber);
-  des->add_option("--drive-margin", o.driveMargin,
-                  "safety margin of the drive sizing (default 0.2)")
-      ->check(CLI::NonNegativeNumber);
-  des->add_option("--catalogue", o.catalogue,
-                  "a drive catalogue file added to the bundled one (for --drives)");
   des->add_option("--structure", o.structure,
                   "structure-free design from a generic arm of MIN..MAX joints (e.g. 3..6): the "
                   "number of joints, each joint's type and twist, and zero or free lengths are "
@@ -433,12 +418,6 @@ void addDesignCommand(CLI::App& app, Options& o) {
   des->add_option("--choose", o.choices,
                   "a choice on the template, NAME=V1,V2,...: joints=3,4, type2=R,P, "
                   "alpha3=0,1.5708,free (rad), a4=0,free (m); may be repeated");
-  des->add_option("--joints-weight", o.jointsWeight,
-                  "the number of joints as a term (weighted fitness) or objective (NSGA-II)")
-      ->check(CLI::NonNegativeNumber);
-  des->add_option("--closed-form-weight", o.closedFormWeight,
-                  "no closed-form IK for the task as a term or objective")
-      ->check(CLI::NonNegativeNumber);
   des->add_flag("--drive-genes", o.driveGenes,
                 "with --drives: each joint's motor and gearbox are genes of the search (checked "
                 "on the path) instead of sized for each design");

@@ -29,6 +29,7 @@ add_library(ms_core STATIC
   design/design_optimizer.cpp
   design/pagmo_algorithms.cpp
   design/algorithms.cpp
+  design/design_fields.cpp
   design/design_request.cpp
   design/design_service.cpp
   project/project.cpp

@@ -17,6 +17,7 @@ if(MS_BUILD_TESTS)
     core/test_indices.cpp
     core/test_criteria.cpp
     core/test_design_request.cpp
+    core/test_design_fields.cpp
     core/test_project_file.cpp
     core/test_thesis_cases.cpp
     core/test_against_kdl.cpp

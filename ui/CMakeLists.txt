@@ -21,6 +21,7 @@ add_library(ms_ui STATIC
   design/design_overlay.cpp
   design/design_panel.cpp
   design/design_tables.cpp
+  design/settings_form.cpp
   trajectory/trajectory_panel.cpp
   drives/drives_panel.cpp
   workspace/workspace_panel.cpp
@@ -56,6 +57,12 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/resources/desktop/manipulator-
                             PROPERTIES QT_RESOURCE_ALIAS manipulator-studio.svg)
 qt_add_resources(ms_ui "icons" PREFIX "/icons"
                  FILES ${PROJECT_SOURCE_DIR}/resources/desktop/manipulator-studio.svg)
+
+# The core's design settings table holds the window's labels of its fields (marked with
+# QT_TRANSLATE_NOOP): listed here, not compiled here (ms_core compiles it), so lupdate reads it.
+set(MS_CORE_LABELS ${PROJECT_SOURCE_DIR}/core/design/design_fields.cpp)
+set_source_files_properties(${MS_CORE_LABELS} PROPERTIES HEADER_FILE_ONLY ON)
+target_sources(ms_ui PRIVATE ${MS_CORE_LABELS})
 
 # Spanish translation, compiled into the library as :/i18n/manipulator-studio_es.qm.
 # `cmake --build . --target update_translations` refreshes the .ts from the sources.

@@ -1,5 +1,6 @@
 #include "design/design_service.hpp"
 
+#include "design/design_fields.hpp"
 #include "design/design_request.hpp"
 
 #include "analysis/task_analysis.hpp"
@@ -356,6 +357,7 @@ DesignRun DesignService::run(const std::function<void(const GenerationReport&)>&
   DesignRun run;
   run.settings = m_job.settings;
   run.settings.parameters = m_space.parameters; // the space actually used, written out in full
+  run.id = designRunId(run.settings);
   run.stopped = result.stopped;
   run.bestFitness = result.bestFitness;
   run.best = result.best;
@@ -382,6 +384,7 @@ DesignRun DesignService::snapshot() const {
   DesignRun run;
   run.settings = m_job.settings;
   run.settings.parameters = m_space.parameters;
+  run.id = designRunId(run.settings);
   run.stopped = true; // not finished (yet)
   {
     std::lock_guard<std::mutex> lock(m_mutex);

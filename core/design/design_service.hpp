@@ -69,6 +69,9 @@ DesignChoice parseDesignChoice(const std::string& name, std::vector<double> valu
 /// A design run as it is stored in the project's "design" section: settings, result and, for
 /// EvoNorm, the checkpoint from which it continues.
 struct DesignRun {
+  /// Stable: designRunId() of its settings when it first runs (design/design_fields.hpp), kept
+  /// by a resumed run and through files; made unique in a project with uniqueRunId().
+  std::string id;
   DesignSettings settings;
   std::string resultRobot; ///< name of the designed robot in the project ("" before a run)
   bool stopped = false;

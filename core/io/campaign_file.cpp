@@ -59,22 +59,11 @@ AxisValue readAxisValue(const std::string& axis, const Node& node,
     if (found == variants.end())
       node.fail("no variant \"" + v.label + "\" in the campaign's \"variants\"");
     v.patch = found->second;
-  } else if (axis == "algorithm") {
-    v.label = node.string();
-    if (!algorithmFromName(v.label)) node.fail("must be " + algorithmNameList() + ", not '" + v.label + "'");
-    v.patch = {{"algorithm", v.label}};
-  } else if (axis == "fitness") {
-    v.label = node.string();
-    if (!fitnessFromName(v.label)) node.fail("must be thesis or weighted, not '" + v.label + "'");
-    v.patch = {{"fitness", v.label}};
-  } else if (axis == "seed") {
-    const unsigned long long seed = node.unsignedInteger();
-    v.label = std::to_string(seed);
-    v.patch = {{"seed", seed}};
-  } else { // population, generations
-    const long long n = node.integer(axis == "population" ? 2 : 1, 1 << 24);
-    v.label = std::to_string(n);
-    v.patch = {{axis, n}};
+  } else { // a settings field: algorithm, fitness, population, generations, seed
+    const SettingsField& f = *settingsField(axis);
+    const FieldValue value = io::readField(f, node);
+    v.label = valueText(f, value);
+    v.patch = {{std::string(f.key), io::fieldJson(f, value)}};
   }
   return v;
 }
@@ -117,11 +106,7 @@ std::string defaultLabel(const std::string& axis, const DesignRun& run) {
   if (axis == "robot") return s.templateRobot;
   if (axis == "task") return "project";
   if (axis == "variant") return "base";
-  if (axis == "algorithm") return std::string(algorithmName(s.algorithm));
-  if (axis == "fitness") return std::string(fitnessName(s.fitness));
-  if (axis == "population") return std::to_string(s.population);
-  if (axis == "generations") return std::to_string(s.generations);
-  return std::to_string(s.seed);
+  return fieldText(*settingsField(axis), s);
 }
 
 /// How an axis value shows in a job's name.

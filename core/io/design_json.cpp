@@ -1,6 +1,10 @@
 #include "io/design_json_detail.hpp"
 #include "io/drive_json_detail.hpp"
 
+#include "design/design_fields.hpp"
+
+#include <algorithm>
+
 #include <limits>
 #include <tuple>
 #include <stdexcept>
@@ -250,7 +254,134 @@ auto parseWith(const std::string& text, const std::string& root, Read read) {
   }
 }
 
+/// Whether the run's JSON has the object `group` of settings fields ("" the run's own): a
+/// switch's group when it is on; the structure's when there is a choice or a structure term.
+bool groupActive(std::string_view group, const DesignSettings& s) {
+  if (group.empty()) return true;
+  if (group == "structure") return !s.choices.empty() || s.structure.any();
+  for (const SettingsField& f : settingsFields())
+    if (f.group == group && f.form == FieldForm::Presence) return std::get<bool>(f.get(s));
+  return true;
+}
+
+/// The keys of the fields in `group` (the names of the groups themselves for "").
+std::vector<std::string_view> fieldKeys(std::string_view group) {
+  std::vector<std::string_view> out;
+  const auto add = [&](std::string_view k) {
+    if (!k.empty() && std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  };
+  for (const SettingsField& f : settingsFields()) {
+    if (f.group == group) add(f.key);
+    if (group.empty()) add(f.group);
+  }
+  return out;
+}
+
+/// Writes every settings field into `doc` (the table's forms, SettingsField).
+void writeFields(json& doc, const DesignSettings& s) {
+  const std::vector<SettingsField>& fields = settingsFields();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const SettingsField& f = fields[i];
+    if (!groupActive(f.group, s)) continue;
+    json& object = f.group.empty() ? doc : doc[std::string(f.group)];
+    if (object.is_null()) object = json::object();
+    const std::string key(f.key);
+    switch (f.form) {
+    case FieldForm::Plain: object[key] = fieldJson(f, f.get(s)); break;
+    case FieldForm::Presence:
+      if (!key.empty()) object[key] = true;
+      break;
+    case FieldForm::NullWhenOff:
+      object[key] = std::get<bool>(settingsField(f.switchOf)->get(s)) ? fieldJson(f, f.get(s))
+                                                                      : json(nullptr);
+      break;
+    case FieldForm::NullWhenEmpty: {
+      const std::string text = std::get<std::string>(f.get(s));
+      object[key] = text.empty() ? json(nullptr) : json(text);
+      break;
+    }
+    case FieldForm::PairFirst:
+      object[key] = {fieldJson(f, f.get(s)), fieldJson(fields[i + 1], fields[i + 1].get(s))};
+      break;
+    case FieldForm::PairSecond:
+    case FieldForm::Implied: break;
+    }
+  }
+}
+
+/// Reads every settings field that `node` (a run's object) has into `s`; a group's object is
+/// checked for unknown keys, `extra` naming the keys it may hold besides its fields'.
+void readFields(const Node& node, DesignSettings& s,
+                const std::vector<std::pair<std::string_view, std::string_view>>& extra) {
+  std::vector<std::string> checked;
+  const std::vector<SettingsField>& fields = settingsFields();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const SettingsField& f = fields[i];
+    const std::string group(f.group), key(f.key);
+    if (!group.empty() && !node.has(group)) continue;
+    const Node object = group.empty() ? node : node.key(group);
+    if (!group.empty() && std::find(checked.begin(), checked.end(), group) == checked.end()) {
+      std::vector<std::string_view> keys = fieldKeys(f.group);
+      for (const auto& [g, k] : extra)
+        if (g == f.group) keys.push_back(k);
+      object.requireObject(keys);
+      checked.push_back(group);
+    }
+    switch (f.form) {
+    case FieldForm::Plain:
+      if (object.has(key)) f.set(s, readField(f, object.key(key)));
+      break;
+    case FieldForm::Presence:
+      f.set(s, key.empty() || !object.has(key) ? true : object.key(key).boolean());
+      break;
+    case FieldForm::NullWhenOff:
+      if (!object.has(key) || object.key(key).raw().is_null()) break;
+      f.set(s, readField(f, object.key(key)));
+      settingsField(f.switchOf)->set(s, true);
+      break;
+    case FieldForm::NullWhenEmpty:
+      if (object.has(key) && !object.key(key).raw().is_null())
+        f.set(s, readField(f, object.key(key)));
+      break;
+    case FieldForm::PairFirst:
+      if (object.has(key)) {
+        const Node pair = object.key(key);
+        if (pair.arraySize() != 2) pair.fail("expected [lower, upper]");
+        f.set(s, readField(f, pair.at(0)));
+        fields[i + 1].set(s, readField(fields[i + 1], pair.at(1)));
+      }
+      break;
+    case FieldForm::PairSecond:
+    case FieldForm::Implied: break;
+    }
+  }
+}
+
 } // namespace
+
+json fieldJson(const SettingsField& f, const FieldValue& v) {
+  switch (f.kind) {
+  case FieldKind::Flag: return std::get<bool>(v);
+  case FieldKind::Integer: return std::get<std::uint64_t>(v);
+  case FieldKind::Real: return jsonNumber(std::get<double>(v));
+  case FieldKind::Word:
+  case FieldKind::Text: return std::get<std::string>(v);
+  }
+  return nullptr;
+}
+
+FieldValue readField(const SettingsField& f, const Node& n) {
+  FieldValue v;
+  switch (f.kind) {
+  case FieldKind::Flag: v = n.boolean(); break;
+  case FieldKind::Integer: v = static_cast<std::uint64_t>(n.unsignedInteger()); break;
+  case FieldKind::Real: v = n.number(); break;
+  case FieldKind::Word:
+  case FieldKind::Text: v = n.string(); break;
+  }
+  if (const auto problem = fieldProblem(f, v)) n.fail(*problem);
+  return v;
+}
 
 json designRunJson(const DesignRun& r) {
   const DesignSettings& s = r.settings;
@@ -276,13 +407,7 @@ json designRunJson(const DesignRun& r) {
                       {"objectives", objectives},
                       {"evaluation", evaluationJson(p.evaluation)}});
   }
-  json doc = {{"algorithm", std::string(algorithmName(s.algorithm))},
-              {"template", s.templateRobot},
-              {"fitness", std::string(fitnessName(s.fitness))},
-              {"population", s.population},
-              {"generations", s.generations},
-              {"seed", s.seed},
-              {"seeded", s.seeded},
+  json doc = {{"id", r.id},
               {"parameters", parameters},
               {"indices", indices},
               {"result", r.resultRobot},
@@ -292,16 +417,8 @@ json designRunJson(const DesignRun& r) {
               {"best_design", vec(r.bestDesign)},
               {"history", history},
               {"pareto_front", pareto}};
-  if (s.gci.use)
-    doc["gci"] = {{"use", true}, {"weight", jsonNumber(s.gci.weight)}, {"samples", s.gci.samples}};
-  if (s.path.use) doc["path_mode"] = {{"time_step", jsonNumber(s.path.timeStep)}};
-  if (s.drives.use)
-    doc["drives"] = {{"objective", std::string(driveObjectiveName(s.drives.objective))},
-                     {"weight", jsonNumber(s.drives.weight)},
-                     {"margin", jsonNumber(s.drives.margin)},
-                     {"catalogue", s.drives.catalogueFile.empty() ? json(nullptr)
-                                                                  : json(s.drives.catalogueFile)}};
-  if (!s.choices.empty() || s.structure.any()) {
+  writeFields(doc, s);
+  if (doc.contains("structure")) {
     json choices = json::array();
     for (const DesignChoice& c : s.choices) {
       json values = json::array();
@@ -312,14 +429,7 @@ json designRunJson(const DesignRun& r) {
       }
       choices.push_back({{"name", c.name()}, {"values", values}});
     }
-    doc["structure"] = {
-        {"choices", choices},
-        {"prismatic_limits", {jsonNumber(s.prismaticLower), jsonNumber(s.prismaticUpper)}},
-        {"revolute_limits", {jsonNumber(s.revoluteLower), jsonNumber(s.revoluteUpper)}},
-        {"share", jsonNumber(s.structureShare)},
-        {"joints_weight", s.structure.joints ? jsonNumber(s.structure.jointsWeight) : json(nullptr)},
-        {"closed_form_weight",
-         s.structure.closedForm ? jsonNumber(s.structure.closedFormWeight) : json(nullptr)}};
+    doc["structure"]["choices"] = std::move(choices);
   }
   if (!r.structures.empty()) doc["structures"] = structuresJson(r.structures);
   if (!r.bestDrives.empty()) {
@@ -334,33 +444,15 @@ json designRunJson(const DesignRun& r) {
 }
 
 DesignRun readDesignRun(const Node& node) {
-  node.requireObject({"algorithm", "template", "fitness", "population", "generations", "seed",
-                      "seeded", "parameters", "indices", "result", "stopped", "best_fitness",
-                      "best", "best_design", "history", "pareto_front", "checkpoint", "gci",
-                      "path_mode", "drives", "best_drives", "structure", "structures"});
+  std::vector<std::string_view> keys = fieldKeys("");
+  for (const char* k : {"id", "parameters", "indices", "result", "stopped", "best_fitness", "best",
+                        "best_design", "history", "pareto_front", "checkpoint", "best_drives",
+                        "structures"})
+    keys.push_back(k);
+  node.requireObject(keys);
   DesignRun r;
   DesignSettings& s = r.settings;
-  if (node.has("algorithm")) {
-    const Node a = node.key("algorithm");
-    const std::string name = a.string();
-    const auto algorithm = algorithmFromName(name);
-    if (!algorithm) a.fail("must be " + algorithmNameList() + ", not '" + name + "'");
-    s.algorithm = *algorithm;
-  }
-  s.templateRobot = node.stringOr("template", "");
-  if (node.has("fitness")) {
-    const Node f = node.key("fitness");
-    const std::string name = f.string();
-    const auto fitness = fitnessFromName(name);
-    if (!fitness) f.fail("must be thesis or weighted, not '" + name + "'");
-    s.fitness = *fitness;
-  }
-  if (node.has("population"))
-    s.population = static_cast<int>(node.key("population").integer(2, 1 << 24));
-  if (node.has("generations"))
-    s.generations = static_cast<int>(node.key("generations").integer(1, 1 << 24));
-  if (node.has("seed")) s.seed = node.key("seed").unsignedInteger();
-  if (node.has("seeded")) s.seeded = node.key("seeded").boolean();
+  readFields(node, s, {{"structure", "choices"}});
   if (node.has("parameters")) {
     const Node ps = node.key("parameters");
     for (std::size_t i = 0, n = ps.arraySize(); i < n; ++i) {
@@ -397,40 +489,8 @@ DesignRun readDesignRun(const Node& node) {
       }
     }
   }
-  if (node.has("gci")) {
-    const Node g = node.key("gci");
-    g.requireObject({"use", "weight", "samples"});
-    s.gci.use = g.has("use") ? g.key("use").boolean() : true;
-    s.gci.weight = g.numberOr("weight", 1.0);
-    if (s.gci.weight < 0.0) g.key("weight").fail("the weight must not be negative");
-    if (g.has("samples")) s.gci.samples = g.key("samples").integer(kMinGciSamples, kMaxGciSamples);
-  }
-  if (node.has("path_mode")) {
-    const Node m = node.key("path_mode");
-    m.requireObject({"time_step"});
-    s.path.use = true;
-    s.path.timeStep = m.numberOr("time_step", s.path.timeStep);
-    if (!(s.path.timeStep > 0.0)) m.key("time_step").fail("the time step must be positive");
-  }
-  if (node.has("drives")) {
-    const Node d = node.key("drives");
-    d.requireObject({"objective", "weight", "margin", "catalogue"});
-    s.drives.use = true;
-    const std::string objective = d.stringOr("objective", "mass");
-    const auto o = driveObjectiveFromName(objective);
-    if (!o) d.key("objective").fail("must be \"mass\" or \"utilisation\", not \"" + objective + "\"");
-    s.drives.objective = *o;
-    s.drives.weight = d.numberOr("weight", 1.0);
-    if (s.drives.weight < 0.0) d.key("weight").fail("the weight must not be negative");
-    s.drives.margin = d.numberOr("margin", 0.2);
-    if (s.drives.margin < 0.0) d.key("margin").fail("the margin must not be negative");
-    if (d.has("catalogue") && !d.key("catalogue").raw().is_null())
-      s.drives.catalogueFile = d.key("catalogue").string();
-  }
   if (node.has("structure")) {
     const Node st = node.key("structure");
-    st.requireObject({"choices", "prismatic_limits", "revolute_limits", "share", "joints_weight",
-                      "closed_form_weight"});
     if (st.has("choices")) {
       const Node list = st.key("choices");
       for (std::size_t i = 0, n = list.arraySize(); i < n; ++i) {
@@ -468,24 +528,6 @@ DesignRun readDesignRun(const Node& node) {
         }
       }
     }
-    auto limits = [&](const char* key, double& lower, double& upper) {
-      if (!st.has(key)) return;
-      const Node l = st.key(key);
-      if (l.arraySize() != 2) l.fail("expected [lower, upper]");
-      lower = l.at(0).number();
-      upper = l.at(1).number();
-    };
-    limits("prismatic_limits", s.prismaticLower, s.prismaticUpper);
-    limits("revolute_limits", s.revoluteLower, s.revoluteUpper);
-    s.structureShare = st.numberOr("share", s.structureShare);
-    for (auto [key, use, weight] :
-         {std::tuple{"joints_weight", &s.structure.joints, &s.structure.jointsWeight},
-          std::tuple{"closed_form_weight", &s.structure.closedForm, &s.structure.closedFormWeight}}) {
-      if (!st.has(key) || st.key(key).raw().is_null()) continue;
-      *use = true;
-      *weight = st.key(key).number();
-      if (*weight < 0.0) st.key(key).fail("the weight must not be negative");
-    }
   }
   if (node.has("structures")) r.structures = readStructures(node.key("structures"));
   if (node.has("best_drives")) {
@@ -494,6 +536,7 @@ DesignRun readDesignRun(const Node& node) {
       r.bestDrives.push_back(d.at(i).raw().is_null() ? std::optional<Drive>{}
                                                      : std::optional<Drive>{readDrive(d.at(i))});
   }
+  r.id = node.has("id") ? node.key("id").string() : designRunId(s);
   r.resultRobot = node.stringOr("result", "");
   if (node.has("stopped")) r.stopped = node.key("stopped").boolean();
   if (node.has("best_fitness")) r.bestFitness = node.key("best_fitness").numberOrNull(kInf);

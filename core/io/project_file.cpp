@@ -13,6 +13,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <set>
 
 namespace ms {
 namespace {
@@ -506,6 +507,16 @@ Project parseProject(const std::string& text, const std::string& sourceName) {
       const Node runs = root.key("designs");
       for (std::size_t i = 0, n = runs.arraySize(); i < n; ++i)
         project.designs.push_back(io::readDesignRun(runs.at(i)));
+    }
+    // Each run's id is unique in its project: a later run with an earlier one's id (two runs of
+    // the same settings in a file written before runs had ids) gets "-2", "-3", ...
+    std::set<std::string> ids;
+    for (DesignRun& r : project.designs) {
+      std::string id = r.id;
+      for (int n = 2; ids.count(id); ++n)
+        id = r.id + "-" + std::to_string(n);
+      r.id = id;
+      ids.insert(id);
     }
     for (auto it = doc.begin(); it != doc.end(); ++it)
       if (it.key() != "format" && it.key() != "schema_version" && it.key() != "robots" &&

@@ -256,6 +256,9 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
   for (std::size_t g = 0; g < 5; ++g)
     EXPECT_EQ(resumed["history"][g]["best_fitness"], straight["history"][g]["best_fitness"]) << g;
   EXPECT_EQ(resumed["best_design"], straight["best_design"]);
+  // The resumed run keeps its id, which is the id of the same run made at once.
+  EXPECT_EQ(resumed["id"], design["id"]);
+  EXPECT_EQ(resumed["id"], straight["id"]);
   EXPECT_EQ(ms::loadProject(more).robots.size(), 4u); // the earlier result was replaced
   EXPECT_EQ(ms::loadProject(more).designs.size(), 1u); // and so was the run it continued
   r = run("design '" + more + "' --resume --generations 5 -o /tmp/never.json", true);
@@ -437,6 +440,8 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
   ASSERT_EQ(r.status, 0) << r.out;
   const ms::Project both = ms::loadProject(again);
   ASSERT_EQ(both.designs.size(), 2u); // the earlier run is kept, the new one follows it
+  // The same settings but for the generations: the same id, made unique in the project.
+  EXPECT_EQ(both.designs.back().id, both.designs.front().id + "-2");
   EXPECT_EQ(ms::designRunToJson(both.designs.front()), ms::designRunToJson(p.designs.back()));
   const auto next = nlohmann::json::parse(ms::designRunToJson(both.designs.back()));
   EXPECT_EQ(next["parameters"], design["parameters"]);

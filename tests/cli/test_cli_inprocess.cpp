@@ -102,8 +102,8 @@ TEST(CliInProcess, DesignRefusesWhatItCannotRunAndSaysWhy) {
     return cli(args);
   };
   Ran r = design({"--algorithm", "de"});
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("--algorithm must be evonorm, nsga2 or cmaes, not 'de'"), std::string::npos)
+  EXPECT_EQ(r.status, 2); // a usage error, found as the command line is read
+  EXPECT_NE(r.err.find("--algorithm: must be evonorm, nsga2 or cmaes, not 'de'"), std::string::npos)
       << r.err;
   r = design({"--indices", "CN,XX"});
   EXPECT_EQ(r.status, 1);

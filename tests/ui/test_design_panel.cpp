@@ -11,6 +11,7 @@
 #include "ui/view3d/robot_view.hpp"
 #include "ui_test_support.hpp"
 
+#include "design/design_fields.hpp"
 #include "io/drive_catalogue.hpp"
 #include "io/project_file.hpp"
 
@@ -168,6 +169,46 @@ private slots:
     QVERIFY(use->isChecked());
     QCOMPARE(samples->value(), 256);
     w.document()->undoStack()->setClean();
+  }
+
+  void theSettingsFormShowsEveryFieldAndKeepsTheOthers() {
+    MainWindow w;
+    QVERIFY(w.openFile(resource("examples/thesis-plate.json")));
+    DesignPanel* panel = w.designPanel();
+    // Every field away from its default (within its range), switches on.
+    DesignSettings s = panel->settings();
+    s.algorithm = Algorithm::Nsga2;
+    s.fitness = FitnessForm::Weighted;
+    s.population = 37;
+    s.generations = 11;
+    s.seed = 12345;
+    s.seeded = true;
+    s.gci = {true, 0.75, 333};
+    s.path = {true, 0.125};
+    s.drives.use = true;
+    s.drives.objective = DriveTerm::Objective::Utilisation;
+    s.drives.weight = 0.4;  // no editor: kept
+    s.drives.margin = 0.35; // no editor: kept
+    s.structure = {true, 2.0, true, 3.0};
+    s.structureShare = 0.3; // no editor: kept
+    s.revoluteLower = -1.5;
+    panel->setSettings(s);
+    QCOMPARE(panel->findChild<QComboBox*>("designDriveObjective")->currentData().toString(),
+             QStringLiteral("utilisation"));
+    QCOMPARE(panel->findChild<QSpinBox*>("designSeed")->value(), 12345);
+    const DesignSettings back = panel->settings();
+    for (const SettingsField& f : settingsFields())
+      QVERIFY2(f.get(back) == f.get(s), (std::string(f.name) + ": " + fieldText(f, back) +
+                                         " for " + fieldText(f, s)).c_str());
+    // What the user changes in an editor is what the settings say.
+    panel->findChild<QSpinBox*>("designPopulation")->setValue(21);
+    panel->findChild<QCheckBox*>("designPathMode")->setChecked(false);
+    QCOMPARE(panel->settings().population, 21);
+    QVERIFY(!panel->settings().path.use);
+    QCOMPARE(panel->settings().drives.margin, 0.35);
+    // The editors take the table's ranges: a population below 2 cannot be typed.
+    QCOMPARE(panel->findChild<QSpinBox*>("designPopulation")->minimum(), 2);
+    QCOMPARE(panel->findChild<QDoubleSpinBox*>("designPathStep")->maximum(), 10.0);
   }
 
   void aRunThatCannotStartSaysEveryProblem() {
@@ -338,8 +379,8 @@ private slots:
     QVERIFY(panel->showRun(0));
     QCOMPARE(panel->shownRun(), 0);
     QCOMPARE(panel->plottedGenerations(), 5);
-    QCOMPARE(panel->findChild<QComboBox*>("designAlgorithm")->currentData().toInt(),
-             static_cast<int>(Algorithm::EvoNorm));
+    QCOMPARE(panel->findChild<QComboBox*>("designAlgorithm")->currentData().toString(),
+             QString::fromLatin1(algorithmName(Algorithm::EvoNorm).data()));
     QVERIFY(panel->findChild<QPushButton*>("designContinue")->isEnabled());
     // The other run's convergence is drawn over it, and taken away again.
     auto* chart = panel->findChild<QChartView*>("designConvergence")->chart();

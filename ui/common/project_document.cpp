@@ -1,4 +1,5 @@
 #include "ui/common/project_document.hpp"
+#include "design/design_fields.hpp"
 
 #include <QFileInfo>
 
@@ -157,10 +158,13 @@ void ProjectDocument::removeRobot(int index, const QString& text) {
 
 void ProjectDocument::setDesign(int index, const DesignRun& run, const QString& text) {
   std::vector<DesignRun> after = m_project.designs;
-  if (index >= 0 && index < static_cast<int>(after.size()))
-    after[static_cast<std::size_t>(index)] = run;
+  const bool replaces = index >= 0 && index < static_cast<int>(after.size());
+  DesignRun r = run; // its id unique in the project (a run of the same settings as another)
+  r.id = uniqueRunId(run.id, after, replaces ? &after[static_cast<std::size_t>(index)] : nullptr);
+  if (replaces)
+    after[static_cast<std::size_t>(index)] = std::move(r);
   else
-    after.push_back(run);
+    after.push_back(std::move(r));
   m_undo.push(new DesignsCommand(this, m_project.designs, std::move(after), text));
 }
 

@@ -8,6 +8,7 @@
 #include "model/validation.hpp"
 #include "ui/analysis/analysis_model.hpp"
 #include "ui/design/design_tables.hpp"
+#include "ui/design/settings_form.hpp"
 #include "ui/common/live_plot.hpp"
 #include "ui/common/project_document.hpp"
 #include "ui/common/units.hpp"
@@ -113,16 +114,10 @@ void DesignPanel::buildUi() {
   // --- settings ---
   m_template = new QComboBox(this);
   m_template->setObjectName("designTemplate");
-  m_algorithm = new QComboBox(this);
-  m_algorithm->setObjectName("designAlgorithm");
-  for (const AlgorithmInfo& a : algorithms())
-    m_algorithm->addItem(QCoreApplication::translate("ms::ui::DesignPanel",
-                                                     std::string(a.label).c_str()),
-                         static_cast<int>(a.id));
-  m_fitness = new QComboBox(this);
-  m_fitness->setObjectName("designFitness");
-  m_fitness->addItem(tr("Thesis, Eq. 3.3.2"), "thesis");
-  m_fitness->addItem(tr("Weighted log indices"), "weighted");
+  // The settings' editors come from the core's field table (SettingsForm).
+  m_form = new SettingsForm(this);
+  m_algorithm = m_form->choice("algorithm", "designAlgorithm");
+  m_fitness = m_form->choice("fitness", "designFitness");
   m_fitness->setToolTip(tr("The thesis' fitness stops telling designs apart once QEP is 0; the "
                            "weighted form keeps rewarding the indices."));
   auto spin = [this](const char* name, int lo, int hi, int value) {
@@ -132,13 +127,12 @@ void DesignPanel::buildUi() {
     s->setValue(value);
     return s;
   };
-  m_population = spin("designPopulation", 4, 100000, 100);
-  m_generations = spin("designGenerations", 1, 1000000, 100);
-  m_seed = spin("designSeed", 0, std::numeric_limits<int>::max(), 1);
+  m_population = m_form->whole("population", "designPopulation");
+  m_generations = m_form->whole("generations", "designGenerations");
+  m_seed = m_form->whole("seed", "designSeed");
   m_threads = spin("designThreads", 0, 256, 0);
   m_threads->setSpecialValueText(tr("all cores"));
-  m_seeded = new QCheckBox(tr("Seed with the template"), this);
-  m_seeded->setObjectName("designSeeded");
+  m_seeded = m_form->check("seeded", "designSeeded");
 
   // Two columns of label and field, so the design space table gets the height.
   auto* form = new QGridLayout;
@@ -176,21 +170,14 @@ void DesignPanel::buildUi() {
                       static_cast<QAbstractItemModel*>(m_indexModel)})
     connect(model, SIGNAL(rejected(QString)), this, SLOT(showRejected(QString)));
   // The GCI over the workspace (or the task region) as one more term or objective.
-  m_useGci = new QCheckBox(tr("GCI over the workspace"), this);
-  m_useGci->setObjectName("designUseGci");
+  m_useGci = m_form->check("gci.use", "designUseGci");
   m_useGci->setToolTip(tr("Gosselin and Angeles' global conditioning index (the mean of 1/CN "
                           "over joint space, in the task region when the task has one): a term "
                           "of the weighted fitness and an objective of NSGA-II"));
-  m_gciWeight = new QDoubleSpinBox(this);
-  m_gciWeight->setObjectName("designGciWeight");
-  m_gciWeight->setRange(0.0, 1000.0);
-  m_gciWeight->setDecimals(3);
-  m_gciWeight->setValue(1.0);
+  m_gciWeight = m_form->real("gci.weight", "designGciWeight");
+  m_gciWeight->setMaximum(1000.0);
   m_gciWeight->setPrefix(tr("weight "));
-  m_gciSamples = new QSpinBox(this);
-  m_gciSamples->setObjectName("designGciSamples");
-  m_gciSamples->setRange(static_cast<int>(kMinGciSamples), 100000);
-  m_gciSamples->setValue(static_cast<int>(GciTerm{}.samples));
+  m_gciSamples = m_form->whole("gci.samples", "designGciSamples");
   m_gciSamples->setSuffix(tr(" samples"));
   m_gciSamples->setToolTip(tr("Joint-space samples per design"));
   auto* indexPage = new QWidget(this);
@@ -210,29 +197,21 @@ void DesignPanel::buildUi() {
     box->setToolTip(tip);
     return box;
   };
-  m_pathMode = checkBox(tr("Judge each design on the task's timed path"), "designPathMode",
-                        tr("A feasible path (no branch jump, singularity or limit) becomes a "
+  m_pathMode = m_form->check("path.use", "designPathMode");
+  m_pathMode->setToolTip(tr("A feasible path (no branch jump, singularity or limit) becomes a "
                            "constraint of the weighted fitness or an objective of NSGA-II, and "
                            "the indices are the path's time means (the Trajectory dock shows "
                            "the path)"));
-  m_pathStep = new QDoubleSpinBox(this);
-  m_pathStep->setObjectName("designPathStep");
-  m_pathStep->setRange(0.001, 10.0);
-  m_pathStep->setDecimals(3);
-  m_pathStep->setValue(PathTerm{}.timeStep);
+  m_pathStep = m_form->real("path.time_step", "designPathStep");
   m_pathStep->setPrefix(tr("time step "));
   m_pathStep->setSuffix(tr(" s"));
   // Path mode can size each design's drives (drive/sizing.hpp) from the bundled catalogue.
-  m_sizeDrives = checkBox(tr("Size drives, minimise"), "designSizeDrives",
-                          tr("Path mode: each design's lightest drives from the bundled "
+  m_sizeDrives = m_form->check("drives.use", "designSizeDrives");
+  m_sizeDrives->setToolTip(tr("Path mode: each design's lightest drives from the bundled "
                              "catalogue that pass every check with a 20 % margin; their total "
                              "mass or worst utilisation becomes a term of the weighted fitness "
                              "or an objective of NSGA-II"));
-  m_driveObjective = new QComboBox(this);
-  m_driveObjective->setObjectName("designDriveObjective");
-  m_driveObjective->addItem(tr("drive mass"), static_cast<int>(DriveTerm::Objective::Mass));
-  m_driveObjective->addItem(tr("worst utilisation"),
-                            static_cast<int>(DriveTerm::Objective::Utilisation));
+  m_driveObjective = m_form->choice("drives.objective", "designDriveObjective");
   m_driveGenes = checkBox(tr("as genes"), "designDriveGenes",
                           tr("Each joint's motor and gearbox are genes of the search, checked on "
                              "the path, instead of the lightest pair sized for each design"));
@@ -280,11 +259,11 @@ void DesignPanel::buildUi() {
   m_newGeneric->setObjectName("designNewGeneric");
   m_newGeneric->setToolTip(tr("Add a template of the most joints, all revolute, and free its "
                               "lengths and masses"));
-  m_fewerJoints = checkBox(tr("prefer fewer joints"), "designFewerJoints",
-                           tr("The number of joints as a term of the weighted fitness or an "
-                              "objective of NSGA-II"));
-  m_preferClosedForm = checkBox(tr("prefer closed-form IK"), "designPreferClosedForm",
-                                tr("A design whose IK for the task is not closed form scores 1 "
+  m_fewerJoints = m_form->check("structure.joints", "designFewerJoints");
+  m_fewerJoints->setToolTip(tr("The number of joints as a term of the weighted fitness or an "
+                               "objective of NSGA-II"));
+  m_preferClosedForm = m_form->check("structure.closed_form", "designPreferClosedForm");
+  m_preferClosedForm->setToolTip(tr("A design whose IK for the task is not closed form scores 1 "
                                    "more (weighted fitness) or is dominated (NSGA-II)"));
   auto* structureRow = new QHBoxLayout;
   structureRow->addWidget(m_structureFree);
@@ -602,34 +581,17 @@ void DesignPanel::showRejected(const QString& reason) {
 }
 
 DesignSettings DesignPanel::settings() const {
-  DesignSettings s;
-  s.algorithm = static_cast<Algorithm>(m_algorithm->currentData().toInt());
+  DesignSettings s = m_form->read();
   s.templateRobot = m_template->currentText().toStdString();
-  s.fitness = m_fitness->currentData().toString() == "weighted" ? FitnessForm::Weighted
-                                                                : FitnessForm::Thesis;
-  s.population = m_population->value();
-  s.generations = m_generations->value();
-  s.seed = static_cast<std::uint64_t>(m_seed->value());
-  s.seeded = m_seeded->isChecked();
   s.parameters = m_spaceModel->freeParameters();
   if (s.parameters.empty())
     throw std::invalid_argument(tr("design space: no quantity is free").toStdString());
   s.choices = m_spaceModel->choices();
-  s.structure.joints = m_fewerJoints->isChecked();
-  s.structure.closedForm = m_preferClosedForm->isChecked();
   if (!s.choices.empty()) {
     s.prismaticLower = 0.0;
     s.prismaticUpper = m_reach->value();
   }
   m_indexModel->apply(s);
-  s.gci.use = m_useGci->isChecked();
-  s.gci.weight = m_gciWeight->value();
-  s.gci.samples = m_gciSamples->value();
-  s.path.use = m_pathMode->isChecked();
-  s.path.timeStep = m_pathStep->value();
-  s.drives = m_drives;
-  s.drives.use = m_sizeDrives->isChecked();
-  s.drives.objective = static_cast<DriveTerm::Objective>(m_driveObjective->currentData().toInt());
   loadRunCatalogue(s.drives);
   // Drive choices have no row in the table: they follow the box, over the run's catalogue.
   if (s.drives.use && m_driveGenes->isChecked() && s.drives.catalogue)
@@ -642,27 +604,12 @@ void DesignPanel::setSettings(const DesignSettings& s) {
     QSignalBlocker block(m_template);
     m_template->setCurrentIndex(m_template->findText(QString::fromStdString(s.templateRobot)));
   }
-  m_algorithm->setCurrentIndex(m_algorithm->findData(static_cast<int>(s.algorithm)));
-  m_fitness->setCurrentIndex(s.fitness == FitnessForm::Weighted ? 1 : 0);
-  m_population->setValue(s.population);
-  m_generations->setValue(s.generations);
-  m_seed->setValue(
-      static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
-  m_seeded->setChecked(s.seeded);
+  m_form->write(s);
   if (const Robot* r = templateRobot()) fillSpace(*r, s.parameters, s.choices);
   m_indexModel->setSettings(s);
-  m_useGci->setChecked(s.gci.use);
-  m_gciWeight->setValue(s.gci.weight);
-  m_gciSamples->setValue(static_cast<int>(std::min<long>(s.gci.samples, 100000)));
-  m_pathMode->setChecked(s.path.use);
-  m_pathStep->setValue(s.path.timeStep);
-  m_drives = s.drives;
-  m_sizeDrives->setChecked(s.drives.use);
   m_driveGenes->setChecked(std::any_of(s.choices.begin(), s.choices.end(), [](const DesignChoice& c) {
     return c.kind == ChoiceKind::Drive;
   }));
-  m_driveObjective->setCurrentIndex(
-      m_driveObjective->findData(static_cast<int>(s.drives.objective)));
   // The structure tab from the choices (without writing them back into the table).
   {
     QSignalBlocker block(m_structureFree);
@@ -671,8 +618,6 @@ void DesignPanel::setSettings(const DesignSettings& s) {
                                               return c.kind != ChoiceKind::Drive;
                                             }));
   }
-  m_fewerJoints->setChecked(s.structure.joints);
-  m_preferClosedForm->setChecked(s.structure.closedForm);
   if (!s.choices.empty()) {
     const Robot* templ = templateRobot();
     int lo = templ ? templ->dof() : 1, hi = lo;
@@ -1380,8 +1325,13 @@ void DesignPanel::recordRun() {
   DesignRun run = m_controller.snapshot();
   if (run.history.empty()) return;
   if (m_stored && !m_stored->resultRobot.empty()) run.resultRobot = m_stored->resultRobot;
-  // The panel knows the run as the project will hold it before the project tells it.
-  if (m_runIndex < 0) m_runIndex = static_cast<int>(m_doc->designs().size());
+  // The panel knows the run as the project will hold it before the project tells it: its id
+  // (kept by a continued run) unique among the project's runs.
+  if (m_stored) run.id = m_stored->id;
+  if (m_runIndex < 0) {
+    run.id = uniqueRunId(run.id, m_doc->designs());
+    m_runIndex = static_cast<int>(m_doc->designs().size());
+  }
   m_stored = run;
   m_doc->setDesign(m_runIndex, run, tr("Record Design Run"));
   if (!m_controller.running()) m_recorded = true;

@@ -41,6 +41,7 @@ class ProjectDocument;
 class LivePlot;
 class DesignSpaceModel;
 class IndexWeightsModel;
+class SettingsForm;
 
 class DesignPanel : public QWidget {
   Q_OBJECT
@@ -194,7 +195,7 @@ private:
   QCheckBox* m_sizeDrives = nullptr;
   QCheckBox* m_driveGenes = nullptr;
   QComboBox* m_driveObjective = nullptr;
-  DriveTerm m_drives; ///< the run's drive settings that the panel does not show (weight, margin)
+  SettingsForm* m_form = nullptr; ///< the settings fields' editors
   QDoubleSpinBox* m_pathStep = nullptr;
   QCheckBox* m_structureFree = nullptr;
   QSpinBox* m_minJoints = nullptr;
