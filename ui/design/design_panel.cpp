@@ -1,6 +1,7 @@
 #include "ui/design/design_panel.hpp"
 #include "ui/common/file_dialogs.hpp"
 
+#include "design/design_fields.hpp"
 #include "design/design_request.hpp"
 #include "ik/ik_solver.hpp"
 #include "io/drive_catalogue.hpp"
@@ -888,6 +889,8 @@ void DesignPanel::fillRuns() {
       if (c == 0) {
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(m_overlaid.contains(i) ? Qt::Checked : Qt::Unchecked);
+        item->setToolTip(tr("Run %1: tick to overlay its convergence")
+                             .arg(QString::fromStdString(run.id)));
       }
       m_runs->setItem(i, c, item);
     }
@@ -1267,8 +1270,8 @@ bool DesignPanel::continueRun() {
                           .arg(QString::fromStdString(m_stored->settings.templateRobot)));
     return false;
   }
-  DesignSettings s = m_stored->settings; // a continued run keeps its settings
-  s.generations = m_generations->value();
+  // A continued run keeps its settings (it has a checkpoint: this cannot refuse).
+  DesignSettings s = resumedSettings(*m_stored, m_generations->value(), {});
   try {
     loadRunCatalogue(s.drives);
   } catch (const std::exception& e) {
