@@ -1383,6 +1383,10 @@
         <source>Each joint&apos;s motor and gearbox are genes of the search, checked on the path, instead of the lightest pair sized for each design</source>
         <translation>El motor y el reductor de cada articulación son genes de la búsqueda, comprobados en el camino, en lugar del par más ligero dimensionado para cada diseño</translation>
     </message>
+    <message>
+        <source>Run %1: tick to overlay its convergence</source>
+        <translation>Ejecución %1: márquela para superponer su convergencia</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::DesignSpaceModel</name>
@@ -1723,6 +1727,101 @@
     </message>
 </context>
 <context>
+    <name>ms::ui::FileActions</name>
+    <message>
+        <source>Cannot open project</source>
+        <translation>No se puede abrir el proyecto</translation>
+    </message>
+    <message>
+        <source>Open failed: %1</source>
+        <translation>Error al abrir: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Abierto %1</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>Abrir proyecto</translation>
+    </message>
+    <message>
+        <source>Manipulator Studio projects (*.json)</source>
+        <translation>Proyectos de Manipulator Studio (*.json)</translation>
+    </message>
+    <message>
+        <source>File changed on disk</source>
+        <translation>Archivo cambiado en disco</translation>
+    </message>
+    <message>
+        <source>%1 was changed on disk since it was opened here (by another program or window). Overwrite those changes?</source>
+        <translation>%1 cambió en disco desde que se abrió aquí (otro programa u otra ventana). ¿Sobrescribir esos cambios?</translation>
+    </message>
+    <message>
+        <source>Not saved: %1 changed on disk</source>
+        <translation>No guardado: %1 cambió en disco</translation>
+    </message>
+    <message>
+        <source>Cannot save project</source>
+        <translation>No se puede guardar el proyecto</translation>
+    </message>
+    <message>
+        <source>%1
+
+The previous file was not changed.</source>
+        <translation>%1
+
+El archivo anterior no se modificó.</translation>
+    </message>
+    <message>
+        <source>Save failed: %1</source>
+        <translation>Error al guardar: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>Guardar proyecto</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Volver</translation>
+    </message>
+    <message>
+        <source>Discard all changes since the last save?</source>
+        <translation>¿Descartar todos los cambios desde la última vez que se guardó?</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Cambios sin guardar</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them?</source>
+        <translation>El proyecto tiene cambios sin guardar. ¿Guardarlos?</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Error en el guardado automático: %1</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Recuperar</translation>
+    </message>
+    <message>
+        <source>Manipulator Studio did not close cleanly last time. Recover the autosaved project?</source>
+        <translation>Manipulator Studio no se cerró correctamente la última vez. ¿Recuperar el proyecto guardado automáticamente?</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved project; save it under a name.</source>
+        <translation>Se recuperó el proyecto guardado automáticamente; guárdelo con un nombre.</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved changes of %1; save to keep them.</source>
+        <translation>Se recuperaron los cambios autoguardados de %1; guarde para conservarlos.</translation>
+    </message>
+</context>
+<context>
     <name>ms::ui::IndexWeightsModel</name>
     <message>
         <source>lower ↓</source>
@@ -2042,66 +2141,6 @@
         <translation>El idioma cambia al volver a iniciar Manipulator Studio.</translation>
     </message>
     <message>
-        <source>Cannot open project</source>
-        <translation>No se puede abrir el proyecto</translation>
-    </message>
-    <message>
-        <source>Open failed: %1</source>
-        <translation>Error al abrir: %1</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>Abierto %1</translation>
-    </message>
-    <message>
-        <source>Open Project</source>
-        <translation>Abrir proyecto</translation>
-    </message>
-    <message>
-        <source>Manipulator Studio projects (*.json)</source>
-        <translation>Proyectos de Manipulator Studio (*.json)</translation>
-    </message>
-    <message>
-        <source>Cannot save project</source>
-        <translation>No se puede guardar el proyecto</translation>
-    </message>
-    <message>
-        <source>%1
-
-The previous file was not changed.</source>
-        <translation>%1
-
-El archivo anterior no se modificó.</translation>
-    </message>
-    <message>
-        <source>Save failed: %1</source>
-        <translation>Error al guardar: %1</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>Guardado %1</translation>
-    </message>
-    <message>
-        <source>Save Project</source>
-        <translation>Guardar proyecto</translation>
-    </message>
-    <message>
-        <source>Revert</source>
-        <translation>Volver</translation>
-    </message>
-    <message>
-        <source>Discard all changes since the last save?</source>
-        <translation>¿Descartar todos los cambios desde la última vez que se guardó?</translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation>Cambios sin guardar</translation>
-    </message>
-    <message>
-        <source>The project has unsaved changes. Save them?</source>
-        <translation>El proyecto tiene cambios sin guardar. ¿Guardarlos?</translation>
-    </message>
-    <message>
         <source>Export 3D View</source>
         <translation>Exportar la vista 3D</translation>
     </message>
@@ -2148,22 +2187,6 @@ El archivo anterior no se modificó.</translation>
     <message>
         <source>Add preset %1</source>
         <translation>Añadir el predefinido %1</translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation>Error en el guardado automático: %1</translation>
-    </message>
-    <message>
-        <source>Recover</source>
-        <translation>Recuperar</translation>
-    </message>
-    <message>
-        <source>Manipulator Studio did not close cleanly last time. Recover the autosaved project?</source>
-        <translation>Manipulator Studio no se cerró correctamente la última vez. ¿Recuperar el proyecto guardado automáticamente?</translation>
-    </message>
-    <message>
-        <source>Recovered the autosaved project; save it under a name.</source>
-        <translation>Se recuperó el proyecto guardado automáticamente; guárdelo con un nombre.</translation>
     </message>
     <message>
         <source>&amp;Import URDF…</source>
@@ -2244,22 +2267,6 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Exported the robot &apos;%1&apos; to %2</source>
         <translation>Exportado el robot «%1» a %2</translation>
-    </message>
-    <message>
-        <source>File changed on disk</source>
-        <translation>Archivo cambiado en disco</translation>
-    </message>
-    <message>
-        <source>%1 was changed on disk since it was opened here (by another program or window). Overwrite those changes?</source>
-        <translation>%1 cambió en disco desde que se abrió aquí (otro programa u otra ventana). ¿Sobrescribir esos cambios?</translation>
-    </message>
-    <message>
-        <source>Not saved: %1 changed on disk</source>
-        <translation>No guardado: %1 cambió en disco</translation>
-    </message>
-    <message>
-        <source>Recovered the autosaved changes of %1; save to keep them.</source>
-        <translation>Se recuperaron los cambios autoguardados de %1; guarde para conservarlos.</translation>
     </message>
     <message>
         <source>Imported %1 as the robot &apos;%2&apos; (%3 joints, from link &apos;%4&apos; to link &apos;%5&apos;)</source>

@@ -26,6 +26,7 @@ add_library(ms_ui STATIC
   drives/drives_panel.cpp
   workspace/workspace_panel.cpp
   window/dock_registry.cpp
+  window/file_actions.cpp
   window/main_window.cpp
 )
 # URDF import/export and the symbolic model dialog, when those libraries are built.

@@ -1,4 +1,5 @@
 #include "ui/window/main_window.hpp"
+#include "ui/window/file_actions.hpp"
 
 #include "ui/common/file_dialogs.hpp"
 
@@ -83,7 +84,6 @@ struct MainWindow::Actions {
 
 namespace {
 
-constexpr int kMaxRecent = 8;
 
 /// Joint type column: a combo box with the two types.
 class JointTypeDelegate : public QStyledItemDelegate {
@@ -106,17 +106,6 @@ public:
     model->setData(index, static_cast<QComboBox*>(editor)->currentData(), Qt::EditRole);
   }
 };
-
-/// A string as JSON text (quotes and backslashes escaped), and back ("" for anything else).
-std::string jsonString(const QString& text) {
-  const QByteArray array = QJsonDocument(QJsonArray{text}).toJson(QJsonDocument::Compact);
-  return array.mid(1, array.size() - 2).toStdString(); // without the brackets
-}
-
-QString fromJsonString(const std::string& json) {
-  const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString("[" + json + "]"));
-  return d.isArray() && !d.array().isEmpty() ? d.array().first().toString() : QString();
-}
 
 int selectedRow(QTableView* t) {
   const QModelIndexList rows = t->selectionModel()->selectedRows();
@@ -148,6 +137,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
   }
   m_analysisModel->setUnits(m_units);
 
+  // The file actions finish or record a running design run first (the panel exists by then).
+  m_files = new FileActions(&m_doc, this,
+                            {[this](bool ask) { return m_designPanel->finishBeforeClosing(ask); },
+                             [this] {
+                               if (m_designPanel->controller()->running()) m_designPanel->recordRun();
+                             },
+                             [this](const QString& message) { log(message); }});
   buildActions();
   buildDocks();
   buildMenus();
@@ -177,7 +173,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
     scheduleAnalysis();
     // Framed once the analysis shows the new robot: framing now would fit the previous one.
     m_fitAfterAnalysis = true;
-    rememberCurrentRobot();
+    m_files->rememberCurrentRobot();
     updateGhost(); // a design overlay belongs to its template robot only
   });
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
@@ -189,9 +185,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
   connect(&m_doc, &ProjectDocument::modifiedChanged, this, [this] { updateTitle(); });
   connect(&m_doc, &ProjectDocument::filePathChanged, this, [this] { updateTitle(); });
 
-  m_autosaveTimer.setInterval(60 * 1000);
-  connect(&m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
-  m_autosaveTimer.start();
   m_animation.setInterval(600);
   connect(&m_animation, &QTimer::timeout, this, [this] {
     m_analysisPanel->stepWaypoint();
@@ -211,7 +204,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), a(std::make_uniqu
     resize(size);
   }
   if (!s.contains("window/state")) restoreDefaultLayout();
-  newProject();
+  m_files->newProject();
 }
 
 MainWindow::~MainWindow() = default;
@@ -230,12 +223,12 @@ void MainWindow::buildActions() {
   a->exportPng = make(tr("Export 3D View as &PNG…"));
   a->quit = make(tr("&Quit"), QKeySequence::Quit);
   connect(a->newProject, &QAction::triggered, this, [this] {
-    if (maybeSave()) newProject();
+    if (m_files->maybeSave()) m_files->newProject();
   });
-  connect(a->open, &QAction::triggered, this, &MainWindow::open);
-  connect(a->save, &QAction::triggered, this, &MainWindow::save);
-  connect(a->saveAs, &QAction::triggered, this, &MainWindow::saveAs);
-  connect(a->revert, &QAction::triggered, this, &MainWindow::revert);
+  connect(a->open, &QAction::triggered, m_files, &FileActions::open);
+  connect(a->save, &QAction::triggered, m_files, &FileActions::save);
+  connect(a->saveAs, &QAction::triggered, m_files, &FileActions::saveAs);
+  connect(a->revert, &QAction::triggered, m_files, &FileActions::revert);
   connect(a->exportPng, &QAction::triggered, this, &MainWindow::exportViewPng);
   connect(a->quit, &QAction::triggered, this, &QWidget::close);
   a->openCampaign = make(tr("Open &Campaign…"));
@@ -361,8 +354,7 @@ void MainWindow::buildMenus() {
   file->setObjectName("menuFile");
   file->addAction(a->newProject);
   file->addAction(a->open);
-  m_recentMenu = file->addMenu(tr("Open &Recent"));
-  updateRecentMenu();
+  m_files->setRecentMenu(file->addMenu(tr("Open &Recent")));
   file->addAction(a->save);
   file->addAction(a->saveAs);
   file->addAction(a->revert);
@@ -824,116 +816,28 @@ void MainWindow::setLanguage(const QString& code) {
                            tr("The language changes when Manipulator Studio starts again."));
 }
 
-void MainWindow::newProject() {
-  m_designPanel->finishBeforeClosing(false);
-  Project p;
-  try {
-    QFile f(":/presets/thesis-a-angular-3dof.json");
-    if (f.open(QIODevice::ReadOnly)) p = parseProject(f.readAll().toStdString(), "preset");
-  } catch (const std::exception&) {
-  }
-  m_doc.reset(std::move(p), QString());
-}
-
-namespace {
-
-/// One name per file, however it was named (relative, through "..", a symbolic link).
-QString canonical(const QString& path) {
-  const QFileInfo info(path);
-  const QString c = info.canonicalFilePath();
-  return c.isEmpty() ? info.absoluteFilePath() : c;
-}
-
-} // namespace
-
 bool MainWindow::openFile(const QString& path) {
-  // The menus ask first (maybeSave); any other way here still never leaves a run behind that
-  // would write into the next project.
-  m_designPanel->finishBeforeClosing(false);
-  // Read before loading: loading shows the first robot, and that is remembered at once.
-  const QString shown =
-      QSettings().value("currentRobots").toMap().value(canonical(path)).toString();
-  try {
-    m_doc.load(path);
-  } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
-    log(tr("Open failed: %1").arg(QString::fromStdString(e.what())));
-    return false;
-  }
-  const auto& robots = m_doc.project().robots;
-  for (int i = 0; i < static_cast<int>(robots.size()); ++i)
-    if (QString::fromStdString(robots[static_cast<std::size_t>(i)].name) == shown)
-      m_doc.setCurrentRobot(i);
-  addRecent(path);
-  rememberCurrentRobot();
-  log(tr("Opened %1").arg(path));
-  return true;
-}
-
-void MainWindow::open() {
-  if (!maybeSave()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(),
-                                                    tr("Manipulator Studio projects (*.json)"));
-  if (!path.isEmpty()) openFile(path);
+  return m_files->openFile(path);
 }
 
 bool MainWindow::saveTo(const QString& path) {
-  // Another program (or another window) may have written the file since it was opened.
-  if (path == m_doc.filePath() && m_doc.changedOnDisk() &&
-      QMessageBox::warning(this, tr("File changed on disk"),
-                           tr("%1 was changed on disk since it was opened here (by another "
-                              "program or window). Overwrite those changes?")
-                               .arg(path),
-                           QMessageBox::Save | QMessageBox::Cancel,
-                           QMessageBox::Cancel) != QMessageBox::Save) {
-    log(tr("Not saved: %1 changed on disk").arg(path));
-    return false;
-  }
-  // Saving during a design run writes the run so far, with the state to continue it.
-  if (m_designPanel->controller()->running()) m_designPanel->recordRun();
-  try {
-    m_doc.save(path);
-  } catch (const std::exception& e) {
-    QMessageBox::warning(
-        this, tr("Cannot save project"),
-        tr("%1\n\nThe previous file was not changed.").arg(QString::fromStdString(e.what())));
-    log(tr("Save failed: %1").arg(QString::fromStdString(e.what())));
-    return false;
-  }
-  QFile::remove(autosavePath());
-  addRecent(path);
-  rememberCurrentRobot();
-  log(tr("Saved %1").arg(path));
-  return true;
+  return m_files->saveTo(path);
 }
 
-bool MainWindow::save() {
-  return m_doc.filePath().isEmpty() ? saveAs() : saveTo(m_doc.filePath());
+QString MainWindow::autosavePath() {
+  return FileActions::autosavePath();
 }
 
-bool MainWindow::saveAs() {
-  const QString path = saveFileName(this, tr("Save Project"), m_doc.filePath(),
-                                    tr("Manipulator Studio projects (*.json)"));
-  if (path.isEmpty()) return false;
-  return saveTo(path);
+bool MainWindow::offerRecovery() {
+  return m_files->offerRecovery();
 }
 
-void MainWindow::revert() {
-  if (m_doc.filePath().isEmpty()) return;
-  if (QMessageBox::question(this, tr("Revert"), tr("Discard all changes since the last save?")) ==
-      QMessageBox::Yes)
-    openFile(m_doc.filePath());
+QStringList MainWindow::orphanedAutosaves() {
+  return FileActions::orphanedAutosaves();
 }
 
-bool MainWindow::maybeSave() {
-  // A running design run is stopped first (its best design goes into the project).
-  if (!m_designPanel->finishBeforeClosing()) return false;
-  if (!m_doc.isModified()) return true;
-  const auto answer = QMessageBox::warning(
-      this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them?"),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (answer == QMessageBox::Save) return save();
-  return answer == QMessageBox::Discard;
+void MainWindow::autosave() {
+  m_files->autosave();
 }
 
 void MainWindow::exportViewPng() {
@@ -994,118 +898,15 @@ void MainWindow::addPreset(const QString& resource) {
   }
 }
 
-void MainWindow::rememberCurrentRobot() {
-  const Robot* robot = m_doc.robot();
-  if (m_doc.filePath().isEmpty() || !robot) return;
-  // The robot each recent file showed last, so that reopening it shows that robot again.
-  QSettings s;
-  QVariantMap chosen = s.value("currentRobots").toMap();
-  chosen[canonical(m_doc.filePath())] = QString::fromStdString(robot->name);
-  const QStringList recent = s.value("recentFiles").toStringList();
-  for (auto it = chosen.begin(); it != chosen.end();)
-    it = recent.contains(it.key()) || it.key() == canonical(m_doc.filePath()) ? std::next(it)
-                                                                              : chosen.erase(it);
-  s.setValue("currentRobots", chosen);
-}
-
-void MainWindow::addRecent(const QString& path) {
-  QSettings s;
-  QStringList recent = s.value("recentFiles").toStringList();
-  const QString file = canonical(path);
-  recent.erase(std::remove_if(recent.begin(), recent.end(),
-                              [&](const QString& r) { return canonical(r) == file; }),
-               recent.end());
-  recent.prepend(file);
-  while (recent.size() > kMaxRecent)
-    recent.removeLast();
-  s.setValue("recentFiles", recent);
-  updateRecentMenu();
-}
-
-void MainWindow::updateRecentMenu() {
-  m_recentMenu->clear();
-  const QStringList recent = QSettings().value("recentFiles").toStringList();
-  for (const QString& path : recent)
-    m_recentMenu->addAction(path, this, [this, path] {
-      if (maybeSave()) openFile(path);
-    });
-  m_recentMenu->setEnabled(!recent.isEmpty());
-}
-
-QString MainWindow::autosavePath() {
-  // One autosave per running instance, so that one instance never deletes another's.
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  QDir().mkpath(dir);
-  return dir + QStringLiteral("/autosave-%1.json").arg(QCoreApplication::applicationPid());
-}
-
-QStringList MainWindow::orphanedAutosaves() {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  QStringList out;
-  const QFileInfoList files =
-      QDir(dir).entryInfoList({"autosave-*.json", "autosave.json"}, QDir::Files, QDir::Time);
-  for (const QFileInfo& f : files) {
-    bool ok = false;
-    const qint64 pid = f.completeBaseName().mid(9).toLongLong(&ok); // "autosave-<pid>"
-    // Ours, or that of an instance that still runs, is not an orphan.
-    if (ok && (pid == QCoreApplication::applicationPid() || ::kill(static_cast<pid_t>(pid), 0) == 0))
-      continue;
-    out << f.absoluteFilePath();
-  }
-  return out; // newest first
-}
-
-void MainWindow::autosave() {
-  if (!m_doc.isModified()) return;
-  try {
-    Project p = m_doc.project();
-    // The project's file, absolute (an unknown top-level key holds JSON text).
-    p.extra["autosave_of"] = jsonString(
-        m_doc.filePath().isEmpty() ? QString() : QFileInfo(m_doc.filePath()).absoluteFilePath());
-    writeFileAtomically(autosavePath().toStdString(), serializeProject(p));
-  } catch (const std::exception& e) {
-    log(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
-  }
-}
-
-bool MainWindow::offerRecovery() {
-  const QStringList orphans = orphanedAutosaves();
-  if (orphans.isEmpty()) return false;
-  const QString path = orphans.front();
-  bool recovered = false;
-  if (QMessageBox::question(this, tr("Recover"),
-                            tr("Manipulator Studio did not close cleanly last time. Recover the "
-                               "autosaved project?")) == QMessageBox::Yes) {
-    try {
-      Project p = loadProject(path.toStdString());
-      // The project's own file, so that the recovered work saves back there.
-      QString of;
-      if (const auto it = p.extra.find("autosave_of"); it != p.extra.end()) {
-        of = fromJsonString(it->second);
-        p.extra.erase(it);
-      }
-      m_doc.resetRecovered(std::move(p), of);
-      recovered = true;
-      log(of.isEmpty() ? tr("Recovered the autosaved project; save it under a name.")
-                       : tr("Recovered the autosaved changes of %1; save to keep them.").arg(of));
-    } catch (const std::exception& e) {
-      QMessageBox::warning(this, tr("Recover"), QString::fromStdString(e.what()));
-    }
-  }
-  for (const QString& orphan : orphans)
-    QFile::remove(orphan);
-  return recovered;
-}
-
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!maybeSave()) {
+  if (!m_files->maybeSave()) {
     event->ignore();
     return;
   }
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
-  QFile::remove(autosavePath());
+  QFile::remove(FileActions::autosavePath());
   event->accept();
 }
 
@@ -1115,8 +916,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 
 void MainWindow::dropEvent(QDropEvent* event) {
   const QList<QUrl> urls = event->mimeData()->urls();
-  if (!urls.isEmpty() && urls.first().isLocalFile() && maybeSave())
-    openFile(urls.first().toLocalFile());
+  if (!urls.isEmpty() && urls.first().isLocalFile() && m_files->maybeSave())
+    m_files->openFile(urls.first().toLocalFile());
 }
 
 } // namespace ui

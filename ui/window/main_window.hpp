@@ -38,6 +38,7 @@ class DrivesPanel;
 class WorkspacePanel;
 class SymbolicDialog;
 class EditableTableModel;
+class FileActions;
 class IndexPlot;
 class JointTableModel;
 class LinkTableModel;
@@ -105,12 +106,6 @@ private:
   void buildMenus();
   void buildDocks();
   void log(const QString& message);
-  bool maybeSave();
-  void newProject();
-  void open();
-  bool save();
-  bool saveAs();
-  void revert();
   void exportViewPng();
   void importWaypoints();
   void exportWaypoints();
@@ -122,9 +117,6 @@ private:
   void showWaypoint(int index);
   void setUnits(const Units& units);
   void setLanguage(const QString& code);
-  void addRecent(const QString& path);
-  void rememberCurrentRobot();
-  void updateRecentMenu();
   void updateGhost();
 
   ProjectDocument m_doc;
@@ -147,10 +139,9 @@ private:
   TrajectoryPanel* m_trajectoryPanel = nullptr;
   DrivesPanel* m_drivesPanel = nullptr;
   DesignOverlay m_overlay; ///< the design drawn over the robot, posed in the background
-  QMenu* m_recentMenu = nullptr;
+  FileActions* m_files = nullptr; ///< open, save, recent files, autosave and recovery
   QMenu* m_presetMenu = nullptr;
   QTimer m_analysisDelay;
-  QTimer m_autosaveTimer;
   QTimer m_animation;
   QByteArray m_defaultState;
   DockRegistry m_docks{this}; ///< the docks, by id (buildDocks() has their table)
