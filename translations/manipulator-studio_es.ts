@@ -872,108 +872,12 @@
         <translation>Elija un robot plantilla y pulse Iniciar.</translation>
     </message>
     <message>
-        <source>Best fitness and its QEP per generation</source>
-        <translation>Mejor aptitud y su QEP por generación</translation>
-    </message>
-    <message>
-        <source>best fitness</source>
-        <translation>mejor aptitud</translation>
-    </message>
-    <message>
-        <source>QEP of the best [m²]</source>
-        <translation>QEP del mejor [m²]</translation>
-    </message>
-    <message>
-        <source>Logarithmic scale</source>
-        <translation>Escala logarítmica</translation>
-    </message>
-    <message>
-        <source>Convergence</source>
-        <translation>Convergencia</translation>
-    </message>
-    <message>
-        <source>lower is better</source>
-        <translation>menor es mejor</translation>
-    </message>
-    <message>
-        <source>higher is better</source>
-        <translation>mayor es mejor</translation>
-    </message>
-    <message>
-        <source>Indices of the best</source>
-        <translation>Índices del mejor</translation>
-    </message>
-    <message>
-        <source>Fitness of each generation</source>
-        <translation>Aptitud de cada generación</translation>
-    </message>
-    <message>
-        <source>mean</source>
-        <translation>media</translation>
-    </message>
-    <message>
-        <source>standard deviation</source>
-        <translation>desviación estándar</translation>
-    </message>
-    <message>
-        <source>Population</source>
-        <translation>Población</translation>
-    </message>
-    <message>
-        <source>NSGA-II: the non-dominated designs of the last generation</source>
-        <translation>NSGA-II: los diseños no dominados de la última generación</translation>
-    </message>
-    <message>
-        <source>QEP</source>
-        <translation>QEP</translation>
-    </message>
-    <message>
-        <source>Click a point to show that design in 3D.</source>
-        <translation>Haga clic en un punto para mostrar ese diseño en 3D.</translation>
-    </message>
-    <message>
-        <source>x:</source>
-        <translation>x:</translation>
-    </message>
-    <message>
-        <source>y:</source>
-        <translation>y:</translation>
-    </message>
-    <message>
-        <source>Pareto front</source>
-        <translation>Frente de Pareto</translation>
-    </message>
-    <message>
-        <source>Export Plot…</source>
-        <translation>Exportar gráfica…</translation>
-    </message>
-    <message>
-        <source>Export Plot</source>
-        <translation>Exportar gráfica</translation>
-    </message>
-    <message>
-        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
-        <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
-    </message>
-    <message>
         <source>design space: no quantity is free</source>
         <translation>espacio de diseño: ninguna magnitud es libre</translation>
     </message>
     <message>
         <source>; Continue runs it further</source>
         <translation>; «Continuar» la prolonga</translation>
-    </message>
-    <message>
-        <source>The best fitness is not positive: the convergence plot is now linear.</source>
-        <translation>La mejor aptitud no es positiva: la gráfica de convergencia pasa a ser lineal.</translation>
-    </message>
-    <message>
-        <source>QEP %1</source>
-        <translation>QEP %1</translation>
-    </message>
-    <message>
-        <source>%1 of %2 waypoints</source>
-        <translation>%1 de %2 puntos de paso</translation>
     </message>
     <message>
         <source>Choose a template robot first.</source>
@@ -1050,16 +954,8 @@
         <translation>Reanudar</translation>
     </message>
     <message>
-        <source>Cannot write %1</source>
-        <translation>No se puede escribir %1</translation>
-    </message>
-    <message>
         <source>Add the Selected Design to Project</source>
         <translation>Añadir el diseño seleccionado al proyecto</translation>
-    </message>
-    <message>
-        <source>Design %1 of the front: %2.</source>
-        <translation>Diseño %1 del frente: %2.</translation>
     </message>
     <message>
         <source>paused</source>
@@ -1207,13 +1103,6 @@
     <message>
         <source> s</source>
         <translation> s</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n path event(s)</source>
-        <translation>
-            <numerusform>%n evento del camino</numerusform>
-            <numerusform>%n eventos del camino</numerusform>
-        </translation>
     </message>
     <message>
         <source>Size drives, minimise</source>
@@ -1386,6 +1275,120 @@
     <message>
         <source>Run %1: tick to overlay its convergence</source>
         <translation>Ejecución %1: márquela para superponer su convergencia</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::DesignPlots</name>
+    <message>
+        <source>Best fitness and its QEP per generation</source>
+        <translation>Mejor aptitud y su QEP por generación</translation>
+    </message>
+    <message>
+        <source>best fitness</source>
+        <translation>mejor aptitud</translation>
+    </message>
+    <message>
+        <source>QEP of the best [m²]</source>
+        <translation>QEP del mejor [m²]</translation>
+    </message>
+    <message>
+        <source>Logarithmic scale</source>
+        <translation>Escala logarítmica</translation>
+    </message>
+    <message>
+        <source>Convergence</source>
+        <translation>Convergencia</translation>
+    </message>
+    <message>
+        <source>lower is better</source>
+        <translation>menor es mejor</translation>
+    </message>
+    <message>
+        <source>higher is better</source>
+        <translation>mayor es mejor</translation>
+    </message>
+    <message>
+        <source>Indices of the best</source>
+        <translation>Índices del mejor</translation>
+    </message>
+    <message>
+        <source>Fitness of each generation</source>
+        <translation>Aptitud de cada generación</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <source>standard deviation</source>
+        <translation>desviación estándar</translation>
+    </message>
+    <message>
+        <source>Population</source>
+        <translation>Población</translation>
+    </message>
+    <message>
+        <source>NSGA-II: the non-dominated designs of the last generation</source>
+        <translation>NSGA-II: los diseños no dominados de la última generación</translation>
+    </message>
+    <message>
+        <source>QEP</source>
+        <translation>QEP</translation>
+    </message>
+    <message>
+        <source>Click a point to show that design in 3D.</source>
+        <translation>Haga clic en un punto para mostrar ese diseño en 3D.</translation>
+    </message>
+    <message>
+        <source>x:</source>
+        <translation>x:</translation>
+    </message>
+    <message>
+        <source>y:</source>
+        <translation>y:</translation>
+    </message>
+    <message>
+        <source>Pareto front</source>
+        <translation>Frente de Pareto</translation>
+    </message>
+    <message>
+        <source>Export Plot…</source>
+        <translation>Exportar gráfica…</translation>
+    </message>
+    <message>
+        <source>Export Plot</source>
+        <translation>Exportar gráfica</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>Imagen PNG (*.png);;Dibujo SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>The best fitness is not positive: the convergence plot is now linear.</source>
+        <translation>La mejor aptitud no es positiva: la gráfica de convergencia pasa a ser lineal.</translation>
+    </message>
+    <message>
+        <source>QEP %1</source>
+        <translation>QEP %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 waypoints</source>
+        <translation>%1 de %2 puntos de paso</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n path event(s)</source>
+        <translation>
+            <numerusform>%n evento del camino</numerusform>
+            <numerusform>%n eventos del camino</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Design %1 of the front: %2.</source>
+        <translation>Diseño %1 del frente: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>No se puede escribir %1</translation>
     </message>
 </context>
 <context>

@@ -20,6 +20,7 @@ add_library(ms_ui STATIC
   design/design_controller.cpp
   design/design_overlay.cpp
   design/design_panel.cpp
+  design/design_plots.cpp
   design/design_tables.cpp
   design/settings_form.cpp
   trajectory/trajectory_panel.cpp

@@ -8,6 +8,7 @@
 #include "io/structure_export.hpp"
 #include "model/validation.hpp"
 #include "ui/analysis/analysis_model.hpp"
+#include "ui/design/design_plots.hpp"
 #include "ui/design/design_tables.hpp"
 #include "ui/design/settings_form.hpp"
 #include "ui/common/live_plot.hpp"
@@ -28,22 +29,14 @@
 #include <QLineEdit>
 #include <QLocale>
 #include <QMessageBox>
-#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QSvgGenerator>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <QtCharts/QChart>
-#include <QtCharts/QChartView>
-#include <QtCharts/QLineSeries>
-#include <QtCharts/QLogValueAxis>
-#include <QtCharts/QScatterSeries>
-#include <QtCharts/QValueAxis>
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +51,6 @@ namespace {
 /// The bundled drive catalogue, shared by every run that sizes drives.
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
-constexpr std::size_t kPlotColumns = 4;     // the criteria's plots of the best design, per row
 
 QString latin1(std::string_view s) {
   return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
@@ -71,10 +63,6 @@ QString latin1(std::string_view s) {
     QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "NSGA-II (Pareto front)"),
     QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "CMA-ES"),
 };
-
-QString indexLabel(std::size_t k) {
-  return latin1(indexName(kAllIndices[k]));
-}
 
 } // namespace
 
@@ -373,81 +361,7 @@ void DesignPanel::buildUi() {
   leftLayout->addWidget(m_add);
 
   // --- plots ---
-  m_plots = new QTabWidget(this);
-  m_plots->setObjectName("designPlots");
-  auto* convergence = new QWidget(this);
-  auto* convergenceLayout = new QVBoxLayout(convergence);
-  m_convergence = std::make_unique<LivePlot>(
-      tr("Best fitness and its QEP per generation"),
-      QStringList{tr("best fitness"), tr("QEP of the best [m²]")}, true, convergence);
-  m_convergence->view->setObjectName("designConvergence");
-  m_logScale = new QCheckBox(tr("Logarithmic scale"), convergence);
-  m_logScale->setObjectName("designLogScale");
-  m_logScale->setChecked(true);
-  m_convergence->setLog(true);
-  convergenceLayout->addWidget(m_convergence->view, 1);
-  convergenceLayout->addWidget(m_logScale);
-  m_plots->addTab(convergence, tr("Convergence"));
-
-  auto* indices = new QWidget(this);
-  auto* grid = new QGridLayout(indices);
-  for (std::size_t k = 0; k < kIndexCount; ++k) {
-    m_indexPlots[k] = std::make_unique<LivePlot>(
-        QStringLiteral("%1 (%2)").arg(indexLabel(k), indexDirection(kAllIndices[k]) == Better::Lower
-                                                         ? tr("lower is better")
-                                                         : tr("higher is better")),
-        QStringList{indexLabel(k)}, false, indices);
-    grid->addWidget(m_indexPlots[k]->view, static_cast<int>(k / kPlotColumns),
-                    static_cast<int>(k % kPlotColumns));
-  }
-  m_plots->addTab(indices, tr("Indices of the best"));
-
-  m_populationPlot =
-      std::make_unique<LivePlot>(tr("Fitness of each generation"),
-                                 QStringList{tr("mean"), tr("standard deviation")}, false, this);
-  m_plots->addTab(m_populationPlot->view, tr("Population"));
-
-  auto* pareto = new QWidget(this);
-  auto* paretoLayout = new QVBoxLayout(pareto);
-  m_paretoView = new QChartView(new QChart, pareto);
-  m_paretoView->setObjectName("designParetoView");
-  m_paretoView->chart()->setTitle(tr("NSGA-II: the non-dominated designs of the last generation"));
-  m_paretoView->chart()->legend()->hide();
-  m_paretoView->setRenderHint(QPainter::Antialiasing);
-  m_paretoSeries = new QScatterSeries;
-  m_paretoSeries->setMarkerSize(9);
-  m_paretoView->chart()->addSeries(m_paretoSeries);
-  m_paretoSelected = new QScatterSeries; // the clicked design, drawn over its point
-  m_paretoSelected->setMarkerSize(15);
-  m_paretoSelected->setColor(QColor(230, 120, 20));
-  m_paretoSelected->setBorderColor(Qt::black);
-  m_paretoView->chart()->addSeries(m_paretoSelected);
-  m_paretoX = new QComboBox(pareto);
-  m_paretoY = new QComboBox(pareto);
-  m_paretoX->setObjectName("designParetoX");
-  m_paretoY->setObjectName("designParetoY");
-  for (QComboBox* c : {m_paretoX, m_paretoY}) {
-    c->addItem(tr("QEP"), -1);
-    for (std::size_t k = 0; k < kIndexCount; ++k)
-      c->addItem(indexLabel(k), static_cast<int>(k));
-  }
-  m_paretoY->setCurrentIndex(1);
-  m_paretoInfo = new QLabel(tr("Click a point to show that design in 3D."), pareto);
-  m_paretoInfo->setWordWrap(true);
-  auto* axes = new QHBoxLayout;
-  axes->addWidget(new QLabel(tr("x:"), pareto));
-  axes->addWidget(m_paretoX);
-  axes->addWidget(new QLabel(tr("y:"), pareto));
-  axes->addWidget(m_paretoY);
-  axes->addStretch();
-  paretoLayout->addLayout(axes);
-  paretoLayout->addWidget(m_paretoView, 1);
-  paretoLayout->addWidget(m_paretoInfo);
-  m_plots->addTab(pareto, tr("Pareto front"));
-
-  auto* exportPlotButton = new QPushButton(tr("Export Plot…"), this);
-  exportPlotButton->setObjectName("designExportPlot");
-  m_plots->setCornerWidget(exportPlotButton);
+  m_plots = new DesignPlots(this);
 
   auto* splitter = new QSplitter(this);
   splitter->addWidget(left);
@@ -493,7 +407,6 @@ void DesignPanel::buildUi() {
     } catch (const std::exception&) {
     }
   });
-  connect(m_logScale, &QCheckBox::toggled, this, [this](bool on) { m_convergence->setLog(on); });
   connect(m_runs, &QTableWidget::itemSelectionChanged, this, [this] {
     const QList<int> chosen = selectedRuns();
     if (!m_fillingRuns && chosen.size() == 1 && chosen.front() != m_runIndex) showRun(chosen.front());
@@ -513,35 +426,11 @@ void DesignPanel::buildUi() {
     for (int i : chosen) // the last first, so the others keep their indices
       deleteRun(i);
   });
-  connect(m_plots, &QTabWidget::currentChanged, this, &DesignPanel::syncVisiblePlots);
   connect(m_template, &QComboBox::currentTextChanged, this, [this] {
     if (const Robot* r = templateRobot()) fillSpace(*r, {});
   });
-  for (QComboBox* c : {m_paretoX, m_paretoY})
-    connect(c, &QComboBox::currentIndexChanged, this, [this] { updatePareto(m_front); });
-  connect(m_paretoSeries, &QScatterSeries::clicked, this, [this](const QPointF& p) {
-    // The nearest point on screen.
-    const QPointF at = m_paretoView->chart()->mapToPosition(p, m_paretoSeries);
-    int best = -1;
-    double bestDistance = 0.0;
-    const auto points = m_paretoSeries->points();
-    for (int i = 0; i < points.size(); ++i) {
-      const QPointF q = m_paretoView->chart()->mapToPosition(points[i], m_paretoSeries);
-      const double d = QLineF(at, q).length();
-      if (best < 0 || d < bestDistance) {
-        best = i;
-        bestDistance = d;
-      }
-    }
-    if (best >= 0) selectParetoPoint(best);
-  });
-  connect(exportPlotButton, &QPushButton::clicked, this, [this] {
-    const QString path = saveFileName(this, tr("Export Plot"), "plot.png",
-                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
-    if (path.isEmpty()) return;
-    QString error;
-    if (!exportPlot(path, &error)) QMessageBox::warning(this, tr("Export Plot"), error);
-  });
+  connect(m_plots, &DesignPlots::frontPointClicked, this, &DesignPanel::selectParetoPoint);
+  connect(m_plots, &DesignPlots::message, this, &DesignPanel::message);
   clearPlots();
   updateButtons();
 }
@@ -815,7 +704,6 @@ void DesignPanel::loadFromProject() {
     showRun(runs - 1); // the latest
   } else {
     m_recorded = false;
-    m_selectedPareto = -1;
     m_add->setText(tr("Add Best Design to Project"));
     clearPlots();
     if (const Robot* r = templateRobot()) fillSpace(*r, {});
@@ -830,7 +718,6 @@ bool DesignPanel::showRun(int index) {
   m_runIndex = index;
   m_stored = runs[static_cast<std::size_t>(index)];
   m_recorded = true;
-  m_selectedPareto = -1;
   m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
   try {
@@ -838,7 +725,7 @@ bool DesignPanel::showRun(int index) {
         m_template->findText(QString::fromStdString(m_stored->settings.templateRobot)) >= 0)
       setSettings(m_stored->settings);
     appendReports(QVector<GenerationReport>(m_stored->history.begin(), m_stored->history.end()));
-    if (!m_stored->pareto.empty()) updatePareto(m_stored->pareto);
+    if (!m_stored->pareto.empty()) m_plots->setFront(m_stored->pareto);
     fillStructures(m_stored->structures);
     m_status->setText(
         m_stored->history.empty()
@@ -998,84 +885,28 @@ void DesignPanel::setOverlaidRuns(const QList<int>& runs) {
   drawOverlays();
 }
 
-void DesignPanel::resetPlots(int generations) {
-  m_plotTotal = generations;
-  m_convergence->reset(generations);
-  for (auto& p : m_indexPlots)
-    p->reset(generations);
-  m_populationPlot->reset(generations);
-  drawOverlays();
-}
-
 void DesignPanel::drawOverlays() {
-  m_convergence->removeExtraSeries();
-  int longest = m_plotTotal;
-  for (int i : m_overlaid) {
-    if (i == m_runIndex || i >= static_cast<int>(m_doc->designs().size())) continue;
-    const DesignRun& run = m_doc->designs()[static_cast<std::size_t>(i)];
-    const std::size_t s = m_convergence->addExtraSeries(tr("run %1: best fitness").arg(i + 1));
-    for (const GenerationReport& r : run.history)
-      m_convergence->add(s, r.generation, r.bestFitness);
-    if (!run.history.empty()) longest = std::max(longest, run.history.back().generation + 1);
-  }
-  m_convergence->setGenerations(longest);
-  m_convergence->sync();
+  std::vector<std::pair<QString, std::vector<GenerationReport>>> overlays;
+  for (int i : m_overlaid)
+    if (i != m_runIndex && i < static_cast<int>(m_doc->designs().size()))
+      overlays.emplace_back(tr("run %1: best fitness").arg(i + 1),
+                            m_doc->designs()[static_cast<std::size_t>(i)].history);
+  m_plots->setOverlays(std::move(overlays));
 }
 
 void DesignPanel::clearPlots() {
-  resetPlots(m_generations->value());
-  m_plotted = 0;
-  m_front.clear();
-  updatePareto({});
+  m_plots->clear(m_generations->value());
   m_progress->setValue(0);
   fillStructures({});
-}
-
-void DesignPanel::syncVisiblePlots() {
-  // Only the visible charts take the new points; the others catch up when shown.
-  QWidget* page = m_plots->currentWidget();
-  if (page && page->isAncestorOf(m_convergence->view)) m_convergence->sync();
-  if (page && page->isAncestorOf(m_indexPlots[0]->view))
-    for (auto& p : m_indexPlots)
-      p->sync();
-  if (page == m_populationPlot->view) m_populationPlot->sync();
 }
 
 void DesignPanel::appendReports(const QVector<GenerationReport>& batch) {
   if (batch.isEmpty()) return;
   const GenerationReport& last = batch.back();
   const int total = last.generations > 0 ? last.generations : m_generations->value();
-  if (m_plotted == 0 || total != m_plotTotal) {
-    if (m_plotted == 0) {
-      resetPlots(total);
-    } else {
-      m_plotTotal = total;
-      for (auto& p : m_indexPlots)
-        p->setGenerations(total);
-      m_populationPlot->setGenerations(total);
-      drawOverlays(); // the convergence plot spans the overlaid runs too
-    }
-  }
-  // A logarithmic axis cannot show the weighted fitness once it turns negative.
-  if (m_logScale->isChecked() &&
-      std::any_of(batch.begin(), batch.end(),
-                  [](const GenerationReport& r) { return !(r.bestFitness > 0); })) {
-    m_logScale->setChecked(false);
-    emit message(tr("The best fitness is not positive: the convergence plot is now linear."));
-  }
-  for (const GenerationReport& r : batch) {
-    const double g = r.generation;
-    m_convergence->add(0, g, r.bestFitness);
-    m_convergence->add(1, g, r.best.qep);
-    for (std::size_t k = 0; k < kIndexCount; ++k)
-      m_indexPlots[k]->add(0, g, r.best.indices[k]);
-    m_populationPlot->add(0, g, r.meanFitness);
-    m_populationPlot->add(1, g, r.spread);
-  }
-  if (m_plotted == 0) m_add->setEnabled(true); // there is a best design from now on
-  m_plotted += static_cast<int>(batch.size());
-  syncVisiblePlots();
-  if (!last.pareto.empty()) updatePareto(last.pareto);
+  const bool first = m_plots->plotted() == 0;
+  m_plots->append(batch, total);
+  if (first) m_add->setEnabled(true); // there is a best design from now on
   if (!last.structures.empty()) fillStructures(last.structures);
   m_progress->setValue(static_cast<int>(100.0 * (last.generation + 1) / std::max(1, total)));
   if (m_controller.running()) {
@@ -1106,85 +937,17 @@ void DesignPanel::updateStatus(const GenerationReport& r) {
                         .arg(when));
 }
 
-void DesignPanel::updatePareto(const std::vector<ParetoPoint>& front) {
-  m_front = front;
-  const int xi = m_paretoX->currentData().toInt(), yi = m_paretoY->currentData().toInt();
-  auto value = [](const ParetoPoint& p, int i) {
-    return i < 0 ? p.evaluation.qep : p.evaluation.indices[static_cast<std::size_t>(i)];
-  };
-  QList<QPointF> points;
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-  for (const ParetoPoint& p : front) {
-    const double x = value(p, xi), y = value(p, yi);
-    points.append(QPointF(x, y));
-    if (std::isfinite(x) && std::isfinite(y)) {
-      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    }
-  }
-  QChart* chart = m_paretoView->chart();
-  for (QAbstractAxis* axis : chart->axes())
-    chart->removeAxis(axis), delete axis;
-  m_paretoSeries->replace(points);
-  auto* x = new QValueAxis;
-  auto* y = new QValueAxis;
-  x->setTitleText(m_paretoX->currentText());
-  y->setTitleText(m_paretoY->currentText());
-  x->setLabelFormat("%.3g");
-  y->setLabelFormat("%.3g");
-  if (std::isfinite(x0)) {
-    // A margin around the points, not below zero: QEP and every index are >= 0.
-    const auto range = [](QValueAxis* axis, double lo, double hi) {
-      const double pad = hi > lo ? 0.05 * (hi - lo) : std::abs(lo) * 0.05 + 1e-12;
-      axis->setRange(lo >= 0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad);
-    };
-    range(x, x0, x1);
-    range(y, y0, y1);
-  }
-  chart->addAxis(x, Qt::AlignBottom);
-  chart->addAxis(y, Qt::AlignLeft);
-  for (QScatterSeries* series : {m_paretoSeries, m_paretoSelected}) {
-    series->attachAxis(x);
-    series->attachAxis(y);
-  }
-  if (m_selectedPareto >= static_cast<int>(front.size())) m_selectedPareto = -1;
-  highlightParetoPoint();
-}
-
-void DesignPanel::highlightParetoPoint() {
-  const auto points = m_paretoSeries->points();
-  if (m_selectedPareto >= 0 && m_selectedPareto < points.size())
-    m_paretoSelected->replace(QList<QPointF>{points[m_selectedPareto]});
-  else
-    m_paretoSelected->clear();
-}
-
 std::optional<QPointF> DesignPanel::highlightedParetoPoint() const {
-  if (m_paretoSelected->count() == 0) return std::nullopt;
-  return m_paretoSelected->at(0);
+  return m_plots->highlighted();
 }
 
 int DesignPanel::paretoPoints() const {
-  return static_cast<int>(m_paretoSeries->count());
+  return m_plots->frontPoints();
 }
 
 void DesignPanel::selectParetoPoint(int i) {
-  if (i < 0 || i >= static_cast<int>(m_front.size())) return;
-  m_selectedPareto = i;
-  highlightParetoPoint();
-  const ParetoPoint& p = m_front[static_cast<std::size_t>(i)];
-  QStringList values;
-  values << tr("QEP %1").arg(p.evaluation.qep, 0, 'g', 3)
-         << tr("%1 of %2 waypoints")
-                .arg(p.evaluation.reached)
-                .arg(m_doc->project().task.waypoints.size());
-  for (std::size_t k = 0; k < kIndexCount; ++k)
-    values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
-  if (!std::isnan(p.evaluation.gci))
-    values << QStringLiteral("GCI %1").arg(p.evaluation.gci, 0, 'g', 4);
-  if (p.evaluation.pathEvents >= 0) values << tr("%n path event(s)", nullptr, p.evaluation.pathEvents);
+  if (!m_plots->choose(i, m_doc->project().task.waypoints.size())) return;
   m_add->setText(tr("Add the Selected Design to Project"));
-  m_paretoInfo->setText(
-      tr("Design %1 of the front: %2.").arg(i + 1).arg(values.join(QStringLiteral(", "))));
   showDesignThrottled(true);
 }
 
@@ -1199,8 +962,8 @@ std::optional<DesignPanel::ShownDesign> DesignPanel::shownDesign() const {
     d.templ = projectRobot(d.settings.templateRobot);
     d.design = m_stored->bestDesign;
   }
-  if (m_selectedPareto >= 0 && m_selectedPareto < static_cast<int>(m_front.size()))
-    d.design = m_front[static_cast<std::size_t>(m_selectedPareto)].design;
+  if (const int chosen = m_plots->chosen(); chosen >= 0)
+    d.design = m_plots->front()[static_cast<std::size_t>(chosen)].design;
   if (!d.templ) return std::nullopt;
   d.space = d.settings.space(*d.templ);
   if (d.design.size() != d.space.size() || d.space.size() == 0) return std::nullopt;
@@ -1220,7 +983,7 @@ void DesignPanel::showDesignThrottled(bool force) {
 }
 
 int DesignPanel::plottedGenerations() const {
-  return m_plotted;
+  return m_plots->plotted();
 }
 
 bool DesignPanel::startRun() {
@@ -1245,7 +1008,6 @@ bool DesignPanel::startRun() {
   m_runIndex = -1; // recorded as a new run after the project's others
   m_runs->clearSelection();
   m_recorded = false;
-  m_selectedPareto = -1;
   m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
   m_status->setText(tr("Running…"));
@@ -1352,10 +1114,10 @@ bool DesignPanel::addBestDesign() {
   // sizes drives keeps them), the template's meshes dropped.
   const Robot r = designedRobotAt(shown->settings, shown->design, *shown->templ,
                                   m_doc->project().robots,
-                                  m_selectedPareto < 0 ? run.bestDrives
+                                  m_plots->chosen() < 0 ? run.bestDrives
                                                        : std::vector<std::optional<Drive>>{});
   const std::string name = r.name;
-  if (m_selectedPareto < 0) run.resultRobot = name;
+  if (m_plots->chosen() < 0) run.resultRobot = name;
   if (run.history.empty()) {
     m_doc->addRobot(r, tr("Add Designed Robot"));
   } else {
@@ -1404,27 +1166,7 @@ void DesignPanel::updateButtons() {
 }
 
 bool DesignPanel::exportPlot(const QString& path, QString* error) const {
-  QWidget* page = m_plots->currentWidget();
-  const bool svg = QFileInfo(path).suffix().compare("svg", Qt::CaseInsensitive) == 0;
-  bool ok = false;
-  if (svg) {
-    QSvgGenerator generator;
-    generator.setFileName(path + ".part");
-    generator.setSize(page->size());
-    generator.setViewBox(QRect(QPoint(0, 0), page->size()));
-    generator.setTitle(m_plots->tabText(m_plots->currentIndex()));
-    {
-      QPainter painter;
-      ok = painter.begin(&generator);
-      if (ok) page->render(&painter);
-    }
-    ok = ok && (!QFileInfo::exists(path) || QFile::remove(path)) &&
-         QFile::rename(path + ".part", path);
-  } else {
-    ok = page->grab().save(path, "PNG");
-  }
-  if (!ok && error) *error = tr("Cannot write %1").arg(path);
-  return ok;
+  return m_plots->exportPlot(path, error);
 }
 
 } // namespace ui

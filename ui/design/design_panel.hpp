@@ -28,17 +28,12 @@ class QSpinBox;
 class QTableView;
 class QTableWidget;
 class QTabWidget;
-QT_BEGIN_NAMESPACE
-class QChartView;
-class QLineSeries;
-class QScatterSeries;
-QT_END_NAMESPACE
 
 namespace ms {
 namespace ui {
 
 class ProjectDocument;
-class LivePlot;
+class DesignPlots;
 class DesignSpaceModel;
 class IndexWeightsModel;
 class SettingsForm;
@@ -142,14 +137,10 @@ private:
   void loadFromProject();
   void fillRuns();
   void onDesignsChanged();
-  void resetPlots(int generations);
   void drawOverlays();
   QList<int> selectedRuns() const;
   void clearPlots();
   void appendReports(const QVector<GenerationReport>& batch);
-  void updatePareto(const std::vector<ParetoPoint>& front);
-  void highlightParetoPoint();
-  void syncVisiblePlots();
   void onFinished(bool stopped);
   void updateButtons();
   void updateStatus(const GenerationReport& last);
@@ -173,8 +164,6 @@ private:
   int m_runIndex = -1;               ///< its index in the project's runs (-1: none, or new)
   QList<int> m_overlaid;             ///< runs whose convergence is drawn over it
   bool m_fillingRuns = false;
-  std::vector<ParetoPoint> m_front;
-  int m_selectedPareto = -1;
   QElapsedTimer m_sinceShown;
   bool m_recorded = false;   ///< the finished run is in the project
   int m_firstGeneration = 0; ///< of the current run (a continued run starts later)
@@ -225,20 +214,7 @@ private:
   QPushButton* m_add = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
-  // plots
-  QTabWidget* m_plots = nullptr;
-  QCheckBox* m_logScale = nullptr;
-  std::unique_ptr<LivePlot> m_convergence;
-  PerIndex<std::unique_ptr<LivePlot>> m_indexPlots;
-  std::unique_ptr<LivePlot> m_populationPlot;
-  int m_plotted = 0;   ///< generations received into the plots
-  int m_plotTotal = 0; ///< generations the plots span for the shown run
-  QChartView* m_paretoView = nullptr;
-  QScatterSeries* m_paretoSeries = nullptr;
-  QScatterSeries* m_paretoSelected = nullptr;
-  QComboBox* m_paretoX = nullptr;
-  QComboBox* m_paretoY = nullptr;
-  QLabel* m_paretoInfo = nullptr;
+  DesignPlots* m_plots = nullptr;
 };
 
 } // namespace ui
