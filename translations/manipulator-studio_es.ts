@@ -970,54 +970,6 @@
         <translation>Generación %1 de %2 · mejor aptitud %3 · QEP %4 · %5 de %6 puntos de paso · %7 diseños/s · %8</translation>
     </message>
     <message>
-        <source>Run</source>
-        <translation>Ejecución</translation>
-    </message>
-    <message>
-        <source>Algorithm</source>
-        <translation>Algoritmo</translation>
-    </message>
-    <message>
-        <source>Template</source>
-        <translation>Plantilla</translation>
-    </message>
-    <message>
-        <source>Generations</source>
-        <translation>Generaciones</translation>
-    </message>
-    <message>
-        <source>Best fitness</source>
-        <translation>Mejor aptitud</translation>
-    </message>
-    <message>
-        <source>QEP [m²]</source>
-        <translation>QEP [m²]</translation>
-    </message>
-    <message>
-        <source>Designed robot</source>
-        <translation>Robot diseñado</translation>
-    </message>
-    <message>
-        <source>Tick a run to draw its best fitness in the convergence plot over the shown run&apos;s</source>
-        <translation>Marque una ejecución para dibujar su mejor aptitud en la gráfica de convergencia sobre la de la ejecución mostrada</translation>
-    </message>
-    <message>
-        <source>Compare</source>
-        <translation>Comparar</translation>
-    </message>
-    <message>
-        <source>Compare the selected runs&apos; designed robots and their templates in the Comparison dock</source>
-        <translation>Comparar los robots diseñados de las ejecuciones seleccionadas y sus plantillas en el panel Comparación</translation>
-    </message>
-    <message>
-        <source>Delete</source>
-        <translation>Eliminar</translation>
-    </message>
-    <message>
-        <source>Remove the selected runs from the project (their robots stay)</source>
-        <translation>Quitar del proyecto las ejecuciones seleccionadas (sus robots se quedan)</translation>
-    </message>
-    <message>
         <source>Runs</source>
         <translation>Ejecuciones</translation>
     </message>
@@ -1035,14 +987,6 @@
     <message>
         <source>Run %1 is not usable: %2</source>
         <translation>La ejecución %1 no se puede usar: %2</translation>
-    </message>
-    <message>
-        <source> (stopped)</source>
-        <translation> (detenida)</translation>
-    </message>
-    <message>
-        <source>not run</source>
-        <translation>sin ejecutar</translation>
     </message>
     <message>
         <source>Run %1 is running; stop it first.</source>
@@ -1125,124 +1069,20 @@
         <translation>No se puede leer el catálogo de accionamientos de la ejecución: %1</translation>
     </message>
     <message>
-        <source>Choose the structure</source>
-        <translation>Elegir la estructura</translation>
-    </message>
-    <message>
-        <source>The search chooses the number of joints, each joint&apos;s type and twist, and whether a free length is exactly 0 (EvoNorm or NSGA-II); the template needs the most joints</source>
-        <translation>La búsqueda elige el número de articulaciones, el tipo y la torsión de cada una, y si una longitud libre es exactamente 0 (EvoNorm o NSGA-II); la plantilla necesita el máximo de articulaciones</translation>
-    </message>
-    <message>
-        <source>joints </source>
-        <translation>articulaciones </translation>
-    </message>
-    <message>
-        <source>to </source>
-        <translation>a </translation>
-    </message>
-    <message>
-        <source>revolute or prismatic</source>
-        <translation>rotacional o prismática</translation>
-    </message>
-    <message>
-        <source>Each joint&apos;s type is chosen too</source>
-        <translation>También se elige el tipo de cada articulación</translation>
-    </message>
-    <message>
-        <source>The twists a joint may take, in degrees, comma separated; &quot;free&quot; lets the twist be any value the design space allows</source>
-        <translation>Las torsiones que puede tomar una articulación, en grados, separadas por comas; «free» deja la torsión en cualquier valor que permita el espacio de diseño</translation>
-    </message>
-    <message>
-        <source>reach </source>
-        <translation>alcance </translation>
-    </message>
-    <message>
-        <source> m</source>
-        <translation> m</translation>
-    </message>
-    <message>
-        <source>A generic arm&apos;s reach; also the stroke of a joint made prismatic</source>
-        <translation>El alcance de un brazo genérico; también la carrera de una articulación que pasa a ser prismática</translation>
-    </message>
-    <message>
-        <source>New Generic Arm</source>
-        <translation>Nuevo brazo genérico</translation>
-    </message>
-    <message>
-        <source>Add a template of the most joints, all revolute, and free its lengths and masses</source>
-        <translation>Añadir una plantilla con el máximo de articulaciones, todas rotacionales, y liberar sus longitudes y masas</translation>
-    </message>
-    <message>
         <source>prefer fewer joints</source>
         <translation>preferir menos articulaciones</translation>
-    </message>
-    <message>
-        <source>The number of joints as a term of the weighted fitness or an objective of NSGA-II</source>
-        <translation>El número de articulaciones como término de la aptitud ponderada o como objetivo de NSGA-II</translation>
     </message>
     <message>
         <source>prefer closed-form IK</source>
         <translation>preferir CI en forma cerrada</translation>
     </message>
     <message>
-        <source>A design whose IK for the task is not closed form scores 1 more (weighted fitness) or is dominated (NSGA-II)</source>
-        <translation>Un diseño cuya CI para la tarea no es en forma cerrada suma 1 (aptitud ponderada) o queda dominado (NSGA-II)</translation>
-    </message>
-    <message>
-        <source>Twists [°]:</source>
-        <translation>Torsiones [°]:</translation>
-    </message>
-    <message>
         <source>Structure</source>
         <translation>Estructura</translation>
     </message>
     <message>
-        <source>Joints</source>
-        <translation>Articulaciones</translation>
-    </message>
-    <message>
-        <source>IK</source>
-        <translation>CI</translation>
-    </message>
-    <message>
-        <source>Designs</source>
-        <translation>Diseños</translation>
-    </message>
-    <message>
-        <source>Fitness</source>
-        <translation>Aptitud</translation>
-    </message>
-    <message>
-        <source>Reached</source>
-        <translation>Alcanzados</translation>
-    </message>
-    <message>
-        <source>Add to Project</source>
-        <translation>Añadir al proyecto</translation>
-    </message>
-    <message>
-        <source>Add the selected structure&apos;s best design as a robot</source>
-        <translation>Añadir como robot el mejor diseño de la estructura seleccionada</translation>
-    </message>
-    <message>
-        <source>Export Table…</source>
-        <translation>Exportar tabla…</translation>
-    </message>
-    <message>
         <source>Export Structure Table</source>
         <translation>Exportar la tabla de estructuras</translation>
-    </message>
-    <message>
-        <source>structure: the fewest joints (%1) exceed the most (%2)</source>
-        <translation>estructura: el mínimo de articulaciones (%1) supera el máximo (%2)</translation>
-    </message>
-    <message>
-        <source>structure: the template &apos;%1&apos; has %2 joints, fewer than the %3 asked; New Generic Arm makes a template with %3</source>
-        <translation>estructura: la plantilla «%1» tiene %2 articulaciones, menos que las %3 pedidas; «Nuevo brazo genérico» crea una plantilla con %3</translation>
-    </message>
-    <message>
-        <source>structure: the twist &apos;%1&apos; is not a number of degrees or &quot;free&quot;</source>
-        <translation>estructura: la torsión «%1» no es un número de grados ni «free»</translation>
     </message>
     <message>
         <source>Add Generic Arm</source>
@@ -1251,10 +1091,6 @@
     <message>
         <source>Added the generic arm &apos;%1&apos; as the design&apos;s template</source>
         <translation>Se añadió el brazo genérico «%1» como plantilla del diseño</translation>
-    </message>
-    <message>
-        <source>numeric</source>
-        <translation>numérica</translation>
     </message>
     <message>
         <source>There is no structure to add yet.</source>
@@ -1271,10 +1107,6 @@
     <message>
         <source>Each joint&apos;s motor and gearbox are genes of the search, checked on the path, instead of the lightest pair sized for each design</source>
         <translation>El motor y el reductor de cada articulación son genes de la búsqueda, comprobados en el camino, en lugar del par más ligero dimensionado para cada diseño</translation>
-    </message>
-    <message>
-        <source>Run %1: tick to overlay its convergence</source>
-        <translation>Ejecución %1: márquela para superponer su convergencia</translation>
     </message>
 </context>
 <context>
@@ -2356,6 +2188,188 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>Opened the campaign %1: %2</source>
         <translation>Abierta la campaña %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::RunHistory</name>
+    <message>
+        <source>Run</source>
+        <translation>Ejecución</translation>
+    </message>
+    <message>
+        <source>Algorithm</source>
+        <translation>Algoritmo</translation>
+    </message>
+    <message>
+        <source>Template</source>
+        <translation>Plantilla</translation>
+    </message>
+    <message>
+        <source>Generations</source>
+        <translation>Generaciones</translation>
+    </message>
+    <message>
+        <source>Best fitness</source>
+        <translation>Mejor aptitud</translation>
+    </message>
+    <message>
+        <source>QEP [m²]</source>
+        <translation>QEP [m²]</translation>
+    </message>
+    <message>
+        <source>Designed robot</source>
+        <translation>Robot diseñado</translation>
+    </message>
+    <message>
+        <source>Tick a run to draw its best fitness in the convergence plot over the shown run&apos;s</source>
+        <translation>Marque una ejecución para dibujar su mejor aptitud en la gráfica de convergencia sobre la de la ejecución mostrada</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Comparar</translation>
+    </message>
+    <message>
+        <source>Compare the selected runs&apos; designed robots and their templates in the Comparison dock</source>
+        <translation>Comparar los robots diseñados de las ejecuciones seleccionadas y sus plantillas en el panel Comparación</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Remove the selected runs from the project (their robots stay)</source>
+        <translation>Quitar del proyecto las ejecuciones seleccionadas (sus robots se quedan)</translation>
+    </message>
+    <message>
+        <source> (stopped)</source>
+        <translation> (detenida)</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>sin ejecutar</translation>
+    </message>
+    <message>
+        <source>Run %1: tick to overlay its convergence</source>
+        <translation>Ejecución %1: márquela para superponer su convergencia</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ui::StructureTab</name>
+    <message>
+        <source>Choose the structure</source>
+        <translation>Elegir la estructura</translation>
+    </message>
+    <message>
+        <source>The search chooses the number of joints, each joint&apos;s type and twist, and whether a free length is exactly 0 (EvoNorm or NSGA-II); the template needs the most joints</source>
+        <translation>La búsqueda elige el número de articulaciones, el tipo y la torsión de cada una, y si una longitud libre es exactamente 0 (EvoNorm o NSGA-II); la plantilla necesita el máximo de articulaciones</translation>
+    </message>
+    <message>
+        <source>joints </source>
+        <translation>articulaciones </translation>
+    </message>
+    <message>
+        <source>to </source>
+        <translation>a </translation>
+    </message>
+    <message>
+        <source>revolute or prismatic</source>
+        <translation>rotacional o prismática</translation>
+    </message>
+    <message>
+        <source>Each joint&apos;s type is chosen too</source>
+        <translation>También se elige el tipo de cada articulación</translation>
+    </message>
+    <message>
+        <source>The twists a joint may take, in degrees, comma separated; &quot;free&quot; lets the twist be any value the design space allows</source>
+        <translation>Las torsiones que puede tomar una articulación, en grados, separadas por comas; «free» deja la torsión en cualquier valor que permita el espacio de diseño</translation>
+    </message>
+    <message>
+        <source>reach </source>
+        <translation>alcance </translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>A generic arm&apos;s reach; also the stroke of a joint made prismatic</source>
+        <translation>El alcance de un brazo genérico; también la carrera de una articulación que pasa a ser prismática</translation>
+    </message>
+    <message>
+        <source>New Generic Arm</source>
+        <translation>Nuevo brazo genérico</translation>
+    </message>
+    <message>
+        <source>Add a template of the most joints, all revolute, and free its lengths and masses</source>
+        <translation>Añadir una plantilla con el máximo de articulaciones, todas rotacionales, y liberar sus longitudes y masas</translation>
+    </message>
+    <message>
+        <source>The number of joints as a term of the weighted fitness or an objective of NSGA-II</source>
+        <translation>El número de articulaciones como término de la aptitud ponderada o como objetivo de NSGA-II</translation>
+    </message>
+    <message>
+        <source>A design whose IK for the task is not closed form scores 1 more (weighted fitness) or is dominated (NSGA-II)</source>
+        <translation>Un diseño cuya CI para la tarea no es en forma cerrada suma 1 (aptitud ponderada) o queda dominado (NSGA-II)</translation>
+    </message>
+    <message>
+        <source>Twists [°]:</source>
+        <translation>Torsiones [°]:</translation>
+    </message>
+    <message>
+        <source>Structure</source>
+        <translation>Estructura</translation>
+    </message>
+    <message>
+        <source>Joints</source>
+        <translation>Articulaciones</translation>
+    </message>
+    <message>
+        <source>IK</source>
+        <translation>CI</translation>
+    </message>
+    <message>
+        <source>Designs</source>
+        <translation>Diseños</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Aptitud</translation>
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation>Alcanzados</translation>
+    </message>
+    <message>
+        <source>Add to Project</source>
+        <translation>Añadir al proyecto</translation>
+    </message>
+    <message>
+        <source>Add the selected structure&apos;s best design as a robot</source>
+        <translation>Añadir como robot el mejor diseño de la estructura seleccionada</translation>
+    </message>
+    <message>
+        <source>Export Table…</source>
+        <translation>Exportar tabla…</translation>
+    </message>
+    <message>
+        <source>Choose a template robot first.</source>
+        <translation>Elija primero un robot plantilla.</translation>
+    </message>
+    <message>
+        <source>structure: the fewest joints (%1) exceed the most (%2)</source>
+        <translation>estructura: el mínimo de articulaciones (%1) supera el máximo (%2)</translation>
+    </message>
+    <message>
+        <source>structure: the template &apos;%1&apos; has %2 joints, fewer than the %3 asked; New Generic Arm makes a template with %3</source>
+        <translation>estructura: la plantilla «%1» tiene %2 articulaciones, menos que las %3 pedidas; «Nuevo brazo genérico» crea una plantilla con %3</translation>
+    </message>
+    <message>
+        <source>structure: the twist &apos;%1&apos; is not a number of degrees or &quot;free&quot;</source>
+        <translation>estructura: la torsión «%1» no es un número de grados ni «free»</translation>
+    </message>
+    <message>
+        <source>numeric</source>
+        <translation>numérica</translation>
     </message>
 </context>
 <context>

@@ -22,7 +22,9 @@ add_library(ms_ui STATIC
   design/design_panel.cpp
   design/design_plots.cpp
   design/design_tables.cpp
+  design/run_history.cpp
   design/settings_form.cpp
+  design/structure_tab.cpp
   trajectory/trajectory_panel.cpp
   drives/drives_panel.cpp
   workspace/workspace_panel.cpp

@@ -10,7 +10,9 @@
 #include "ui/analysis/analysis_model.hpp"
 #include "ui/design/design_plots.hpp"
 #include "ui/design/design_tables.hpp"
+#include "ui/design/run_history.hpp"
 #include "ui/design/settings_form.hpp"
+#include "ui/design/structure_tab.hpp"
 #include "ui/common/live_plot.hpp"
 #include "ui/common/project_document.hpp"
 #include "ui/common/units.hpp"
@@ -51,10 +53,6 @@ namespace {
 /// The bundled drive catalogue, shared by every run that sizes drives.
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
-
-QString latin1(std::string_view s) {
-  return QString::fromLatin1(s.data(), static_cast<int>(s.size()));
-}
 
 // The algorithms table's labels (design/algorithms.cpp), for lupdate to find; the table is the
 // one list, these only mark its strings for translation.
@@ -218,112 +216,12 @@ void DesignPanel::buildUi() {
 
   // Structure-free design: the search also chooses the number of joints, their types, twists
   // and which lengths are zero; its structures are listed best first.
-  auto* structurePage = new QWidget(this);
-  auto* structureLayout = new QVBoxLayout(structurePage);
-  structureLayout->setContentsMargins(0, 0, 0, 0);
-  m_structureFree = checkBox(tr("Choose the structure"), "designStructureFree",
-                             tr("The search chooses the number of joints, each joint's type and "
-                                "twist, and whether a free length is exactly 0 (EvoNorm or "
-                                "NSGA-II); the template needs the most joints"));
-  m_minJoints = spin("designMinJoints", 1, kMaxJoints, 3);
-  m_maxJoints = spin("designMaxJoints", 1, kMaxJoints, 6);
-  m_minJoints->setPrefix(tr("joints "));
-  m_maxJoints->setPrefix(tr("to "));
-  m_chooseTypes = checkBox(tr("revolute or prismatic"), "designChooseTypes",
-                           tr("Each joint's type is chosen too"));
-  m_chooseTypes->setChecked(true);
-  m_twists = new QLineEdit(QStringLiteral("0, 90, -90"), this);
-  m_twists->setObjectName("designTwists");
-  m_twists->setToolTip(tr("The twists a joint may take, in degrees, comma separated; \"free\" "
-                          "lets the twist be any value the design space allows"));
-  m_reach = new QDoubleSpinBox(this);
-  m_reach->setObjectName("designReach");
-  m_reach->setRange(0.01, 100.0);
-  m_reach->setDecimals(3);
-  m_reach->setValue(1.0);
-  m_reach->setPrefix(tr("reach "));
-  m_reach->setSuffix(tr(" m"));
-  m_reach->setToolTip(tr("A generic arm's reach; also the stroke of a joint made prismatic"));
-  m_newGeneric = new QPushButton(tr("New Generic Arm"), this);
-  m_newGeneric->setObjectName("designNewGeneric");
-  m_newGeneric->setToolTip(tr("Add a template of the most joints, all revolute, and free its "
-                              "lengths and masses"));
-  m_fewerJoints = m_form->check("structure.joints", "designFewerJoints");
-  m_fewerJoints->setToolTip(tr("The number of joints as a term of the weighted fitness or an "
-                               "objective of NSGA-II"));
-  m_preferClosedForm = m_form->check("structure.closed_form", "designPreferClosedForm");
-  m_preferClosedForm->setToolTip(tr("A design whose IK for the task is not closed form scores 1 "
-                                   "more (weighted fitness) or is dominated (NSGA-II)"));
-  auto* structureRow = new QHBoxLayout;
-  structureRow->addWidget(m_structureFree);
-  structureRow->addWidget(m_minJoints);
-  structureRow->addWidget(m_maxJoints);
-  structureRow->addWidget(m_chooseTypes);
-  structureRow->addStretch();
-  auto* structureRow2 = new QHBoxLayout;
-  structureRow2->addWidget(new QLabel(tr("Twists [°]:"), this));
-  structureRow2->addWidget(m_twists, 1);
-  structureRow2->addWidget(m_reach);
-  structureRow2->addWidget(m_newGeneric);
-  auto* structureRow3 = new QHBoxLayout;
-  structureRow3->addWidget(m_fewerJoints);
-  structureRow3->addWidget(m_preferClosedForm);
-  structureRow3->addStretch();
-  m_structures = new QTableWidget(0, 6, structurePage);
-  m_structures->setObjectName("designStructures");
-  m_structures->setHorizontalHeaderLabels({tr("Structure"), tr("Joints"), tr("IK"),
-                                           tr("Designs"), tr("Fitness"), tr("Reached")});
-  m_structures->verticalHeader()->hide();
-  m_structures->setSelectionBehavior(QAbstractItemView::SelectRows);
-  m_structures->setSelectionMode(QAbstractItemView::SingleSelection);
-  m_structures->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  m_structures->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_addStructure = new QPushButton(tr("Add to Project"), structurePage);
-  m_addStructure->setObjectName("designAddStructure");
-  m_addStructure->setToolTip(tr("Add the selected structure's best design as a robot"));
-  m_exportStructures = new QPushButton(tr("Export Table…"), structurePage);
-  m_exportStructures->setObjectName("designExportStructures");
-  auto* structureButtons = new QHBoxLayout;
-  structureButtons->addStretch();
-  structureButtons->addWidget(m_addStructure);
-  structureButtons->addWidget(m_exportStructures);
-  structureLayout->addLayout(structureRow);
-  structureLayout->addLayout(structureRow2);
-  structureLayout->addLayout(structureRow3);
-  structureLayout->addWidget(m_structures, 1);
-  structureLayout->addLayout(structureButtons);
-  tables->addTab(structurePage, tr("Structure"));
+  m_structureTab = new StructureTab(m_form, this);
+  tables->addTab(m_structureTab, tr("Structure"));
 
   // Every run of the project: click to show one, tick to overlay its convergence.
-  auto* runsPage = new QWidget(this);
-  auto* runsLayout = new QVBoxLayout(runsPage);
-  runsLayout->setContentsMargins(0, 0, 0, 0);
-  m_runs = new QTableWidget(0, 7, runsPage);
-  m_runs->setObjectName("designRuns");
-  m_runs->setHorizontalHeaderLabels({tr("Run"), tr("Algorithm"), tr("Template"),
-                                     tr("Generations"), tr("Best fitness"), tr("QEP [m²]"),
-                                     tr("Designed robot")});
-  m_runs->horizontalHeaderItem(0)->setToolTip(
-      tr("Tick a run to draw its best fitness in the convergence plot over the shown run's"));
-  m_runs->verticalHeader()->hide();
-  m_runs->setSelectionBehavior(QAbstractItemView::SelectRows);
-  m_runs->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  m_runs->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_runs->horizontalHeader()->setStretchLastSection(true);
-  m_compareRuns = new QPushButton(tr("Compare"), runsPage);
-  m_compareRuns->setObjectName("designCompareRuns");
-  m_compareRuns->setToolTip(tr("Compare the selected runs' designed robots and their templates "
-                               "in the Comparison dock"));
-  m_deleteRun = new QPushButton(tr("Delete"), runsPage);
-  m_deleteRun->setObjectName("designDeleteRun");
-  m_deleteRun->setToolTip(tr("Remove the selected runs from the project (their robots stay)"));
-  auto* runButtons = new QHBoxLayout;
-  runButtons->addStretch();
-  runButtons->addWidget(m_compareRuns);
-  runButtons->addWidget(m_deleteRun);
-  runsLayout->addWidget(m_runs, 1);
-  runsLayout->addLayout(runButtons);
-  tables->addTab(runsPage, tr("Runs"));
+  m_history = new RunHistory(this);
+  tables->addTab(m_history, tr("Runs"));
 
   // --- run controls ---
   m_start = new QPushButton(tr("Start"), this);
@@ -376,58 +274,38 @@ void DesignPanel::buildUi() {
   connect(m_stop, &QPushButton::clicked, this, &DesignPanel::stopRun);
   connect(m_continue, &QPushButton::clicked, this, [this] { continueRun(); });
   connect(m_add, &QPushButton::clicked, this, [this] { addBestDesign(); });
-  connect(m_newGeneric, &QPushButton::clicked, this, [this] { newGenericArm(); });
+  connect(m_structureTab, &StructureTab::newGenericArmRequested, this, [this] { newGenericArm(); });
   // The structure tab writes its choices into the design space table as they change.
-  connect(m_structureFree, &QCheckBox::toggled, this, [this] { applyStructure(); });
-  connect(m_chooseTypes, &QCheckBox::toggled, this, [this] { applyStructure(); });
-  connect(m_twists, &QLineEdit::editingFinished, this, [this] { applyStructure(); });
-  for (QSpinBox* box : {m_minJoints, m_maxJoints})
-    connect(box, &QSpinBox::valueChanged, this, [this] { applyStructure(); });
-  connect(m_addStructure, &QPushButton::clicked, this, [this] {
-    const auto rows = m_structures->selectionModel()->selectedRows();
-    addStructure(rows.isEmpty() ? 0 : rows.front().row());
-  });
-  connect(m_exportStructures, &QPushButton::clicked, this, [this] {
+  connect(m_structureTab, &StructureTab::changed, this, [this] { applyStructure(); });
+  connect(m_structureTab, &StructureTab::addRequested, this, [this](int row) { addStructure(row); });
+  connect(m_structureTab, &StructureTab::exportRequested, this, [this] {
     exportWithDialog(this, tr("Export Structure Table"), tableFileFilters(),
                      [this](const QString& path, QString* error) {
                        return exportStructures(path, error);
                      });
   });
-  connect(m_structures, &QTableWidget::itemSelectionChanged, this, [this] {
+  connect(m_structureTab, &StructureTab::structureSelected, this, [this](int row) {
     // The selected structure's best design in 3D.
-    const auto rows = m_structures->selectionModel()->selectedRows();
     const std::optional<DesignRun> run = structureRun();
     const Robot* templ = run ? projectRobot(run->settings.templateRobot) : nullptr;
-    if (rows.isEmpty() || !templ) return;
+    if (!templ) return;
     try {
-      Robot r = structureRobot(*run, static_cast<std::size_t>(rows.front().row()), *templ,
+      Robot r = structureRobot(*run, static_cast<std::size_t>(row), *templ,
                                m_doc->project().robots);
       r.name = templ->name; // drawn over its template
       if (validate(r).empty()) emit designToShow(r);
     } catch (const std::exception&) {
     }
   });
-  connect(m_runs, &QTableWidget::itemSelectionChanged, this, [this] {
-    const QList<int> chosen = selectedRuns();
-    if (!m_fillingRuns && chosen.size() == 1 && chosen.front() != m_runIndex) showRun(chosen.front());
-    updateButtons();
+  connect(m_history, &RunHistory::runChosen, this, [this](int index) {
+    if (index != m_runIndex) showRun(index);
   });
-  connect(m_runs, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-    if (m_fillingRuns || item->column() != 0) return;
-    QList<int> ticked;
-    for (int r = 0; r < m_runs->rowCount(); ++r)
-      if (m_runs->item(r, 0)->checkState() == Qt::Checked) ticked << r;
-    setOverlaidRuns(ticked);
-  });
-  connect(m_compareRuns, &QPushButton::clicked, this, [this] { compareRuns(selectedRuns()); });
-  connect(m_deleteRun, &QPushButton::clicked, this, [this] {
-    QList<int> chosen = selectedRuns();
-    std::sort(chosen.begin(), chosen.end(), std::greater<>());
-    for (int i : chosen) // the last first, so the others keep their indices
+  connect(m_history, &RunHistory::selectionChanged, this, &DesignPanel::updateButtons);
+  connect(m_history, &RunHistory::overlaidChanged, this, &DesignPanel::setOverlaidRuns);
+  connect(m_history, &RunHistory::compareRequested, this, &DesignPanel::compareRuns);
+  connect(m_history, &RunHistory::deleteRequested, this, [this](const QList<int>& runs) {
+    for (int i : runs) // the last first
       deleteRun(i);
-  });
-  connect(m_template, &QComboBox::currentTextChanged, this, [this] {
-    if (const Robot* r = templateRobot()) fillSpace(*r, {});
   });
   connect(m_plots, &DesignPlots::frontPointClicked, this, &DesignPanel::selectParetoPoint);
   connect(m_plots, &DesignPlots::message, this, &DesignPanel::message);
@@ -479,7 +357,7 @@ DesignSettings DesignPanel::settings() const {
   s.choices = m_spaceModel->choices();
   if (!s.choices.empty()) {
     s.prismaticLower = 0.0;
-    s.prismaticUpper = m_reach->value();
+    s.prismaticUpper = m_structureTab->reach();
   }
   m_indexModel->apply(s);
   loadRunCatalogue(s.drives);
@@ -501,90 +379,17 @@ void DesignPanel::setSettings(const DesignSettings& s) {
     return c.kind == ChoiceKind::Drive;
   }));
   // The structure tab from the choices (without writing them back into the table).
-  {
-    QSignalBlocker block(m_structureFree);
-    m_structureFree->setChecked(std::any_of(s.choices.begin(), s.choices.end(),
-                                            [](const DesignChoice& c) {
-                                              return c.kind != ChoiceKind::Drive;
-                                            }));
-  }
-  if (!s.choices.empty()) {
-    const Robot* templ = templateRobot();
-    int lo = templ ? templ->dof() : 1, hi = lo;
-    bool types = false;
-    QStringList twists;
-    for (const DesignChoice& c : s.choices) {
-      if (c.kind == ChoiceKind::Joints && !c.values.empty()) {
-        lo = static_cast<int>(*std::min_element(c.values.begin(), c.values.end()));
-        hi = static_cast<int>(*std::max_element(c.values.begin(), c.values.end()));
-      }
-      types = types || c.kind == ChoiceKind::Type;
-      if (c.kind == ChoiceKind::Alpha && twists.isEmpty())
-        for (double v : c.values)
-          twists << (std::isnan(v) ? QStringLiteral("free")
-                                   : QLocale::c().toString(v * 180.0 / M_PI, 'g', 6));
-    }
-    const QSignalBlocker b1(m_minJoints), b2(m_maxJoints), b3(m_chooseTypes), b4(m_twists),
-        b5(m_reach);
-    m_minJoints->setValue(lo);
-    m_maxJoints->setValue(hi);
-    m_chooseTypes->setChecked(types);
-    if (!twists.isEmpty()) m_twists->setText(twists.join(QStringLiteral(", ")));
-    m_reach->setValue(s.prismaticUpper);
-  }
-}
-
-std::vector<DesignChoice> DesignPanel::structureChoices() const {
-  const Robot* templ = templateRobot();
-  if (!templ) throw std::invalid_argument(tr("Choose a template robot first.").toStdString());
-  const int lo = m_minJoints->value(), hi = m_maxJoints->value();
-  if (lo > hi)
-    throw std::invalid_argument(
-        tr("structure: the fewest joints (%1) exceed the most (%2)").arg(lo).arg(hi).toStdString());
-  if (hi > templ->dof())
-    throw std::invalid_argument(tr("structure: the template '%1' has %2 joints, fewer than the "
-                                   "%3 asked; New Generic Arm makes a template with %3")
-                                    .arg(QString::fromStdString(templ->name))
-                                    .arg(templ->dof())
-                                    .arg(hi)
-                                    .toStdString());
-  std::vector<double> twists;
-  try {
-    twists = parseTwistList(m_twists->text().toStdString());
-  } catch (const BadTwist& e) {
-    throw std::invalid_argument(tr("structure: the twist '%1' is not a number of degrees or \"free\"")
-                                    .arg(QString::fromStdString(e.item))
-                                    .toStdString());
-  }
-  const DesignSettings st =
-      structureSettings(lo, hi, m_reach->value(), m_chooseTypes->isChecked(), twists);
-  const std::vector<DesignParameter> free = m_spaceModel->freeParameters();
-  auto isFree = [&](int joint, DesignQuantity q) {
-    return std::any_of(free.begin(), free.end(), [&](const DesignParameter& p) {
-      return p.joint == joint && p.quantity == q;
-    });
-  };
-  std::vector<DesignChoice> out;
-  for (DesignChoice c : st.choices) {
-    const auto q = choiceQuantity(c.kind);
-    if (q && !isFree(c.joint, *q)) {
-      // A "free" option needs the quantity free in the design space table: without it, the
-      // length keeps the template's value and a twist takes only the listed values.
-      std::erase_if(c.values, [](double v) { return std::isnan(v); });
-      if (c.kind != ChoiceKind::Alpha || c.values.empty()) continue;
-    }
-    out.push_back(std::move(c));
-  }
-  return out;
+  m_structureTab->show(s, templateRobot());
 }
 
 bool DesignPanel::applyStructure() {
-  if (!m_structureFree->isChecked()) {
+  if (!m_structureTab->structureFree()) {
     m_spaceModel->setChoices({});
     return true;
   }
   try {
-    m_spaceModel->setChoices(structureChoices());
+    m_spaceModel->setChoices(
+        m_structureTab->choices(templateRobot(), m_spaceModel->freeParameters()));
     return true;
   } catch (const std::exception& e) {
     showRejected(QString::fromStdString(e.what()));
@@ -594,14 +399,12 @@ bool DesignPanel::applyStructure() {
 
 bool DesignPanel::newGenericArm() {
   if (m_controller.running()) return false;
-  Robot r = genericArm(m_maxJoints->value(), m_reach->value());
+  Robot r = genericArm(m_structureTab->mostJoints(), m_structureTab->reach());
   r.name = uniqueRobotName(r.name, m_doc->project().robots);
   m_doc->addRobot(r, tr("Add Generic Arm"));
   m_template->setCurrentIndex(m_template->findText(QString::fromStdString(r.name)));
-  const DesignSettings st = structureSettings(m_minJoints->value(), m_maxJoints->value(),
-                                              m_reach->value(), m_chooseTypes->isChecked(), {});
-  fillSpace(r, st.parameters);
-  m_structureFree->setChecked(true);
+  fillSpace(r, m_structureTab->genericSettings().parameters);
+  m_structureTab->setStructureFree(true);
   applyStructure();
   if (m_fitness->currentData().toString() != "weighted") m_fitness->setCurrentIndex(1);
   emit message(tr("Added the generic arm '%1' as the design's template")
@@ -613,33 +416,23 @@ std::optional<DesignRun> DesignPanel::structureRun() const {
   if (m_controller.hasRun()) {
     DesignRun run = m_controller.snapshot();
     run.settings = m_controller.settings();
-    run.structures = m_structureList;
+    run.structures = m_structureTab->structures();
     return run;
   }
   if (m_stored) return m_stored;
   return std::nullopt;
 }
 
+QTableWidget* DesignPanel::structuresTable() const {
+  return m_structureTab->table();
+}
+
+QCheckBox* DesignPanel::structureFreeBox() const {
+  return m_structureTab->freeBox();
+}
+
 void DesignPanel::fillStructures(const std::vector<StructureBest>& structures) {
-  m_structureList = structures;
-  QSignalBlocker block(m_structures);
-  m_structures->setRowCount(static_cast<int>(structures.size()));
-  for (int r = 0; r < static_cast<int>(structures.size()); ++r) {
-    const StructureBest& b = structures[static_cast<std::size_t>(r)];
-    const QStringList cells = {QString::fromStdString(b.key),
-                               QString::number(b.joints),
-                               b.family.empty() ? tr("numeric") : QString::fromStdString(b.family),
-                               QString::number(b.evaluations),
-                               displayNumber(b.fitness),
-                               QString::number(b.evaluation.reached)};
-    for (int c = 0; c < cells.size(); ++c) {
-      auto* item = new QTableWidgetItem(cells[c]);
-      if (c == 2) item->setToolTip(cells[c]);
-      m_structures->setItem(r, c, item);
-    }
-  }
-  m_addStructure->setEnabled(!structures.empty());
-  m_exportStructures->setEnabled(!structures.empty());
+  m_structureTab->fillStructures(structures);
 }
 
 bool DesignPanel::addStructure(int row) {
@@ -740,50 +533,18 @@ bool DesignPanel::showRun(int index) {
                           .arg(index + 1)
                           .arg(QString::fromStdString(e.what())));
   }
-  {
-    QSignalBlocker block(m_runs);
-    m_fillingRuns = true;
-    m_runs->selectRow(index);
-    m_fillingRuns = false;
-  }
+  m_history->select(index);
   drawOverlays();
   updateButtons();
   return m_stored.has_value();
 }
 
+QTableWidget* DesignPanel::runsTable() const {
+  return m_history->table();
+}
+
 void DesignPanel::fillRuns() {
-  m_fillingRuns = true;
-  const auto& runs = m_doc->designs();
-  const QLocale locale;
-  m_runs->setRowCount(static_cast<int>(runs.size()));
-  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
-    const DesignRun& run = runs[static_cast<std::size_t>(i)];
-    const bool ran = !run.history.empty();
-    const QString generations =
-        ran ? QString::number(generationsRun(run.history)) +
-                  (run.stopped ? tr(" (stopped)") : QString())
-            : tr("not run");
-    const QStringList cells{
-        QString::number(i + 1),
-        latin1(algorithmTitle(run.settings.algorithm)),
-        QString::fromStdString(run.settings.templateRobot),
-        generations,
-        ran ? locale.toString(run.bestFitness, 'g', 4) : QString(),
-        ran ? locale.toString(run.best.qep, 'g', 3) : QString(),
-        QString::fromStdString(run.resultRobot)};
-    for (int c = 0; c < cells.size(); ++c) {
-      auto* item = new QTableWidgetItem(cells[c]);
-      if (c == 0) {
-        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-        item->setCheckState(m_overlaid.contains(i) ? Qt::Checked : Qt::Unchecked);
-        item->setToolTip(tr("Run %1: tick to overlay its convergence")
-                             .arg(QString::fromStdString(run.id)));
-      }
-      m_runs->setItem(i, c, item);
-    }
-  }
-  if (m_runIndex >= 0 && m_runIndex < m_runs->rowCount()) m_runs->selectRow(m_runIndex);
-  m_fillingRuns = false;
+  m_history->fill(m_doc->designs(), m_overlaid, m_runIndex);
 }
 
 void DesignPanel::onDesignsChanged() {
@@ -809,14 +570,6 @@ void DesignPanel::onDesignsChanged() {
   fillRuns();
   drawOverlays();
   updateButtons();
-}
-
-QList<int> DesignPanel::selectedRuns() const {
-  QList<int> rows;
-  for (const QModelIndex& i : m_runs->selectionModel()->selectedRows())
-    rows << i.row();
-  std::sort(rows.begin(), rows.end());
-  return rows;
 }
 
 bool DesignPanel::deleteRun(int index) {
@@ -1006,7 +759,7 @@ bool DesignPanel::startRun() {
   m_firstGeneration = 0;
   m_stored.reset();
   m_runIndex = -1; // recorded as a new run after the project's others
-  m_runs->clearSelection();
+  m_history->clearSelection();
   m_recorded = false;
   m_add->setText(tr("Add Best Design to Project"));
   clearPlots();
@@ -1155,14 +908,11 @@ void DesignPanel::updateButtons() {
   for (QWidget* w : std::initializer_list<QWidget*>{
            m_template, m_algorithm, m_fitness, m_population, m_seed, m_seeded, m_space, m_indices,
            m_useGci, m_gciWeight, m_gciSamples, m_pathMode, m_pathStep, m_sizeDrives, m_driveGenes,
-           m_driveObjective, m_structureFree, m_minJoints, m_maxJoints, m_chooseTypes, m_twists,
-           m_reach, m_newGeneric, m_fewerJoints, m_preferClosedForm})
+           m_driveObjective})
     w->setEnabled(!running);
+  m_structureTab->setEditable(!running);
   m_generations->setEnabled(!running);
-  const QList<int> chosen = selectedRuns();
-  m_compareRuns->setEnabled(!chosen.isEmpty());
-  m_deleteRun->setEnabled(!chosen.isEmpty() && !(running && chosen.contains(m_runIndex)));
-  m_runs->setEnabled(true);
+  m_history->updateButtons(running ? m_runIndex : -1);
 }
 
 bool DesignPanel::exportPlot(const QString& path, QString* error) const {

@@ -34,6 +34,8 @@ namespace ui {
 
 class ProjectDocument;
 class DesignPlots;
+class RunHistory;
+class StructureTab;
 class DesignSpaceModel;
 class IndexWeightsModel;
 class SettingsForm;
@@ -74,7 +76,7 @@ public:
   /// Draws these runs' best fitness in the convergence plot, dashed, over the shown run's.
   void setOverlaidRuns(const QList<int>& runs);
   QList<int> overlaidRuns() const { return m_overlaid; }
-  QTableWidget* runsTable() const { return m_runs; }
+  QTableWidget* runsTable() const;
   /// If a run is active: asks whether to stop it (unless `ask` is false), stops it, waits and
   /// records it. False when the user chose to keep it running.
   bool finishBeforeClosing(bool ask = true);
@@ -111,12 +113,12 @@ public:
   /// the template and frees its lengths and masses as structureSettings() does.
   bool newGenericArm();
   /// The structures of the run shown or running, best first, one row each.
-  QTableWidget* structuresTable() const { return m_structures; }
+  QTableWidget* structuresTable() const;
   /// Adds the best design of structure `row` to the project (undoable).
   bool addStructure(int row);
   /// Writes the structure table (format by the suffix).
   bool exportStructures(const QString& path, QString* error = nullptr) const;
-  QCheckBox* structureFreeBox() const { return m_structureFree; }
+  QCheckBox* structureFreeBox() const;
 
 signals:
   /// The design to show over the template in 3D changed (throttled to a few per second).
@@ -138,7 +140,6 @@ private:
   void fillRuns();
   void onDesignsChanged();
   void drawOverlays();
-  QList<int> selectedRuns() const;
   void clearPlots();
   void appendReports(const QVector<GenerationReport>& batch);
   void onFinished(bool stopped);
@@ -150,9 +151,6 @@ private:
   /// The run whose structures the table shows (running, or the one shown).
   std::optional<DesignRun> structureRun() const;
   void fillStructures(const std::vector<StructureBest>& structures);
-  /// The structure tab's choices over the template and the design space table's free
-  /// quantities (throws std::invalid_argument saying what is wrong).
-  std::vector<DesignChoice> structureChoices() const;
   /// Puts the structure tab's choices into the design space table (or clears them when the
   /// tab's box is off); false, with the reason shown, when the tab's values are wrong.
   bool applyStructure();
@@ -163,7 +161,6 @@ private:
   std::optional<DesignRun> m_stored; ///< the project's run shown (for Continue and the plots)
   int m_runIndex = -1;               ///< its index in the project's runs (-1: none, or new)
   QList<int> m_overlaid;             ///< runs whose convergence is drawn over it
-  bool m_fillingRuns = false;
   QElapsedTimer m_sinceShown;
   bool m_recorded = false;   ///< the finished run is in the project
   int m_firstGeneration = 0; ///< of the current run (a continued run starts later)
@@ -186,26 +183,12 @@ private:
   QComboBox* m_driveObjective = nullptr;
   SettingsForm* m_form = nullptr; ///< the settings fields' editors
   QDoubleSpinBox* m_pathStep = nullptr;
-  QCheckBox* m_structureFree = nullptr;
-  QSpinBox* m_minJoints = nullptr;
-  QSpinBox* m_maxJoints = nullptr;
-  QCheckBox* m_chooseTypes = nullptr;
-  QLineEdit* m_twists = nullptr;
-  QDoubleSpinBox* m_reach = nullptr;
-  QCheckBox* m_fewerJoints = nullptr;
-  QCheckBox* m_preferClosedForm = nullptr;
-  QPushButton* m_newGeneric = nullptr;
-  QTableWidget* m_structures = nullptr;
-  QPushButton* m_addStructure = nullptr;
-  QPushButton* m_exportStructures = nullptr;
-  std::vector<StructureBest> m_structureList;
+  StructureTab* m_structureTab = nullptr;
   DesignSpaceModel* m_spaceModel = nullptr;
   IndexWeightsModel* m_indexModel = nullptr;
   QTableView* m_space = nullptr;
   QTableView* m_indices = nullptr;
-  QTableWidget* m_runs = nullptr;
-  QPushButton* m_deleteRun = nullptr;
-  QPushButton* m_compareRuns = nullptr;
+  RunHistory* m_history = nullptr;
   // run
   QPushButton* m_start = nullptr;
   QPushButton* m_pause = nullptr;
