@@ -71,8 +71,8 @@ QDoubleSpinBox* spin(double lo, double hi, int decimals, const QString& suffix, 
 
 } // namespace
 
-TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, RobotView* view, QWidget* parent)
-    : QWidget(parent), m_doc(doc), m_view(view) {
+TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, QWidget* parent)
+    : QWidget(parent), m_doc(doc) {
   m_segments = new QTableWidget(0, Columns);
   m_segments->setObjectName("trajectorySegments");
   m_segments->setHorizontalHeaderLabels({tr("Kind"), tr("Speed"), tr("Accel."), tr("Time [s]"),
@@ -381,7 +381,7 @@ void TrajectoryPanel::replan() {
   ++m_generation;
   if (!robot || !task.path) {
     m_result.reset();
-    m_view->setSweptPath({});
+    emit sweptPathChanged({});
     m_events->clear();
     m_time->setRange(0, 0);
     m_summary->setText(!task.path ? tr("The task has no path. Add Path makes one LIN segment per "
@@ -414,7 +414,7 @@ void TrajectoryPanel::showOutcome(const Outcome& o) {
   m_events->clear();
   if (!o.error.isEmpty()) {
     m_result.reset();
-    m_view->setSweptPath({});
+    emit sweptPathChanged({});
     m_time->setRange(0, 0);
     m_summary->setText(tr("Cannot plan the path: %1").arg(o.error));
     plot();
@@ -428,7 +428,7 @@ void TrajectoryPanel::showOutcome(const Outcome& o) {
   swept.reserve(r.samples.size());
   for (const TrajectorySample& s : r.samples)
     swept.push_back(s.target);
-  m_view->setSweptPath(swept);
+  emit sweptPathChanged(swept);
   QString text = tr("%1 s, %2 samples. ").arg(number(r.duration)).arg(r.samples.size());
   text += r.feasible() ? tr("Feasible: no branch jump, unreachable stretch, singularity or limit.")
                        : tr("Infeasible: %n event(s).", nullptr, static_cast<int>(r.events.size()));
@@ -489,7 +489,7 @@ void TrajectoryPanel::showSample(int index) {
   updateCursor(index);
   if (!m_result || index < 0 || index >= static_cast<int>(m_result->samples.size())) return;
   const TrajectorySample& s = m_result->samples[static_cast<std::size_t>(index)];
-  if (m_robot.dof() == s.q.size()) m_view->setRobot(m_robot, s.q);
+  if (m_robot.dof() == s.q.size()) emit poseToShow(m_robot, s.q);
 }
 
 void TrajectoryPanel::updateCursor(int index) {

@@ -6,7 +6,6 @@
 // along it in the 3D view with a time slider.
 
 #include "trajectory/trajectory.hpp"
-#include "ui/view3d/robot_view.hpp"
 
 #include <QFutureWatcher>
 #include <QTimer>
@@ -33,7 +32,7 @@ class ProjectDocument;
 class TrajectoryPanel : public QWidget {
   Q_OBJECT
 public:
-  TrajectoryPanel(ProjectDocument* doc, RobotView* view, QWidget* parent = nullptr);
+  explicit TrajectoryPanel(ProjectDocument* doc, QWidget* parent = nullptr);
   ~TrajectoryPanel() override;
 
   /// The latest plan of the current robot on the task's path (nullptr: none yet, or no path).
@@ -58,6 +57,10 @@ public:
 
 signals:
   void planned(); ///< a new plan (or the message why there is none) is shown
+  /// Scene data for the 3D view (the main window routes it): the tool's path of the plan
+  /// (empty: none), and the arm at the shown sample.
+  void sweptPathChanged(const std::vector<Eigen::Vector3d>& points);
+  void poseToShow(const ms::Robot& robot, const Eigen::VectorXd& q);
   void message(const QString& text);
 
 private:
@@ -75,7 +78,6 @@ private:
   void updateCursor(int index);
 
   ProjectDocument* m_doc;
-  RobotView* m_view;
   QWidget* m_pathBox = nullptr;
   QTableWidget* m_segments = nullptr;
   QDoubleSpinBox* m_payloadMass = nullptr;

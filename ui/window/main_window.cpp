@@ -542,13 +542,13 @@ void MainWindow::buildDocks() {
   };
 
   auto workspacePane = [this] {
-    m_workspacePanel = new WorkspacePanel(&m_doc, m_view, this);
+    m_workspacePanel = new WorkspacePanel(&m_doc, this);
     connect(m_workspacePanel, &WorkspacePanel::message, this, &MainWindow::log);
     return m_workspacePanel;
   };
 
   auto trajectoryPane = [this, &taskTabs] {
-    m_trajectoryPanel = new TrajectoryPanel(&m_doc, m_view, this);
+    m_trajectoryPanel = new TrajectoryPanel(&m_doc, this);
     // The path is part of the task: its editor is the Task dock's second tab.
     taskTabs->addTab(m_trajectoryPanel->takePathEditor(), tr("Path"));
     connect(m_trajectoryPanel, &TrajectoryPanel::message, this, &MainWindow::log);
@@ -578,13 +578,27 @@ void MainWindow::buildDocks() {
       {"dockDrives", tr("Drives"), Qt::BottomDockWidgetArea, "bottom", drivesPane},
   });
   m_docks.dock("dockOptimisation")->raise();
-
-  connect(&m_overlay, &DesignOverlay::poseReady, this,
-          [this](const Robot& design, const Eigen::VectorXd& q) { m_view->setGhostRobot(design, q); });
-  connect(&m_overlay, &DesignOverlay::cleared, this, [this] { m_view->clearGhostRobot(); });
+  routeScene();
   connect(&m_doc, &ProjectDocument::projectReset, this, [this] {
     m_overlay.setDesign(std::nullopt);
     updateGhost();
+  });
+}
+
+void MainWindow::routeScene() {
+  // The one place where what the docks publish reaches the 3D view's layers: the design drawn
+  // over the robot, the trajectory's swept path and pose, the workspace's cloud.
+  connect(&m_overlay, &DesignOverlay::poseReady, m_view,
+          [this](const Robot& design, const Eigen::VectorXd& q) { m_view->setGhostRobot(design, q); });
+  connect(&m_overlay, &DesignOverlay::cleared, m_view, [this] { m_view->clearGhostRobot(); });
+  connect(m_trajectoryPanel, &TrajectoryPanel::sweptPathChanged, m_view, &RobotView::setSweptPath);
+  connect(m_trajectoryPanel, &TrajectoryPanel::poseToShow, m_view,
+          [this](const Robot& robot, const Eigen::VectorXd& q) { m_view->setRobot(robot, q); });
+  connect(m_workspacePanel, &WorkspacePanel::cloudChanged, m_view, &RobotView::setWorkspaceCloud);
+  connect(m_workspacePanel, &WorkspacePanel::cloudCleared, m_view, &RobotView::clearWorkspaceCloud);
+  connect(m_workspacePanel, &WorkspacePanel::frameRequested, m_view, [this] {
+    // The first estimates of a run frame the cloud with the robot (it is often far larger).
+    if (m_view->workspacePointsShown() > 0) m_view->resetCamera();
   });
 }
 

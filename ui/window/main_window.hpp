@@ -105,6 +105,8 @@ private:
   void buildActions();
   void buildMenus();
   void buildDocks();
+  /// Connects what the docks publish for the 3D view to its layers.
+  void routeScene();
   void log(const QString& message);
   void exportViewPng();
   void importWaypoints();

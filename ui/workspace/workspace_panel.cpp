@@ -61,8 +61,8 @@ QString estimate(const Estimate& e) {
 
 } // namespace
 
-WorkspacePanel::WorkspacePanel(ProjectDocument* doc, RobotView* view, QWidget* parent)
-    : QWidget(parent), m_doc(doc), m_view(view) {
+WorkspacePanel::WorkspacePanel(ProjectDocument* doc, QWidget* parent)
+    : QWidget(parent), m_doc(doc) {
   // Settings.
   m_samples = new QSpinBox;
   m_samples->setObjectName("workspaceSamples");
@@ -207,7 +207,7 @@ WorkspacePanel::WorkspacePanel(ProjectDocument* doc, RobotView* view, QWidget* p
   connect(doc, &ProjectDocument::projectReset, this, [this] {
     stop();
     m_result.reset();
-    m_view->clearWorkspaceCloud();
+    emit cloudCleared();
     m_exportCloud->setEnabled(false);
     m_exportTable->setEnabled(false);
     m_table->clearContents();
@@ -431,9 +431,9 @@ void WorkspacePanel::showResult(std::shared_ptr<const WorkspaceResult> result) {
   m_exportTable->setEnabled(true);
   redrawCloud();
   // The first estimates of a run frame the cloud with the robot (it is often far larger).
-  if (m_framedGeneration != m_generation && m_view->workspacePointsShown() > 0) {
+  if (m_framedGeneration != m_generation && m_result->cloud.size() > 0 && m_show->isChecked()) {
     m_framedGeneration = m_generation;
-    m_view->resetCamera();
+    emit frameRequested();
   }
   emit updated();
 }
@@ -441,7 +441,7 @@ void WorkspacePanel::showResult(std::shared_ptr<const WorkspaceResult> result) {
 void WorkspacePanel::redrawCloud() {
   updateSection();
   if (!m_result || !m_show->isChecked() || m_result->cloud.size() == 0) {
-    m_view->clearWorkspaceCloud();
+    emit cloudCleared();
     return;
   }
   CloudDisplay display;
@@ -454,7 +454,7 @@ void WorkspacePanel::redrawCloud() {
     const double lo = m_result->bounds.min()(axis), hi = m_result->bounds.max()(axis);
     display.sectionCoordinate = lo + (hi - lo) * m_sectionAt->value() / 1000.0;
   }
-  m_view->setWorkspaceCloud(m_result->cloud, display);
+  emit cloudChanged(m_result->cloud, display);
 }
 
 void WorkspacePanel::updateSection() {

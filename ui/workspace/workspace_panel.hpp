@@ -4,7 +4,7 @@
 // the sampled cloud in the 3D view coloured by a chosen index (log scale, sections), stores the
 // task region in the project (undoably), and exports the cloud and the table.
 
-#include "ui/view3d/robot_view.hpp"
+#include "ui/view3d/robot_scene.hpp" // CloudDisplay: the cloud layer's data
 #include "workspace/workspace.hpp"
 
 #include <QFutureWatcher>
@@ -33,7 +33,7 @@ class ProjectDocument;
 class WorkspacePanel : public QWidget {
   Q_OBJECT
 public:
-  WorkspacePanel(ProjectDocument* doc, RobotView* view, QWidget* parent = nullptr);
+  explicit WorkspacePanel(ProjectDocument* doc, QWidget* parent = nullptr);
   ~WorkspacePanel() override; ///< stops a running analysis and waits for it
 
   /// Starts an analysis of the current robot with the panel's settings; false (and a message)
@@ -57,6 +57,11 @@ signals:
   /// New estimates are shown (each snapshot and the final result).
   void updated();
   void message(const QString& text);
+  /// Scene data for the 3D view (the main window routes it): the cloud as the panel's
+  /// settings show it, or none; and, once per run, its first shown estimates to be framed.
+  void cloudChanged(const ms::WorkspaceCloud& cloud, const ms::ui::CloudDisplay& display);
+  void cloudCleared();
+  void frameRequested();
 
 private:
   struct Outcome {
@@ -71,7 +76,6 @@ private:
   void clearRegion();
 
   ProjectDocument* m_doc;
-  RobotView* m_view;
   QSpinBox* m_samples = nullptr;
   QSpinBox* m_replicas = nullptr;
   QSpinBox* m_seed = nullptr;
