@@ -300,21 +300,24 @@ int runDesign(const Options& o) {
     out.designs.push_back(run);
   }
   saveProject(out, o.out, outputMode(o.overwrite));
+  const auto drivesText = [&]() -> std::string {
+    if (!run.settings.drives.use) return {};
+    const auto& d = run.best.drives;
+    if (!d) return ", drives not sized (the path has events)";
+    if (d->failures == 0)
+      return ", drives " + text(d->mass, 4) + " kg at worst " + utilisationText(d->utilisation);
+    return ", no passing drive for " + std::to_string(d->failures) + " joint" +
+           (d->failures == 1 ? "" : "s");
+  };
   std::cerr << (run.stopped ? "stopped; " : "") << "best fitness " << text(run.bestFitness)
             << " (QEP " << text(run.best.qep) << ", " << run.best.reached << " of "
             << l.project.task.waypoints.size() << " waypoints reached"
-            << (run.settings.gci.use ? ", GCI " + text(run.best.gci) : std::string())
-            << (run.settings.path.use ? ", " + std::to_string(run.best.pathEvents) + " path events"
-                                      : std::string())
-            << (!run.settings.drives.use      ? std::string()
-                : run.best.driveFailures == 0 ? ", drives " + text(run.best.driveMass, 4) +
-                                                    " kg at worst " +
-                                                    utilisationText(run.best.driveUtilisation)
-                : run.best.driveFailures > 0
-                    ? ", no passing drive for " + std::to_string(run.best.driveFailures) +
-                          " joint" + (run.best.driveFailures == 1 ? "" : "s")
-                    : ", drives not sized (the path has events)")
-            << ") after "
+            << (run.settings.gci.use && run.best.gci ? ", GCI " + text(*run.best.gci)
+                                                     : std::string())
+            << (run.settings.path.use && run.best.pathEvents
+                    ? ", " + std::to_string(*run.best.pathEvents) + " path events"
+                    : std::string())
+            << drivesText() << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
   if (!run.structures.empty()) {
     std::cerr << run.structures.size() << " structures kept; the best:\n";

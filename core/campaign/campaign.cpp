@@ -113,10 +113,14 @@ void compareEvaluation(std::vector<std::string>& out, const std::string& what,
   for (std::size_t k = 0; k < kIndexCount; ++k)
     compareNumber(out, what + ".indices." + std::string(indexName(kAllIndices[k])), a.indices[k],
                   b.indices[k]);
-  compareNumber(out, what + ".gci", a.gci, b.gci);
-  compareNumber(out, what + ".path_events", a.pathEvents, b.pathEvents);
-  compareNumber(out, what + ".drive_mass", a.driveMass, b.driveMass);
-  compareNumber(out, what + ".drive_failures", a.driveFailures, b.driveFailures);
+  // Not computed reads as NaN (or -1 for counts), on both sides alike.
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  compareNumber(out, what + ".gci", a.gci.value_or(kNone), b.gci.value_or(kNone));
+  compareNumber(out, what + ".path_events", a.pathEvents.value_or(-1), b.pathEvents.value_or(-1));
+  compareNumber(out, what + ".drive_mass", a.drives ? a.drives->mass : kNone,
+                b.drives ? b.drives->mass : kNone);
+  compareNumber(out, what + ".drive_failures", a.drives ? a.drives->failures : -1,
+                b.drives ? b.drives->failures : -1);
 }
 
 void compareVector(std::vector<std::string>& out, const std::string& what,

@@ -64,11 +64,7 @@ PathEvaluation evaluatePath(const Robot& robot, const Task& task, const PathEval
 void applyPath(const PathEvaluation& path, DesignEvaluation& e) {
   e.pathEvents = path.events;
   e.indices = path.indices;
-  if (path.drives) {
-    e.driveMass = path.drives->mass;
-    e.driveUtilisation = path.drives->utilisation;
-    e.driveFailures = path.drives->failures;
-  }
+  if (path.drives) e.drives = path.drives;
 }
 
 double designGci(const Robot& robot, const Task& task, long samples, double L) {

@@ -14,6 +14,13 @@
 
 namespace ms {
 
+/// The drives' outcome on a path.
+struct PathDriveOutcome {
+  double mass = 0.0;        ///< [kg], of the sized or checked drives
+  double utilisation = 0.0; ///< the worst
+  int failures = 0;         ///< joints without a passing drive (at least 1 for a sizing that did not converge)
+};
+
 struct DesignEvaluation {
   double qep = 0.0;                ///< sum over waypoints of the squared (weighted) residual [m^2]
   int reached = 0;                 ///< waypoints within their tolerances
@@ -21,16 +28,14 @@ struct DesignEvaluation {
   int ikStarts = 0;                ///< numeric IK starts tried over the waypoints (0: closed form)
   int joints = 0;                  ///< the design's number of joints
   bool closedForm = false;         ///< every waypoint is one the closed-form IK solves
-  /// The design's GCI when the run asks for it (designGci()); NaN otherwise.
-  double gci = std::numeric_limits<double>::quiet_NaN();
-  /// Path mode: the events of the task's timed path (trajectory/trajectory.hpp; 0: feasible);
-  /// -1 when the path was not planned. `indices` are then the path's time means.
-  int pathEvents = -1;
-  /// Drive sizing (DriveTerm): the sized drives' total mass [kg] and worst utilisation, and the
-  /// joints without a passing pair (-1: not sized).
-  double driveMass = std::numeric_limits<double>::quiet_NaN();
-  double driveUtilisation = std::numeric_limits<double>::quiet_NaN();
-  int driveFailures = -1;
+  /// The design's GCI when the run asks for it (designGci(); NaN when no sample counts).
+  std::optional<double> gci;
+  /// Path mode: the events of the task's timed path (trajectory/trajectory.hpp; 0: feasible),
+  /// when it was planned. `indices` are then the path's time means.
+  std::optional<int> pathEvents;
+  /// Drive sizing (DriveTerm), when the drives were sized or checked on the path: their total
+  /// mass, worst utilisation and the joints without a passing pair.
+  std::optional<PathDriveOutcome> drives;
 };
 
 /// The evaluation of a design that is not a valid robot: QEP infinite, no index defined.
@@ -62,13 +67,6 @@ struct PathEvaluationOptions {
   double margin = 0.2;                       ///< the drives' safety margin
 };
 
-/// The drives' outcome on a path.
-struct PathDriveOutcome {
-  double mass = 0.0;        ///< [kg], of the sized or checked drives
-  double utilisation = 0.0; ///< the worst
-  int failures = 0;         ///< joints without a passing drive (at least 1 for a sizing that did not converge)
-};
-
 /// A design's timed path: its events, the criteria's time means and, when asked and the path
 /// has no event, what the drives do.
 struct PathEvaluation {
@@ -82,7 +80,7 @@ struct PathEvaluation {
 PathEvaluation evaluatePath(const Robot& robot, const Task& task, const PathEvaluationOptions& options);
 
 /// A design's evaluation in path mode: `path` replaces e's indices and sets its path events and
-/// drive fields (left unset without a drive outcome).
+/// drive outcome (left unset without one).
 void applyPath(const PathEvaluation& path, DesignEvaluation& e);
 
 /// Gosselin and Angeles' global conditioning index of a design for a task: the mean of 1/CN over

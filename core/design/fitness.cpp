@@ -36,14 +36,26 @@ namespace {
 
 /// The drives' value that the DriveTerm minimises.
 double driveValue(const DesignEvaluation& e, const DriveTerm& t) {
-  return t.objective == DriveTerm::Objective::Mass ? e.driveMass : e.driveUtilisation;
+  if (!e.drives) return std::numeric_limits<double>::quiet_NaN();
+  return t.objective == DriveTerm::Objective::Mass ? e.drives->mass : e.drives->utilisation;
 }
 
 /// How far a design without passing drives is from them: its worst utilisation (capped), or the
 /// cap when they were not sized.
 double driveShortfall(const DesignEvaluation& e) {
   constexpr double kCap = 1000.0;
-  return std::isfinite(e.driveUtilisation) ? std::min(e.driveUtilisation, kCap) : kCap;
+  return e.drives && std::isfinite(e.drives->utilisation) ? std::min(e.drives->utilisation, kCap)
+                                                          : kCap;
+}
+
+/// Drives were sized (or checked) and every joint has a passing one.
+bool drivesPass(const DesignEvaluation& e) {
+  return e.drives && e.drives->failures == 0;
+}
+
+/// The GCI as a score reads it (undefined when it was not computed).
+double gciOf(const DesignEvaluation& e) {
+  return e.gci.value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 } // namespace
@@ -76,14 +88,15 @@ double weightedFitness(const DesignEvaluation& e, const Task& task, const Fitnes
   for (const Waypoint& w : task.waypoints)
     tol2 += 2.0 * w.tolerance * w.tolerance; // position + weighted orientation
   if (e.qep > tol2) return 1e6 + e.qep;
-  if (s.path.use && e.pathEvents != 0) return 1e5 + std::max(e.pathEvents, 1);
-  if (s.drives.use && e.driveFailures != 0) return 1e4 + driveShortfall(e);
+  // A path not planned counts as one event; drives not sized as no passing drive.
+  if (s.path.use && e.pathEvents != 0) return 1e5 + std::max(e.pathEvents.value_or(1), 1);
+  if (s.drives.use && !drivesPass(e)) return 1e4 + driveShortfall(e);
   double score = 0.0;
   for (std::size_t k = 0; k < kIndexCount; ++k) {
     if (!s.useIndex[k]) continue;
     score += s.weights[k] * indexScore(s.directions[k], e.indices[k]);
   }
-  if (s.gci.use) score += s.gci.weight * indexScore(Better::Higher, e.gci);
+  if (s.gci.use) score += s.gci.weight * indexScore(Better::Higher, gciOf(e));
   if (s.drives.use) score += s.drives.weight * indexScore(Better::Lower, driveValue(e, s.drives));
   if (s.structure.joints) score += s.structure.jointsWeight * e.joints;
   if (s.structure.closedForm) score += s.structure.closedFormWeight * (e.closedForm ? 0.0 : 1.0);
@@ -97,15 +110,15 @@ double indexScore(Better better, double v) {
 
 std::vector<double> paretoObjectives(const DesignEvaluation& e, const FitnessSettings& s) {
   std::vector<double> f{std::isfinite(e.qep) ? e.qep : 1e300};
-  if (s.path.use) f.push_back(e.pathEvents < 0 ? kUnplannablePath : e.pathEvents);
+  if (s.path.use) f.push_back(e.pathEvents.value_or(kUnplannablePath));
   if (s.drives.use)
-    f.push_back(e.driveFailures == 0 ? indexScore(Better::Lower, driveValue(e, s.drives))
-                                     : 50.0 + driveShortfall(e));
+    f.push_back(drivesPass(e) ? indexScore(Better::Lower, driveValue(e, s.drives))
+                              : 50.0 + driveShortfall(e));
   for (std::size_t k = 0; k < kIndexCount; ++k) {
     if (!s.useIndex[k]) continue;
     f.push_back(indexScore(s.directions[k], e.indices[k]));
   }
-  if (s.gci.use) f.push_back(indexScore(Better::Higher, e.gci));
+  if (s.gci.use) f.push_back(indexScore(Better::Higher, gciOf(e)));
   if (s.structure.joints) f.push_back(e.joints);
   if (s.structure.closedForm) f.push_back(e.closedForm ? 0.0 : 1.0);
   return f;

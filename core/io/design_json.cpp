@@ -48,16 +48,16 @@ json evaluationJson(const DesignEvaluation& e) {
   for (const Criterion& c : criteria())
     idx[std::string(c.name)] = jsonNumber(e.indices[slot(c.id)]);
   json out{{"qep", jsonNumber(e.qep)}, {"reached", e.reached}, {"indices", idx}};
-  if (!std::isnan(e.gci)) out["gci"] = jsonNumber(e.gci);
-  if (e.pathEvents >= 0) out["path_events"] = e.pathEvents;
+  if (e.gci) out["gci"] = jsonNumber(*e.gci);
+  if (e.pathEvents) out["path_events"] = *e.pathEvents;
   if (e.joints > 0) {
     out["joints"] = e.joints;
     out["closed_form"] = e.closedForm;
   }
-  if (e.driveFailures >= 0)
-    out["drives"] = {{"mass", jsonNumber(e.driveMass)},
-                     {"utilisation", jsonNumber(e.driveUtilisation)},
-                     {"failures", e.driveFailures}};
+  if (e.drives)
+    out["drives"] = {{"mass", jsonNumber(e.drives->mass)},
+                     {"utilisation", jsonNumber(e.drives->utilisation)},
+                     {"failures", e.drives->failures}};
   return out;
 }
 
@@ -74,9 +74,9 @@ DesignEvaluation readEvaluation(const Node& node) {
   if (node.has("drives")) {
     const Node d = node.key("drives");
     d.requireObject({"mass", "utilisation", "failures"});
-    e.driveMass = d.need("mass").numberOrNull(kNaN);
-    e.driveUtilisation = d.need("utilisation").numberOrNull(kNaN);
-    e.driveFailures = static_cast<int>(d.need("failures").integer(0, kMaxJoints));
+    e.drives = PathDriveOutcome{d.need("mass").numberOrNull(kNaN),
+                                d.need("utilisation").numberOrNull(kNaN),
+                                static_cast<int>(d.need("failures").integer(0, kMaxJoints))};
   }
   if (node.has("path_events")) e.pathEvents = static_cast<int>(node.key("path_events").integer(0, kUnplannablePath));
   if (node.has("gci")) e.gci = node.key("gci").numberOrNull(kNaN);

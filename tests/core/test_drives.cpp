@@ -653,9 +653,9 @@ TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) 
       po.drives = PathDrives::Check;
       applyPath(evaluatePath(r, task, po), e);
       ASSERT_EQ(e.pathEvents, 0);
-      if (e.driveFailures != 0) continue;
+      if (!e.drives || e.drives->failures != 0) continue;
       ++passing;
-      lightest = std::min(lightest, e.driveMass);
+      lightest = std::min(lightest, e.drives->mass);
     }
   ASSERT_GT(passing, 0);
   ASSERT_LT(passing, 225);
@@ -680,8 +680,9 @@ TEST(DrivesInDesign, DriveChoicesAsGenesFindTheLightestPassingSetOfABruteForce) 
   job.settings.choices = {{ChoiceKind::Drive, 0, levels}, {ChoiceKind::Drive, 1, levels}};
   EXPECT_TRUE(validate(job).empty()) << validate(job).front().toString();
   const DesignRun run = DesignService(job).run();
-  EXPECT_EQ(run.best.driveFailures, 0);
-  EXPECT_EQ(run.best.driveMass, lightest);
+  ASSERT_TRUE(run.best.drives);
+  EXPECT_EQ(run.best.drives->failures, 0);
+  EXPECT_EQ(run.best.drives->mass, lightest);
   ASSERT_EQ(run.bestDrives.size(), 2u);
   EXPECT_EQ(run.bestDrives[0]->mass() + run.bestDrives[1]->mass(), lightest);
   // The designed robot has the chosen drives; the choices survive the project file.
@@ -725,9 +726,9 @@ TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDr
     po.drives = PathDrives::Size;
     po.catalogue = catalogue.get();
     applyPath(evaluatePath(r, task, po), e);
-    if (e.pathEvents != 0 || e.driveFailures != 0) continue;
-    lightest = std::min(lightest, e.driveMass);
-    if (k == 50) templMass = e.driveMass;
+    if (e.pathEvents != 0 || !e.drives || e.drives->failures != 0) continue;
+    lightest = std::min(lightest, e.drives->mass);
+    if (k == 50) templMass = e.drives->mass;
   }
   ASSERT_TRUE(std::isfinite(lightest));
   ASSERT_LT(lightest, templMass); // the trade exists: the template's link is too long
@@ -749,8 +750,9 @@ TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDr
   const DesignRun run = DesignService(job).run();
   ASSERT_EQ(run.bestDesign.size(), 1);
   EXPECT_EQ(run.best.pathEvents, 0);
-  EXPECT_EQ(run.best.driveFailures, 0);
-  EXPECT_EQ(run.best.driveMass, lightest);
+  ASSERT_TRUE(run.best.drives);
+  EXPECT_EQ(run.best.drives->failures, 0);
+  EXPECT_EQ(run.best.drives->mass, lightest);
   EXPECT_NEAR(run.bestFitness, std::log(lightest), 1e-12);
   // The designed robot carries the drives it was sized with.
   const Robot designed = designedRobot(run, templ, {templ});
@@ -763,7 +765,8 @@ TEST(DrivesInDesign, ARunTradesTheLinkLengthAgainstTheDriveMassAndKeepsTheBestDr
   const DesignRun back = designRunFromJson(designRunToJson(run));
   EXPECT_TRUE(back.settings.drives.use);
   EXPECT_EQ(back.settings.drives.margin, 0.2);
-  EXPECT_EQ(back.best.driveMass, lightest);
+  ASSERT_TRUE(back.best.drives);
+  EXPECT_EQ(back.best.drives->mass, lightest);
   ASSERT_EQ(back.bestDrives.size(), 2u);
   EXPECT_EQ(back.bestDrives[1]->motor.name, run.bestDrives[1]->motor.name);
   // Drive sizing needs path mode and a catalogue with a pair for every joint.

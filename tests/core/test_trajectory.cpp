@@ -545,7 +545,7 @@ TEST(TrajectoryInDesign, PathModeScoresFeasibilityAndThePathsIndexMeans) {
   EXPECT_FALSE(path.drives) << "not asked";
   DesignEvaluation e;
   applyPath(path, e);
-  EXPECT_EQ(e.driveFailures, -1); // not sized
+  EXPECT_FALSE(e.drives); // not sized
   TrajectoryOptions o;
   o.timeStep = 0.05;
   const TrajectoryResult plan = planTrajectory(r, task, o);

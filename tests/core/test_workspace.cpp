@@ -425,7 +425,8 @@ TEST(WorkspaceInDesign, ARunOnTheGciAloneEndsNearTheQuadraturesBestLength) {
   const DesignRun run = service.run();
   ASSERT_EQ(run.bestDesign.size(), 1);
   EXPECT_NEAR(run.bestDesign(0), bestR, 0.05);
-  EXPECT_NEAR(run.best.gci, bestG, 0.01 * bestG);
+  ASSERT_TRUE(run.best.gci);
+  EXPECT_NEAR(*run.best.gci, bestG, 0.01 * bestG);
   EXPECT_EQ(run.best.reached, 1);
 
   // The settings and the best design's GCI survive the project file.

@@ -162,7 +162,8 @@ private slots:
     QTRY_COMPARE_WITH_TIMEOUT(w.document()->designs().size(), std::size_t(1), 5000);
     const DesignRun& run = w.document()->designs().back();
     QVERIFY(run.settings.gci.use);
-    QVERIFY2(std::isfinite(run.best.gci) && run.best.gci > 0.0, qPrintable(QString::number(run.best.gci)));
+    const double gci = run.best.gci.value_or(std::numeric_limits<double>::quiet_NaN());
+    QVERIFY2(std::isfinite(gci) && gci > 0.0, qPrintable(QString::number(gci)));
     // A stored run shows its settings again, the GCI term included.
     use->setChecked(false);
     panel->setSettings(run.settings);

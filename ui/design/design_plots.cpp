@@ -296,9 +296,10 @@ bool DesignPlots::choose(int i, std::size_t waypoints) {
          << tr("%1 of %2 waypoints").arg(p.evaluation.reached).arg(waypoints);
   for (std::size_t k = 0; k < kIndexCount; ++k)
     values << QStringLiteral("%1 %2").arg(indexLabel(k)).arg(p.evaluation.indices[k], 0, 'g', 4);
-  if (!std::isnan(p.evaluation.gci))
-    values << QStringLiteral("GCI %1").arg(p.evaluation.gci, 0, 'g', 4);
-  if (p.evaluation.pathEvents >= 0) values << tr("%n path event(s)", nullptr, p.evaluation.pathEvents);
+  if (p.evaluation.gci && !std::isnan(*p.evaluation.gci))
+    values << QStringLiteral("GCI %1").arg(*p.evaluation.gci, 0, 'g', 4);
+  if (p.evaluation.pathEvents)
+    values << tr("%n path event(s)", nullptr, *p.evaluation.pathEvents);
   m_frontInfo->setText(
       tr("Design %1 of the front: %2.").arg(i + 1).arg(values.join(QStringLiteral(", "))));
   return true;
