@@ -412,7 +412,11 @@ PathComparison comparePaths(std::vector<const TrajectoryResult*> results) {
   return c;
 }
 
-TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const TrajectoryOptions& o) {
+namespace {
+
+/// Stage 0: what the request must be: a valid robot and task, one segment per pair of
+/// waypoints, a positive time step, a start of the robot's size.
+void checkRequest(const Robot& robot, const Task& task, const TrajectoryOptions& o) {
   requireValid(robot);
   requireValid(task);
   if (!task.path) throw std::invalid_argument("the task has no path: give its segments");
@@ -430,90 +434,127 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
   if (path.start && path.start->size() != n)
     throw std::invalid_argument("the path's start has " + std::to_string(path.start->size()) +
                                 " joint values; the robot has " + std::to_string(n) + " joints");
+}
 
-  TrajectoryResult out;
-  // The start branch and the characteristic length: the task analysis', unless given.
-  AnalysisOptions analysisOptions;
-  if (o.characteristicLength > 0.0) analysisOptions.characteristicLength = o.characteristicLength;
-  Task first = task;
-  first.waypoints.resize(1);
-  first.path.reset();
-  Eigen::VectorXd start;
-  if (path.start) {
-    start = *path.start;
-    out.characteristicLength =
-        o.characteristicLength > 0.0 ? o.characteristicLength : analyzeTask(robot, first, analysisOptions).characteristicLength;
-  } else {
-    const TaskAnalysis a = analyzeTask(robot, first, analysisOptions);
-    start = a.waypoints.front().q;
-    out.characteristicLength = a.characteristicLength;
+/// The part of a path planned at once: segment `first`, or a chain of LIN segments joined by
+/// blends (the segments first to last - 1, the waypoints first to last).
+struct PlanUnit {
+  std::size_t first = 0, last = 0;
+  bool chain() const { return last > first + 1; }
+};
+
+PlanUnit unitAt(const TaskPath& path, std::size_t k) {
+  const std::size_t segments = path.segments.size();
+  std::size_t last = k + 1;
+  while (last < segments && path.segments[last - 1].kind == SegmentKind::Lin &&
+         path.segments[last - 1].blend > 0.0 && path.segments[last].kind == SegmentKind::Lin)
+    ++last;
+  return {k, last};
+}
+
+/// A unit's motion: its tool path (LIN, CIRC, a chain) or joint travel (PTP) and the time law's
+/// profile along it, with the IK target's rows and tolerances.
+struct UnitMotion {
+  SegmentGeometry geometry;
+  MotionProfile profile;
+  Waypoint target;          ///< rows and tolerances; the position and orientation vary
+  std::vector<double> ends; ///< a chain: where each of its segments ends along the path
+  JointVector qStart, dq;   ///< PTP: the joints at the start and their travel
+  bool endReached = true;   ///< PTP: the IK reaches the end waypoint
+};
+
+/// The planning of one path: the stages share the robot, the task, the solvers and the result.
+class Planner {
+public:
+  Planner(const Robot& robot, const Task& task, const TrajectoryOptions& o)
+      : m_robot(robot), m_task(task), m_path(*task.path), m_o(o), m_n(robot.dof()),
+        m_loaded(withPayload(robot, m_path.payload)),
+        m_size(std::max(lengthScale(robot), 1e-9)), m_solver(o.ik), m_log(m_out.events) {}
+
+  TrajectoryResult run() {
+    start();
+    const std::size_t W = m_task.waypoints.size();
+    for (std::size_t k = 0; k < W - 1;) {
+      const PlanUnit unit = unitAt(m_path, k);
+      UnitMotion motion = motionOf(unit);
+      recordProfiles(unit, motion);
+      sample(unit, motion);
+      m_t0 += motion.profile.duration;
+      k = unit.last;
+    }
+    m_out.duration = m_t0;
+    evaluateSamples();
+    std::stable_sort(m_out.events.begin(), m_out.events.end(),
+                     [](const PathEvent& a, const PathEvent& b) { return a.time < b.time; });
+    return std::move(m_out);
   }
-  const double L = out.characteristicLength;
-  const Robot loaded = withPayload(robot, path.payload);
-  const double size = std::max(lengthScale(robot), 1e-9);
 
-  IkSolver solver(o.ik);
-  IndexData indexData;
-  DynamicsData dyn;
-  EventLog log(out.events);
-  JointVector q = start;
-  // The first waypoint itself, from the start.
-  bool firstReached = true;
-  {
-    const IkResult& r = solver.solve(robot, task.waypoints.front(), std::span<const JointVector>(&q, 1), 0);
-    firstReached = r.status == IkStatus::Converged;
-    if (firstReached) q = r.best.q;
+private:
+  /// Stage 1: the start branch and the characteristic length (the task analysis', unless
+  /// given), and the first waypoint solved from the start.
+  void start() {
+    AnalysisOptions analysisOptions;
+    if (m_o.characteristicLength > 0.0) analysisOptions.characteristicLength = m_o.characteristicLength;
+    Task first = m_task;
+    first.waypoints.resize(1);
+    first.path.reset();
+    Eigen::VectorXd start;
+    if (m_path.start) {
+      start = *m_path.start;
+      m_out.characteristicLength = m_o.characteristicLength > 0.0
+                                       ? m_o.characteristicLength
+                                       : analyzeTask(m_robot, first, analysisOptions).characteristicLength;
+    } else {
+      const TaskAnalysis a = analyzeTask(m_robot, first, analysisOptions);
+      start = a.waypoints.front().q;
+      m_out.characteristicLength = a.characteristicLength;
+    }
+    m_L = m_out.characteristicLength;
+    m_q = start;
+    const IkResult& r =
+        m_solver.solve(m_robot, m_task.waypoints.front(), std::span<const JointVector>(&m_q, 1), 0);
+    m_firstReached = r.status == IkStatus::Converged;
+    if (m_firstReached) m_q = r.best.q;
   }
 
-  double t0 = 0.0;
-  std::vector<SegmentGeometry> geometries;
-  std::vector<double> unitStart; ///< per segment: when the unit it is planned in starts
-  for (std::size_t k = 0; k < W - 1;) {
-    // The unit planned at once: segment k, or a chain of LIN segments joined by blends (the
-    // segments k to last - 1, the waypoints k to last).
-    std::size_t last = k + 1;
-    while (last < W - 1 && path.segments[last - 1].kind == SegmentKind::Lin &&
-           path.segments[last - 1].blend > 0.0 && path.segments[last].kind == SegmentKind::Lin)
-      ++last;
-    const bool chain = last > k + 1;
-    const PathSegment& seg = path.segments[k];
-    const Waypoint& a = task.waypoints[k];
-    const Waypoint& b = task.waypoints[last];
+  /// Stage 2: path geometry and time law of a unit.
+  UnitMotion motionOf(const PlanUnit& unit) {
+    const std::size_t k = unit.first, last = unit.last;
+    const PathSegment& seg = m_path.segments[k];
+    const Waypoint& a = m_task.waypoints[k];
+    const Waypoint& b = m_task.waypoints[last];
     const int ki = static_cast<int>(k);
-    ComponentMask rows = commonRows(a, task.waypoints[k + 1]);
+    ComponentMask rows = commonRows(a, m_task.waypoints[k + 1]);
     for (std::size_t j = k + 1; j < last; ++j)
-      rows = ComponentMask::fromBits(rows.bits() & commonRows(task.waypoints[j], task.waypoints[j + 1]).bits());
+      rows = ComponentMask::fromBits(
+          rows.bits() & commonRows(m_task.waypoints[j], m_task.waypoints[j + 1]).bits());
     if (rows.empty())
       throw std::invalid_argument(segmentName(ki) + ": its waypoints constrain no common component");
     if (seg.law.duration < 0.0 || !std::isfinite(seg.law.duration))
       throw std::invalid_argument(segmentName(ki) + ": the duration must not be negative");
-    Waypoint target;
-    target.constrained = rows;
-    target.tolerance = a.tolerance;
-    target.orientationTolerance = a.orientationTolerance;
+    UnitMotion m;
+    m.target.constrained = rows;
+    m.target.tolerance = a.tolerance;
+    m.target.orientationTolerance = a.orientationTolerance;
     for (std::size_t j = k + 1; j <= last; ++j) {
-      target.tolerance = std::min(target.tolerance, task.waypoints[j].tolerance);
-      target.orientationTolerance =
-          std::min(target.orientationTolerance, task.waypoints[j].orientationTolerance);
+      m.target.tolerance = std::min(m.target.tolerance, m_task.waypoints[j].tolerance);
+      m.target.orientationTolerance =
+          std::min(m.target.orientationTolerance, m_task.waypoints[j].orientationTolerance);
     }
-    std::vector<double> ends; // a chain: where each of its segments ends along the path
-
-    SegmentGeometry geometry;
-    JointVector qStart = q, dq = JointVector::Zero(n);
-    MotionProfile profile;
-    bool endReached = true;
+    m.qStart = m_q;
+    m.dq = JointVector::Zero(m_n);
     if (seg.kind == SegmentKind::Ptp) {
-      const IkResult& r = solver.solve(robot, b, std::span<const JointVector>(&qStart, 1), 0);
+      const IkResult& r = m_solver.solve(m_robot, b, std::span<const JointVector>(&m.qStart, 1), 0);
       JointVector qEnd = r.best.q;
-      endReached = r.status == IkStatus::Converged;
-      unwrapTowards(robot, qStart, qEnd);
-      dq = qEnd - qStart;
+      m.endReached = r.status == IkStatus::Converged;
+      unwrapTowards(m_robot, m.qStart, qEnd);
+      m.dq = qEnd - m.qStart;
       // Normalised to [0, 1]: the tightest of each joint's bounds over its own travel.
       double v = std::numeric_limits<double>::infinity(), acc = v;
-      for (int j = 0; j < n; ++j) {
-        const double travel = std::abs(dq(j));
+      for (int j = 0; j < m_n; ++j) {
+        const double travel = std::abs(m.dq(j));
         if (travel <= 0.0) continue;
-        const Joint& joint = robot.joints[static_cast<std::size_t>(j)];
+        const Joint& joint = m_robot.joints[static_cast<std::size_t>(j)];
         v = std::min(v, std::min(seg.law.speed, joint.velocityLimit) / travel);
         acc = std::min(acc, seg.law.acceleration / travel);
       }
@@ -521,245 +562,290 @@ TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const Traj
       if (std::isfinite(v)) {
         law.speed = v;
         law.acceleration = acc;
-        profile = MotionProfile::of(law, 1.0);
+        m.profile = MotionProfile::of(law, 1.0);
       }
-    } else if (chain) {
-      geometry = blendedChain(task, k, last, ends);
-      profile = MotionProfile::of(seg.law, geometry.distance);
+    } else if (unit.chain()) {
+      m.geometry = blendedChain(m_task, k, last, m.ends);
+      m.profile = MotionProfile::of(seg.law, m.geometry.distance);
     } else {
-      geometry = geometryOf(seg, a, b, ki);
-      profile = MotionProfile::of(seg.law, geometry.distance);
+      m.geometry = geometryOf(seg, a, b, ki);
+      m.profile = MotionProfile::of(seg.law, m.geometry.distance);
     }
-    // Every segment of a chain shares its profile; each starts where the path leaves the one
-    // before (the time found by bisection on the profile).
-    for (std::size_t j = k; j < last; ++j) {
-      double entered = t0;
-      if (j > k) {
-        double lo = 0.0, hi = profile.duration;
+    return m;
+  }
+
+  /// Every segment of a chain shares its profile; each starts where the path leaves the one
+  /// before (the time found by bisection on the profile).
+  void recordProfiles(const PlanUnit& unit, const UnitMotion& m) {
+    for (std::size_t j = unit.first; j < unit.last; ++j) {
+      double entered = m_t0;
+      if (j > unit.first) {
+        double lo = 0.0, hi = m.profile.duration;
         for (int it = 0; it < 60; ++it)
-          (profile.position(0.5 * (lo + hi)) < ends[j - k - 1] ? lo : hi) = 0.5 * (lo + hi);
-        entered = t0 + hi;
+          (m.profile.position(0.5 * (lo + hi)) < m.ends[j - unit.first - 1] ? lo : hi) = 0.5 * (lo + hi);
+        entered = m_t0 + hi;
       }
-      out.profiles.push_back(profile);
-      out.segmentStart.push_back(entered);
-      unitStart.push_back(t0);
-      geometries.push_back(geometry);
+      m_out.profiles.push_back(m.profile);
+      m_out.segmentStart.push_back(entered);
+      m_unitStart.push_back(m_t0);
+      m_geometries.push_back(m.geometry);
     }
-    const std::vector<double> times = sampleTimes(profile.duration, o.timeStep);
-    if (static_cast<long>(out.samples.size() + times.size()) > kMaxSamples)
+  }
+
+  /// Stage 3: IK along the path. The unit's samples (PTP: the joints interpolated; LIN, CIRC:
+  /// the IK at every time step, warm started from the sample before) with the reach and
+  /// branch-jump events; then, for LIN and CIRC, the joint speeds and accelerations by
+  /// differentiating q(t).
+  void sample(const PlanUnit& unit, UnitMotion& m) {
+    const std::size_t k = unit.first;
+    const int ki = static_cast<int>(k);
+    const PathSegment& seg = m_path.segments[k];
+    const std::vector<double> times = sampleTimes(m.profile.duration, m_o.timeStep);
+    if (static_cast<long>(m_out.samples.size() + times.size()) > kMaxSamples)
       throw std::invalid_argument("the path takes more than " + std::to_string(kMaxSamples) +
                                   " samples at this time step; take a larger one");
-    const std::size_t firstSample = out.samples.size();
+    const std::size_t firstSample = m_out.samples.size();
     // Segment k's first sample is segment k-1's last: the segment holds the others.
     for (std::size_t i = k == 0 ? 0 : 1; i < times.size(); ++i) {
       const double t = times[i];
       TrajectorySample s;
-      s.time = t0 + t;
+      s.time = m_t0 + t;
       s.segment = ki;
-      if (chain) {
-        const double sPos = profile.position(t);
+      if (unit.chain()) {
+        const double sPos = m.profile.position(t);
         std::size_t j = 0;
-        while (j + 1 < ends.size() && sPos >= ends[j])
+        while (j + 1 < m.ends.size() && sPos >= m.ends[j])
           ++j;
         s.segment = static_cast<int>(k + j);
       }
-      const long index = static_cast<long>(out.samples.size());
+      const long index = static_cast<long>(m_out.samples.size());
       if (seg.kind == SegmentKind::Ptp) {
-        const double f = profile.position(t);
-        s.q = qStart + f * dq;
-        s.qd = profile.speed(t) * dq;
-        s.qdd = profile.accelerationAt(t) * dq;
-        forwardKinematics(robot, s.q, dyn.kin);
-        s.target = dyn.kin.tool.translation();
-        s.reached = i == 0 ? firstReached : i + 1 < times.size() || endReached;
+        const double f = m.profile.position(t);
+        s.q = m.qStart + f * m.dq;
+        s.qd = m.profile.speed(t) * m.dq;
+        s.qdd = m.profile.accelerationAt(t) * m.dq;
+        forwardKinematics(m_robot, s.q, m_dyn.kin);
+        s.target = m_dyn.kin.tool.translation();
+        s.reached = i == 0 ? m_firstReached : i + 1 < times.size() || m.endReached;
       } else {
-        const double sPos = profile.position(t);
-        target.position = geometry.position(sPos);
-        if (geometry.orientation) target.rpy = rpyFromRotation(geometry.rotation(sPos));
-        s.target = target.position;
-        const IkResult& r = solver.solve(robot, target, std::span<const JointVector>(&q, 1), 0);
+        const double sPos = m.profile.position(t);
+        m.target.position = m.geometry.position(sPos);
+        if (m.geometry.orientation) m.target.rpy = rpyFromRotation(m.geometry.rotation(sPos));
+        s.target = m.target.position;
+        const IkResult& r = m_solver.solve(m_robot, m.target, std::span<const JointVector>(&m_q, 1), 0);
         s.q = r.best.q;
-        unwrapTowards(robot, q, s.q);
+        unwrapTowards(m_robot, m_q, s.q);
         s.reached = r.status == IkStatus::Converged;
         if (!s.reached)
-          log.add(r.status == IkStatus::JointLimit ? PathEvent::Kind::JointLimit
-                                                   : PathEvent::Kind::Unreachable,
-                  -1, index, s, 0.0, 0.0,
-                  r.status == IkStatus::JointLimit
-                      ? "the joint limits keep the tool from the path"
-                      : "the tool cannot reach the path");
+          m_log.add(r.status == IkStatus::JointLimit ? PathEvent::Kind::JointLimit
+                                                     : PathEvent::Kind::Unreachable,
+                    -1, index, s, 0.0, 0.0,
+                    r.status == IkStatus::JointLimit
+                        ? "the joint limits keep the tool from the path"
+                        : "the tool cannot reach the path");
       }
       if (!s.reached && seg.kind == SegmentKind::Ptp)
-        log.add(PathEvent::Kind::Unreachable, -1, index, s, 0.0, 0.0,
-                i == 0 ? "the IK does not reach the first waypoint"
-                       : "the IK does not reach the segment's end waypoint");
+        m_log.add(PathEvent::Kind::Unreachable, -1, index, s, 0.0, 0.0,
+                  i == 0 ? "the IK does not reach the first waypoint"
+                         : "the IK does not reach the segment's end waypoint");
       // A joint that moves too far in one step: the IK changed branch.
       if (index > 0) {
-        const JointVector& before = out.samples.back().q;
-        for (int j = 0; j < n; ++j) {
-          const double limit =
-              robot.joints[static_cast<std::size_t>(j)].isRevolute() ? o.maxJointStep : o.maxJointStep * size;
+        const JointVector& before = m_out.samples.back().q;
+        for (int j = 0; j < m_n; ++j) {
+          const double limit = m_robot.joints[static_cast<std::size_t>(j)].isRevolute()
+                                   ? m_o.maxJointStep
+                                   : m_o.maxJointStep * m_size;
           const double step = std::abs(s.q(j) - before(j));
           if (step > limit)
-            log.add(PathEvent::Kind::BranchJump, j, index, s, step, limit,
-                    jointLabel(robot, j) + " moves " + fmt(step) + " in one time step: the IK "
-                    "changed branch or the path crosses a singularity");
+            m_log.add(PathEvent::Kind::BranchJump, j, index, s, step, limit,
+                      jointLabel(m_robot, j) + " moves " + fmt(step) + " in one time step: the IK "
+                      "changed branch or the path crosses a singularity");
         }
       }
-      q = s.q;
-      out.samples.push_back(std::move(s));
+      m_q = s.q;
+      m_out.samples.push_back(std::move(s));
     }
-    // LIN and CIRC: the joint speeds and accelerations by differentiating q(t).
-    if (seg.kind != SegmentKind::Ptp) {
-      const std::size_t begin = k == 0 ? firstSample : firstSample - 1, end = out.samples.size();
-      for (std::size_t i = begin; i < end; ++i) {
-        TrajectorySample& s = out.samples[i];
-        s.qd = JointVector::Zero(n);
-        s.qdd = JointVector::Zero(n);
-        if (end - begin < 2) continue;
-        if (i == begin || i + 1 == end) { // at rest: qd = 0, qdd one-sided
-          const TrajectorySample& other = out.samples[i == begin ? i + 1 : i - 1];
-          const double h = std::abs(other.time - s.time);
-          s.qdd = 2.0 * (other.q - s.q) / (h * h);
-          continue;
-        }
-        const TrajectorySample& p = out.samples[i - 1];
-        const TrajectorySample& nx = out.samples[i + 1];
-        const double h1 = s.time - p.time, h2 = nx.time - s.time;
-        s.qd = (-h2 / (h1 * (h1 + h2))) * p.q + ((h2 - h1) / (h1 * h2)) * s.q +
-               (h1 / (h2 * (h1 + h2))) * nx.q;
-        s.qdd = 2.0 * (h1 * nx.q - (h1 + h2) * s.q + h2 * p.q) / (h1 * h2 * (h1 + h2));
-      }
-    }
-    t0 += profile.duration;
-    k = last;
+    if (seg.kind != SegmentKind::Ptp)
+      differentiate(k == 0 ? firstSample : firstSample - 1, m_out.samples.size());
   }
-  out.duration = t0;
 
-  // Torques, indices, singularities, limits and statistics, sample by sample.
-  out.joints.assign(static_cast<std::size_t>(n), {});
-  for (int j = 0; j < n; ++j) {
-    out.joints[static_cast<std::size_t>(j)].velocityLimit = robot.joints[static_cast<std::size_t>(j)].velocityLimit;
-    out.joints[static_cast<std::size_t>(j)].effortLimit = robot.joints[static_cast<std::size_t>(j)].effortLimit;
-  }
-  std::vector<double> effortSquared(static_cast<std::size_t>(n), 0.0);
-  PerIndex<double> indexSum{}, indexWeight{};
-  for (auto& x : out.indices) {
-    x.min = std::numeric_limits<double>::infinity();
-    x.max = -std::numeric_limits<double>::infinity();
-  }
-  double previousDet = 0.0, previousTime = 0.0;
-  double worstResidual = 0.0, fastest = 0.0;
-  const std::size_t N = out.samples.size();
-  for (std::size_t i = 0; i < N; ++i) {
-    TrajectorySample& s = out.samples[i];
-    const long index = static_cast<long>(i);
-    const std::size_t k = static_cast<std::size_t>(s.segment);
-    const ComponentMask rows = commonRows(task.waypoints[k], task.waypoints[k + 1]);
-    s.tau = torquesWithPayload(robot, dyn, path.payload, s.q, s.qd, s.qdd);
-    s.indices = evaluateIndices(loaded, indexData, s.q, {rows, L});
-    // Trapezoidal weights over time for the means and the RMS.
-    const double w = 0.5 * ((i + 1 < N ? out.samples[i + 1].time : s.time) -
-                            (i > 0 ? out.samples[i - 1].time : s.time));
-    for (std::size_t x = 0; x < kIndexCount; ++x) {
-      const double v = s.indices.value(kAllIndices[x]);
-      if (std::isnan(v)) continue;
-      IndexPathStatistics& st = out.indices[x];
-      st.min = std::min(st.min, v);
-      st.max = std::max(st.max, v);
-      ++st.defined;
-      if (std::isfinite(v)) {
-        indexSum[x] += w * v;
-        indexWeight[x] += w;
+  /// The joint speeds and accelerations of samples [begin, end) by differentiating q(t): at
+  /// rest at both ends (qd = 0, qdd one-sided), second-order differences between.
+  void differentiate(std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      TrajectorySample& s = m_out.samples[i];
+      s.qd = JointVector::Zero(m_n);
+      s.qdd = JointVector::Zero(m_n);
+      if (end - begin < 2) continue;
+      if (i == begin || i + 1 == end) {
+        const TrajectorySample& other = m_out.samples[i == begin ? i + 1 : i - 1];
+        const double h = std::abs(other.time - s.time);
+        s.qdd = 2.0 * (other.q - s.q) / (h * h);
+        continue;
       }
+      const TrajectorySample& p = m_out.samples[i - 1];
+      const TrajectorySample& nx = m_out.samples[i + 1];
+      const double h1 = s.time - p.time, h2 = nx.time - s.time;
+      s.qd = (-h2 / (h1 * (h1 + h2))) * p.q + ((h2 - h1) / (h1 * h2)) * s.q +
+             (h1 / (h2 * (h1 + h2))) * nx.q;
+      s.qdd = 2.0 * (h1 * nx.q - (h1 + h2) * s.q + h2 * p.q) / (h1 * h2 * (h1 + h2));
     }
-    const double inverseCn = s.indices.flags.jacobianSingular ? 0.0 : 1.0 / s.indices.cn;
-    if (inverseCn < o.singularInverseCn)
-      log.add(PathEvent::Kind::Singularity, -1, index, s, inverseCn, o.singularInverseCn,
-              "1/CN falls to " + fmt(inverseCn) + ": the arm is at a singularity");
-    if (indexData.Jt.rows() == indexData.Jt.cols() && indexData.Jt.rows() > 0) {
-      const double det = indexData.Jt.determinant();
-      if (i > 0 && det * previousDet < 0.0 && out.samples[i - 1].segment == s.segment &&
-          inverseCn >= o.singularInverseCn) {
-        // det J changes sign between two samples: a crossing, at the linear interpolation.
-        PathEvent e;
-        e.kind = PathEvent::Kind::Singularity;
-        e.time = e.endTime = previousTime + (s.time - previousTime) * previousDet / (previousDet - det);
-        e.segment = s.segment;
-        e.position = s.target;
-        e.limit = o.singularInverseCn;
-        e.message = "det J changes sign: the path crosses a singularity";
-        log.instant(e);
-      }
-      previousDet = det;
+  }
+
+  /// Stage 4: torques, indices, singularities, limits and statistics, sample by sample.
+  void evaluateSamples() {
+    const int n = m_n;
+    TrajectoryResult& out = m_out;
+    out.joints.assign(static_cast<std::size_t>(n), {});
+    for (int j = 0; j < n; ++j) {
+      out.joints[static_cast<std::size_t>(j)].velocityLimit = m_robot.joints[static_cast<std::size_t>(j)].velocityLimit;
+      out.joints[static_cast<std::size_t>(j)].effortLimit = m_robot.joints[static_cast<std::size_t>(j)].effortLimit;
     }
-    previousTime = s.time;
-    // The tool's velocity from the time law against J qd (LIN and CIRC).
-    const PathSegment& seg = path.segments[k];
-    if (seg.kind != SegmentKind::Ptp && i > 0) {
-      const SegmentGeometry& g = geometries[k];
-      const MotionProfile& profile = out.profiles[k];
-      const double local = s.time - unitStart[k];
-      const double sPos = profile.position(local), sd = profile.speed(local);
-      const Eigen::Vector3d v = g.linearVelocity(sPos, sd);
-      const Eigen::Vector3d wv = g.angularVelocity(sPos, sd);
-      const Eigen::Matrix<double, 6, 1> Jqd = indexData.J * s.qd;
-      double residual = 0.0, norm = 0.0;
-      for (int c = 0; c < 3; ++c)
-        if (rows.has(static_cast<ComponentMask::Component>(c))) {
-          residual += std::pow(Jqd(c) - v(c), 2);
-          norm += v(c) * v(c);
+    std::vector<double> effortSquared(static_cast<std::size_t>(n), 0.0);
+    PerIndex<double> indexSum{}, indexWeight{};
+    for (auto& x : out.indices) {
+      x.min = std::numeric_limits<double>::infinity();
+      x.max = -std::numeric_limits<double>::infinity();
+    }
+    double previousDet = 0.0, previousTime = 0.0;
+    double worstResidual = 0.0, fastest = 0.0;
+    const std::size_t N = out.samples.size();
+    for (std::size_t i = 0; i < N; ++i) {
+      TrajectorySample& s = out.samples[i];
+      const long index = static_cast<long>(i);
+      const std::size_t k = static_cast<std::size_t>(s.segment);
+      const ComponentMask rows = commonRows(m_task.waypoints[k], m_task.waypoints[k + 1]);
+      s.tau = torquesWithPayload(m_robot, m_dyn, m_path.payload, s.q, s.qd, s.qdd);
+      s.indices = evaluateIndices(m_loaded, m_indexData, s.q, {rows, m_L});
+      // Trapezoidal weights over time for the means and the RMS.
+      const double w = 0.5 * ((i + 1 < N ? out.samples[i + 1].time : s.time) -
+                              (i > 0 ? out.samples[i - 1].time : s.time));
+      for (std::size_t x = 0; x < kIndexCount; ++x) {
+        const double v = s.indices.value(kAllIndices[x]);
+        if (std::isnan(v)) continue;
+        IndexPathStatistics& st = out.indices[x];
+        st.min = std::min(st.min, v);
+        st.max = std::max(st.max, v);
+        ++st.defined;
+        if (std::isfinite(v)) {
+          indexSum[x] += w * v;
+          indexWeight[x] += w;
         }
-      if (rows.has(ComponentMask::Roll) && rows.has(ComponentMask::Pitch) && rows.has(ComponentMask::Yaw)) {
-        residual += (Jqd.tail<3>() - wv).squaredNorm();
-        norm += wv.squaredNorm();
       }
-      worstResidual = std::max(worstResidual, std::sqrt(residual));
-      fastest = std::max(fastest, std::sqrt(norm));
+      const double inverseCn = s.indices.flags.jacobianSingular ? 0.0 : 1.0 / s.indices.cn;
+      if (inverseCn < m_o.singularInverseCn)
+        m_log.add(PathEvent::Kind::Singularity, -1, index, s, inverseCn, m_o.singularInverseCn,
+                  "1/CN falls to " + fmt(inverseCn) + ": the arm is at a singularity");
+      if (m_indexData.Jt.rows() == m_indexData.Jt.cols() && m_indexData.Jt.rows() > 0) {
+        const double det = m_indexData.Jt.determinant();
+        if (i > 0 && det * previousDet < 0.0 && out.samples[i - 1].segment == s.segment &&
+            inverseCn >= m_o.singularInverseCn) {
+          // det J changes sign between two samples: a crossing, at the linear interpolation.
+          PathEvent e;
+          e.kind = PathEvent::Kind::Singularity;
+          e.time = e.endTime = previousTime + (s.time - previousTime) * previousDet / (previousDet - det);
+          e.segment = s.segment;
+          e.position = s.target;
+          e.limit = m_o.singularInverseCn;
+          e.message = "det J changes sign: the path crosses a singularity";
+          m_log.instant(e);
+        }
+        previousDet = det;
+      }
+      previousTime = s.time;
+      // The tool's velocity from the time law against J qd (LIN and CIRC).
+      const PathSegment& seg = m_path.segments[k];
+      if (seg.kind != SegmentKind::Ptp && i > 0) {
+        const SegmentGeometry& g = m_geometries[k];
+        const MotionProfile& profile = out.profiles[k];
+        const double local = s.time - m_unitStart[k];
+        const double sPos = profile.position(local), sd = profile.speed(local);
+        const Eigen::Vector3d v = g.linearVelocity(sPos, sd);
+        const Eigen::Vector3d wv = g.angularVelocity(sPos, sd);
+        const Eigen::Matrix<double, 6, 1> Jqd = m_indexData.J * s.qd;
+        double residual = 0.0, norm = 0.0;
+        for (int c = 0; c < 3; ++c)
+          if (rows.has(static_cast<ComponentMask::Component>(c))) {
+            residual += std::pow(Jqd(c) - v(c), 2);
+            norm += v(c) * v(c);
+          }
+        if (rows.has(ComponentMask::Roll) && rows.has(ComponentMask::Pitch) && rows.has(ComponentMask::Yaw)) {
+          residual += (Jqd.tail<3>() - wv).squaredNorm();
+          norm += wv.squaredNorm();
+        }
+        worstResidual = std::max(worstResidual, std::sqrt(residual));
+        fastest = std::max(fastest, std::sqrt(norm));
+      }
+      for (int j = 0; j < n; ++j) {
+        JointPathStatistics& js = out.joints[static_cast<std::size_t>(j)];
+        const double speed = std::abs(s.qd(j)), effort = std::abs(s.tau(j));
+        js.peakSpeed = std::max(js.peakSpeed, speed);
+        js.peakEffort = std::max(js.peakEffort, effort);
+        effortSquared[static_cast<std::size_t>(j)] += w * s.tau(j) * s.tau(j);
+        if (speed > js.velocityLimit)
+          m_log.add(PathEvent::Kind::VelocityLimit, j, index, s, speed, js.velocityLimit,
+                    jointLabel(m_robot, j) + " moves faster than its velocity limit");
+        if (effort > js.effortLimit)
+          m_log.add(PathEvent::Kind::EffortLimit, j, index, s, effort, js.effortLimit,
+                    jointLabel(m_robot, j) + " needs more than its effort limit");
+        const auto margin = [](double peak, double limit) {
+          return std::isfinite(limit) && limit > 0.0 ? 1.0 - peak / limit : 1.0;
+        };
+        const double sm = margin(speed, js.velocityLimit), em = margin(effort, js.effortLimit);
+        if (sm < out.worstMargin) {
+          out.worstMargin = sm, out.worstJoint = j, out.worstTime = s.time, out.worstIsEffort = false;
+        }
+        if (em < out.worstMargin) {
+          out.worstMargin = em, out.worstJoint = j, out.worstTime = s.time, out.worstIsEffort = true;
+        }
+      }
     }
     for (int j = 0; j < n; ++j) {
       JointPathStatistics& js = out.joints[static_cast<std::size_t>(j)];
-      const double speed = std::abs(s.qd(j)), effort = std::abs(s.tau(j));
-      js.peakSpeed = std::max(js.peakSpeed, speed);
-      js.peakEffort = std::max(js.peakEffort, effort);
-      effortSquared[static_cast<std::size_t>(j)] += w * s.tau(j) * s.tau(j);
-      if (speed > js.velocityLimit)
-        log.add(PathEvent::Kind::VelocityLimit, j, index, s, speed, js.velocityLimit,
-                jointLabel(robot, j) + " moves faster than its velocity limit");
-      if (effort > js.effortLimit)
-        log.add(PathEvent::Kind::EffortLimit, j, index, s, effort, js.effortLimit,
-                jointLabel(robot, j) + " needs more than its effort limit");
-      const auto margin = [](double peak, double limit) {
-        return std::isfinite(limit) && limit > 0.0 ? 1.0 - peak / limit : 1.0;
-      };
-      const double sm = margin(speed, js.velocityLimit), em = margin(effort, js.effortLimit);
-      if (sm < out.worstMargin) {
-        out.worstMargin = sm, out.worstJoint = j, out.worstTime = s.time, out.worstIsEffort = false;
-      }
-      if (em < out.worstMargin) {
-        out.worstMargin = em, out.worstJoint = j, out.worstTime = s.time, out.worstIsEffort = true;
-      }
+      js.rmsEffort = out.duration > 0.0 ? std::sqrt(effortSquared[static_cast<std::size_t>(j)] / out.duration)
+                                        : (N ? std::abs(out.samples.front().tau(j)) : 0.0);
+      js.speedMargin = std::isfinite(js.velocityLimit) ? 1.0 - js.peakSpeed / js.velocityLimit : 1.0;
+      js.effortMargin = std::isfinite(js.effortLimit) ? 1.0 - js.peakEffort / js.effortLimit : 1.0;
     }
-  }
-  for (int j = 0; j < n; ++j) {
-    JointPathStatistics& js = out.joints[static_cast<std::size_t>(j)];
-    js.rmsEffort = out.duration > 0.0 ? std::sqrt(effortSquared[static_cast<std::size_t>(j)] / out.duration)
-                                      : (N ? std::abs(out.samples.front().tau(j)) : 0.0);
-    js.speedMargin = std::isfinite(js.velocityLimit) ? 1.0 - js.peakSpeed / js.velocityLimit : 1.0;
-    js.effortMargin = std::isfinite(js.effortLimit) ? 1.0 - js.peakEffort / js.effortLimit : 1.0;
-  }
-  for (std::size_t x = 0; x < kIndexCount; ++x) {
-    IndexPathStatistics& st = out.indices[x];
-    if (st.defined == 0) {
-      st.min = st.max = st.mean = std::numeric_limits<double>::quiet_NaN();
-      continue;
+    for (std::size_t x = 0; x < kIndexCount; ++x) {
+      IndexPathStatistics& st = out.indices[x];
+      if (st.defined == 0) {
+        st.min = st.max = st.mean = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      st.mean = indexWeight[x] > 0.0 ? indexSum[x] / indexWeight[x] : st.max;
     }
-    st.mean = indexWeight[x] > 0.0 ? indexSum[x] / indexWeight[x] : st.max;
+    out.velocityConsistency = fastest > 0.0 ? worstResidual / fastest : 0.0;
   }
-  out.velocityConsistency = fastest > 0.0 ? worstResidual / fastest : 0.0;
-  std::stable_sort(out.events.begin(), out.events.end(),
-                   [](const PathEvent& a, const PathEvent& b) { return a.time < b.time; });
-  return out;
+
+  const Robot& m_robot;
+  const Task& m_task;
+  const TaskPath& m_path;
+  const TrajectoryOptions& m_o;
+  const int m_n;
+  const Robot m_loaded;  ///< the robot carrying the payload, for the dynamic indices
+  const double m_size;   ///< the robot's length scale: a prismatic joint's step limit
+  IkSolver m_solver;
+  IndexData m_indexData;
+  DynamicsData m_dyn;
+  TrajectoryResult m_out;
+  EventLog m_log;
+  double m_L = 0.0;
+  JointVector m_q;            ///< the joints at the last sample (the IK's warm start)
+  bool m_firstReached = true; ///< the IK reaches the first waypoint
+  double m_t0 = 0.0;          ///< when the unit being planned starts
+  std::vector<SegmentGeometry> m_geometries; ///< per segment: its unit's geometry
+  std::vector<double> m_unitStart;           ///< per segment: when its unit starts
+};
+
+} // namespace
+
+TrajectoryResult planTrajectory(const Robot& robot, const Task& task, const TrajectoryOptions& o) {
+  // In stages (Planner): the start, then per unit (a segment or a blended chain) its geometry
+  // and time law, the IK along it with its events, then the dynamics, indices and events of
+  // every sample and the statistics.
+  checkRequest(robot, task, o);
+  return Planner(robot, task, o).run();
 }
 
 } // namespace ms
