@@ -210,10 +210,15 @@ double workspaceSectionArea(const WorkspaceResult& result, int axis, double coor
   return static_cast<double>(count) * result.resolution * result.resolution;
 }
 
-WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
-                                 const std::function<void(long, long)>& progress,
-                                 const StopPause* control,
-                                 const std::function<void(const WorkspaceResult&)>& snapshot) {
+namespace {
+
+/// The joint ranges sampled: [lo, lo + span] per joint (a revolute joint without limits: a turn).
+struct JointRanges {
+  std::array<double, kMaxJoints> lo{}, span{};
+};
+
+/// Stage 0: what the request must be; the joint ranges it samples.
+JointRanges checkRequest(const Robot& robot, const WorkspaceOptions& o) {
   if (const auto problems = validate(robot); !problems.empty())
     throw std::invalid_argument("workspace: robot '" + robot.name + "' is not valid: " +
                                 problems.front().toString());
@@ -226,162 +231,216 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
   if (o.rows.empty()) throw std::invalid_argument("workspace: no rows selected");
   if (!(o.resolution >= 0.0) || !std::isfinite(o.resolution))
     throw std::invalid_argument("workspace: the resolution must be positive (or 0: automatic)");
-  const int n = robot.dof();
-  std::array<double, kMaxJoints> lo{}, span{};
-  for (int i = 0; i < n; ++i) {
+  JointRanges r;
+  for (int i = 0; i < robot.dof(); ++i) {
     const Joint& j = robot.joints[static_cast<std::size_t>(i)];
     const bool finite = std::isfinite(j.lower) && std::isfinite(j.upper);
     if (!finite && !j.isRevolute())
       throw std::invalid_argument("workspace: joint " + std::to_string(i + 1) + " ('" + j.name +
                                   "') is prismatic without limits; give it a stroke");
-    lo[static_cast<std::size_t>(i)] = finite ? j.lower : -pi;
-    span[static_cast<std::size_t>(i)] = finite ? j.upper - j.lower : 2.0 * pi;
+    r.lo[static_cast<std::size_t>(i)] = finite ? j.lower : -pi;
+    r.span[static_cast<std::size_t>(i)] = finite ? j.upper - j.lower : 2.0 * pi;
   }
+  return r;
+}
 
-  WorkspaceResult out;
-  out.replicas = o.replicas;
-  out.rows = o.rows;
-  const double scale = std::max(lengthScale(robot), 1e-9);
-
-  // Is the tool point in a plane (a planar arm)? 64 pseudo-random configurations tell.
-  {
-    std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ull);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::vector<Eigen::Vector3d> p;
-    KinematicsData kin;
-    JointVector q(n);
-    for (int k = 0; k < 64; ++k) {
-      for (int i = 0; i < n; ++i)
-        q(i) = lo[static_cast<std::size_t>(i)] + unit(rng) * span[static_cast<std::size_t>(i)];
-      forwardKinematics(robot, q, kin);
-      p.push_back(kin.tool.translation());
-    }
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& x : p)
-      mean += x;
-    mean /= static_cast<double>(p.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& x : p)
-      cov += (x - mean) * (x - mean).transpose();
-    cov /= static_cast<double>(p.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    const double tiny = 1e-18 * scale * scale;
-    if (eig.eigenvalues()(0) < tiny && eig.eigenvalues()(1) > tiny) {
-      out.dimensions = 2;
-      out.planeOrigin = mean;
-      out.planeAxes = {eig.eigenvectors().col(2).normalized(), eig.eigenvectors().col(1).normalized()};
-    }
-    // The default cell: about 20 samples per cell over the box of these points, within
-    // [size / 256, size / 16].
-    Eigen::AlignedBox3d box;
-    for (const auto& x : p) {
-      const Eigen::Vector3d r = x - mean;
-      box.extend(out.dimensions == 2
-                     ? Eigen::Vector3d(out.planeAxes[0].dot(r), out.planeAxes[1].dot(r), 0.0)
-                     : r);
-    }
-    double measure = 1.0;
-    for (int c = 0; c < out.dimensions; ++c)
-      measure *= std::max(box.sizes()(c), scale / 256.0);
-    const double automatic = std::clamp(
-        std::pow(measure * 20.0 / static_cast<double>(o.samples), 1.0 / out.dimensions),
-        scale / 256.0, scale / 16.0);
-    out.resolution = o.resolution > 0.0 ? o.resolution : automatic;
+/// Stage 1: the workspace's shape from 64 pseudo-random configurations: whether the tool point
+/// is in a plane (a planar arm: its origin and axes), and the cell size (the given one, or about
+/// 20 samples per cell over the box of these points, within [size / 256, size / 16]).
+void findShape(const Robot& robot, const WorkspaceOptions& o, const JointRanges& ranges,
+               double scale, WorkspaceResult& out) {
+  const int n = robot.dof();
+  std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ull);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> p;
+  KinematicsData kin;
+  JointVector q(n);
+  for (int k = 0; k < 64; ++k) {
+    for (int i = 0; i < n; ++i)
+      q(i) = ranges.lo[static_cast<std::size_t>(i)] + unit(rng) * ranges.span[static_cast<std::size_t>(i)];
+    forwardKinematics(robot, q, kin);
+    p.push_back(kin.tool.translation());
   }
-  const double h = out.resolution;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& x : p)
+    mean += x;
+  mean /= static_cast<double>(p.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& x : p)
+    cov += (x - mean) * (x - mean).transpose();
+  cov /= static_cast<double>(p.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const double tiny = 1e-18 * scale * scale;
+  if (eig.eigenvalues()(0) < tiny && eig.eigenvalues()(1) > tiny) {
+    out.dimensions = 2;
+    out.planeOrigin = mean;
+    out.planeAxes = {eig.eigenvectors().col(2).normalized(), eig.eigenvectors().col(1).normalized()};
+  }
+  Eigen::AlignedBox3d box;
+  for (const auto& x : p) {
+    const Eigen::Vector3d r = x - mean;
+    box.extend(out.dimensions == 2
+                   ? Eigen::Vector3d(out.planeAxes[0].dot(r), out.planeAxes[1].dot(r), 0.0)
+                   : r);
+  }
+  double measure = 1.0;
+  for (int c = 0; c < out.dimensions; ++c)
+    measure *= std::max(box.sizes()(c), scale / 256.0);
+  const double automatic = std::clamp(
+      std::pow(measure * 20.0 / static_cast<double>(o.samples), 1.0 / out.dimensions),
+      scale / 256.0, scale / 16.0);
+  out.resolution = o.resolution > 0.0 ? o.resolution : automatic;
+}
 
-  // The characteristic length for mixed rows: the given one, or the best over 256 samples.
-  const long perReplica = o.samples / o.replicas;
-  const long chunksPerReplica = (perReplica + kChunk - 1) / kChunk;
-  const long chunks = chunksPerReplica * o.replicas;
-  const long total = perReplica * o.replicas;
-  std::vector<std::array<std::uint64_t, kMaxJoints>> shift(static_cast<std::size_t>(o.replicas));
-  {
+/// The joint-space samples: `replicas` scrambled Sobol sequences (or pseudo-random ones) of
+/// one seed, in chunks.
+class SampleSource {
+public:
+  SampleSource(const WorkspaceOptions& o, int joints) : m_o(o), m_n(joints) {
+    m_shift.resize(static_cast<std::size_t>(o.replicas));
     std::mt19937_64 rng(o.seed);
-    for (auto& s : shift)
+    for (auto& s : m_shift)
       for (auto& v : s)
         v = rng();
   }
-  // The sample `index` of replica `replica` into q (joint values within the ranges).
-  const auto fillChunk = [&](int replica, long first, long count, std::vector<double>& u) {
-    u.resize(static_cast<std::size_t>(count * n));
-    if (o.sequence == SampleSequence::Sobol) {
-      boost::random::sobol gen(static_cast<std::size_t>(n));
+  /// Samples first .. first + count - 1 of replica `replica` as unit-cube coordinates into u.
+  void fill(int replica, long first, long count, std::vector<double>& u) const {
+    u.resize(static_cast<std::size_t>(count * m_n));
+    if (m_o.sequence == SampleSequence::Sobol) {
+      boost::random::sobol gen(static_cast<std::size_t>(m_n));
       gen.seed(static_cast<std::uint64_t>(first));
       for (long k = 0; k < count; ++k)
-        for (int i = 0; i < n; ++i) {
-          const std::uint64_t x = gen() ^ shift[static_cast<std::size_t>(replica)][static_cast<std::size_t>(i)];
-          u[static_cast<std::size_t>(k * n + i)] = static_cast<double>(x >> 11) * 0x1.0p-53;
+        for (int i = 0; i < m_n; ++i) {
+          const std::uint64_t x = gen() ^ m_shift[static_cast<std::size_t>(replica)][static_cast<std::size_t>(i)];
+          u[static_cast<std::size_t>(k * m_n + i)] = static_cast<double>(x >> 11) * 0x1.0p-53;
         }
     } else {
-      std::seed_seq seq{o.seed, static_cast<std::uint64_t>(replica), static_cast<std::uint64_t>(first)};
+      std::seed_seq seq{m_o.seed, static_cast<std::uint64_t>(replica), static_cast<std::uint64_t>(first)};
       std::mt19937_64 rng(seq);
       for (auto& v : u)
         v = static_cast<double>(rng() >> 11) * 0x1.0p-53;
     }
-  };
-  const bool mixed = o.indices && needsCharacteristicLength(o.rows);
-  out.characteristicLength = 1.0;
-  if (mixed) {
-    if (o.characteristicLength > 0.0) {
-      out.characteristicLength = o.characteristicLength;
-    } else {
-      std::vector<double> u;
-      fillChunk(0, 0, 256, u);
-      std::vector<Eigen::VectorXd> qs;
-      for (long k = 0; k < 256; ++k) {
-        Eigen::VectorXd q(n);
-        for (int i = 0; i < n; ++i)
-          q(i) = lo[static_cast<std::size_t>(i)] + u[static_cast<std::size_t>(k * n + i)] * span[static_cast<std::size_t>(i)];
-        qs.push_back(q);
-      }
-      IndexData data;
-      out.characteristicLength = optimalCharacteristicLength(robot, data, qs, o.rows);
-    }
   }
-  const IndexOptions indexOptions{o.rows, out.characteristicLength};
 
-  // Per-sample storage, by sample index: the quantities (NaN when undefined or outside the
-  // region), the cell key (-1 outside), the point.
-  std::vector<float> values(static_cast<std::size_t>(total * kWorkspaceQuantities));
-  std::vector<std::int64_t> keys(static_cast<std::size_t>(total), -1);
-  std::vector<float> points(o.keepCloud ? static_cast<std::size_t>(total * 3) : 0u);
-  std::vector<ChunkSums> sums(static_cast<std::size_t>(chunks));
+private:
+  const WorkspaceOptions& m_o;
+  const int m_n;
+  std::vector<std::array<std::uint64_t, kMaxJoints>> m_shift;
+};
 
-  WorkerPool pool(o.threads);
-  std::vector<IndexData> data(static_cast<std::size_t>(pool.size()));
-  std::vector<std::vector<double>> unit(static_cast<std::size_t>(pool.size()));
-  ProgressThrottle report(progress, total);
+/// One analysis: sampling in chunks on a worker pool, then the statistics and the cells.
+class WorkspaceRun {
+public:
+  WorkspaceRun(const Robot& robot, const WorkspaceOptions& o, const JointRanges& ranges,
+               WorkspaceResult header)
+      : m_robot(robot), m_o(o), m_ranges(ranges), m_n(robot.dof()), m_source(o, robot.dof()),
+        m_header(std::move(header)), m_h(m_header.resolution), m_perReplica(o.samples / o.replicas),
+        m_chunks((m_perReplica + kChunk - 1) / kChunk * o.replicas),
+        m_total(m_perReplica * o.replicas) {}
 
-  // Items run chunk-major (item = chunk * replicas + replica): every prefix of the items holds
-  // about as many samples of each replica, so a snapshot's intervals mean something.
-  const auto sample = [&](int worker, int item) {
-    const int replica = static_cast<int>(item % o.replicas);
-    const long chunk = item / o.replicas;
-    const long first = chunk * kChunk, count = std::min(kChunk, perReplica - first);
-    std::vector<double>& u = unit[static_cast<std::size_t>(worker)];
-    fillChunk(replica, first, count, u);
-    IndexData& d = data[static_cast<std::size_t>(worker)];
-    ChunkSums& s = sums[static_cast<std::size_t>(item)];
-    JointVector q(n);
+  /// Stage 2: the characteristic length for mixed rows: the given one, or the best over 256
+  /// samples (1 when the rows do not mix).
+  void chooseCharacteristicLength() {
+    const bool mixed = m_o.indices && needsCharacteristicLength(m_o.rows);
+    m_header.characteristicLength = 1.0;
+    if (!mixed) return;
+    if (m_o.characteristicLength > 0.0) {
+      m_header.characteristicLength = m_o.characteristicLength;
+      return;
+    }
+    std::vector<double> u;
+    m_source.fill(0, 0, 256, u);
+    std::vector<Eigen::VectorXd> qs;
+    for (long k = 0; k < 256; ++k)
+      qs.push_back(configuration(u, k));
+    IndexData data;
+    m_header.characteristicLength = optimalCharacteristicLength(m_robot, data, qs, m_o.rows);
+  }
+
+  /// Stages 3 and 4: samples every chunk (in rounds with a snapshot after each when asked),
+  /// and combines them.
+  WorkspaceResult run(const std::function<void(long, long)>& progress, const StopPause* control,
+                      const std::function<void(const WorkspaceResult&)>& snapshot) {
+    m_indexOptions = {m_o.rows, m_header.characteristicLength};
+    m_values.assign(static_cast<std::size_t>(m_total * kWorkspaceQuantities), 0.0f);
+    m_keys.assign(static_cast<std::size_t>(m_total), -1);
+    m_points.assign(m_o.keepCloud ? static_cast<std::size_t>(m_total * 3) : 0u, 0.0f);
+    m_sums.assign(static_cast<std::size_t>(m_chunks), {});
+    WorkerPool pool(m_o.threads);
+    m_data.assign(static_cast<std::size_t>(pool.size()), {});
+    m_unit.assign(static_cast<std::size_t>(pool.size()), {});
+    ProgressThrottle report(progress, m_total);
+    const auto sample = [&](int worker, int item) { sampleItem(worker, item, report); };
+    if (!snapshot) {
+      pool.run(static_cast<int>(m_chunks), sample, control);
+      return combine();
+    }
+    // In rounds: the first about 1/64 of the chunks, doubling up to an eighth, then eighths.
+    long begin = 0;
+    while (begin < m_chunks) {
+      const long step = std::max({std::min(begin, (m_chunks + 7) / 8), m_chunks / 64,
+                                  static_cast<long>(pool.size()), 1L});
+      const long end = std::min(m_chunks, begin + step);
+      const bool finished = pool.run(
+          static_cast<int>(end - begin),
+          [&](int worker, int item) { sample(worker, static_cast<int>(begin) + item); }, control);
+      begin = end;
+      if (!finished || begin == m_chunks) break;
+      snapshot(combine());
+    }
+    return combine();
+  }
+
+private:
+  /// Sample k of unit-cube coordinates u as joint values within the ranges.
+  JointVector configuration(const std::vector<double>& u, long k) const {
+    JointVector q(m_n);
+    for (int i = 0; i < m_n; ++i)
+      q(i) = m_ranges.lo[static_cast<std::size_t>(i)] +
+             u[static_cast<std::size_t>(k * m_n + i)] * m_ranges.span[static_cast<std::size_t>(i)];
+    return q;
+  }
+
+  /// The cell of tool point p (in the plane's coordinates for a planar arm).
+  std::int64_t cellAt(const Eigen::Vector3d& p) const {
+    if (m_header.dimensions == 2) {
+      const Eigen::Vector3d r = p - m_header.planeOrigin;
+      return cellKey(static_cast<std::int64_t>(std::floor(m_header.planeAxes[0].dot(r) / m_h)),
+                     static_cast<std::int64_t>(std::floor(m_header.planeAxes[1].dot(r) / m_h)), 0);
+    }
+    return cellKey(static_cast<std::int64_t>(std::floor(p.x() / m_h)),
+                   static_cast<std::int64_t>(std::floor(p.y() / m_h)),
+                   static_cast<std::int64_t>(std::floor(p.z() / m_h)));
+  }
+
+  /// Stage 3: one work item, a chunk of one replica. Items run chunk-major (item = chunk *
+  /// replicas + replica): every prefix of the items holds about as many samples of each
+  /// replica, so a snapshot's intervals mean something.
+  void sampleItem(int worker, int item, ProgressThrottle& report) {
+    const int replica = static_cast<int>(item % m_o.replicas);
+    const long chunk = item / m_o.replicas;
+    const long first = chunk * kChunk, count = std::min(kChunk, m_perReplica - first);
+    std::vector<double>& u = m_unit[static_cast<std::size_t>(worker)];
+    m_source.fill(replica, first, count, u);
+    IndexData& d = m_data[static_cast<std::size_t>(worker)];
+    ChunkSums& s = m_sums[static_cast<std::size_t>(item)];
     for (long k = 0; k < count; ++k) {
-      for (int i = 0; i < n; ++i)
-        q(i) = lo[static_cast<std::size_t>(i)] + u[static_cast<std::size_t>(k * n + i)] * span[static_cast<std::size_t>(i)];
+      const JointVector q = configuration(u, k);
       IndexValues v;
-      if (o.indices) {
-        v = evaluateIndices(robot, d, q, indexOptions);
+      if (m_o.indices) {
+        v = evaluateIndices(m_robot, d, q, m_indexOptions);
       } else {
-        forwardKinematics(robot, q, d.dyn.kin); // the reachable workspace alone
+        forwardKinematics(m_robot, q, d.dyn.kin); // the reachable workspace alone
         v.cn = v.cnFrobenius = v.km = v.fm = v.msv = v.dm = v.di = kNaN;
       }
       const Eigen::Vector3d p = d.dyn.kin.tool.translation();
-      const long index = static_cast<long>(replica) * perReplica + first + k;
+      const long index = static_cast<long>(replica) * m_perReplica + first + k;
       ++s.evaluated;
-      float* row = values.data() + index * kWorkspaceQuantities;
-      if (o.keepCloud)
+      float* row = m_values.data() + index * kWorkspaceQuantities;
+      if (m_o.keepCloud)
         for (int c = 0; c < 3; ++c)
-          points[static_cast<std::size_t>(index * 3 + c)] = static_cast<float>(p(c));
-      if (o.region && !o.region->contains(p)) {
+          m_points[static_cast<std::size_t>(index * 3 + c)] = static_cast<float>(p(c));
+      if (m_o.region && !m_o.region->contains(p)) {
         for (int c = 0; c < kWorkspaceQuantities; ++c)
           row[c] = std::numeric_limits<float>::quiet_NaN();
         continue;
@@ -398,42 +457,42 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
         ++s.count[static_cast<std::size_t>(c)];
       }
       // KM is |det J| for a square task Jacobian, sqrt(det(J J^T)) otherwise.
-      if (o.indices) {
+      if (m_o.indices) {
         s.weight += v.km;
         s.weightedInverseCn += v.km * x[kWorkspaceInverseCn];
       }
-      std::int64_t key;
-      if (out.dimensions == 2) {
-        const Eigen::Vector3d r = p - out.planeOrigin;
-        key = cellKey(static_cast<std::int64_t>(std::floor(out.planeAxes[0].dot(r) / h)),
-                      static_cast<std::int64_t>(std::floor(out.planeAxes[1].dot(r) / h)), 0);
-      } else {
-        key = cellKey(static_cast<std::int64_t>(std::floor(p.x() / h)),
-                      static_cast<std::int64_t>(std::floor(p.y() / h)),
-                      static_cast<std::int64_t>(std::floor(p.z() / h)));
-      }
-      keys[static_cast<std::size_t>(index)] = key;
+      m_keys[static_cast<std::size_t>(index)] = cellAt(p);
     }
     s.done = true;
     report.add(count);
-  };
+  }
 
-  // Combine in a fixed order: the result does not depend on which thread did what. Chunks not
-  // sampled (stopped, or beyond a snapshot) are left out.
-  const auto combine = [&, header = out]() {
-    WorkspaceResult res = header;
-    std::vector<std::array<double, kWorkspaceQuantities>> replicaSum(static_cast<std::size_t>(o.replicas));
-    std::vector<std::array<long, kWorkspaceQuantities>> replicaCount(static_cast<std::size_t>(o.replicas));
-    std::vector<double> replicaWeight(static_cast<std::size_t>(o.replicas)),
-        replicaWeighted(static_cast<std::size_t>(o.replicas));
-    std::vector<long> replicaInRegion(static_cast<std::size_t>(o.replicas));
-    for (long c = 0; c < chunks; ++c) {
-      const ChunkSums& s = sums[static_cast<std::size_t>(c)];
+  /// Stage 4: the result of the chunks sampled so far, combined in a fixed order (it does not
+  /// depend on which thread did what); chunks not sampled (stopped, or beyond a snapshot) are
+  /// left out.
+  WorkspaceResult combine() const {
+    WorkspaceResult res = m_header;
+    statistics(res);
+    cells(res);
+    if (m_o.keepCloud) cloud(res);
+    return res;
+  }
+
+  /// The quantities' means with their intervals over the replicas, their observed range and
+  /// percentiles, and the two GCIs.
+  void statistics(WorkspaceResult& res) const {
+    const std::size_t replicas = static_cast<std::size_t>(m_o.replicas);
+    std::vector<std::array<double, kWorkspaceQuantities>> replicaSum(replicas);
+    std::vector<std::array<long, kWorkspaceQuantities>> replicaCount(replicas);
+    std::vector<double> replicaWeight(replicas), replicaWeighted(replicas);
+    std::vector<long> replicaInRegion(replicas);
+    for (long c = 0; c < m_chunks; ++c) {
+      const ChunkSums& s = m_sums[static_cast<std::size_t>(c)];
       if (!s.done) {
         res.complete = false;
         continue;
       }
-      const std::size_t r = static_cast<std::size_t>(c % o.replicas);
+      const std::size_t r = static_cast<std::size_t>(c % m_o.replicas);
       for (int k = 0; k < kWorkspaceQuantities; ++k) {
         replicaSum[r][static_cast<std::size_t>(k)] += s.sum[static_cast<std::size_t>(k)];
         replicaCount[r][static_cast<std::size_t>(k)] += s.count[static_cast<std::size_t>(k)];
@@ -445,7 +504,7 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       res.inRegion += s.inRegion;
       if (!s.bounds.isEmpty()) res.bounds.extend(s.bounds);
     }
-    std::vector<double> perReplicaValue(static_cast<std::size_t>(o.replicas));
+    std::vector<double> perReplicaValue(replicas);
     for (int k = 0; k < kWorkspaceQuantities; ++k) {
       QuantityStatistics& q = res.quantities[static_cast<std::size_t>(k)];
       for (std::size_t r = 0; r < perReplicaValue.size(); ++r) {
@@ -456,9 +515,9 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
       // Observed minimum, maximum and percentiles over every sample where it is defined.
       std::vector<float> all;
       all.reserve(static_cast<std::size_t>(res.inRegion));
-      for (long i = 0; i < total; ++i) {
-        const float v = values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
-        if (!std::isnan(v) && keys[static_cast<std::size_t>(i)] >= 0) all.push_back(v);
+      for (long i = 0; i < m_total; ++i) {
+        const float v = m_values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)];
+        if (!std::isnan(v) && m_keys[static_cast<std::size_t>(i)] >= 0) all.push_back(v);
       }
       q.defined = static_cast<long>(all.size());
       if (all.empty()) continue;
@@ -480,20 +539,23 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
     for (std::size_t r = 0; r < perReplicaValue.size(); ++r)
       perReplicaValue[r] = replicaWeight[r] > 0.0 ? replicaWeighted[r] / replicaWeight[r] : kNaN;
     res.gciVolume = fromReplicas(perReplicaValue);
-    const int taskRows = static_cast<int>(o.rows.anyOrientation() ? 3 : 0) + [&] {
+    const int taskRows = static_cast<int>(m_o.rows.anyOrientation() ? 3 : 0) + [&] {
       int c = 0;
       for (int i = 0; i < 3; ++i)
-        c += o.rows.has(static_cast<ComponentMask::Component>(i)) ? 1 : 0;
+        c += m_o.rows.has(static_cast<ComponentMask::Component>(i)) ? 1 : 0;
       return c;
     }();
-    res.volumeWeighting = taskRows == n ? "|det J| (square task Jacobian)"
-                                        : "sqrt(det(J J^T)) = KM (the task Jacobian is not square: "
-                                          "a weight, not the volume element)";
+    res.volumeWeighting = taskRows == m_n ? "|det J| (square task Jacobian)"
+                                          : "sqrt(det(J J^T)) = KM (the task Jacobian is not square: "
+                                            "a weight, not the volume element)";
+  }
 
-    // Reachable workspace: the occupied cells, their neighbours.
+  /// The reachable workspace: the occupied cells, those whose neighbours are all occupied, and
+  /// the volume between the two.
+  void cells(WorkspaceResult& res) const {
     std::vector<std::int64_t> all;
     all.reserve(static_cast<std::size_t>(res.inRegion));
-    for (const std::int64_t key : keys)
+    for (const std::int64_t key : m_keys)
       if (key >= 0) all.push_back(key);
     std::sort(all.begin(), all.end());
     for (std::size_t i = 0; i < all.size();) {
@@ -507,41 +569,58 @@ WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
     res.occupiedCells = static_cast<long>(res.cells.size());
     for (const std::int64_t key : res.cells)
       res.interiorCells += allNeighboursIn(res.cells, key, res.dimensions) ? 1 : 0;
-    const double cell = res.dimensions == 2 ? h * h : h * h * h;
+    const double cell = res.dimensions == 2 ? m_h * m_h : m_h * m_h * m_h;
     res.volumeUpper = static_cast<double>(res.occupiedCells) * cell;
     res.volumeLower = static_cast<double>(res.interiorCells) * cell;
     res.volume = 0.5 * (res.volumeLower + res.volumeUpper);
+  }
 
-    if (o.keepCloud) {
-      for (long i = 0; i < total; ++i) {
-        if (keys[static_cast<std::size_t>(i)] < 0) continue;
-        for (int c = 0; c < 3; ++c)
-          res.cloud.xyz.push_back(points[static_cast<std::size_t>(i * 3 + c)]);
-        for (int k = 0; k < kWorkspaceQuantities; ++k)
-          res.cloud.values.push_back(values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)]);
-      }
+  /// The sampled points in the region with their quantities.
+  void cloud(WorkspaceResult& res) const {
+    for (long i = 0; i < m_total; ++i) {
+      if (m_keys[static_cast<std::size_t>(i)] < 0) continue;
+      for (int c = 0; c < 3; ++c)
+        res.cloud.xyz.push_back(m_points[static_cast<std::size_t>(i * 3 + c)]);
+      for (int k = 0; k < kWorkspaceQuantities; ++k)
+        res.cloud.values.push_back(m_values[static_cast<std::size_t>(i * kWorkspaceQuantities + k)]);
     }
-    return res;
-  };
+  }
 
-  if (!snapshot) {
-    pool.run(static_cast<int>(chunks), sample, control);
-    return combine();
-  }
-  // In rounds: the first about 1/64 of the chunks, doubling up to an eighth, then eighths.
-  long begin = 0;
-  while (begin < chunks) {
-    const long step = std::max({std::min(begin, (chunks + 7) / 8), chunks / 64,
-                                static_cast<long>(pool.size()), 1L});
-    const long end = std::min(chunks, begin + step);
-    const bool finished = pool.run(
-        static_cast<int>(end - begin),
-        [&](int worker, int item) { sample(worker, static_cast<int>(begin) + item); }, control);
-    begin = end;
-    if (!finished || begin == chunks) break;
-    snapshot(combine());
-  }
-  return combine();
+  const Robot& m_robot;
+  const WorkspaceOptions& m_o;
+  const JointRanges m_ranges;
+  const int m_n;
+  const SampleSource m_source;
+  WorkspaceResult m_header; ///< what every result starts from: shape, cell, L
+  const double m_h;         ///< the cell size
+  const long m_perReplica, m_chunks, m_total;
+  IndexOptions m_indexOptions;
+  // Per-sample storage, by sample index: the quantities (NaN when undefined or outside the
+  // region), the cell key (-1 outside), the point; per item, its sums.
+  std::vector<float> m_values;
+  std::vector<std::int64_t> m_keys;
+  std::vector<float> m_points;
+  std::vector<ChunkSums> m_sums;
+  std::vector<IndexData> m_data;          ///< per worker
+  std::vector<std::vector<double>> m_unit; ///< per worker: its chunk's unit-cube samples
+};
+
+} // namespace
+
+WorkspaceResult analyzeWorkspace(const Robot& robot, const WorkspaceOptions& o,
+                                 const std::function<void(long, long)>& progress,
+                                 const StopPause* control,
+                                 const std::function<void(const WorkspaceResult&)>& snapshot) {
+  // In stages: the request's checks and joint ranges; the workspace's shape and cell; the
+  // characteristic length; the sampling in chunks; the statistics, cells and cloud.
+  const JointRanges ranges = checkRequest(robot, o);
+  WorkspaceResult header;
+  header.replicas = o.replicas;
+  header.rows = o.rows;
+  findShape(robot, o, ranges, std::max(lengthScale(robot), 1e-9), header);
+  WorkspaceRun run(robot, o, ranges, std::move(header));
+  run.chooseCharacteristicLength();
+  return run.run(progress, control, snapshot);
 }
 
 std::vector<Eigen::Vector3d> planarOrientations(int count) {
