@@ -62,9 +62,12 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/resources/desktop/manipulator-
 qt_add_resources(ms_ui "icons" PREFIX "/icons"
                  FILES ${PROJECT_SOURCE_DIR}/resources/desktop/manipulator-studio.svg)
 
-# The core's design settings table holds the window's labels of its fields (marked with
-# QT_TRANSLATE_NOOP): listed here, not compiled here (ms_core compiles it), so lupdate reads it.
-set(MS_CORE_LABELS ${PROJECT_SOURCE_DIR}/core/design/design_fields.cpp)
+# The core's tables hold texts the window shows (marked MS_UI_TEXT, core/model/ui_text.hpp):
+# the criteria's long names, the algorithms' labels, the design settings' labels. Listed here,
+# not compiled here (ms_core compiles them), so that lupdate reads them.
+set(MS_CORE_LABELS ${PROJECT_SOURCE_DIR}/core/indices/indices.hpp
+                   ${PROJECT_SOURCE_DIR}/core/design/algorithms.cpp
+                   ${PROJECT_SOURCE_DIR}/core/design/design_fields.cpp)
 set_source_files_properties(${MS_CORE_LABELS} PROPERTIES HEADER_FILE_ONLY ON)
 target_sources(ms_ui PRIVATE ${MS_CORE_LABELS})
 
@@ -73,4 +76,4 @@ target_sources(ms_ui PRIVATE ${MS_CORE_LABELS})
 qt_add_translations(ms_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/manipulator-studio_es.ts
   RESOURCE_PREFIX "/i18n"
-  LUPDATE_OPTIONS -no-obsolete -locations none)
+  LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=MS_UI_TEXT)

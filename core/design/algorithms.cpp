@@ -1,5 +1,7 @@
 #include "design/algorithms.hpp"
 
+#include "model/ui_text.hpp"
+
 namespace ms {
 namespace {
 
@@ -23,11 +25,11 @@ DesignResult runCmaes(const DesignSpace& space, const Task& task, const DesignOp
 
 // The table.                    multi-objective, discrete, resumable
 const std::array<AlgorithmInfo, kAlgorithmCount> kAlgorithms = {{
-    {Algorithm::EvoNorm, "evonorm", "EvoNorm", "EvoNorm (the thesis)", "(default)", false, true,
+    {Algorithm::EvoNorm, "evonorm", "EvoNorm", MS_UI_TEXT("ms::ui::DesignPanel", "EvoNorm (the thesis)"), "(default)", false, true,
      true, runEvoNorm},
-    {Algorithm::Nsga2, "nsga2", "NSGA-II", "NSGA-II (Pareto front)",
+    {Algorithm::Nsga2, "nsga2", "NSGA-II", MS_UI_TEXT("ms::ui::DesignPanel", "NSGA-II (Pareto front)"),
      "(Pareto front over QEP and the indices)", true, true, false, runNsga2},
-    {Algorithm::Cmaes, "cmaes", "CMA-ES", "CMA-ES", "(either fitness)", false, false, false,
+    {Algorithm::Cmaes, "cmaes", "CMA-ES", MS_UI_TEXT("ms::ui::DesignPanel", "CMA-ES"), "(either fitness)", false, false, false,
      runCmaes},
 }};
 

@@ -1,5 +1,7 @@
 #include "design/design_fields.hpp"
 
+#include "model/ui_text.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -8,11 +10,6 @@
 #include <limits>
 #include <sstream>
 
-// The labels are marked for Qt's lupdate, which reads this file for the window's translations
-// (context ms::ui::DesignPanel); the core itself has no Qt.
-#ifndef QT_TRANSLATE_NOOP
-#define QT_TRANSLATE_NOOP(context, text) text
-#endif
 
 namespace ms {
 namespace {
@@ -68,33 +65,33 @@ std::vector<SettingsField> makeTable() {
        "the robot the design starts from", {}, getMember<&DesignSettings::templateRobot>,
        setMember<&DesignSettings::templateRobot>},
       {"fitness", K::Word, "", "fitness", F::Plain, "--fitness", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "&Fitness:"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "&Fitness:"),
        "the fitness (the thesis' stops telling designs apart once QEP is 0, the weighted form "
        "keeps rewarding the indices)",
-       {{"thesis", QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "Thesis, Eq. 3.3.2"), "(Eq. 3.3.2)"},
-        {"weighted", QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "Weighted log indices")}},
+       {{"thesis", MS_UI_TEXT("ms::ui::DesignPanel", "Thesis, Eq. 3.3.2"), "(Eq. 3.3.2)"},
+        {"weighted", MS_UI_TEXT("ms::ui::DesignPanel", "Weighted log indices")}},
        [](const DesignSettings& s) -> FieldValue { return std::string(fitnessName(s.fitness)); },
        [](DesignSettings& s, const FieldValue& v) {
          s.fitness = *fitnessFromName(std::get<std::string>(v));
        }},
       {"population", K::Integer, "", "population", F::Plain, "--population", "", 2, kMaxCount,
-       false, QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "&Population:"),
+       false, MS_UI_TEXT("ms::ui::DesignPanel", "&Population:"),
        "individuals per generation", {}, getMember<&DesignSettings::population>,
        setMember<&DesignSettings::population>},
       {"generations", K::Integer, "", "generations", F::Plain, "--generations", "", 1, kMaxCount,
-       false, QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "&Generations:"), "generations", {},
+       false, MS_UI_TEXT("ms::ui::DesignPanel", "&Generations:"), "generations", {},
        getMember<&DesignSettings::generations>, setMember<&DesignSettings::generations>},
       {"seed", K::Integer, "", "seed", F::Plain, "--seed", "", 0, kMaxInteger, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "S&eed:"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "S&eed:"),
        "random seed; the result is the same at any thread count", {},
        getMember<&DesignSettings::seed>, setMember<&DesignSettings::seed>},
       {"seeded", K::Flag, "", "seeded", F::Plain, "--seeded", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "Seed with the template"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "Seed with the template"),
        "put the template robot into the first generation", {},
        getMember<&DesignSettings::seeded>, setMember<&DesignSettings::seeded>},
 
       {"gci.use", K::Flag, "gci", "use", F::Presence, "", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "GCI over the workspace"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "GCI over the workspace"),
        "Gosselin and Angeles' global conditioning index (the mean of 1/CN over joint space, in "
        "the task region when the task has one): a term of the weighted fitness and an objective "
        "of NSGA-II",
@@ -114,7 +111,7 @@ std::vector<SettingsField> makeTable() {
        setMember<&DesignSettings::gci, &GciTerm::samples>},
 
       {"path.use", K::Flag, "path_mode", "", F::Presence, "--path", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "Judge each design on the task's timed path"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "Judge each design on the task's timed path"),
        "path mode: judge each design on the task's timed path (feasibility as a constraint of "
        "the weighted fitness or an objective of NSGA-II, the path's index means)",
        {}, getMember<&DesignSettings::path, &PathTerm::use>,
@@ -126,7 +123,7 @@ std::vector<SettingsField> makeTable() {
        setMember<&DesignSettings::path, &PathTerm::timeStep>},
 
       {"drives.use", K::Flag, "drives", "", F::Presence, "", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "Size drives, minimise"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "Size drives, minimise"),
        "path mode: each design's lightest drives from the catalogue that pass every check with "
        "the margin; their total mass or worst utilisation becomes a term of the weighted fitness "
        "or an objective of NSGA-II",
@@ -136,8 +133,8 @@ std::vector<SettingsField> makeTable() {
        0, false, "",
        "path mode: size each design's drives from the catalogue and minimise their total mass "
        "or worst utilisation, a term of the weighted fitness and an objective of NSGA-II",
-       {{"mass", QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "drive mass")},
-        {"utilisation", QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "worst utilisation")}},
+       {{"mass", MS_UI_TEXT("ms::ui::DesignPanel", "drive mass")},
+        {"utilisation", MS_UI_TEXT("ms::ui::DesignPanel", "worst utilisation")}},
        [](const DesignSettings& s) -> FieldValue {
          return std::string(driveObjectiveName(s.drives.objective));
        },
@@ -173,7 +170,7 @@ std::vector<SettingsField> makeTable() {
        "the selection's share per structure", {}, getMember<&DesignSettings::structureShare>,
        setMember<&DesignSettings::structureShare>},
       {"structure.joints", K::Flag, "structure", "", F::Implied, "", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "prefer fewer joints"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "prefer fewer joints"),
        "the number of joints as a term of the weighted fitness or an objective of NSGA-II", {},
        getMember<&DesignSettings::structure, &StructureTerm::joints>,
        setMember<&DesignSettings::structure, &StructureTerm::joints>},
@@ -183,7 +180,7 @@ std::vector<SettingsField> makeTable() {
        getMember<&DesignSettings::structure, &StructureTerm::jointsWeight>,
        setMember<&DesignSettings::structure, &StructureTerm::jointsWeight>},
       {"structure.closed_form", K::Flag, "structure", "", F::Implied, "", "", 0, 0, false,
-       QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "prefer closed-form IK"),
+       MS_UI_TEXT("ms::ui::DesignPanel", "prefer closed-form IK"),
        "a design whose IK for the task is not closed form scores 1 more (weighted fitness) or is "
        "dominated (NSGA-II)",
        {}, getMember<&DesignSettings::structure, &StructureTerm::closedForm>,

@@ -25,6 +25,7 @@
 #include "dynamics/dynamics.hpp"
 #include "indices/criteria.hpp"
 #include "model/task.hpp"
+#include "model/ui_text.hpp"
 
 #include <array>
 #include <optional>
@@ -83,25 +84,25 @@ struct IndexValues {
 /// evaluateIndices() when it needs a field of its own.
 inline constexpr unsigned kEverywhere = kAtWaypoint | kAlongPath | kOverWorkspace | kInDesign;
 inline constexpr PerIndex<Criterion> kCriteria = {{
-    {Index::CN, "CN", "condition number", "1", "sigma_1 / sigma_r (infinite at a singularity)",
+    {Index::CN, "CN", MS_UI_TEXT("ms::ui::AnalysisModel", "condition number"), "1", "sigma_1 / sigma_r (infinite at a singularity)",
      Better::Lower, true, kEverywhere, [](const IndexValues& v) { return v.cn; }},
-    {Index::KM, "KM", "kinematic manipulability", "(m/rad)^r",
+    {Index::KM, "KM", MS_UI_TEXT("ms::ui::AnalysisModel", "kinematic manipulability"), "(m/rad)^r",
      "sigma_1 ... sigma_r (Yoshikawa)", Better::Higher, true, kEverywhere,
      [](const IndexValues& v) { return v.km; }},
-    {Index::FM, "FM", "force manipulability", "(rad/m)^r", "1 / KM", Better::Higher, true,
+    {Index::FM, "FM", MS_UI_TEXT("ms::ui::AnalysisModel", "force manipulability"), "(rad/m)^r", "1 / KM", Better::Higher, true,
      kEverywhere, [](const IndexValues& v) { return v.fm; }},
-    {Index::MSV, "MSV", "minimum singular value", "m/rad", "sigma_r (Klein)", Better::Higher,
+    {Index::MSV, "MSV", MS_UI_TEXT("ms::ui::AnalysisModel", "minimum singular value"), "m/rad", "sigma_r (Klein)", Better::Higher,
      true, kEverywhere, [](const IndexValues& v) { return v.msv; }},
-    {Index::DM, "DM", "dynamic manipulability", "(kg m rad)^-r",
+    {Index::DM, "DM", MS_UI_TEXT("ms::ui::AnalysisModel", "dynamic manipulability"), "(kg m rad)^-r",
      "product of the r singular values of J M^-1 (Yoshikawa)", Better::Higher, true, kEverywhere,
      [](const IndexValues& v) { return v.dm; }},
-    {Index::DI, "DI", "dynamic isotropy", "1",
+    {Index::DI, "DI", MS_UI_TEXT("ms::ui::AnalysisModel", "dynamic isotropy"), "1",
      "s = tr(M^2)/tr(M), E = (M - s 1)/s, DI = 1/2 sum_{i<=j} E_ij^2", Better::Lower, true,
      kEverywhere, [](const IndexValues& v) { return v.di; }},
-    {Index::CNF, "CN_F", "condition number (Frobenius)", "1",
+    {Index::CNF, "CN_F", MS_UI_TEXT("ms::ui::AnalysisModel", "condition number (Frobenius)"), "1",
      "(1/r) sqrt(tr(A) tr(A^-1)), A = J J^T (J^T J if n < rows)", Better::Lower, false,
      kAtWaypoint | kAlongPath | kInDesign, [](const IndexValues& v) { return v.cnFrobenius; }},
-    {Index::ICN, "1/CN", "inverse condition number", "1",
+    {Index::ICN, "1/CN", MS_UI_TEXT("ms::ui::AnalysisModel", "inverse condition number"), "1",
      "1 / CN, 0 at a singularity (CN infinite; the local conditioning index, whose workspace "
      "mean is the GCI)",
      Better::Higher, false, kEverywhere,

@@ -24,22 +24,6 @@ QString AnalysisModel::statusText(IkStatus status) {
   return {};
 }
 
-namespace {
-// The long names of the criteria table (indices/indices.hpp), for lupdate to find: the table
-// is the one list, these only mark its strings for translation (test_translations checks that
-// every entry of the table has its Spanish name).
-[[maybe_unused]] constexpr const char* kCriterionLongNames[] = {
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "condition number"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "kinematic manipulability"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "force manipulability"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "minimum singular value"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "dynamic manipulability"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "dynamic isotropy"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "condition number (Frobenius)"),
-    QT_TRANSLATE_NOOP("ms::ui::AnalysisModel", "inverse condition number"),
-};
-} // namespace
-
 QString AnalysisModel::indexText(Index index) {
   const std::string name(indexLongName(index));
   return QCoreApplication::translate("ms::ui::AnalysisModel", name.c_str());

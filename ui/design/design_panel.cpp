@@ -54,13 +54,6 @@ namespace {
 
 constexpr int kShowEveryMilliseconds = 500; // the 3D view follows the best design at most 2/s
 
-// The algorithms table's labels (design/algorithms.cpp), for lupdate to find; the table is the
-// one list, these only mark its strings for translation.
-[[maybe_unused]] constexpr const char* kAlgorithmLabels[] = {
-    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "EvoNorm (the thesis)"),
-    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "NSGA-II (Pareto front)"),
-    QT_TRANSLATE_NOOP("ms::ui::DesignPanel", "CMA-ES"),
-};
 
 } // namespace
 
