@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 #include <thread>
@@ -277,6 +279,22 @@ std::string arrayList(const std::vector<std::size_t>& indices) {
   return out;
 }
 
+/// A check that the whole value matches `pattern` (ECMAScript), saying what it must be.
+CLI::Validator matching(const char* pattern, const std::string& what) {
+  return CLI::Validator(
+      [re = std::regex(pattern), what](std::string& value) -> std::string {
+        if (std::regex_match(value, re)) return {};
+        std::string shown;
+        for (const char c : value) // a control character shown, not obeyed
+          shown += std::iscntrl(static_cast<unsigned char>(c)) ? std::string("\\x") +
+                                                                     "0123456789abcdef"[(c >> 4) & 15] +
+                                                                     "0123456789abcdef"[c & 15]
+                                                               : std::string(1, c);
+        return "must be " + what + ", not '" + shown + "'";
+      },
+      "");
+}
+
 int runSlurm(const CampaignOptions& o) {
   const CampaignPlan plan = loadPlan(o.dir);
   std::vector<std::size_t> todo;
@@ -444,7 +462,7 @@ void addCampaignCommands(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   run->add_option("--checkpoint-every", o.checkpointSeconds,
                   "seconds between a job's checkpoints (default 10)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   run->callback(verb([] { return runLocal(o); }));
 
   CLI::App* job = campaign->add_subcommand(
@@ -455,7 +473,7 @@ void addCampaignCommands(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   job->add_option("--checkpoint-every", o.checkpointSeconds,
                   "seconds between checkpoints (default 10)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   job->add_option("--log", o.log,
                   "append the job's output to this file once the job is this process's");
   job->add_flag("--quiet-if-busy", o.quietIfBusy,
@@ -466,8 +484,15 @@ void addCampaignCommands(CLI::App& app) {
       "slurm", "write the sbatch job-array script of the unfinished jobs (and submit it)");
   slurm->add_option("dir", o.dir, "campaign folder (on a filesystem every node shares)")
       ->required();
-  slurm->add_option("--partition", o.partition, "Slurm partition");
-  slurm->add_option("--time", o.time, "time limit of each array task, e.g. 01:00:00");
+  // Both are written into #SBATCH lines of a shell script: only what Slurm itself accepts.
+  slurm->add_option("--partition", o.partition, "Slurm partition (or a comma-separated list)")
+      ->check(matching(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)",
+                       "a partition name of letters, digits, '_', '-' and '.' (a list comma "
+                       "separated)"));
+  slurm->add_option("--time", o.time, "time limit of each array task, e.g. 01:00:00")
+      ->check(matching(R"([0-9]+(-[0-9]+)?(:[0-9]+){0,2}|UNLIMITED|INFINITE|unlimited|infinite)",
+                       "a Slurm time: MINUTES, MINUTES:SECONDS, HOURS:MINUTES:SECONDS, "
+                       "DAYS-HOURS, DAYS-HOURS:MINUTES, DAYS-HOURS:MINUTES:SECONDS or UNLIMITED"));
   slurm->add_option("--max-running", o.maxRunning, "at most this many array tasks at once")
       ->check(CLI::Range(1, 1 << 20));
   slurm->add_option("--cli", o.cli, "manipulator-cli on the nodes (default: this one's path)");

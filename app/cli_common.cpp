@@ -25,6 +25,38 @@ std::function<void()> verb(std::function<int()> run) {
   };
 }
 
+CLI::Validator unsignedNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string digits = !text.empty() && text[0] == '+' ? text.substr(1) : text;
+        std::uint64_t v = 0;
+        const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+        if (r.ec == std::errc::result_out_of_range)
+          return "must be at most 18446744073709551615, not " + text;
+        if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size())
+          return "must be a whole number from 0 to 18446744073709551615, not " + text;
+        return {};
+      },
+      "NON-NEGATIVE");
+}
+
+CLI::Validator finiteNumber(bool zeroAllowed, const char* name) {
+  return CLI::Validator(
+      [zeroAllowed](std::string& text) -> std::string {
+        const std::string digits = !text.empty() && text[0] == '+' ? text.substr(1) : text;
+        double v = 0.0;
+        const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+        if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size())
+          return "expected a number, not '" + text + "'";
+        if (!std::isfinite(v)) return "must be a finite number, not " + text;
+        if (zeroAllowed ? v < 0.0 : !(v > 0.0))
+          return std::string(zeroAllowed ? "must not be negative" : "must be positive") +
+                 ", not " + text;
+        return {};
+      },
+      name);
+}
+
 std::vector<double> parseList(const std::string& text, const char* option) {
   std::vector<double> values;
   std::stringstream in(text);

@@ -62,13 +62,18 @@ struct Options {
 /// app.exit() ends the program either way.
 std::function<void()> verb(std::function<int()> run);
 
-/// A check for unsigned options (seeds): CLI11 would wrap "-1" round to 2^64 - 1.
-inline const CLI::Validator kNotNegative(
-    [](std::string& value) -> std::string {
-      return value.find('-') != std::string::npos ? "must not be negative, not " + value
-                                                  : std::string();
-    },
-    "NON-NEGATIVE");
+/// A check for unsigned options (seeds): a whole number from 0 to 2^64 - 1. CLI11 would wrap
+/// "-1" round to 2^64 - 1 and make 2^64 and beyond 2^64 - 1.
+CLI::Validator unsignedNumber();
+inline const CLI::Validator kNotNegative = unsignedNumber();
+
+/// Number checks for every real option: CLI11's PositiveNumber and NonNegativeNumber let "nan"
+/// through (NaN compares false both ways), and an infinity is no setting either. A usage error
+/// (exit status 2) names what is wrong: "must be a finite number, not nan".
+/// `zeroAllowed`: at least 0, else above 0.
+CLI::Validator finiteNumber(bool zeroAllowed, const char* name);
+inline const CLI::Validator kPositive = finiteNumber(false, "POSITIVE");
+inline const CLI::Validator kNonNegative = finiteNumber(true, "NON-NEGATIVE");
 
 /// --rows: "position", "pose" or a list of x, y, z, roll, pitch, yaw.
 ComponentMask parseRows(const std::string& text);

@@ -106,9 +106,12 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
       if (lo.size() != 1 || hi.size() != 1)
         throw std::invalid_argument("--bounds " + item + ": expected NAME=LOWER:UPPER");
       if (item.substr(0, eq) == "joints") {
-        if (lo[0] != std::round(lo[0]) || hi[0] != std::round(hi[0]) || lo[0] < 1 || hi[0] < lo[0])
+        // Checked before the choice is filled, value by value (1:1e9 would take 8 GB).
+        if (lo[0] != std::round(lo[0]) || hi[0] != std::round(hi[0]) || lo[0] < 1 ||
+            hi[0] < lo[0] || hi[0] > kMaxJoints)
           throw std::invalid_argument("--bounds " + item +
-                                      ": the joints are whole numbers with 1 <= MIN <= MAX");
+                                      ": the joints are whole numbers with 1 <= MIN <= MAX <= " +
+                                      std::to_string(kMaxJoints));
         DesignChoice c{ChoiceKind::Joints, 0, {}};
         for (double n = lo[0]; n <= hi[0]; n += 1.0)
           c.values.push_back(n);
@@ -413,7 +416,7 @@ void addDesignCommand(CLI::App& app, Options& o) {
                   "chosen by the search (EvoNorm or NSGA-II)");
   des->add_option("--reach", o.reach,
                   "reach of the generic arm in m (default: 1.25 x the farthest waypoint)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   des->add_option("--twists", o.twists,
                   "the twists a joint may take, in degrees, \"free\" for any within +-90 "
                   "(default 0,90,-90)");

@@ -184,10 +184,10 @@ void addSizeCommand(CLI::App& app, Options& o) {
   cmd->add_flag("--only-catalogue", c.onlyGiven, "use only the --catalogue files, not the bundled one");
   cmd->add_option("--margin", c.margin,
                   "safety margin: every utilisation times (1 + margin) at most 1 (default 0.2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("--dwell", c.dwell,
                   "seconds of holding the last pose added to the cycle for the RMS checks")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("--criterion", c.criterion,
                   "mass (lightest, default), price (cheapest of the priced pairs) or rating "
                   "(least continuous output torque)");

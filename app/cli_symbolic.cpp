@@ -138,6 +138,7 @@ void addSymbolicCommand(CLI::App& app) {
   cmd->add_option("--time-limit", o->timeLimit,
                   "stop the generation after this many seconds (default 600; 0: no limit); "
                   "Ctrl-C cancels it too")
+      ->check(kNonNegative)
       ->check(CLI::Range(0.0, 1e7));
   cmd->callback(verb([o] {
     runSymbolic(*o);

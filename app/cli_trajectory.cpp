@@ -52,20 +52,20 @@ TaskPath pathOf(const Task& task, const PathCli& c) {
 }
 
 void addPathOptions(CLI::App* cmd, PathCli& c) {
-  cmd->add_option("--dt", c.dt, "time step in seconds (default 0.01)")->check(CLI::PositiveNumber);
+  cmd->add_option("--dt", c.dt, "time step in seconds (default 0.01)")->check(kPositive);
   cmd->add_option("--segments", c.segments,
                   "ptp or lin for every segment, or one kind per segment (ptp,lin,...): replaces "
                   "the project's segment kinds");
   cmd->add_option("--speed", c.speed,
                   "peak speed of every segment (m/s for lin and circ, rad/s or m/s per joint "
                   "for ptp)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--acceleration", c.acceleration, "peak acceleration of every segment")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--payload", c.payload, "MASS or MASS,cx,cy,cz: a point load at the tool (kg, m)");
   cmd->add_option("--max-step", c.maxStep,
                   "a joint moving more than this in one step is a branch jump (rad; default 0.25)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
 }
 
 namespace {

@@ -253,7 +253,7 @@ void addWorkspaceCommand(CLI::App& app, Options& o) {
                   "project (the task's region: the default when it has one) or none");
   cmd->add_option("--resolution", w.resolution,
                   "cell edge in metres for the reachable volume (default: the robot's size / 64)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("--sequence", w.sequence, "sobol (scrambled, default) or random");
   cmd->add_flag("--volume-only", w.volumeOnly,
                "the reachable (and dexterous) workspace alone: no index per sample, faster");
@@ -264,7 +264,7 @@ void addWorkspaceCommand(CLI::App& app, Options& o) {
   cmd->add_option("--seed", o.seed, "seed of the replicas' scrambling (default 1)")
       ->check(kNotNegative);
   cmd->add_option("--threads", o.threads, "evaluation threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("-o", o.out, "write the sampled cloud to a .csv or .vtp file");
   cmd->add_flag("--force", o.overwrite, "replace an existing -o file");
   cmd->callback(verb([&o] { return runWorkspace(o, w); }));

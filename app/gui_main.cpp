@@ -6,6 +6,7 @@
 #include "ui/view3d/robot_view.hpp"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QLibraryInfo>
@@ -27,16 +28,41 @@ void chooseGlxPlatform() {
     qputenv("QT_XCB_GL_INTEGRATION", "xcb_glx");
 }
 
+const QCommandLineOption kScreenshot(
+    "screenshot", "Open the project, wait for the analysis, save a PNG of the window and exit.",
+    "OUT.png");
+const QCommandLineOption kLanguage(
+    "language", "Language of the interface: en or es (default: system, or the menu's choice).",
+    "CODE");
+
+void describe(QCommandLineParser& parser) {
+  parser.setApplicationDescription("Design serial robot manipulators for a task.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("project", "Project file to open.", "[PROJECT]");
+  parser.addOption(kScreenshot);
+  parser.addOption(kLanguage);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-  // Answered before QApplication, which needs a display: `--version` works in a terminal
-  // without one (packaging checks, scripts).
+  // Answered before QApplication, which needs a display: `--version` and `--help` work in a
+  // terminal without one (packaging checks, scripts).
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--") break;
     if (arg == "--version" || arg == "-v") {
       std::printf("manipulator-studio %s\n", MS_VERSION);
+      return 0;
+    }
+    if (arg == "--help" || arg == "-h" || arg == "--help-all") {
+      QCoreApplication core(argc, argv);
+      QCoreApplication::setApplicationName("manipulator-studio");
+      QCoreApplication::setApplicationVersion(MS_VERSION);
+      QCommandLineParser parser;
+      describe(parser);
+      parser.process(core); // prints the help and exits
       return 0;
     }
   }
@@ -51,19 +77,10 @@ int main(int argc, char** argv) {
   QApplication::setWindowIcon(QIcon(":/icons/manipulator-studio.svg"));
 
   QCommandLineParser parser;
-  parser.setApplicationDescription("Design serial robot manipulators for a task.");
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument("project", "Project file to open.", "[PROJECT]");
-  QCommandLineOption screenshot(
-      "screenshot", "Open the project, wait for the analysis, save a PNG of the window and exit.",
-      "OUT.png");
-  QCommandLineOption language(
-      "language", "Language of the interface: en or es (default: system, or the menu's choice).",
-      "CODE");
-  parser.addOption(screenshot);
-  parser.addOption(language);
+  describe(parser);
   parser.process(app);
+  const QCommandLineOption& screenshot = kScreenshot;
+  const QCommandLineOption& language = kLanguage;
 
   QString lang = parser.value(language);
   if (lang.isEmpty()) lang = QSettings().value("language", "system").toString();
@@ -76,6 +93,9 @@ int main(int argc, char** argv) {
     QApplication::installTranslator(&qtTranslator);
 
   ms::ui::MainWindow window;
+  // A screenshot is batch use: a file that cannot be opened is said on stderr and ends the
+  // program, with no dialog waiting for a click.
+  if (parser.isSet(screenshot)) window.setBatch(true);
   window.show();
   const QStringList args = parser.positionalArguments();
   // Work left by a crash is offered first, also when a project is named (the usual way back

@@ -59,6 +59,16 @@ if(MS_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
+# The desktop application in batch use (a screenshot of a file it cannot open, --help without a
+# display); the screenshot needs an X server (scripts/test.sh runs ctest under Xvfb).
+if(MS_BUILD_TESTS AND TARGET manipulator-studio)
+  add_test(NAME ms_gui_batch
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_gui_batch.sh
+                   $<TARGET_FILE:manipulator-studio>)
+  set_tests_properties(ms_gui_batch PROPERTIES LABELS ui TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
+endif()
+
 # A campaign on a real single-node Slurm (munged, slurmctld and slurmd started and stopped by
 # the test; needs root and the packages slurm-wlm and munge, else it reports itself skipped).
 if(MS_BUILD_TESTS)

@@ -247,7 +247,15 @@ SegmentGeometry blendedChain(const Task& task, std::size_t first, std::size_t la
   return g;
 }
 
-/// The sample times of a profile of duration T: 0, dt, 2 dt, ..., T.
+/// How many samples a profile of duration T takes at time step dt (0, dt, 2 dt, ..., T), as a
+/// double: it may be beyond any integer (T infinite, or T / dt beyond 2^63).
+double sampleCount(double T, double dt) {
+  if (!(T > 0.0)) return 1.0;
+  return std::ceil(T / dt - 1e-9) + 1.0;
+}
+
+/// The sample times of a profile of duration T: 0, dt, 2 dt, ..., T (sampleCount() of them,
+/// which the caller has checked).
 std::vector<double> sampleTimes(double T, double dt) {
   std::vector<double> t{0.0};
   if (!(T > 0.0)) return t;
@@ -600,10 +608,15 @@ private:
     const std::size_t k = unit.first;
     const int ki = static_cast<int>(k);
     const PathSegment& seg = m_path.segments[k];
+    // Counted before any is made: a tiny time step or speed (or one that makes the duration
+    // infinite) is refused at once, not after filling the memory.
+    const double count = sampleCount(m.profile.duration, m_o.timeStep);
+    if (!(static_cast<double>(m_out.samples.size()) + count <= static_cast<double>(kMaxSamples)))
+      throw std::invalid_argument(
+          segmentName(static_cast<int>(k)) + " lasts " + fmt(m.profile.duration) + " s: the path "
+          "takes more than " + std::to_string(kMaxSamples) + " samples at a time step of " +
+          fmt(m_o.timeStep) + " s; take a larger step, or a faster segment");
     const std::vector<double> times = sampleTimes(m.profile.duration, m_o.timeStep);
-    if (static_cast<long>(m_out.samples.size() + times.size()) > kMaxSamples)
-      throw std::invalid_argument("the path takes more than " + std::to_string(kMaxSamples) +
-                                  " samples at this time step; take a larger one");
     const std::size_t firstSample = m_out.samples.size();
     // Segment k's first sample is segment k-1's last: the segment holds the others.
     for (std::size_t i = k == 0 ? 0 : 1; i < times.size(); ++i) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -217,6 +218,13 @@ struct JointRanges {
   std::array<double, kMaxJoints> lo{}, span{};
 };
 
+/// A length for a message.
+std::string show(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
 /// Stage 0: what the request must be; the joint ranges it samples.
 JointRanges checkRequest(const Robot& robot, const WorkspaceOptions& o) {
   if (const auto problems = validate(robot); !problems.empty())
@@ -290,6 +298,20 @@ void findShape(const Robot& robot, const WorkspaceOptions& o, const JointRanges&
       std::pow(measure * 20.0 / static_cast<double>(o.samples), 1.0 / out.dimensions),
       scale / 256.0, scale / 16.0);
   out.resolution = o.resolution > 0.0 ? o.resolution : automatic;
+  // A given cell must fit the cell index and the workspace: every tool point is within
+  // |base| + lengthScale of the world origin (and of a plane's origin twice that), so a cell
+  // finer than that over 2^20 would overflow the index, and one coarser than the whole span
+  // says nothing (and its volume may not be a number).
+  const double reach = robot.base.translation().norm() + scale;
+  const double finest = 2.0 * reach / static_cast<double>(kCellBias - 1), coarsest = 4.0 * reach;
+  if (o.resolution > 0.0 && o.resolution < finest)
+    throw std::invalid_argument("workspace: the resolution " + show(o.resolution) +
+                                " m is finer than the cell index allows for this robot (at "
+                                "least " + show(finest) + " m)");
+  if (o.resolution > coarsest)
+    throw std::invalid_argument("workspace: the resolution " + show(o.resolution) +
+                                " m is coarser than the whole workspace (at most " +
+                                show(coarsest) + " m)");
 }
 
 /// The joint-space samples: `replicas` scrambled Sobol sequences (or pseudo-random ones) of

@@ -121,6 +121,76 @@ TEST(CliInProcess, DesignRefusesWhatItCannotRunAndSaysWhy) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(out)) << "a refused run writes nothing";
+  // A joint range is checked before it is filled value by value.
+  for (const char* range : {"joints=1:1e9", "joints=2:13"}) {
+    r = design({"--bounds", range});
+    EXPECT_EQ(r.status, 1) << range;
+    EXPECT_NE(r.err.find("1 <= MIN <= MAX <= 12"), std::string::npos) << r.err;
+  }
+  r = design({"--bounds", "joints=2:12", "--generations", "1", "--population", "4"});
+  EXPECT_EQ(r.err.find("1 <= MIN <= MAX"), std::string::npos) << "12 joints is the edge: " << r.err;
+}
+
+TEST(CliInProcess, EveryNumberOptionRefusesNanAndInfinity) {
+  const std::string path = std::string(MS_RESOURCE_DIR) + "/examples/thesis-plate-path.json";
+  const std::string out = freshPath("never.json");
+  const std::vector<std::vector<std::string>> commands{
+      {"trajectory", path, "--robot", "0", "--dt"},
+      {"trajectory", path, "--robot", "0", "--speed"},
+      {"trajectory", path, "--robot", "0", "--acceleration"},
+      {"trajectory", path, "--robot", "0", "--max-step"},
+      {"size", path, "--robot", "0", "--margin"},
+      {"size", path, "--robot", "0", "--dwell"},
+      {"workspace", kPlate, "--robot", "0", "--resolution"},
+      {"design", kPlate, "--structure", "2..3", "-o", out, "--reach"},
+      {"design", kPlate, "--robot", "0", "-o", out, "--path-dt"},
+      {"design", kPlate, "--robot", "0", "-o", out, "--gci"},
+      {"design", kPlate, "--robot", "0", "-o", out, "--drive-margin"},
+  };
+  for (const auto& command : commands)
+    for (const char* bad : {"nan", "NaN", "inf", "-inf", "1e999"}) {
+      std::vector<std::string> args = command;
+      args.emplace_back(bad);
+      const Ran r = cli(args);
+      EXPECT_EQ(r.status, 2) << args[0] << " " << args[args.size() - 2] << " " << bad << ": "
+                             << r.err;
+      EXPECT_TRUE(r.err.find("finite") != std::string::npos ||
+                  r.err.find("expected a number") != std::string::npos)
+          << args[args.size() - 2] << " " << bad << ": " << r.err;
+    }
+  // Seeds are whole numbers within 64 bits: 2^64 is refused, not made 2^64 - 1.
+  for (const char* verb : {"analyze", "workspace"}) {
+    Ran r = cli({verb, kPlate, "--robot", "0", "--seed", "18446744073709551616"});
+    EXPECT_EQ(r.status, 2) << verb << ": " << r.err;
+    EXPECT_NE(r.err.find("at most 18446744073709551615"), std::string::npos) << r.err;
+    r = cli({verb, kPlate, "--robot", "0", "--seed", "-1"});
+    EXPECT_EQ(r.status, 2) << verb << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliInProcess, SlurmScriptValuesAreOnlyWhatSlurmAccepts) {
+  // --time and --partition go into #SBATCH lines of a shell script: a newline there would put
+  // a command into it. They are refused as the command line is read (before any file).
+  const std::string dir = freshPath("no-campaign");
+  for (const auto& [option, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--time", "01:00:00\nrm -rf ~"},
+                                                        {"--time", "1:00; echo"},
+                                                        {"--time", "soon"},
+                                                        {"--partition", "short\necho x"},
+                                                        {"--partition", "a b"},
+                                                        {"--partition", "$(id)"}}) {
+    const Ran r = cli({"campaign", "slurm", dir, option, value});
+    EXPECT_EQ(r.status, 2) << option << " " << value << ": " << r.err;
+    EXPECT_NE(r.err.find("must be a"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("\nrm -rf"), std::string::npos) << "shown, not printed: " << r.err;
+    EXPECT_EQ(r.err.find("\necho"), std::string::npos) << "shown, not printed: " << r.err;
+  }
+  // Slurm's own forms pass the check (and the missing folder is the error then).
+  for (const char* time : {"30", "30:00", "01:00:00", "2-00", "2-12:30", "2-12:30:00", "UNLIMITED"}) {
+    const Ran r = cli({"campaign", "slurm", dir, "--time", time, "--partition", "gpu,short.v2"});
+    EXPECT_EQ(r.status, 1) << time << ": " << r.err;
+  }
 }
 
 TEST(CliInProcess, StructureFreeDesignChecksItsRangeAndTwists) {

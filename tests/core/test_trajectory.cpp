@@ -538,6 +538,33 @@ Robot heavy2R(double m2) {
   return r;
 }
 
+TEST(Trajectory, TheSampleCountIsCheckedBeforeAnySampleIsMade) {
+  const Robot r = heavy2R(1.0);
+  TrajectoryOptions o;
+  o.timeStep = 0.05;
+  // A tiny speed: about 7e9 samples, refused at once (it used to fill the memory first).
+  for (const double speed : {1e-9, 1e-300}) {
+    const Task task = pathTask({planar(1.2, 0.3), planar(1.0, 0.6)}, SegmentKind::Lin, speed, 1.0);
+    try {
+      planTrajectory(r, task, o);
+      ADD_FAILURE() << "speed " << speed << " was planned";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("more than 1000000 samples"), std::string::npos)
+          << e.what();
+    }
+    // A design judges such a path as one it cannot plan, not as feasible.
+    EXPECT_EQ(evaluatePath(r, task, {}).events, kUnplannablePath) << speed;
+  }
+  // A duration just beyond the limit: 1,000,002 samples.
+  Task slow = pathTask({planar(1.2, 0.3), planar(1.0, 0.6)}, SegmentKind::Lin, 0.25, 1.0);
+  slow.path->segments[0].law.duration = 50000.05;
+  EXPECT_THROW(planTrajectory(r, slow, o), std::invalid_argument);
+  // And an infinite one (a duration of 1e300 s at a step of 1e-300 s overflows any count).
+  slow.path->segments[0].law.duration = 1e300;
+  o.timeStep = 1e-300;
+  EXPECT_THROW(planTrajectory(r, slow, o), std::invalid_argument);
+}
+
 TEST(TrajectoryInDesign, PathModeScoresFeasibilityAndThePathsIndexMeans) {
   const Task task = pathTask({planar(1.2, 0.3), planar(1.0, 0.6)}, SegmentKind::Lin, 0.25, 1.0);
   const Robot r = heavy2R(1.0);

@@ -81,6 +81,27 @@ TEST(Workspace, PlanarTwoLinkAreaIsTheAnnulus) {
   EXPECT_NEAR(r.bounds.min().y(), -(l1 + l2), 1e-3);
 }
 
+TEST(Workspace, AResolutionMustFitTheCellIndexAndTheWorkspace) {
+  // planar2R(1, 0.6): every tool point within 1.6 m of the origin (its base is there), so the
+  // finest cell is 2 * 1.6 / (2^20 - 1) m and the coarsest 4 * 1.6 m.
+  const Robot arm = planar2R(1.0, 0.6);
+  const double reach = lengthScale(arm);
+  const double finest = 2.0 * reach / ((1 << 20) - 1), coarsest = 4.0 * reach;
+  WorkspaceOptions o;
+  o.rows = planeRows();
+  o.samples = 2000;
+  for (const double refused : {1e-300, 0.99 * finest, 1.01 * coarsest, 1e300}) {
+    o.resolution = refused;
+    EXPECT_THROW(analyzeWorkspace(arm, o), std::invalid_argument) << refused;
+  }
+  for (const double kept : {1.01 * finest, coarsest}) {
+    o.resolution = kept;
+    const WorkspaceResult r = analyzeWorkspace(arm, o);
+    EXPECT_TRUE(std::isfinite(r.volume) && r.volume > 0.0) << kept << ": " << r.volume;
+    EXPECT_LE(r.volumeLower, r.volumeUpper);
+  }
+}
+
 TEST(Workspace, PlanarTwoLinkGciMatchesTheQuadratureWithinItsInterval) {
   const double l1 = 1.0, l2 = 0.6;
   const double joint = simpson([&](double q) { return inverseCn2R(l1, l2, q); }, 0, pi, 20000) / pi;

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 
 namespace ms {
 namespace ui {
@@ -84,7 +85,10 @@ bool FileActions::openFile(const QString& path) {
   try {
     m_doc->load(path);
   } catch (const std::exception& e) {
-    QMessageBox::warning(m_window, tr("Cannot open project"), QString::fromStdString(e.what()));
+    if (m_batch)
+      std::fprintf(stderr, "manipulator-studio: cannot open %s: %s\n", qPrintable(path), e.what());
+    else
+      QMessageBox::warning(m_window, tr("Cannot open project"), QString::fromStdString(e.what()));
     m_hooks.log(tr("Open failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }

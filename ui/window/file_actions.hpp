@@ -47,6 +47,10 @@ public:
   /// Before the project is closed: finishes a running run and offers to save; false to cancel.
   bool maybeSave();
 
+  /// Batch use (a screenshot from the command line): what would be a message box goes to
+  /// stderr instead, so that nothing waits for a click.
+  void setBatch(bool batch) { m_batch = batch; }
+
   /// The File menu's Open Recent, filled now and as files are opened and saved.
   void setRecentMenu(QMenu* menu);
   /// Remembers the robot the current file shows, so that reopening it shows it again.
@@ -71,6 +75,7 @@ private:
   QWidget* m_window;
   Hooks m_hooks;
   QMenu* m_recentMenu = nullptr;
+  bool m_batch = false;
   QTimer m_autosaveTimer;
 };
 

@@ -834,6 +834,10 @@ bool MainWindow::openFile(const QString& path) {
   return m_files->openFile(path);
 }
 
+void MainWindow::setBatch(bool batch) {
+  m_files->setBatch(batch);
+}
+
 bool MainWindow::saveTo(const QString& path) {
   return m_files->saveTo(path);
 }

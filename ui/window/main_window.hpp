@@ -80,6 +80,9 @@ public:
   CampaignDialog* openCampaign(const QString& folder);
   /// Opens the symbolic model dialog of the current robot (nullptr without GiNaC or a robot).
   SymbolicDialog* openSymbolicModel();
+  /// Batch use (a screenshot from the command line): errors that would show a dialog go to
+  /// stderr.
+  void setBatch(bool batch);
   /// Writes a PNG of the whole window.
   bool saveWindowScreenshot(const QString& path);
   /// Where the autosave of the current session goes.
