@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 namespace ms {
 namespace io {
@@ -205,15 +206,21 @@ std::string serializeDriveCatalogue(const DriveCatalogue& catalogue) {
 }
 
 DriveCatalogue mergeCatalogues(DriveCatalogue a, const DriveCatalogue& b) {
+  // By name through an index (linear time: a catalogue may hold a million entries); every entry
+  // of that name is replaced, and an entry appended is found by the later ones of `from`.
   auto merge = [](auto& into, const auto& from) {
+    std::unordered_map<std::string, std::vector<std::size_t>> at;
+    at.reserve(into.size() + from.size());
+    for (std::size_t i = 0; i < into.size(); ++i)
+      at[into[i].name].push_back(i);
     for (const auto& entry : from) {
-      bool replaced = false;
-      for (auto& existing : into)
-        if (existing.name == entry.name) {
-          existing = entry;
-          replaced = true;
-        }
-      if (!replaced) into.push_back(entry);
+      std::vector<std::size_t>& same = at[entry.name];
+      for (const std::size_t i : same)
+        into[i] = entry;
+      if (same.empty()) {
+        same.push_back(into.size());
+        into.push_back(entry);
+      }
     }
   };
   merge(a.motors, b.motors);

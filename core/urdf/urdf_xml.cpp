@@ -11,11 +11,14 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
+#include <string_view>
 #include <vector>
 
 namespace ms {
@@ -195,6 +198,72 @@ private:
 /// Refuses joints that give a link two parents or close a loop. urdfdom 3.0.1 reports these
 /// too, but leaks the cyclic tree it has half built (found by the fuzzer), so they are caught
 /// before it sees them.
+/// Whether urdfdom reads `text` as `count` finite numbers, as it reads them: one number may
+/// have leading white space but nothing after it (a stream read to its end); a vector is
+/// numbers separated by spaces.
+bool finiteNumbers(const char* text, int count) {
+  const auto number = [](std::string_view item) {
+    while (!item.empty() && std::isspace(static_cast<unsigned char>(item.front())))
+      item.remove_prefix(1);
+    if (!item.empty() && item.front() == '+') item.remove_prefix(1);
+    double v = 0.0;
+    const auto [at, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    return !item.empty() && error == std::errc() && at == item.data() + item.size() &&
+           std::isfinite(v);
+  };
+  if (count == 1) return number(text);
+  std::string_view s(text);
+  int found = 0;
+  while (!s.empty()) {
+    const std::size_t space = s.find(' ');
+    const std::string_view item = s.substr(0, space);
+    if (!item.empty()) {
+      if (!number(item)) return false;
+      ++found;
+    }
+    s = space == std::string_view::npos ? std::string_view{} : s.substr(space + 1);
+  }
+  return found == count;
+}
+
+/// Every link's <inertial> holds finite numbers where urdfdom reads them (its mass, inertia and
+/// origin): urdfdom drops an inertial it cannot read and the link would be imported massless
+/// without a word.
+void requireInertials(const TiXmlElement& robot, const std::string& sourceName) {
+  for (const TiXmlElement* link = robot.FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    const TiXmlElement* inertial = link->FirstChildElement("inertial");
+    if (!inertial) continue;
+    const char* name = link->Attribute("name");
+    const std::string where =
+        sourceName + ": link '" + (name ? name : "") + "': <inertial>";
+    const auto require = [&](const TiXmlElement* e, const char* attribute, int count,
+                             bool needed) {
+      const char* value = e ? e->Attribute(attribute) : nullptr;
+      if (!value) {
+        if (needed)
+          throw UrdfError(where + " needs <" + (e ? e->ValueStr() : std::string("mass")) + " " +
+                          attribute + "=...>");
+        return;
+      }
+      if (!finiteNumbers(value, count))
+        throw UrdfError(where + " <" + e->ValueStr() + " " + attribute + "=\"" + value +
+                        "\">: " + (count == 1 ? "not a finite number" : "not " +
+                                    std::to_string(count) + " finite numbers"));
+    };
+    const TiXmlElement* mass = inertial->FirstChildElement("mass");
+    if (!mass) throw UrdfError(where + " has no <mass value=...>");
+    require(mass, "value", 1, true);
+    if (const TiXmlElement* inertia = inertial->FirstChildElement("inertia"))
+      for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+        require(inertia, a, 1, true);
+    if (const TiXmlElement* origin = inertial->FirstChildElement("origin")) {
+      require(origin, "xyz", 3, false);
+      require(origin, "rpy", 3, false);
+    }
+  }
+}
+
 void requireTree(const TiXmlElement& robot, const std::string& sourceName) {
   std::map<std::string, std::pair<std::string, std::string>> parentOf; // child: joint, parent
   for (const TiXmlElement* j = robot.FirstChildElement("joint"); j;
@@ -346,6 +415,7 @@ urdf::ModelInterfaceSharedPtr parseUrdfModel(const std::string& xml,
                     ">, not <robot> (xacro files must be expanded first)");
 
   requireTree(*root, sourceName);
+  requireInertials(*root, sourceName);
 
   MessageCapture capture;
   urdf::ModelInterfaceSharedPtr model;

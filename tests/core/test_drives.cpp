@@ -550,6 +550,33 @@ TEST(DriveCatalogue, TheBundledCatalogueLoadsAndRoundTrips) {
   EXPECT_EQ(merged.motors[0].mass, 9.0);
 }
 
+TEST(DriveCatalogue, MergingReplacesByNameAndAppendsInOrderAtAnySize) {
+  const auto named = [](const std::string& name, double mass) {
+    return motor(name, 1.0, 3.0, 100.0, mass, 1e-5);
+  };
+  DriveCatalogue a, b;
+  a.motors = {named("A", 1), named("B", 2), named("A", 3)}; // a name twice: both replaced
+  b.motors = {named("C", 4), named("A", 5), named("C", 6), named("D", 7)};
+  const DriveCatalogue m = mergeCatalogues(a, b);
+  ASSERT_EQ(m.motors.size(), 5u); // A, B, A, C (then replaced by the second C), D
+  std::vector<std::pair<std::string, double>> got;
+  for (const Motor& x : m.motors)
+    got.emplace_back(x.name, x.mass);
+  EXPECT_EQ(got, (std::vector<std::pair<std::string, double>>{{"A", 5}, {"B", 2}, {"A", 5},
+                                                               {"C", 6}, {"D", 7}}));
+  // A million-entry merge is a matter of a moment (it was quadratic: 200,000 took minutes).
+  DriveCatalogue big, more;
+  for (int i = 0; i < 200000; ++i) {
+    big.motors.push_back(named("m" + std::to_string(i), 1.0));
+    more.motors.push_back(named("m" + std::to_string(2 * i), 2.0));
+  }
+  const DriveCatalogue all = mergeCatalogues(big, more);
+  ASSERT_EQ(all.motors.size(), 300000u);
+  EXPECT_EQ(all.motors[2].mass, 2.0);  // m2 replaced
+  EXPECT_EQ(all.motors[3].mass, 1.0);  // m3 kept
+  EXPECT_EQ(all.motors[200000].name, "m200000"); // appended after, in order
+}
+
 TEST(DriveCatalogue, DrivesRoundTripThroughTheProjectFileAndBadOnesNameTheirJoint) {
   Project p;
   Robot r = planar2R(0.5, 0.4);

@@ -728,6 +728,35 @@ TEST(UrdfChainChoice, ToolFramesGrippersAndSideBodies) {
                       "the bodies moved by joint(s) 'j2' have no mass"));
 }
 
+TEST(UrdfErrors, AnInertialThatCannotBeReadIsRefusedNotDropped) {
+  // urdfdom drops an <inertial> it cannot read: the link came in massless, with a false note.
+  const std::string joint =
+      "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
+      "</joint>";
+  const auto withInertial = [&](const std::string& mass, const std::string& ixx,
+                                const std::string& xyz) {
+    return "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"><inertial><origin xyz=\"" +
+           xyz + "\"/><mass value=\"" + mass + "\"/><inertia ixx=\"" + ixx +
+           "\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>" +
+           joint + "</robot>";
+  };
+  for (const char* bad : {"nan", "abc", "1e999", "inf", "", "1 2"})
+    expectError(withInertial(bad, "1", "0 0 0"), {"link 'b'", "<mass value=", "not a finite number"});
+  expectError(withInertial("2", "nan", "0 0 0"), {"link 'b'", "<inertia ixx=\"nan\">"});
+  expectError(withInertial("2", "1", "0 nan 0"), {"link 'b'", "<origin xyz=", "3 finite numbers"});
+  expectError(withInertial("2", "1", "0 0"), {"<origin xyz=", "3 finite numbers"});
+  // Numbers as files write them pass.
+  const Robot r = importUrdf(withInertial("2.5", "1e-3", "0 0 0.1")).robot;
+  EXPECT_EQ(r.links[0].mass, 2.5);
+  // Forms urdfdom reads are read alike (a sign, an exponent, white space before); a number
+  // with anything after it urdfdom cannot read, so it is refused, not imported as no mass.
+  for (const char* read : {"+2.5e0", " 2.5", "25e-1"})
+    EXPECT_EQ(importUrdf(withInertial(read, "1", " 0  0 0.1 ")).robot.links[0].mass, 2.5) << read;
+  for (const char* unread : {"2.5 ", " +2.5e0 ", "2.5kg"})
+    expectError(withInertial(unread, "1", "0 0 0"), {"link 'b'", "not a finite number"});
+}
+
 TEST(UrdfErrors, TooManyJoints) {
   std::string xml = "<robot name=\"r\"><link name=\"l0\"/>";
   for (int i = 1; i <= kMaxJoints + 1; ++i)
