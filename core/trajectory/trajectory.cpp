@@ -62,11 +62,13 @@ struct SegmentGeometry {
 
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
 
+  /// The first piece that ends beyond l (the pieces end in increasing order: a binary search,
+  /// as a chain of thousands of blended segments needs).
   const PathPiece* pieceAt(double l) const {
     if (pieces.empty()) return nullptr;
-    for (const PathPiece& p : pieces)
-      if (l < p.begin + p.length) return &p;
-    return &pieces.back();
+    const auto it = std::upper_bound(pieces.begin(), pieces.end(), l,
+                                     [](double v, const PathPiece& p) { return v < p.begin + p.length; });
+    return it == pieces.end() ? &pieces.back() : &*it;
   }
   /// The travelled length of the position at profile distance s.
   double along(double s) const { return length > 1e-12 ? s : 0.0; }
@@ -83,10 +85,10 @@ struct SegmentGeometry {
   }
   /// The turn between keys i and i + 1 that holds s.
   std::size_t turnAt(double s) const {
-    std::size_t i = 0;
-    while (i + 2 < keyS.size() && s >= keyS[i + 1])
-      ++i;
-    return i;
+    // The keys ascend: the count of inner keys at or before s.
+    if (keyS.size() < 3) return 0;
+    return static_cast<std::size_t>(std::upper_bound(keyS.begin() + 1, keyS.end() - 1, s) -
+                                    (keyS.begin() + 1));
   }
   Eigen::Matrix3d rotation(double s) const {
     if (!orientation || angle.empty()) return keyR.front();
@@ -596,8 +598,9 @@ private:
       m_out.profiles.push_back(m.profile);
       m_out.segmentStart.push_back(entered);
       m_unitStart.push_back(m_t0);
-      m_geometries.push_back(m.geometry);
+      m_unitOf.push_back(m_units.size());
     }
+    m_units.push_back(m.geometry); // once per unit: a chain's is not copied for each segment
   }
 
   /// Stage 3: IK along the path. The unit's samples (PTP: the joints interpolated; LIN, CIRC:
@@ -618,6 +621,7 @@ private:
           fmt(m_o.timeStep) + " s; take a larger step, or a faster segment");
     const std::vector<double> times = sampleTimes(m.profile.duration, m_o.timeStep);
     const std::size_t firstSample = m_out.samples.size();
+    std::size_t inChain = 0; // a chain: the segment the path is in (the position only advances)
     // Segment k's first sample is segment k-1's last: the segment holds the others.
     for (std::size_t i = k == 0 ? 0 : 1; i < times.size(); ++i) {
       const double t = times[i];
@@ -626,10 +630,9 @@ private:
       s.segment = ki;
       if (unit.chain()) {
         const double sPos = m.profile.position(t);
-        std::size_t j = 0;
-        while (j + 1 < m.ends.size() && sPos >= m.ends[j])
-          ++j;
-        s.segment = static_cast<int>(k + j);
+        while (inChain + 1 < m.ends.size() && sPos >= m.ends[inChain])
+          ++inChain;
+        s.segment = static_cast<int>(k + inChain);
       }
       const long index = static_cast<long>(m_out.samples.size());
       if (seg.kind == SegmentKind::Ptp) {
@@ -769,7 +772,7 @@ private:
       // The tool's velocity from the time law against J qd (LIN and CIRC).
       const PathSegment& seg = m_path.segments[k];
       if (seg.kind != SegmentKind::Ptp && i > 0) {
-        const SegmentGeometry& g = m_geometries[k];
+        const SegmentGeometry& g = m_units[m_unitOf[k]];
         const MotionProfile& profile = out.profiles[k];
         const double local = s.time - m_unitStart[k];
         const double sPos = profile.position(local), sd = profile.speed(local);
@@ -847,8 +850,9 @@ private:
   JointVector m_q;            ///< the joints at the last sample (the IK's warm start)
   bool m_firstReached = true; ///< the IK reaches the first waypoint
   double m_t0 = 0.0;          ///< when the unit being planned starts
-  std::vector<SegmentGeometry> m_geometries; ///< per segment: its unit's geometry
-  std::vector<double> m_unitStart;           ///< per segment: when its unit starts
+  std::vector<SegmentGeometry> m_units; ///< per unit: its geometry
+  std::vector<std::size_t> m_unitOf;    ///< per segment: its unit
+  std::vector<double> m_unitStart;      ///< per segment: when its unit starts
 };
 
 } // namespace

@@ -369,6 +369,40 @@ TEST(Trajectory, ABlendJoinsTwoLinesByTheirTangentArcWithoutStopping) {
   EXPECT_EQ(parseProject(serializeProject(p)).task.path->segments[0].blend, 0.2);
 }
 
+TEST(Trajectory, AChainOfThousandsOfBlendedSegmentsIsPlannedAlongItsLines) {
+  // 3000 blended LIN segments zigzagging up: one unit, planned in linear time and memory (each
+  // segment kept a copy of the whole chain, and every sample searched it from its start).
+  const Robot r = planar2R(1.0, 1.0);
+  constexpr int kSegments = 3000;
+  std::vector<Waypoint> w;
+  for (int i = 0; i <= kSegments; ++i)
+    w.push_back(planar(1.2 + 0.01 * (i % 2), -0.6 + 1.2 * i / kSegments));
+  Task task = pathTask(w, SegmentKind::Lin, 0.2, 2.0);
+  for (int i = 0; i + 1 < kSegments; ++i) // the last segment has no LIN after it
+    task.path->segments[static_cast<std::size_t>(i)].blend = 0.002;
+  TrajectoryOptions o;
+  o.timeStep = 0.02;
+  const TrajectoryResult res = planTrajectory(r, task, o);
+  ASSERT_EQ(res.segmentStart.size(), static_cast<std::size_t>(kSegments));
+  int previous = 0;
+  for (const TrajectorySample& s : res.samples) {
+    // The segment holding the sample, from when each segment starts (found by bisection on
+    // the profile, apart from the sampling).
+    const auto after = std::upper_bound(res.segmentStart.begin(), res.segmentStart.end(), s.time);
+    const int expected = static_cast<int>(after - res.segmentStart.begin()) - 1;
+    ASSERT_TRUE(s.segment == expected || std::abs(s.time - res.segmentStart[s.segment + 1 < kSegments ? s.segment + 1 : s.segment]) < 1e-9)
+        << s.time << ": segment " << s.segment << ", expected " << expected;
+    ASSERT_GE(s.segment, previous);
+    previous = s.segment;
+    // On its segment's line, or on the blend arc near one of its ends.
+    const Eigen::Vector2d a = w[s.segment].position.head<2>(), b = w[s.segment + 1].position.head<2>();
+    const Eigen::Vector2d p = s.target.head<2>(), d = (b - a).normalized();
+    const double off = std::abs((p - a).x() * d.y() - (p - a).y() * d.x());
+    ASSERT_LE(off, 0.002) << s.time << " segment " << s.segment;
+  }
+  EXPECT_EQ(previous, kSegments - 1);
+}
+
 TEST(Trajectory, ThePayloadsTorquesEqualThoseOfTheMergedLastLink) {
   Robot puma = loadPreset("puma560.json");
   puma.tool = transformFromXyzRpy({0.02, -0.01, 0.15}, {0.3, -0.2, 0.5});
