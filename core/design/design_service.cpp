@@ -240,8 +240,34 @@ std::vector<Problem> checkpointProblems(const DesignCheckpoint& c, const DesignS
 
 std::vector<Problem> validate(const DesignJob& job) {
   std::vector<Problem> out = validate(job.settings);
-  for (Problem& p : job.settings.space(job.templ).problems())
+  const DesignSpace checkedSpace = job.settings.space(job.templ);
+  std::vector<Problem> spaceProblems = checkedSpace.problems();
+  const bool spaceValid = spaceProblems.empty();
+  for (Problem& p : spaceProblems)
     out.push_back(std::move(p));
+  // What the result will need, checked before the run rather than when it is saved: the
+  // designed robot's name ("<template>-designed" or "<template>-RRPR...", and a "-NN" to make it
+  // unique) within the name limit, and the designs at the bounds robots a project can hold.
+  constexpr std::size_t kNameRoom = 1 + kMaxJoints + 4; // "-" + the joint types + "-NNN"
+  if (job.templ.name.size() + kNameRoom > kMaxNameLength)
+    out.push_back({"template.name",
+                   "is " + std::to_string(job.templ.name.size()) + " bytes; a design run names "
+                   "its robots after the template with up to " + std::to_string(kNameRoom) +
+                   " bytes more, so at most " + std::to_string(kMaxNameLength - kNameRoom) +
+                   " bytes",
+                   ProblemCode::TooLong,
+                   {static_cast<double>(job.templ.name.size()),
+                    static_cast<double>(kMaxNameLength - kNameRoom)}});
+  if (spaceValid && checkedSpace.size() > 0)
+    for (const auto& [bound, x] : {std::pair{"lower", checkedSpace.lower()},
+                                   std::pair{"upper", checkedSpace.upper()}}) {
+      Robot designed = checkedSpace.robotAt(x);
+      designed.name = job.templ.name; // the name is checked above
+      for (const Problem& p : validate(designed))
+        out.push_back({"bounds", "the design at every " + std::string(bound) +
+                                     " bound is not a robot a project can hold: " + p.toString(),
+                       p.code, p.values});
+    }
   for (Problem p : validate(job.task)) {
     p.path = "task" + (p.path.empty() ? "" : "." + p.path);
     out.push_back(std::move(p));

@@ -107,6 +107,37 @@ TEST(DesignRequest, TheDesignedRobotDropsMeshesAndTakesFittingDrives) {
   EXPECT_THROW(designedRobotAt(s, Eigen::VectorXd::Zero(2), templ, {}), std::invalid_argument);
 }
 
+TEST(DesignRequest, WhatTheResultNeedsIsCheckedBeforeTheRun) {
+  // A run whose result could not be saved is refused before it starts, not lost at its end.
+  DesignJob job;
+  job.templ = loadPreset("thesis-a-angular-3dof.json");
+  job.settings.templateRobot = job.templ.name;
+  Waypoint w;
+  w.position = {1.0, 1.0, 0.5};
+  job.task.waypoints = {w};
+  const auto has = [](const std::vector<Problem>& problems, const std::string& path) {
+    return std::any_of(problems.begin(), problems.end(),
+                       [&](const Problem& p) { return p.path == path; });
+  };
+  ASSERT_TRUE(validate(job).empty()) << validate(job).front().toString();
+  // The longest template name that leaves room for "-designed" or "-RRRRRRRRRRRR" and "-NNN".
+  job.templ.name = std::string(256 - 17, 'n');
+  job.settings.templateRobot = job.templ.name;
+  EXPECT_FALSE(has(validate(job), "template.name"));
+  job.templ.name += "n";
+  job.settings.templateRobot = job.templ.name;
+  EXPECT_TRUE(has(validate(job), "template.name"));
+  job.templ.name = "arm";
+  job.settings.templateRobot = "arm";
+  // Bounds a project cannot hold: a length beyond 10 km, at the upper bound.
+  job.settings.parameters = {parseDesignParameter("a2", 0.1, 9999.0)};
+  EXPECT_FALSE(has(validate(job), "bounds"));
+  job.settings.parameters = {parseDesignParameter("a2", 0.1, 20000.0)};
+  const std::vector<Problem> problems = validate(job);
+  ASSERT_TRUE(has(problems, "bounds"));
+  EXPECT_NE(problems.back().message.find("upper bound"), std::string::npos) << problems.back().message;
+}
+
 TEST(DesignRequest, PathModeOptionsFollowTheRunsDriveSettings) {
   DesignSettings s;
   s.path.use = true;
