@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
@@ -158,6 +159,16 @@ DesignParameter parseDesignParameter(const std::string& name, double lower, doub
 DesignChoice parseDesignChoice(const std::string& name, std::vector<double> values) {
   DesignChoice c;
   c.values = std::move(values);
+  // Each value is one option: a value given twice would silently double its share.
+  for (std::size_t i = 0; i < c.values.size(); ++i)
+    for (std::size_t j = i + 1; j < c.values.size(); ++j)
+      if (c.values[i] == c.values[j] || (std::isnan(c.values[i]) && std::isnan(c.values[j]))) {
+        char shown[32];
+        std::snprintf(shown, sizeof shown, "%.6g", c.values[i]);
+        throw std::invalid_argument("'" + name + "': the value " +
+                                    (std::isnan(c.values[i]) ? std::string("free") : shown) +
+                                    " is listed twice; each value is one option");
+      }
   if (name == "joints") {
     c.kind = ChoiceKind::Joints;
     return c;

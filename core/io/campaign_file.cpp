@@ -5,6 +5,7 @@
 #include "io/read_file.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -77,6 +78,10 @@ std::vector<AxisValue> readAxis(const std::string& axis, const Node& node,
     node.requireObject({"first", "count"});
     const unsigned long long first = node.has("first") ? node.key("first").unsignedInteger() : 1;
     const long long count = node.need("count").integer(1, kMaxCampaignJobs);
+    // The last seed must be a seed too (2^64 - 1 and a count of 2 wrapped round to 0).
+    if (first > std::numeric_limits<unsigned long long>::max() - static_cast<unsigned long long>(count - 1))
+      node.fail(std::to_string(count) + " seeds from " + std::to_string(first) +
+                " go beyond the largest seed, 18446744073709551615");
     for (long long k = 0; k < count; ++k) {
       const unsigned long long seed = first + static_cast<unsigned long long>(k);
       out.push_back({std::to_string(seed), json{{"seed", seed}}, {}});

@@ -121,6 +121,14 @@ TEST(CampaignFile, ErrorsNameWhereTheyAre) {
             std::string::npos);
   EXPECT_NE(errorOf(R"("axes": {"seed": [1, 1]})").find("twice"), std::string::npos);
   EXPECT_NE(errorOf(R"("axes": {"seed": []})").find("at least one value"), std::string::npos);
+  // Seeds from "first" on: the last must be a seed too (2^64 - 1 and a count of 2 wrapped to 0).
+  EXPECT_NE(errorOf(R"("axes": {"seed": {"first": 18446744073709551615, "count": 2}})")
+                .find("go beyond the largest seed"),
+            std::string::npos)
+      << errorOf(R"("axes": {"seed": {"first": 18446744073709551615, "count": 2}})");
+  EXPECT_EQ(errorOf(R"("axes": {"seed": {"first": 18446744073709551614, "count": 2}})")
+                .find("go beyond"),
+            std::string::npos);
   EXPECT_NE(errorOf(R"("axes": {"variant": ["x"]})").find("no variant \"x\""), std::string::npos);
   EXPECT_NE(errorOf(R"("variants": {"v": {"population": 1}})").find("variants.v.population"),
             std::string::npos)

@@ -22,6 +22,8 @@
 namespace ms::test {
 namespace {
 
+const double kFreeValue = std::numeric_limits<double>::quiet_NaN();
+
 constexpr double kFree = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDeg = M_PI / 180.0;
 
@@ -244,6 +246,18 @@ TEST(StructureSpace, ChoicesAreValidatedWithTheirNames) {
   EXPECT_EQ(parseDesignChoice("type2", {0.0}).kind, ChoiceKind::Type);
   EXPECT_THROW(parseDesignChoice("beta2", {0.0}), std::invalid_argument);
   EXPECT_THROW(parseDesignChoice("a0", {0.0}), std::invalid_argument);
+  // Each value is one option: one given twice (or "free" twice) is refused, not a doubled share.
+  EXPECT_NO_THROW(parseDesignChoice("alpha2", {0.0, 1.5, -1.5, kFreeValue}));
+  for (const std::vector<double>& twice :
+       std::vector<std::vector<double>>{{0.0, 1.5, 0.0}, {kFreeValue, 1.0, kFreeValue}}) {
+    try {
+      parseDesignChoice("alpha2", twice);
+      ADD_FAILURE() << "a value twice was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("listed twice"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(parseDesignChoice("joints", {3.0, 4.0, 3.0}), std::invalid_argument);
 }
 
 Task positions(const std::vector<Eigen::Vector3d>& points, ComponentMask rows,
