@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include <cstdio>
 #include <limits>
 #include <tuple>
 #include <stdexcept>
@@ -163,6 +164,21 @@ std::vector<StructureBest> readStructures(const Node& node) {
 
 /// The checkpoint as JSON; `withHistory` false leaves out the reports, which a design run
 /// stores once beside it.
+/// The checksum of a checkpoint's JSON (without its "checksum"): FNV-1a over its compact text,
+/// which is the same after a round trip through the file (sorted keys, the shortest text of each
+/// double). An edited or damaged checkpoint would continue a run that never was.
+std::string checkpointChecksum(json doc) {
+  doc.erase("checksum");
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char ch : doc.dump()) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
   json pop = json::array();
   for (const Eigen::VectorXd& x : c.evonorm.population)
@@ -194,13 +210,18 @@ json checkpointJson(const DesignCheckpoint& c, bool withHistory) {
       history.push_back(reportJson(r));
     doc["history"] = history;
   }
+  doc["checksum"] = checkpointChecksum(doc);
   return doc;
 }
 
 /// Reads checkpointJson(); without a "history" key the reports are `history` (a run's own).
 DesignCheckpoint readCheckpoint(const Node& node, const std::vector<GenerationReport>& history) {
   node.requireObject({"evonorm", "best_so_far", "have_best_so_far", "best_design", "best_fitness",
-                      "best", "evaluations", "history", "structures"});
+                      "best", "evaluations", "history", "structures", "checksum"});
+  // Files written before checkpoints had a checksum are read as they are.
+  if (node.has("checksum") && node.key("checksum").string() != checkpointChecksum(node.raw()))
+    node.key("checksum").fail("does not match the checkpoint: it was edited or damaged, and a "
+                              "checkpoint continues a run exactly only as it was written");
   DesignCheckpoint c;
   if (node.has("structures")) c.structures = readStructures(node.key("structures"));
   const Node e = node.need("evonorm");

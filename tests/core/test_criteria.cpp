@@ -238,6 +238,7 @@ TEST(Criteria, FilesWrittenBeforeTheNewCriteriaStillRead) {
   nlohmann::json cj = nlohmann::json::parse(checkpointToJson(c));
   ASSERT_EQ(cj.at("best_so_far").size(), kIndexCount);
   cj["best_so_far"] = {1, 2, 3, 4, 5, 6};
+  cj.erase("checksum"); // as files written before checkpoints had one
   const DesignCheckpoint old = checkpointFromJson(cj.dump());
   EXPECT_EQ(old.bestSoFar[5], 6.0);
   EXPECT_TRUE(std::isnan(old.bestSoFar[slot(Index::CNF)]));

@@ -306,6 +306,30 @@ TEST(DesignOptimizer, ResumingFromACheckpointRepeatsTheUninterruptedRun) {
   EXPECT_EQ(rest.history.back().evaluations, full.history.back().evaluations);
   EXPECT_THROW(checkpointFromJson("{}"), std::invalid_argument);
 
+  // An edit inside valid JSON (one digit of an individual, one character of the random state)
+  // is refused by the checksum, not resumed into a run that never was.
+  const nlohmann::json written = nlohmann::json::parse(checkpointToJson(first.checkpoint));
+  ASSERT_TRUE(written.contains("checksum"));
+  nlohmann::json digit = written;
+  digit["evonorm"]["population"][0][0] = digit["evonorm"]["population"][0][0].get<double>() + 1e-9;
+  nlohmann::json bit = written;
+  std::string rng = bit["evonorm"]["rng"].get<std::string>();
+  rng[rng.size() / 2] = rng[rng.size() / 2] == '1' ? '2' : '1';
+  bit["evonorm"]["rng"] = rng;
+  for (const nlohmann::json& edited : {digit, bit}) {
+    try {
+      checkpointFromJson(edited.dump());
+      ADD_FAILURE() << "an edited checkpoint was read";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("checksum: does not match"), std::string::npos) << e.what();
+    }
+  }
+  // Re-indented, it is the same checkpoint; without a checksum (an older file) it is read.
+  EXPECT_NO_THROW(checkpointFromJson(written.dump(4)));
+  nlohmann::json older = written;
+  older.erase("checksum");
+  EXPECT_NO_THROW(checkpointFromJson(older.dump()));
+
   // A running run's latest checkpoint (as another thread saves it) resumes the same way.
   RunControl control;
   control.keepCheckpoint = true;
