@@ -14,6 +14,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -35,7 +36,7 @@ struct SymbolicOptions {
   bool symbolicConstants = false;
   bool overwrite = false;
   bool timing = false;
-  double timeLimit = 600.0; // seconds; 0: none
+  double timeLimit = 120.0; // seconds; 0: none
 };
 
 std::atomic<bool> g_cancel{false};
@@ -67,13 +68,27 @@ void runSymbolic(const SymbolicOptions& o) {
   std::mutex mutex;
   std::condition_variable finished;
   bool done = false;
-  std::thread watchdog;
-  if (o.timeLimit > 0)
-    watchdog = std::thread([&] {
-      std::unique_lock<std::mutex> lock(mutex);
-      if (!finished.wait_for(lock, std::chrono::duration<double>(o.timeLimit), [&] { return done; }))
+  const auto start = std::chrono::steady_clock::now();
+  // The watchdog: the time limit cancels the generation; and a signal ends the program within
+  // a second even when GiNaC is inside one long operation that does not look at the flag
+  // (nothing has been written: the output is written whole at the end).
+  std::thread watchdog([&] {
+    using Clock = std::chrono::steady_clock;
+    std::optional<Clock::time_point> signalled;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+      const auto now = Clock::now();
+      if (o.timeLimit > 0 && now - start >= std::chrono::duration<double>(o.timeLimit))
         g_cancel = true;
-    });
+      if (g_signal && !signalled) signalled = now;
+      if (signalled && now - *signalled >= std::chrono::seconds(1)) {
+        const double seconds = std::chrono::duration<double>(now - start).count();
+        std::fprintf(stderr, "%smanipulator-cli: error: cancelled after %.1f s; nothing was written\n",
+                     tty ? "\r" : "", seconds);
+        std::_Exit(1);
+      }
+    }
+  });
   auto stopWatchdog = [&] {
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -85,7 +100,6 @@ void runSymbolic(const SymbolicOptions& o) {
       std::signal(sig, SIG_DFL);
     if (tty) std::fprintf(stderr, "\r%60s\r", "");
   };
-  const auto start = std::chrono::steady_clock::now();
   std::optional<symbolic::Model> generated;
   try {
     generated = symbolic::generate(*robot, what, options);
@@ -136,7 +150,7 @@ void addSymbolicCommand(CLI::App& app) {
   cmd->add_flag("--force", o->overwrite, "replace the --out file if it exists");
   cmd->add_flag("--time", o->timing, "print the generation time and size on stderr");
   cmd->add_option("--time-limit", o->timeLimit,
-                  "stop the generation after this many seconds (default 600; 0: no limit); "
+                  "stop the generation after this many seconds (default 120; 0: no limit); "
                   "Ctrl-C cancels it too")
       ->check(kNonNegative)
       ->check(CLI::Range(0.0, 1e7));

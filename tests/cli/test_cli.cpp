@@ -807,6 +807,15 @@ TEST(CliFaults, SymbolicHonoursItsTimeLimitAndCtrlC) {
               "sleep 2; kill -INT $pid; wait $pid; echo status=$?");
   EXPECT_NE(res.out.find("cancelled after"), std::string::npos) << res.out;
   EXPECT_NE(res.out.find("status=1"), std::string::npos) << res.out;
+  // SIGTERM (a batch system's time limit) ends it within about a second, wherever GiNaC is (it
+  // took 13 s inside one long operation); the bound leaves a loaded machine room.
+  res = shell("\"$CLI\" symbolic " + project + " --what fk --time-limit 0 > /dev/null & pid=$!; " +
+              "sleep 3; kill -TERM $pid; t0=$(date +%s%N); wait $pid; s=$?; " +
+              "echo status=$s ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
+  EXPECT_NE(res.out.find("status=1"), std::string::npos) << res.out;
+  const auto ms = res.out.find("ms=");
+  ASSERT_NE(ms, std::string::npos) << res.out;
+  EXPECT_LT(std::stol(res.out.substr(ms + 3)), 5000) << res.out;
   std::filesystem::remove_all(dir);
 }
 
