@@ -206,7 +206,7 @@ int runDesign(const Options& o) {
     }
     try {
       twists = parseTwistList(o.twists);
-    } catch (const BadTwist& e) {
+    } catch (const std::invalid_argument& e) { // not a twist, or one twice
       throw std::invalid_argument("--twists: " + std::string(e.what()));
     }
     const double reach = o.reach > 0.0 ? o.reach : defaultReach(l.project.task);

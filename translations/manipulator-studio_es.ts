@@ -2371,6 +2371,10 @@ No se escribió ningún archivo.</translation>
         <source>numeric</source>
         <translation>numérica</translation>
     </message>
+    <message>
+        <source>structure: a twist is listed twice; each twist is one option</source>
+        <translation>estructura: un giro aparece dos veces; cada giro es una opción</translation>
+    </message>
 </context>
 <context>
     <name>ms::ui::SymbolicDialog</name>

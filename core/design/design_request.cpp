@@ -50,12 +50,19 @@ std::vector<double> parseTwistList(std::string_view text) {
     text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
     if (item.empty()) continue;
     double degrees = 0.0;
+    double twist = 0.0;
     if (isFree(item))
-      out.push_back(std::numeric_limits<double>::quiet_NaN());
+      twist = std::numeric_limits<double>::quiet_NaN();
     else if (readNumber(item, degrees))
-      out.push_back(degrees * M_PI / 180.0);
+      twist = degrees * M_PI / 180.0;
     else
       throw BadTwist(std::string(item));
+    // Each twist is one option: one given twice would silently double its share.
+    for (const double earlier : out)
+      if (earlier == twist || (std::isnan(earlier) && std::isnan(twist)))
+        throw std::invalid_argument("the twist '" + std::string(item) +
+                                    "' is listed twice; each twist is one option");
+    out.push_back(twist);
   }
   return out;
 }

@@ -23,7 +23,8 @@ struct BadTwist : std::invalid_argument {
 
 /// "0, 90, -90, free" (degrees, comma separated; "free" in any case: any value the design space
 /// allows) as radians, NaN for free. Empty items are skipped.
-/// \throws BadTwist naming the first item that is neither.
+/// \throws BadTwist naming the first item that is neither; std::invalid_argument for a twist
+/// given twice (each is one option of the choice).
 std::vector<double> parseTwistList(std::string_view text);
 
 /// "3..6" (or "4": exactly four) as {3, 6}, within 1 <= MIN <= MAX <= kMaxJoints.

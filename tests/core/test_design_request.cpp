@@ -21,6 +21,17 @@ TEST(DesignRequest, TwistListsInDegreesWithFree) {
   EXPECT_TRUE(std::isnan(t[3]));
   EXPECT_DOUBLE_EQ(t[4], 45.5 * M_PI / 180);
   EXPECT_TRUE(parseTwistList("").empty());
+  // A twist twice (90 and 90.0 are one; free twice too) would double its share: refused.
+  for (const char* twice : {"0, 90, 90.0", "free, 0, FREE"}) {
+    try {
+      parseTwistList(twice);
+      ADD_FAILURE() << twice << " was read";
+    } catch (const BadTwist& e) {
+      ADD_FAILURE() << twice << ": " << e.what();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("is listed twice"), std::string::npos) << e.what();
+    }
+  }
   for (const char* bad : {"0, ninety", "90deg", "1e999", "nan", "fre", "0x10"}) {
     try {
       parseTwistList(bad);

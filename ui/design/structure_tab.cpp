@@ -170,6 +170,9 @@ std::vector<DesignChoice> StructureTab::choices(const Robot* templ,
     throw std::invalid_argument(tr("structure: the twist '%1' is not a number of degrees or \"free\"")
                                     .arg(QString::fromStdString(e.item))
                                     .toStdString());
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(
+        tr("structure: a twist is listed twice; each twist is one option").toStdString());
   }
   const DesignSettings st =
       structureSettings(lo, hi, m_reach->value(), m_chooseTypes->isChecked(), twists);
