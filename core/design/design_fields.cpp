@@ -221,7 +221,8 @@ std::string_view trimmed(std::string_view s) {
   return s;
 }
 
-/// FNV-1a, 64 bits: the same on every machine.
+} // namespace
+
 std::uint64_t fnv1a(std::string_view text) {
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : text) {
@@ -230,8 +231,6 @@ std::uint64_t fnv1a(std::string_view text) {
   }
   return h;
 }
-
-} // namespace
 
 const std::vector<SettingsField>& settingsFields() {
   static const std::vector<SettingsField> table = makeTable();

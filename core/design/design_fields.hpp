@@ -131,6 +131,9 @@ DesignSettings requestedSettings(const std::string& templateRobot,
 DesignSettings resumedSettings(const DesignRun& stored, int generations,
                                const std::vector<std::string>& changed);
 
+/// FNV-1a, 64 bits, of `text`: the same on every machine (run ids, checkpoint checksums).
+std::uint64_t fnv1a(std::string_view text);
+
 /// The stable id of a run with these settings, "run-" and 12 hex digits: a hash of every
 /// setting but the number of generations (a resumed run keeps its id), the same on every
 /// machine and in every session. Two runs of one project with the same settings are told

@@ -290,8 +290,8 @@ std::vector<Problem> validate(const DesignJob& job) {
     int rows = 0;
     for (const Waypoint& w : job.task.waypoints)
       rows = std::max(rows, w.constrained.count());
-    const DesignSpace space = job.settings.space(job.templ);
-    if (space.problems().empty() && space.minJoints() < rows)
+    const DesignSpace& space = checkedSpace;
+    if (spaceValid && space.minJoints() < rows)
       out.push_back({"choices",
                      "a structure with " + std::to_string(space.minJoints()) +
                          " joints cannot meet the task's " + std::to_string(rows) +
@@ -326,7 +326,7 @@ std::vector<Problem> validate(const DesignJob& job) {
                          " runs can be continued, not " +
                          std::string(algorithmTitle(job.settings.algorithm)) + " runs",
                      ProblemCode::CannotContinue, {}});
-    for (Problem& p : checkpointProblems(*job.resume, job.settings, job.settings.space(job.templ)))
+    for (Problem& p : checkpointProblems(*job.resume, job.settings, checkedSpace))
       out.push_back(std::move(p));
     const int done = generationsRun(job.resume->history);
     if (job.settings.generations <= done)

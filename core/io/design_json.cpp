@@ -169,13 +169,8 @@ std::vector<StructureBest> readStructures(const Node& node) {
 /// double). An edited or damaged checkpoint would continue a run that never was.
 std::string checkpointChecksum(json doc) {
   doc.erase("checksum");
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char ch : doc.dump()) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
   char text[20];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(fnv1a(doc.dump())));
   return text;
 }
 
