@@ -256,6 +256,22 @@ int runDesign(const Options& o) {
     throw std::invalid_argument("--drive-genes needs --drives mass|utilisation (and --path)");
   }
   DesignService service(std::move(job)); // throws ValidationError naming every problem
+  // What the run designs, before it starts: the free variables with their bounds, the choices
+  // with their number of values, and the memory it will hold.
+  {
+    const DesignSpace& space = service.space();
+    std::cerr << "designing " << space.size() << " variable" << (space.size() == 1 ? "" : "s")
+              << " of '" << robot.name << "':";
+    for (const DesignParameter& p : space.parameters)
+      std::cerr << " " << p.name() << " in [" << text(p.lower, 4) << ", " << text(p.upper, 4)
+                << "]";
+    for (const DesignChoice& c : space.choices)
+      std::cerr << " " << c.name() << " (" << c.levels() << " values)";
+    std::cerr << "; " << service.job().settings.population << " x "
+              << service.job().settings.generations << " evaluations, about "
+              << text(estimatedRunBytes(service.job().settings, space) / (1024.0 * 1024.0), 3)
+              << " MiB of memory\n";
+  }
 
   // SIGINT (Ctrl-C), SIGTERM (kill, a batch system's time limit) and SIGHUP (a closed terminal)
   // stop the run; the finished generations are written as a stopped result.
@@ -322,6 +338,26 @@ int runDesign(const Options& o) {
                     : std::string())
             << drivesText() << ") after "
             << generationsRun(run.history) << " generations; wrote " << o.out << added << "\n";
+  if (run.bestDesign.size() == service.space().size() && run.bestDesign.size() > 0) {
+    // The designed values, in the order announced before the run.
+    const DesignSpace& space = service.space();
+    std::cerr << "designed:";
+    for (std::size_t k = 0; k < space.parameters.size(); ++k)
+      std::cerr << " " << space.parameters[k].name() << " = "
+                << text(run.bestDesign(static_cast<Eigen::Index>(k)), 6);
+    for (std::size_t k = 0; k < space.choices.size(); ++k) {
+      const DesignChoice& c = space.choices[k];
+      const auto level = static_cast<std::size_t>(
+          run.bestDesign(static_cast<Eigen::Index>(space.parameters.size() + k)));
+      const double v = level < c.values.size() ? c.values[level] : std::nan("");
+      std::cerr << " " << c.name() << " = "
+                << (c.kind == ChoiceKind::Type      ? std::string(v == 0.0 ? "R" : "P")
+                    : c.kind == ChoiceKind::Drive   ? "pair " + std::to_string(level + 1)
+                    : std::isnan(v)                 ? std::string("free")
+                                                    : text(v, 6));
+    }
+    std::cerr << "\n";
+  }
   if (!run.structures.empty()) {
     std::cerr << run.structures.size() << " structures kept; the best:\n";
     for (std::size_t k = 0; k < std::min<std::size_t>(5, run.structures.size()); ++k) {

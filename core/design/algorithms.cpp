@@ -23,14 +23,14 @@ DesignResult runCmaes(const DesignSpace& space, const Task& task, const DesignOp
   return optimizeDesignCmaes(space, task, options, onGeneration, control);
 }
 
-// The table.                    multi-objective, discrete, resumable
+// The table.                    multi-objective, discrete, resumable, memory
 const std::array<AlgorithmInfo, kAlgorithmCount> kAlgorithms = {{
     {Algorithm::EvoNorm, "evonorm", "EvoNorm", MS_UI_TEXT("ms::ui::DesignPanel", "EvoNorm (the thesis)"), "(default)", false, true,
-     true, runEvoNorm},
+     true, {600, 200, 0}, runEvoNorm},
     {Algorithm::Nsga2, "nsga2", "NSGA-II", MS_UI_TEXT("ms::ui::DesignPanel", "NSGA-II (Pareto front)"),
-     "(Pareto front over QEP and the indices)", true, true, false, runNsga2},
+     "(Pareto front over QEP and the indices)", true, true, false, {2000, 160, 0.25}, runNsga2},
     {Algorithm::Cmaes, "cmaes", "CMA-ES", MS_UI_TEXT("ms::ui::DesignPanel", "CMA-ES"), "(either fitness)", false, false, false,
-     runCmaes},
+     {800, 60, 0}, runCmaes},
 }};
 
 /// "a, b or c".

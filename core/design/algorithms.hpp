@@ -24,6 +24,17 @@ enum class Algorithm { EvoNorm, Nsga2, Cmaes };
 /// Called on the run's thread after each generation.
 using GenerationCallback = std::function<void(const GenerationReport&)>;
 
+/// The memory a run holds at its peak, about: bytes per individual, per gene of an individual
+/// and per pair of individuals (non-dominated sorting). Measured as the growth of the peak RSS
+/// from a population of 20,000 to one of 80,000 on the bundled examples (3 and 6 joints, and
+/// structure-free design), rounded up: the population, the next generation, the checkpoint and
+/// the result file's JSON.
+struct MemoryCost {
+  double perIndividual;
+  double perGene;
+  double perPair;
+};
+
 struct AlgorithmInfo {
   Algorithm id;
   std::string_view name;  ///< "evonorm": the spelling in files and on the command line
@@ -35,6 +46,7 @@ struct AlgorithmInfo {
   bool multiObjective;
   bool discrete;  ///< handles discrete design choices (structure-free design, drive genes)
   bool resumable; ///< keeps a checkpoint from which a stopped or finished run continues exactly
+  MemoryCost memory;
   /// Runs it; `resume` is null unless `resumable`.
   DesignResult (*run)(const DesignSpace& space, const Task& task, const DesignOptions& options,
                       const GenerationCallback& onGeneration, RunControl* control,

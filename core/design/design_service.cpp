@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <unistd.h>
+
 namespace ms {
 
 DesignSpace DesignSettings::space(const Robot& robot) const {
@@ -249,6 +251,34 @@ std::vector<Problem> checkpointProblems(const DesignCheckpoint& c, const DesignS
 
 } // namespace
 
+double estimatedRunBytes(const DesignSettings& s, const DesignSpace& space) {
+  const MemoryCost& c = algorithmInfo(s.algorithm).memory;
+  const double n = s.population;
+  return n * (c.perIndividual + c.perGene * space.size()) + c.perPair * n * n;
+}
+
+double physicalMemoryBytes() {
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGESIZE);
+  if (pages > 0 && size > 0) return static_cast<double>(pages) * static_cast<double>(size);
+#endif
+  return 0.0;
+}
+
+std::optional<Problem> memoryProblem(double needed, double available) {
+  if (!(available > 0.0) || needed <= available) return std::nullopt;
+  const auto gib = [](double b) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g GiB", b / (1024.0 * 1024.0 * 1024.0));
+    return std::string(text);
+  };
+  return Problem{"population",
+                 "the run needs about " + gib(needed) + " of memory and this machine has " +
+                     gib(available) + "; choose a smaller population",
+                 ProblemCode::TooMuchMemory,
+                 {needed, available}};
+}
+
 std::vector<Problem> validate(const DesignJob& job) {
   std::vector<Problem> out = validate(job.settings);
   const DesignSpace checkedSpace = job.settings.space(job.templ);
@@ -279,6 +309,9 @@ std::vector<Problem> validate(const DesignJob& job) {
                                      " bound is not a robot a project can hold: " + p.toString(),
                        p.code, p.values});
     }
+  if (spaceValid)
+    if (auto p = memoryProblem(estimatedRunBytes(job.settings, checkedSpace), physicalMemoryBytes()))
+      out.push_back(std::move(*p));
   for (Problem p : validate(job.task)) {
     p.path = "task" + (p.path.empty() ? "" : "." + p.path);
     out.push_back(std::move(p));

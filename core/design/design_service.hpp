@@ -97,9 +97,20 @@ struct DesignJob {
   std::optional<DesignCheckpoint> resume;
 };
 
+/// The memory a run of these settings over this space holds at its peak, about [bytes]: the
+/// algorithm's MemoryCost (design/algorithms.hpp) for its population and genes.
+double estimatedRunBytes(const DesignSettings& settings, const DesignSpace& space);
+
+/// The machine's physical memory [bytes]; 0 where it cannot be read.
+double physicalMemoryBytes();
+
+/// A run that would need more than `available` bytes (0: unknown, no problem).
+std::optional<Problem> memoryProblem(double needed, double available);
+
 /// Every problem that keeps the job from running: the settings, the design space over the
 /// template ("template.joints[0].a", "a2"), the task ("task.waypoints[1]..."), and a resume that
-/// the algorithm cannot do or that adds no generation.
+/// the algorithm cannot do or that adds no generation, and a run that needs more memory than the
+/// machine has.
 std::vector<Problem> validate(const DesignJob& job);
 
 /// The characteristic length of a run: where a waypoint mixes translation and rotation rows,

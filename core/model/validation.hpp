@@ -73,6 +73,7 @@ enum class ProblemCode {
   ChoicesNeedAlgorithm, ///< structure choices asked of CMA-ES, which has no discrete variables
   StructureNeedsWeighted, ///< structure terms asked of the thesis' fitness, which has none
   TooManyLevels,          ///< values: the values a choice lists, the most allowed
+  TooMuchMemory,          ///< values: the bytes a run needs, the bytes the machine has
 };
 
 /// Magnitudes beyond which a model is refused as physically absurd (and beyond which double

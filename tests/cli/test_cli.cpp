@@ -250,6 +250,15 @@ TEST(Cli, DesignWritesTheDesignedRobotAndItsRun) {
               "'",
           true);
   ASSERT_EQ(r.status, 0) << r.out;
+  // It says what it designs before the run and the designed values after it.
+  EXPECT_NE(r.out.find("designing 9 variables of 'angular-3dof': d1 in ["), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("12 x 5 evaluations, about "), std::string::npos) << r.out;
+  const auto onceRun = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(once).designs.back()));
+  const std::size_t designed = r.out.find("designed: d1 = ");
+  ASSERT_NE(designed, std::string::npos) << r.out;
+  const double d1 = std::stod(r.out.substr(designed + 15));
+  EXPECT_NEAR(d1, onceRun["best_design"][0].get<double>(), 1e-5 * std::abs(d1) + 1e-12) << r.out;
   const auto resumed = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(more).designs.back()));
   const auto straight = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(once).designs.back()));
   ASSERT_EQ(resumed["history"].size(), 5u);

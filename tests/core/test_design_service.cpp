@@ -22,6 +22,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sys/resource.h>
+
 namespace ms::test {
 namespace {
 
@@ -208,6 +210,72 @@ DesignRun runPausedOnce(const DesignJob& job, int& reportsWhilePaused) {
   resumer.join();
   EXPECT_TRUE(pausedSeen.load());
   return run;
+}
+
+// A population the machine cannot hold is refused before the run (it sat in generation 1 at
+// 3.6 GB after 90 s with 2^24 individuals), with the memory in the message.
+TEST(DesignService, ARunThatNeedsMoreMemoryThanTheMachineHasIsRefused) {
+  DesignJob job = smallJob(Algorithm::EvoNorm);
+  const DesignSpace space = job.settings.space(job.templ);
+  job.settings.population = 1 << 24; // within the field's limits
+  const double needed = estimatedRunBytes(job.settings, space);
+  EXPECT_GT(needed, 24.0 * (1 << 30)); // more than this kind of machine has
+  // The rule at its edge: a byte beyond what there is fails, exactly what there is passes.
+  EXPECT_FALSE(memoryProblem(needed, needed).has_value());
+  const std::optional<Problem> over = memoryProblem(needed, needed - 1.0);
+  ASSERT_TRUE(over.has_value());
+  EXPECT_EQ(over->code, ProblemCode::TooMuchMemory);
+  EXPECT_EQ(over->path, "population");
+  EXPECT_NE(over->message.find("GiB"), std::string::npos) << over->message;
+  EXPECT_FALSE(memoryProblem(needed, 0.0).has_value()); // unknown memory: no refusal
+  const double machine = physicalMemoryBytes();
+  EXPECT_GT(machine, 1e8);
+  const std::vector<ProblemCode> found = codes(validate(job));
+  const bool refused =
+      std::find(found.begin(), found.end(), ProblemCode::TooMuchMemory) != found.end();
+  EXPECT_EQ(refused, needed > machine);
+  job.settings.population = 12;
+  EXPECT_TRUE(validate(job).empty());
+  // Non-dominated sorting grows with the square of the population: NSGA-II needs more.
+  DesignSettings nsga = job.settings;
+  nsga.algorithm = Algorithm::Nsga2;
+  nsga.population = 80000;
+  DesignSettings evo = nsga;
+  evo.algorithm = Algorithm::EvoNorm;
+  EXPECT_GT(estimatedRunBytes(nsga, space), 4.0 * estimatedRunBytes(evo, space));
+}
+
+// The estimate is not below what a run holds: the growth of the peak RSS over a run and the
+// writing of its result (each test is its own process; sanitizers change every allocation).
+TEST(DesignService, TheMemoryEstimateIsNotBelowWhatARunHolds) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer changes what every allocation costs";
+#endif
+  auto peakBytes = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) * 1024.0;
+  };
+  {
+    const char* robot = "angular-6dof";
+    DesignJob job = smallJob(Algorithm::EvoNorm);
+    job.templ = plate().robot(robot);
+    job.settings.templateRobot = robot;
+    job.settings.population = 20000;
+    job.settings.generations = 2;
+    const double before = peakBytes();
+    DesignService service(job);
+    const double estimate = estimatedRunBytes(service.job().settings, service.space());
+    Project out = plate();
+    out.designs.push_back(service.run());
+    const std::string saved = serializeProject(out);
+    const double grown = peakBytes() - before;
+    EXPECT_GT(saved.size(), 100000u);
+    EXPECT_LE(grown, estimate) << robot << ": the run grew the peak by " << grown
+                               << " bytes; the estimate is " << estimate;
+    EXPECT_GT(grown, estimate / 20.0) << robot << ": the estimate " << estimate
+                                      << " is far above the " << grown << " bytes held";
+  }
 }
 
 TEST(DesignService, PauseHoldsEveryAlgorithmAndChangesNothing) {

@@ -225,6 +225,16 @@ QString problemText(const Problem& p) {
               .arg(v(0))
               .arg(v(1));
     break;
+  case ProblemCode::TooMuchMemory: {
+    const double gib = 1024.0 * 1024.0 * 1024.0;
+    const QLocale locale;
+    why = QCoreApplication::translate("Problem",
+                                      "the run needs about %1 GiB of memory and this machine has "
+                                      "%2 GiB; choose a smaller population")
+              .arg(locale.toString(p.values.size() > 0 ? p.values[0] / gib : 0.0, 'g', 3),
+                   locale.toString(p.values.size() > 1 ? p.values[1] / gib : 0.0, 'g', 3));
+    break;
+  }
   case ProblemCode::StructureNeedsWeighted:
     why = QCoreApplication::translate("Problem",
                                       "the structure's terms belong to the weighted fitness and "
