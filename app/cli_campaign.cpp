@@ -390,11 +390,8 @@ int runStatus(const CampaignOptions& o) {
 
 int runMerge(const CampaignOptions& o) {
   const CampaignPlan plan = loadPlan(o.dir);
-  if (!o.force && fs::exists(fs::path(o.out) / "summary.json"))
-    throw std::invalid_argument(o.out + ": holds a merged summary already; give --force to "
-                                        "replace it");
   const CampaignSummary s = summarizeCampaign(o.dir, plan);
-  writeSummary(s, o.out);
+  writeSummary(s, o.out, outputMode(o.force));
   const std::size_t finished = s.count(JobState::Finished);
   std::cerr << "merged " << finished << " of " << plan.jobs.size() << " jobs of campaign '"
             << plan.name << "' into " << o.out

@@ -9,6 +9,9 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <thread>
+
+#include <unistd.h>
 
 namespace ms {
 namespace fs = std::filesystem;
@@ -332,18 +335,54 @@ CampaignSummary summaryFromJson(const std::string& text, const std::string& sour
   return s;
 }
 
-void writeSummary(const CampaignSummary& s, const fs::path& out) {
-  fs::create_directories(out);
-  writeFileAtomically(out / "summary.csv", summaryTable(s, TableFormat::Csv));
-  writeFileAtomically(out / "summary.md", summaryTable(s, TableFormat::Markdown));
-  writeFileAtomically(out / "summary.tex", summaryTable(s, TableFormat::Latex));
-  writeFileAtomically(out / "summary.txt", summaryTable(s, TableFormat::Text));
-  writeFileAtomically(out / "summary.json", summaryToJson(s));
-  const bool fronts = std::any_of(s.rows.begin(), s.rows.end(), [](const CampaignRow& r) {
-    return r.run && !r.run->pareto.empty();
-  });
-  if (fronts) writeFileAtomically(out / "pareto.csv", paretoUnionCsv(s));
-  saveProject(bestDesignsProject(s), out / "best-designs.json", WriteMode::Replace);
+void writeSummary(const CampaignSummary& s, const fs::path& out, WriteMode mode) {
+  const fs::path absolute = fs::absolute(out).lexically_normal();
+  auto refuseWhatIsThere = [&] {
+    if (!fs::exists(absolute) || fs::is_empty(absolute)) return;
+    if (!fs::exists(absolute / "summary.json"))
+      throw std::runtime_error(out.string() + ": exists and holds other files than a summary; "
+                                              "merge into a new or empty folder");
+    if (mode == WriteMode::NoReplace)
+      throw FileExistsError(out.string() + ": holds a merged summary already; give --force to "
+                                           "replace it");
+  };
+  refuseWhatIsThere();
+  const fs::path parent = absolute.parent_path();
+  fs::create_directories(parent);
+  // This process and thread: two merges, in two processes or two threads, never share a name.
+  const std::string tag = std::to_string(::getpid()) + "-" +
+                          std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  const fs::path partial = parent / (absolute.filename().string() + ".partial-" + tag);
+  const fs::path replaced = parent / (absolute.filename().string() + ".replaced-" + tag);
+  std::error_code ignored;
+  fs::remove_all(partial, ignored);
+  try {
+    fs::create_directories(partial);
+    writeFileAtomically(partial / "summary.csv", summaryTable(s, TableFormat::Csv));
+    writeFileAtomically(partial / "summary.md", summaryTable(s, TableFormat::Markdown));
+    writeFileAtomically(partial / "summary.tex", summaryTable(s, TableFormat::Latex));
+    writeFileAtomically(partial / "summary.txt", summaryTable(s, TableFormat::Text));
+    writeFileAtomically(partial / "summary.json", summaryToJson(s));
+    const bool fronts = std::any_of(s.rows.begin(), s.rows.end(), [](const CampaignRow& r) {
+      return r.run && !r.run->pareto.empty();
+    });
+    if (fronts) writeFileAtomically(partial / "pareto.csv", paretoUnionCsv(s));
+    saveProject(bestDesignsProject(s), partial / "best-designs.json", WriteMode::NoReplace);
+    // Another merge may have written the folder while this one wrote its files: look again.
+    refuseWhatIsThere();
+    const bool replacing = fs::exists(absolute) && !fs::is_empty(absolute);
+    if (replacing) fs::rename(absolute, replaced); // the earlier summary, removed below
+    std::error_code ec;
+    fs::rename(partial, absolute, ec); // replaces an empty folder, never a full one
+    if (ec)
+      throw std::runtime_error(out.string() + ": another merge wrote this folder meanwhile (" +
+                               ec.message() + "); it holds that merge's summary");
+    if (replacing) fs::remove_all(replaced, ignored);
+  } catch (...) {
+    fs::remove_all(partial, ignored);
+    fs::remove_all(replaced, ignored);
+    throw;
+  }
 }
 
 CampaignSummary readSummary(const fs::path& out) {

@@ -83,10 +83,15 @@ Project bestDesignsProject(const CampaignSummary& summary);
 std::string summaryToJson(const CampaignSummary& summary);
 CampaignSummary summaryFromJson(const std::string& text, const std::string& sourceName);
 
-/// Writes into folder `out` (created; existing files of these names are replaced):
-/// summary.csv, summary.md, summary.tex, summary.txt, summary.json, pareto.csv (when a run has
-/// a front) and best-designs.json.
-void writeSummary(const CampaignSummary& summary, const std::filesystem::path& out);
+/// Writes the folder `out`: summary.csv, summary.md, summary.tex, summary.txt, summary.json,
+/// pareto.csv (when a run has a front) and best-designs.json. The files are written into a
+/// folder beside it, which is then renamed to `out`: `out` holds one whole summary or none, and
+/// of two merges into one folder one wins and the other fails. `out` must be new or empty, or
+/// hold a summary (summary.json) that `mode` Replace replaces whole (its files are not mixed
+/// with the new ones); otherwise FileExistsError (a summary there, NoReplace) or
+/// std::runtime_error (a folder of other files).
+void writeSummary(const CampaignSummary& summary, const std::filesystem::path& out,
+                  WriteMode mode = WriteMode::NoReplace);
 
 /// Reads a merged summary folder (summary.json and best-designs.json) back: the rows with their
 /// designed robots (the desktop application's view of a summary).

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <fcntl.h>
 #include <fstream>
+#include <iterator>
 #include <sys/file.h>
 #include <thread>
 #include <unistd.h>
@@ -31,6 +32,11 @@ fs::path freshDir(const std::string& name) {
 
 /// A campaign file over the bundled plate project (robots angular-3dof, scara-4dof,
 /// angular-6dof), with `body` after its name and project.
+std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 std::string campaignText(const std::string& body) {
   return R"({"campaign": "study", "project": ")" + test::resource("examples/thesis-plate.json") +
          "\", " + body + "}";
@@ -454,6 +460,56 @@ TEST(CampaignMerge, ASummaryIsWrittenAndReadBack) {
   EXPECT_EQ(live.rows[0].state, JobState::Finished);
   EXPECT_EQ(live.rows[1].qep, s.rows[1].qep);
   EXPECT_EQ(refreshSummary(live, dir, plan), 0u);
+}
+
+// Two merges into one new folder: one wins and the other fails, and the folder holds the
+// winner's summary whole (once in 12 tries it mixed two campaigns' files). A replacement
+// replaces the whole summary: no file of the earlier one is left.
+TEST(CampaignMerge, TwoMergesIntoOneFolderNeverMixAndAReplacementIsWhole) {
+  auto [dir, plan] = planned("merge-race", R"("settings": {"population": 8, "generations": 2},
+                                              "axes": {"robot": ["angular-3dof", "scara-4dof"]})");
+  ASSERT_EQ(runJob(dir, plan, 1), JobOutcome::Finished);
+  CampaignSummary a = summarizeCampaign(dir, plan);
+  CampaignSummary b = a;
+  b.campaign = "another";
+  ASSERT_NE(summaryToJson(a), summaryToJson(b));
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    const fs::path out = dir.parent_path() / ("race-" + std::to_string(attempt));
+    fs::remove_all(out);
+    std::atomic<int> failures{0};
+    auto merge = [&](const CampaignSummary& s) {
+      try {
+        writeSummary(s, out);
+      } catch (const std::exception&) {
+        ++failures;
+      }
+    };
+    std::thread first(merge, std::cref(a)), second(merge, std::cref(b));
+    first.join();
+    second.join();
+    EXPECT_EQ(failures.load(), 1) << attempt;
+    const std::string held = readText(out / "summary.json");
+    EXPECT_TRUE(held == summaryToJson(a) || held == summaryToJson(b)) << attempt;
+    const std::string csv = readText(out / "summary.csv");
+    EXPECT_EQ(csv, summaryTable(held == summaryToJson(a) ? a : b, TableFormat::Csv)) << attempt;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir.parent_path()))
+      EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
+  }
+  // Replacing: NoReplace refuses, Replace leaves no file of the earlier summary (a pareto.csv
+  // the new one does not have is gone too).
+  const fs::path out = dir.parent_path() / "race-0";
+  std::ofstream(out / "pareto.csv") << "stale\n";
+  EXPECT_THROW(writeSummary(a, out), FileExistsError);
+  writeSummary(a, out, WriteMode::Replace);
+  EXPECT_FALSE(fs::exists(out / "pareto.csv"));
+  EXPECT_EQ(readText(out / "summary.json"), summaryToJson(a));
+  // A folder of other files is not a summary to replace.
+  const fs::path other = dir.parent_path() / "other";
+  fs::create_directories(other);
+  std::ofstream(other / "notes.txt") << "mine\n";
+  EXPECT_THROW(writeSummary(a, other, WriteMode::Replace), std::runtime_error);
+  EXPECT_TRUE(fs::exists(other / "notes.txt"));
+  EXPECT_FALSE(fs::exists(other / "summary.json"));
 }
 
 } // namespace
