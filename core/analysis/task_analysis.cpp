@@ -3,6 +3,7 @@
 #include "ik/closed_form_ik.hpp"
 #include "ik/evonorm_ik.hpp"
 #include "model/validation.hpp"
+#include "search/run_control.hpp"
 
 #include <cmath>
 #include <limits>
@@ -87,6 +88,7 @@ TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOpt
   std::vector<JointVector> starts;
   if (o.initialGuess) starts.push_back(*o.initialGuess);
   for (std::size_t w = 0; w < W; ++w) {
+    throwIfCancelled(o.cancel);
     if (o.method == IkMethod::EvoNorm) {
       EvoNormOptions eo = o.evonorm;
       eo.seed = o.evonorm.seed + w;
@@ -123,6 +125,7 @@ TaskAnalysis analyzeTask(const Robot& robot, const Task& task, const AnalysisOpt
   // 3. Indices of every solution; the chosen one per waypoint.
   std::optional<Eigen::VectorXd> previous = o.initialGuess;
   for (std::size_t w = 0; w < W; ++w) {
+    throwIfCancelled(o.cancel);
     const Waypoint& wp = task.waypoints[w];
     const IkResult& r = results[w];
     const IndexOptions io{wp.constrained, out.characteristicLength};

@@ -9,6 +9,7 @@
 #include "search/evonorm.hpp"
 
 #include <array>
+#include <atomic>
 #include <optional>
 #include <span>
 #include <string>
@@ -42,6 +43,8 @@ struct AnalysisOptions {
   std::optional<double> characteristicLength;
   /// First start of waypoint 1; later waypoints start from the previous one's solution.
   std::optional<Eigen::VectorXd> initialGuess;
+  /// Looked at between waypoints: when set, analyzeTask throws Cancelled (search/run_control.hpp).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct WaypointAnalysis {

@@ -5,9 +5,22 @@
 
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 
 namespace ms {
+
+/// Thrown by a computation (task analysis, trajectory planning) whose cancel flag was raised:
+/// its caller no longer wants the answer (a window closing, a newer edit).
+class Cancelled : public std::runtime_error {
+public:
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
+/// Throws Cancelled when `flag` is set (a null flag never is).
+inline void throwIfCancelled(const std::atomic<bool>* flag) {
+  if (flag && flag->load(std::memory_order_relaxed)) throw Cancelled();
+}
 
 struct StopPause {
   std::atomic<bool> stop{false};

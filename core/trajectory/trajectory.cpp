@@ -3,6 +3,7 @@
 #include "analysis/task_analysis.hpp"
 #include "dynamics/dynamics.hpp"
 #include "model/validation.hpp"
+#include "search/run_control.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -624,6 +625,7 @@ private:
     std::size_t inChain = 0; // a chain: the segment the path is in (the position only advances)
     // Segment k's first sample is segment k-1's last: the segment holds the others.
     for (std::size_t i = k == 0 ? 0 : 1; i < times.size(); ++i) {
+      throwIfCancelled(m_o.cancel);
       const double t = times[i];
       TrajectorySample s;
       s.time = m_t0 + t;
@@ -727,6 +729,7 @@ private:
     double worstResidual = 0.0, fastest = 0.0;
     const std::size_t N = out.samples.size();
     for (std::size_t i = 0; i < N; ++i) {
+      throwIfCancelled(m_o.cancel);
       TrajectorySample& s = out.samples[i];
       const long index = static_cast<long>(i);
       const std::size_t k = static_cast<std::size_t>(s.segment);

@@ -52,6 +52,7 @@
 #include "model/task.hpp"
 #include "trajectory/time_law.hpp"
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -87,6 +88,9 @@ struct TrajectoryOptions {
     o.restarts = 0; // warm starts only: a restart would hide a branch change
     return o;
   }();
+  /// Looked at between samples: when set, planTrajectory throws Cancelled
+  /// (search/run_control.hpp).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct PathEvent {

@@ -4,7 +4,11 @@
 #include "analysis/task_analysis.hpp"
 #include "io/table_export.hpp"
 #include "model/validation.hpp"
+#include "search/run_control.hpp"
+#include "trajectory/trajectory.hpp"
 #include "test_support.hpp"
+
+#include <atomic>
 
 namespace ms::test {
 namespace {
@@ -31,6 +35,27 @@ TEST(TaskAnalysis, ThesisPlateTaskAllRobotsReachEveryWaypoint) {
       EXPECT_LE(s.mean, s.max);
     }
   }
+}
+
+// A raised cancel flag ends an analysis (and a plan) within a waypoint (a sample): a window
+// closing on a task of 100,000 waypoints waited for all of them. Unraised, it changes nothing.
+TEST(TaskAnalysis, ACancelFlagEndsTheAnalysisAndThePlan) {
+  const Project p = loadProject(resource("examples/thesis-plate-path.json"));
+  const Robot& robot = p.robots.front();
+  std::atomic<bool> cancel{false};
+  AnalysisOptions o;
+  o.cancel = &cancel;
+  const TaskAnalysis plain = analyzeTask(robot, p.task);
+  const TaskAnalysis watched = analyzeTask(robot, p.task, o);
+  EXPECT_EQ(watched.reachedCount, plain.reachedCount);
+  EXPECT_EQ(watched.waypoints.back().q, plain.waypoints.back().q);
+  TrajectoryOptions t;
+  t.cancel = &cancel;
+  const TrajectoryResult planned = planTrajectory(robot, p.task, t);
+  EXPECT_EQ(planned.samples.size(), planTrajectory(robot, p.task).samples.size());
+  cancel = true;
+  EXPECT_THROW(analyzeTask(robot, p.task, o), Cancelled);
+  EXPECT_THROW(planTrajectory(robot, p.task, t), Cancelled);
 }
 
 TEST(TaskAnalysis, SymmetricWaypointsGiveEqualIndicesForTheThreeDofArm) {

@@ -8,6 +8,8 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -101,6 +103,37 @@ TEST(RobotScene, RendersOffscreenWithoutAWidget) {
   ASSERT_TRUE(bounds.has_value());
   EXPECT_GE((*bounds)[0], -1.0);
   EXPECT_LE((*bounds)[2], 1.0);
+}
+
+// The task's waypoints are one prop whatever their number (an actor each took 4 minutes to
+// draw 100,000 in software); beyond a few thousand they are points, still drawn.
+TEST(RobotScene, ALongTaskIsOnePropAndStillDraws) {
+  const Project p = plate();
+  const Robot& robot = p.robot("angular-3dof");
+  RobotScene scene;
+  Offscreen view(scene);
+  scene.setRobot(robot, Eigen::VectorXd::Constant(robot.dof(), 0.4));
+  scene.fitCamera(static_cast<double>(kWidth) / kHeight);
+  const Image arm = view.render(scene);
+  vtkPropCollection* props = scene.interactiveRenderer()->GetViewProps();
+  scene.setTask(p.task);
+  const Image shortTask = view.render(scene);
+  const int propsOfAShortTask = props->GetNumberOfItems();
+  Task many = p.task;
+  many.waypoints.clear();
+  for (int i = 0; i < 20000; ++i) {
+    Waypoint w = p.task.waypoints.front();
+    const double t = i / 19999.0;
+    w.position = (1.0 - t) * p.task.waypoints.front().position + t * p.task.waypoints.back().position;
+    many.waypoints.push_back(w);
+  }
+  scene.setTask(many);
+  const Image longTask = view.render(scene);
+  EXPECT_EQ(props->GetNumberOfItems(), propsOfAShortTask);
+  EXPECT_GT(differing(longTask, arm), 50) << "the long task draws";
+  EXPECT_GT(differing(shortTask, arm), 50);
+  scene.setLayerVisible(SceneLayer::Task, false);
+  EXPECT_EQ(differing(view.render(scene), arm), 0);
 }
 
 TEST(RobotScene, HiddenLayersKeepTheirDataAndClearedOnesDrawNothing) {

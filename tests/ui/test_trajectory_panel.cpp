@@ -119,7 +119,18 @@ private slots:
     doc->undoStack()->undo(); // the first corner's blend
     QCOMPARE(doc->project().task.path->segments[0].blend, 0.0);
     // A segment made CIRC gets a via point off its chord, and plans.
-    qobject_cast<QComboBox*>(table->cellWidget(3, 0))->setCurrentIndex(2);
+    {
+      // Through the Kind column's editor, as a double-click opens it.
+      QTableWidgetItem* kind = table->item(3, 0);
+      QCOMPARE(kind->text(), QStringLiteral("LIN"));
+      table->setCurrentItem(kind);
+      table->editItem(kind);
+      auto* box = table->viewport()->findChild<QComboBox*>();
+      QVERIFY(box);
+      QCOMPARE(box->currentIndex(), 1);
+      box->setCurrentIndex(2);
+      emit box->activated(2); // the user's choice commits it
+    }
     QCOMPARE(doc->project().task.path->segments[3].kind, SegmentKind::Circ);
     QVERIFY(waitForPlan(panel, planned));
     QCOMPARE(panel->result()->profiles.size(), std::size_t(4));

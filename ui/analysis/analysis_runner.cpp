@@ -19,6 +19,7 @@ AnalysisRunner::AnalysisRunner(QObject* parent) : QObject(parent) {
 }
 
 AnalysisRunner::~AnalysisRunner() {
+  *m_cancel = true; // an analysis of many waypoints stops within one instead of running to its end
   m_watcher.waitForFinished();
 }
 
@@ -32,6 +33,7 @@ void AnalysisRunner::request(const Robot& robot, const Task& task) {
   m_pendingTask = task;
   m_pendingRequest = true;
   if (!m_watcher.isRunning()) launch();
+  else *m_cancel = true; // the running analysis is stale: the finished handler launches this one
 }
 
 void AnalysisRunner::launch() {
@@ -41,8 +43,10 @@ void AnalysisRunner::launch() {
   job->robot = m_pendingRobot;
   job->task = m_pendingTask;
   emit started();
-  const AnalysisOptions options = windowAnalysisOptions();
-  m_watcher.setFuture(QtConcurrent::run([job, options]() -> std::shared_ptr<const AnalysisResult> {
+  m_cancel = std::make_shared<std::atomic<bool>>(false);
+  AnalysisOptions options = windowAnalysisOptions();
+  options.cancel = m_cancel.get();
+  m_watcher.setFuture(QtConcurrent::run([job, options, cancel = m_cancel]() -> std::shared_ptr<const AnalysisResult> {
     try {
       if (!job->task.waypoints.empty())
         job->analysis = analyzeTask(job->robot, job->task, options);

@@ -8,6 +8,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 
+#include <atomic>
 #include <memory>
 
 namespace ms {
@@ -44,6 +45,8 @@ private:
   Robot m_pendingRobot;
   Task m_pendingTask;
   QFutureWatcher<std::shared_ptr<const AnalysisResult>> m_watcher;
+  /// The running analysis' cancel flag (kept alive by the job that reads it).
+  std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
 };
 
 } // namespace ui

@@ -2,6 +2,8 @@
 #include "ui/common/file_dialogs.hpp"
 
 #include "io/project_file.hpp"
+#include "search/run_control.hpp"
+#include "trajectory/trajectory.hpp"
 #include "ui/analysis/analysis_model.hpp"
 #include "ui/analysis/analysis_settings.hpp"
 #include "ui/common/units.hpp"
@@ -227,6 +229,7 @@ ComparisonView::ComparisonView(ProjectDocument* doc, QWidget* parent)
 }
 
 ComparisonView::~ComparisonView() {
+  *m_cancel = true; // stops within a waypoint or a path sample
   m_watcher.waitForFinished();
 }
 
@@ -268,6 +271,7 @@ bool ComparisonView::busy() const {
 void ComparisonView::refresh() {
   if (m_watcher.isRunning()) {
     m_pending = true;
+    *m_cancel = true; // its answer is stale: onFinished() compares again
     return;
   }
   m_pending = false;
@@ -284,12 +288,17 @@ void ComparisonView::refresh() {
     return;
   }
   m_status->setText(tr("Analysing %n robot(s)…", nullptr, static_cast<int>(robots.size())));
-  const AnalysisOptions options = windowAnalysisOptions();
-  m_watcher.setFuture(QtConcurrent::run([robots, task, options] {
+  m_cancel = std::make_shared<std::atomic<bool>>(false);
+  AnalysisOptions options = windowAnalysisOptions();
+  options.cancel = m_cancel.get();
+  m_watcher.setFuture(QtConcurrent::run([robots, task, options, cancel = m_cancel] {
     auto out = std::make_shared<ComparisonResult>();
     for (const Robot& r : robots) {
       try {
         out->analyses.push_back(analyzeTask(r, task, options));
+      } catch (const Cancelled&) { // a newer comparison, or the window closing, replaces it
+        out->analyses.clear();
+        return std::shared_ptr<const ComparisonResult>(out);
       } catch (const std::exception& e) {
         out->error = QObject::tr("robot '%1': %2")
                          .arg(QString::fromStdString(r.name), QString::fromStdString(e.what()));
@@ -301,7 +310,13 @@ void ComparisonView::refresh() {
     if (task.path && !out->analyses.empty())
       for (const Robot& r : robots) {
         try {
-          out->plans.emplace_back(planTrajectory(r, task));
+          TrajectoryOptions planOptions;
+          planOptions.cancel = cancel.get();
+          out->plans.emplace_back(planTrajectory(r, task, planOptions));
+        } catch (const Cancelled&) {
+          out->plans.clear();
+          out->analyses.clear();
+          return std::shared_ptr<const ComparisonResult>(out);
         } catch (const std::exception&) {
           out->plans.emplace_back(std::nullopt);
         }

@@ -11,6 +11,7 @@
 #include <QFutureWatcher>
 #include <QWidget>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
@@ -94,6 +95,8 @@ private:
   QTableView* m_table;
   QLabel* m_status;
   QFutureWatcher<std::shared_ptr<const ComparisonResult>> m_watcher;
+  /// The running comparison's cancel flag (kept alive by the job that reads it).
+  std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
   QStringList m_known; ///< robots listed before; new ones start ticked
   bool m_pending = false;
 };

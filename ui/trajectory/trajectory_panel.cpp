@@ -20,6 +20,7 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
@@ -69,6 +70,41 @@ QDoubleSpinBox* spin(double lo, double hi, int decimals, const QString& suffix, 
   return s;
 }
 
+const QStringList& kindNames() {
+  static const QStringList names{QStringLiteral("PTP"), QStringLiteral("LIN"), QStringLiteral("CIRC")};
+  return names;
+}
+
+/// The Kind column: an item holding the SegmentKind (Qt::UserRole) and its name, edited with a
+/// combo box. A combo box in every row was a widget per segment: 100,000 segments took the GUI
+/// thread seconds to fill.
+class SegmentKindDelegate : public QStyledItemDelegate {
+public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+  QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&,
+                        const QModelIndex&) const override {
+    auto* box = new QComboBox(parent);
+    box->addItems(kindNames());
+    // A choice takes effect at once, as the combo box of a row did.
+    connect(box, &QComboBox::activated, this, [this, box] {
+      auto* self = const_cast<SegmentKindDelegate*>(this);
+      emit self->commitData(box);
+      emit self->closeEditor(box);
+    });
+    return box;
+  }
+  void setEditorData(QWidget* editor, const QModelIndex& index) const override {
+    static_cast<QComboBox*>(editor)->setCurrentIndex(index.data(Qt::UserRole).toInt());
+  }
+  void setModelData(QWidget* editor, QAbstractItemModel* model,
+                    const QModelIndex& index) const override {
+    const int kind = static_cast<QComboBox*>(editor)->currentIndex();
+    if (kind == index.data(Qt::UserRole).toInt()) return;
+    // Both roles in one change, so that applyEdits() runs once, on the new kind.
+    model->setItemData(index, {{Qt::DisplayRole, kindNames().at(kind)}, {Qt::UserRole, kind}});
+  }
+};
+
 } // namespace
 
 TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, QWidget* parent)
@@ -87,6 +123,7 @@ TrajectoryPanel::TrajectoryPanel(ProjectDocument* doc, QWidget* parent)
       tr("Peak acceleration: m/s² along the path for LIN and CIRC, rad/s² of every joint for PTP"));
   m_segments->horizontalHeaderItem(Duration)->setToolTip(
       tr("A fixed duration (0: from the speed and acceleration)"));
+  m_segments->setItemDelegateForColumn(Kind, new SegmentKindDelegate(m_segments));
   m_segments->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_segments->verticalHeader()->setDefaultSectionSize(m_segments->fontMetrics().height() + 8);
   m_payloadMass = spin(0.0, 1e6, 3, tr(" kg"), "trajectoryPayloadMass");
@@ -244,6 +281,7 @@ QWidget* TrajectoryPanel::takePathEditor() {
 }
 
 TrajectoryPanel::~TrajectoryPanel() {
+  *m_cancel = true; // a plan of a long path stops within a sample instead of running to its end
   m_watcher.waitForFinished();
 }
 
@@ -255,16 +293,10 @@ void TrajectoryPanel::fillFromTask() {
   if (has) {
     for (int i = 0; i < m_segments->rowCount(); ++i) {
       const PathSegment& s = task.path->segments[static_cast<std::size_t>(i)];
-      auto* kind = qobject_cast<QComboBox*>(m_segments->cellWidget(i, Kind));
-      if (!kind) {
-        kind = new QComboBox;
-        kind->addItems({QStringLiteral("PTP"), QStringLiteral("LIN"), QStringLiteral("CIRC")});
-        connect(kind, &QComboBox::currentIndexChanged, this, [this] {
-          if (!m_filling) applyEdits();
-        });
-        m_segments->setCellWidget(i, Kind, kind);
-      }
-      kind->setCurrentIndex(static_cast<int>(s.kind));
+      auto* kind = new QTableWidgetItem(kindNames().at(static_cast<int>(s.kind)));
+      kind->setData(Qt::UserRole, static_cast<int>(s.kind));
+      kind->setToolTip(tr("Double-click to choose PTP, LIN or CIRC"));
+      m_segments->setItem(i, Kind, kind);
       const auto set = [&](int column, const QString& text) {
         auto* item = new QTableWidgetItem(text);
         item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -319,8 +351,8 @@ void TrajectoryPanel::applyEdits() {
   QString problem;
   for (int i = 0; i < m_segments->rowCount() && problem.isEmpty(); ++i) {
     PathSegment& s = path.segments[static_cast<std::size_t>(i)];
-    if (auto* kind = qobject_cast<QComboBox*>(m_segments->cellWidget(i, Kind))) {
-      const auto chosen = static_cast<SegmentKind>(kind->currentIndex());
+    if (const QTableWidgetItem* kind = m_segments->item(i, Kind)) {
+      const auto chosen = static_cast<SegmentKind>(kind->data(Qt::UserRole).toInt());
       if (chosen == SegmentKind::Circ && s.kind != SegmentKind::Circ) {
         // A new arc: its via point on the chord's perpendicular bisector, a tenth of the way out.
         const Eigen::Vector3d a = task.waypoints[static_cast<std::size_t>(i)].position;
@@ -391,14 +423,20 @@ void TrajectoryPanel::replan() {
     emit planned();
     return;
   }
-  if (m_watcher.isRunning()) return; // the finished handler plans again
+  if (m_watcher.isRunning()) {
+    *m_cancel = true; // its answer is stale: the finished handler plans again
+    return;
+  }
+  m_cancel = std::make_shared<std::atomic<bool>>(false);
   TrajectoryOptions options;
   options.timeStep = m_timeStep->value();
   m_summary->setText(tr("Planning…"));
-  m_watcher.setFuture(QtConcurrent::run([generation = m_generation, robot = *robot, task, options] {
+  m_watcher.setFuture(QtConcurrent::run([generation = m_generation, robot = *robot, task, options,
+                                          cancel = m_cancel]() mutable {
     Outcome o;
     o.generation = generation;
     o.robot = robot;
+    options.cancel = cancel.get();
     try {
       o.result = std::make_shared<const TrajectoryResult>(planTrajectory(robot, task, options));
     } catch (const ValidationError& e) {

@@ -11,6 +11,8 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <atomic>
+
 #include <memory>
 
 class QChart;
@@ -102,6 +104,9 @@ private:
   QTimer m_replanDelay;
   QTimer m_playTimer;
   QFutureWatcher<Outcome> m_watcher;
+  /// The running plan's cancel flag: raised when the panel closes or a newer edit makes the
+  /// plan stale.
+  std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
 };
 
 } // namespace ui

@@ -12,6 +12,7 @@
 #include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>
 #include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -80,6 +81,9 @@ constexpr double kTriadGrowth = 0.3; // per earlier triad at the same origin
 constexpr double kWaypointRadius = 0.018;
 constexpr double kMinWaypointRadius = 0.006;
 constexpr double kPathShare = 0.3; // path tube radius / waypoint radius
+// Beyond this many waypoints they are drawn as points and the path as a line: a sphere and a
+// tube segment each would be millions of triangles for a software renderer.
+constexpr std::size_t kGlyphedWaypoints = 2000;
 constexpr double kEllipsoidRadius = 0.15;
 // Share of the view's half-height (and half-width) the fitted scene may fill.
 constexpr double kFitMargin = 0.9;
@@ -238,7 +242,13 @@ struct RobotScene::Impl {
   ActorPool prismaticJoints{renderer, cubeMapper, kPrismaticColour};
   ActorPool tools{renderer, sphereMapper, kToolColour};
   ActorPool ellipsoids{renderer, sphereMapper, kEllipsoidColour, 0.35};
-  ActorPool waypoints{renderer, sphereMapper, kWaypointColour};
+  // The waypoints, one actor whatever their number (an actor each took 4 minutes to draw
+  // 100,000): spheres glyphed at each point up to kGlyphedWaypoints, points beyond.
+  vtkNew<vtkPolyData> waypointCloud;
+  vtkNew<vtkSphereSource> waypointSphere;
+  vtkNew<vtkGlyph3DMapper> waypointGlyphs;
+  vtkNew<vtkPolyDataMapper> waypointDots;
+  vtkNew<vtkActor> waypointActor;
   ActorPool ghostLinks{renderer, cylinderMapper, kGhostColour, kGhostOpacity};
   ActorPool ghostRevolute{renderer, cylinderMapper, kGhostColour, kGhostOpacity};
   ActorPool ghostPrismatic{renderer, cubeMapper, kGhostColour, kGhostOpacity};
@@ -247,7 +257,8 @@ struct RobotScene::Impl {
                                 ActorPool{overlay, arrowMapper, kAxisColours[1]},
                                 ActorPool{overlay, arrowMapper, kAxisColours[2]}};
   vtkNew<vtkTubeFilter> pathTube;
-  vtkNew<vtkPolyDataMapper> pathMapper;
+  vtkNew<vtkPolyDataMapper> pathMapper; // the tube, or the polyline of a long task
+  vtkNew<vtkPolyData> pathLine;
   vtkNew<vtkActor> pathActor;
   // The timed path's tool positions.
   vtkNew<vtkPolyData> swept;
@@ -303,8 +314,23 @@ RobotScene::Impl::Impl() {
   arrowSource->SetTipRadius(0.11);
   arrowSource->SetShaftRadius(0.045);
 
+  waypointSphere->SetRadius(1.0);
+  waypointSphere->SetThetaResolution(16);
+  waypointSphere->SetPhiResolution(12);
+  waypointGlyphs->SetSourceConnection(waypointSphere->GetOutputPort());
+  waypointGlyphs->SetInputData(waypointCloud);
+  waypointGlyphs->SetScaleModeToNoDataScaling(); // one size, set as the scale factor
+  waypointDots->SetInputData(waypointCloud);
+  waypointActor->SetMapper(waypointGlyphs);
+  applyColour(waypointActor->GetProperty(), kWaypointColour);
+  waypointActor->GetProperty()->SetPointSize(5.0f);
+  waypointActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  waypointActor->VisibilityOff();
+  renderer->AddActor(waypointActor);
+
   pathTube->SetNumberOfSides(16);
   pathTube->CappingOn();
+  pathTube->SetInputData(pathLine);
   pathMapper->SetInputConnection(pathTube->GetOutputPort());
   pathActor->SetMapper(pathMapper);
   applyColour(pathActor->GetProperty(), kPathColour);
@@ -503,18 +529,26 @@ void RobotScene::Impl::layoutTask() {
   const double radius =
       std::clamp(0.35 * spacing, kMinWaypointRadius * extent, kWaypointRadius * extent);
 
-  waypoints.begin();
-  vtkNew<vtkPoints> points;
+  vtkNew<vtkPoints> centres;
+  vtkNew<vtkCellArray> dots;
+  vtkNew<vtkPoints> points; // the polyline, without repeated points
   Vec3 last = Vec3::Zero();
   for (const Waypoint& waypoint : wps) {
     const Vec3& p = waypoint.position;
-    setPlacement(waypoints.next(), Mat3::Identity(), Vec3::Constant(radius), p);
+    const vtkIdType id = centres->InsertNextPoint(p.x(), p.y(), p.z());
+    dots->InsertNextCell(1, &id);
     // The tube filter cannot orient a segment between repeated points.
     if (points->GetNumberOfPoints() == 0 || (p - last).norm() > 1e-9 * extent)
       points->InsertNextPoint(p.x(), p.y(), p.z());
     last = p;
   }
-  waypoints.end();
+  waypointCloud->SetPoints(centres);
+  waypointCloud->SetVerts(dots);
+  waypointCloud->Modified();
+  const bool glyphs = wps.size() <= kGlyphedWaypoints;
+  waypointGlyphs->SetScaleFactor(radius);
+  waypointActor->SetMapper(glyphs ? static_cast<vtkMapper*>(waypointGlyphs.Get())
+                                  : static_cast<vtkMapper*>(waypointDots.Get()));
 
   const vtkIdType count = points->GetNumberOfPoints();
   pathShown = count >= 2;
@@ -526,11 +560,15 @@ void RobotScene::Impl::layoutTask() {
   std::iota(ids.begin(), ids.end(), vtkIdType{0});
   vtkNew<vtkCellArray> lines;
   lines->InsertNextCell(count, ids.data());
-  vtkNew<vtkPolyData> path;
-  path->SetPoints(points);
-  path->SetLines(lines);
-  pathTube->SetInputData(path);
+  pathLine->Initialize();
+  pathLine->SetPoints(points);
+  pathLine->SetLines(lines);
   pathTube->SetRadius(kPathShare * radius);
+  if (glyphs)
+    pathMapper->SetInputConnection(pathTube->GetOutputPort());
+  else
+    pathMapper->SetInputData(pathLine);
+  pathActor->GetProperty()->SetLineWidth(2.0f);
   applyVisibility();
 }
 
@@ -543,7 +581,7 @@ void RobotScene::Impl::applyVisibility() {
   ellipsoids.setVisible(hasRobot && visibleLayer(SceneLayer::Ellipsoid));
   for (ActorPool* pool : {&ghostLinks, &ghostRevolute, &ghostPrismatic, &ghostTool})
     pool->setVisible(hasGhost && visibleLayer(SceneLayer::Ghost));
-  waypoints.setVisible(visibleLayer(SceneLayer::Task));
+  waypointActor->SetVisibility(!task.waypoints.empty() && visibleLayer(SceneLayer::Task));
   pathActor->SetVisibility(pathShown && visibleLayer(SceneLayer::Task));
   sweptActor->SetVisibility(sweptShown && visibleLayer(SceneLayer::SweptPath));
   const bool cloudOn = cloudShown > 0 && visibleLayer(SceneLayer::WorkspaceCloud);
