@@ -62,6 +62,8 @@ std::vector<JointLoad> jointLoads(const Robot& robot, const Payload& payload,
       l.qd.push_back(s.qd(j));
       l.qdd.push_back(s.qdd(j));
       l.tauOut.push_back(tau(j) - (drive ? drive->armature() * s.qdd(j) : 0.0));
+      if (std::abs(tau(j)) > l.peakEffort) l.peakEffort = std::abs(tau(j)), l.peakEffortTime = s.time;
+      if (std::abs(s.qd(j)) > l.peakSpeed) l.peakSpeed = std::abs(s.qd(j)), l.peakSpeedTime = s.time;
     }
   }
   return loads;
@@ -189,6 +191,22 @@ DriveReport checkDrives(const Robot& robot, const std::vector<JointLoad>& loads,
     }
     report.joints[static_cast<std::size_t>(j)] = u;
   }
+  // The joints' own limits, as the path's events check them (no margin).
+  double worstExcess = 1.0;
+  for (int j = 0; j < robot.dof(); ++j) {
+    const Joint& joint = robot.joints[static_cast<std::size_t>(j)];
+    const JointLoad& l = loads[static_cast<std::size_t>(j)];
+    for (const JointLimitExcess& e :
+         {JointLimitExcess{j, true, l.peakEffort, joint.effortLimit, l.peakEffortTime},
+          JointLimitExcess{j, false, l.peakSpeed, joint.velocityLimit, l.peakSpeedTime}}) {
+      if (!(e.value > e.limit)) continue; // within, or no limit (infinite)
+      const double excess = e.limit > 0.0 ? e.value / e.limit : std::numeric_limits<double>::infinity();
+      if (excess > worstExcess || !report.jointLimit) {
+        worstExcess = excess;
+        report.jointLimit = e;
+      }
+    }
+  }
   return report;
 }
 
@@ -203,7 +221,18 @@ std::string DriveReport::summary(const Robot& robot) const {
     << " of its rating";
   if (u.worst != DriveCheck::MotorRms && u.worst != DriveCheck::GearRated)
     s << " at t = " << u.time[c] << " s";
-  s << (passes() ? "" : margin > 0.0 ? " (fails with margin " + utilisationText(margin) + ")" : " (fails)");
+  const bool drivesPass = worstUtilisation * (1.0 + margin) <= 1.0;
+  s << (drivesPass ? "" : margin > 0.0 ? " (fails with margin " + utilisationText(margin) + ")" : " (fails)");
+  if (jointLimit) {
+    const JointLimitExcess& e = *jointLimit;
+    const Joint& joint = robot.joints[static_cast<std::size_t>(e.joint)];
+    const char* unit = e.effort ? (joint.isRevolute() ? " N m" : " N")
+                                : (joint.isRevolute() ? " rad/s" : " m/s");
+    s << "; joint " << e.joint + 1 << (joint.name.empty() ? "" : " (" + joint.name + ")")
+      << (e.effort ? " needs " : " moves at ") << e.value << unit << " at t = " << e.time
+      << " s, beyond its " << (e.effort ? "effort" : "velocity") << " limit of " << e.limit << unit
+      << " (fails)";
+  }
   return s.str();
 }
 

@@ -23,6 +23,11 @@
 /// - gearbox speed: max |w_m| / its maximum input speed (0 when it has none).
 /// RMS values integrate the square by the trapezoidal rule over the samples' times. A drive
 /// passes with safety margin m when every utilisation times (1 + m) is at most 1.
+///
+/// The joints' own limits are checked as the timed path checks them (its effort-limit and
+/// velocity-limit events): |tau| (the dynamics' torque, the armature's included) and |qd| at
+/// most the joint's effort and velocity limits, without margin. Drives pass only where the
+/// path has no such event, so `size` and `trajectory` agree on what passes.
 
 #include "model/drive.hpp"
 #include "model/robot.hpp"
@@ -56,6 +61,17 @@ struct JointLoad {
   std::vector<double> time, qd, qdd, tauOut;
   /// The output torque that holds the path's last pose at rest (the dwell's torque).
   double hold = 0.0;
+  /// The largest |tau| (the joint's torque, the armature's included) and |qd|, and their times.
+  double peakEffort = 0.0, peakEffortTime = 0.0, peakSpeed = 0.0, peakSpeedTime = 0.0;
+};
+
+/// A joint's own effort or velocity limit exceeded on the path.
+struct JointLimitExcess {
+  int joint = 0;
+  bool effort = true;  ///< else the velocity limit
+  double value = 0.0;  ///< [N m or N; rad/s or m/s]
+  double limit = 0.0;
+  double time = 0.0;   ///< [s]
 };
 
 /// The loads of every joint of `robot` (with its drives) carrying `payload` along `samples`.
@@ -86,8 +102,13 @@ struct DriveReport {
   double worstUtilisation = 0.0;
   double margin = 0.0;
   double driveMass = 0.0; ///< of all drives [kg]
-  bool passes() const { return worstJoint >= 0 && worstUtilisation * (1.0 + margin) <= 1.0; }
-  /// "joint 2 (q2): motor RMS torque at 112 % of its rating at ..." for the worst joint.
+  /// The joint limit exceeded most (value over limit), when one is.
+  std::optional<JointLimitExcess> jointLimit;
+  bool passes() const {
+    return worstJoint >= 0 && worstUtilisation * (1.0 + margin) <= 1.0 && !jointLimit;
+  }
+  /// "joint 2 (q2): motor RMS torque at 112 % of its rating at ..." for the worst joint, and
+  /// the joint limit exceeded, if one is.
   std::string summary(const Robot& robot) const;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -204,6 +205,15 @@ SizingResult sizeDrives(const Robot& robot, const Payload& payload,
                 " + " + catalogue.gearboxes[static_cast<std::size_t>(js.gearbox)].name +
                 ", fails the " + std::string(driveCheckTitle(js.utilisation.worst)) + " at " +
                 utilisationText(js.utilisation.utilisation[c]);
+  }
+  if (result.report.jointLimit) { // no drive choice passes a path beyond a joint's own limit
+    const JointLimitExcess& e = *result.report.jointLimit;
+    char at[32];
+    std::snprintf(at, sizeof at, "%.4g", e.time);
+    failures += (failures.empty() ? "" : "; ") + jointLabel(robot, e.joint) +
+                (e.effort ? " needs more than its effort limit" : " moves faster than its velocity limit") +
+                " on the path with the chosen drives (" + utilisationText(e.value / e.limit) +
+                " of it at t = " + at + " s)";
   }
   result.feasible = result.converged && failures.empty();
   result.message = failures;

@@ -30,6 +30,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chaindynparam.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -415,6 +416,62 @@ TEST(DriveSizing, NothingPassingNamesTheJointThePairAndTheCheck) {
   c.catalogue.gearboxes = {gearbox("S", 300.0, 1000.0, 2000.0, 0.5)};
   c.catalogue.gearboxes[0].kind = "ballscrew";
   EXPECT_THROW(sizeDrives(c.robot, {}, c.samples, c.catalogue, {}), std::invalid_argument);
+}
+
+// One definition of "passes" for size and trajectory: a joint's own effort or velocity limit
+// exceeded on the path (the trajectory's event) fails the drives too, at the same torque and
+// without margin; at the limit exactly both pass. (size --check said every drive passed while
+// trajectory reported 199.7 N m against a 150 N m effort limit.)
+TEST(DriveSizing, AJointLimitTheTrajectoryReportsFailsTheDrivesAlike) {
+  const Project p = loadProject(resource("examples/thesis-plate-drives.json"));
+  Robot robot = p.robot("angular-3dof");
+  TrajectoryOptions t;
+  const TrajectoryResult first = planTrajectory(robot, p.task, t);
+  SizingOptions so;
+  so.margin = 0.2;
+  const SizingResult sized =
+      sizeDrives(robot, p.task.path->payload, first.samples, bundledDriveCatalogue(), so);
+  ASSERT_TRUE(sized.feasible) << sized.message;
+  robot = sized.robot;
+  const TrajectoryResult plan = planTrajectory(robot, p.task, t);
+  ASSERT_TRUE(plan.feasible());
+  const double peak = plan.joints[1].peakEffort;
+  const double speed = plan.joints[2].peakSpeed;
+  auto effortEvents = [&](const TrajectoryResult& r, PathEvent::Kind kind) {
+    return std::count_if(r.events.begin(), r.events.end(),
+                         [&](const PathEvent& e) { return e.kind == kind; });
+  };
+  for (const auto& [limit, fails] : {std::pair{peak, false}, std::pair{peak * (1 - 1e-9), true}}) {
+    Robot limited = robot;
+    limited.joints[1].effortLimit = limit;
+    const TrajectoryResult r = planTrajectory(limited, p.task, t);
+    const DriveReport report = checkDrives(limited, p.task.path->payload, r.samples, 0.2);
+    EXPECT_EQ(effortEvents(r, PathEvent::Kind::EffortLimit) > 0, fails) << limit;
+    EXPECT_EQ(report.passes(), !fails) << report.summary(limited);
+    if (fails) {
+      ASSERT_TRUE(report.jointLimit);
+      EXPECT_EQ(report.jointLimit->joint, 1);
+      EXPECT_TRUE(report.jointLimit->effort);
+      EXPECT_EQ(report.jointLimit->value, peak);
+      EXPECT_NE(report.summary(limited).find("beyond its effort limit"), std::string::npos)
+          << report.summary(limited);
+      // Sizing cannot pass it either, and says why.
+      const SizingResult again =
+          sizeDrives(limited, p.task.path->payload, r.samples, bundledDriveCatalogue(), so);
+      EXPECT_FALSE(again.feasible);
+      EXPECT_NE(again.message.find("effort limit"), std::string::npos) << again.message;
+    }
+  }
+  // The velocity limit alike.
+  Robot slow = robot;
+  slow.joints[2].velocityLimit = speed * (1 - 1e-9);
+  const TrajectoryResult r = planTrajectory(slow, p.task, t);
+  EXPECT_GT(effortEvents(r, PathEvent::Kind::VelocityLimit), 0);
+  const DriveReport report = checkDrives(slow, p.task.path->payload, r.samples, 0.2);
+  EXPECT_FALSE(report.passes());
+  ASSERT_TRUE(report.jointLimit);
+  EXPECT_FALSE(report.jointLimit->effort);
+  EXPECT_EQ(report.jointLimit->joint, 2);
 }
 
 TEST(DriveSizing, TheCriterionPicksByPriceOrRatingAndKeptDrivesStay) {
