@@ -370,7 +370,10 @@ void writeSummary(const CampaignSummary& s, const fs::path& out, WriteMode mode)
     saveProject(bestDesignsProject(s), partial / "best-designs.json", WriteMode::NoReplace);
     // Another merge may have written the folder while this one wrote its files: look again.
     refuseWhatIsThere();
-    const bool replacing = fs::exists(absolute) && !fs::is_empty(absolute);
+    // Without Replace the rename alone decides (it fails on a folder another merge filled
+    // since the look above); with it, the earlier summary is moved aside first.
+    const bool replacing =
+        mode == WriteMode::Replace && fs::exists(absolute) && !fs::is_empty(absolute);
     if (replacing) fs::rename(absolute, replaced); // the earlier summary, removed below
     std::error_code ec;
     fs::rename(partial, absolute, ec); // replaces an empty folder, never a full one
