@@ -752,13 +752,17 @@ private:
         }
       }
       const double inverseCn = s.indices.flags.jacobianSingular ? 0.0 : 1.0 / s.indices.cn;
-      if (inverseCn < m_o.singularInverseCn)
+      // A joint-space (PTP) move interpolates the joints directly: a singular pose on the way
+      // asks nothing of them, so it is no event (nor at its end waypoint: a LIN or CIRC leaving
+      // a singular waypoint is checked from its next sample on).
+      const bool cartesian = m_path.segments[k].kind != SegmentKind::Ptp;
+      if (cartesian && inverseCn < m_o.singularInverseCn)
         m_log.add(PathEvent::Kind::Singularity, -1, index, s, inverseCn, m_o.singularInverseCn,
                   "1/CN falls to " + fmt(inverseCn) + ": the arm is at a singularity");
       if (m_indexData.Jt.rows() == m_indexData.Jt.cols() && m_indexData.Jt.rows() > 0) {
         const double det = m_indexData.Jt.determinant();
-        if (i > 0 && det * previousDet < 0.0 && out.samples[i - 1].segment == s.segment &&
-            inverseCn >= m_o.singularInverseCn) {
+        if (cartesian && i > 0 && det * previousDet < 0.0 &&
+            out.samples[i - 1].segment == s.segment && inverseCn >= m_o.singularInverseCn) {
           // det J changes sign between two samples: a crossing, at the linear interpolation.
           PathEvent e;
           e.kind = PathEvent::Kind::Singularity;

@@ -277,9 +277,98 @@ TEST(Trajectory, APathThroughTheStretchedPoseIsASingularityAtThatTime) {
   double lo = 0.0, hi = p.duration; // the time the normalised profile reaches 1/3
   for (int i = 0; i < 100; ++i)
     (p.position(0.5 * (lo + hi)) < 0.2 / 0.7 ? lo : hi) = 0.5 * (lo + hi);
-  ASSERT_EQ(cross.events.size(), 1u);
-  EXPECT_EQ(cross.events[0].kind, PathEvent::Kind::Singularity);
-  EXPECT_NEAR(cross.events[0].time, lo, 0.01); // linear interpolation between two samples
+  // A joint move through a singular pose is no fault: the joints are interpolated directly.
+  EXPECT_TRUE(cross.events.empty()) << cross.events.size();
+  EXPECT_TRUE(cross.feasible());
+  const auto crossing = std::find_if(cross.samples.begin(), cross.samples.end(),
+                                     [](const TrajectorySample& s) { return s.q(1) < 0.0; });
+  ASSERT_NE(crossing, cross.samples.end()); // it does pass q2 = 0
+
+  // The same sign rule on a LIN (1/CN threshold off): l1 = l2 folds the arm at the base, and a
+  // line through the base crosses q2 = pi smoothly (det J = sin q2 changes sign there, with no
+  // branch jump), at x = 0 (no sample falls on the fold itself, where q1 is free).
+  Robot folded = planar2R(1.0, 1.0);
+  folded.joints[1].lower = -1.0;
+  folded.joints[1].upper = 5.0;
+  const double x0 = -0.503, x1 = 0.63; // the fold at t = 2.615 s, between two samples
+  Task line = pathTask({planar(x0, 0.0), planar(x1, 0.0)}, SegmentKind::Lin, 0.2, 1.0);
+  const double q2 = std::acos((x0 * x0 - 2.0) / 2.0); // the fold with q2 < pi
+  line.path->start = Eigen::Vector2d(pi - q2 / 2, q2);
+  const TrajectoryResult through = planTrajectory(folded, line, o);
+  const MotionProfile& lp = through.profiles.at(0);
+  double l = 0.0, h = lp.duration; // the time the tool reaches x = 0
+  for (int i = 0; i < 100; ++i)
+    (lp.position(0.5 * (l + h)) < -x0 ? l : h) = 0.5 * (l + h);
+  ASSERT_EQ(through.events.size(), 1u);
+  EXPECT_EQ(through.events[0].kind, PathEvent::Kind::Singularity);
+  EXPECT_NEAR(through.events[0].time, l, 0.02); // linear interpolation between two samples
+}
+
+// A PTP segment ends on the branch nearest its start (docs/trajectory.md): the end joints are
+// the IK solution nearest the start joints among every branch an independent solver finds.
+TEST(Trajectory, APtpSegmentEndsOnTheBranchNearestItsStart) {
+  const Project p = loadProject(resource("examples/thesis-plate.json"));
+  // A planar 2R whose warm-started return from the far point landed on the elbow farther from
+  // it, and the plate's robots, out and back along their waypoints.
+  std::vector<std::pair<Robot, Task>> cases;
+  {
+    const Robot r = planar2R(1.0, 0.8);
+    const Eigen::Vector2d qa(-1.5, 0.3);
+    const Eigen::Vector3d a = tip(r, qa);
+    Task t;
+    t.waypoints = {planar(a.x(), a.y()), planar(1.2 * std::cos(2.0), 1.2 * std::sin(2.0))};
+    TaskPath start;
+    start.start = qa;
+    t.path = start;
+    cases.emplace_back(r, t);
+  }
+  for (const Robot& robot : p.robots)
+    cases.emplace_back(robot, p.task);
+  for (const auto& [robot, task] : cases) {
+    Task cycle = task;
+    for (int w = static_cast<int>(task.waypoints.size()) - 2; w >= 0; --w)
+      cycle.waypoints.push_back(task.waypoints[static_cast<std::size_t>(w)]);
+    TaskPath path;
+    if (task.path) path.start = task.path->start;
+    for (std::size_t i = 0; i + 1 < cycle.waypoints.size(); ++i) {
+      PathSegment s;
+      s.kind = SegmentKind::Ptp;
+      s.law.speed = 1.0;
+      s.law.acceleration = 2.0;
+      path.segments.push_back(s);
+    }
+    cycle.path = path;
+    TrajectoryOptions o;
+    o.timeStep = 0.05;
+    const TrajectoryResult res = planTrajectory(robot, cycle, o);
+    ASSERT_FALSE(res.samples.empty()) << robot.name;
+    // Every branch at every end, from a solver of its own with many restarts.
+    IkOptions all;
+    all.enumerate = true;
+    all.restarts = 200;
+    all.maxSolutions = 16;
+    IkSolver solver(all);
+    for (std::size_t k = 0; k < path.segments.size(); ++k) {
+      const auto first = std::find_if(res.samples.begin(), res.samples.end(),
+                                      [&](const TrajectorySample& s) { return s.segment == static_cast<int>(k); });
+      const auto last = std::find_if(res.samples.rbegin(), res.samples.rend(),
+                                     [&](const TrajectorySample& s) { return s.segment == static_cast<int>(k); });
+      ASSERT_NE(first, res.samples.end());
+      const JointVector start = k == 0 ? first->q : (first - 1)->q;
+      const JointVector end = last->q;
+      const IkResult& r = solver.solve(robot, cycle.waypoints[k + 1], std::span<const JointVector>(&start, 1));
+      ASSERT_EQ(r.status, IkStatus::Converged) << robot.name << " segment " << k;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const IkSolution& sol : r.solutions) {
+        JointVector q = sol.q;
+        for (int j = 0; j < robot.dof(); ++j) // unwrapped towards the start
+          if (robot.joints[static_cast<std::size_t>(j)].isRevolute())
+            q(j) += 2 * pi * std::round((start(j) - q(j)) / (2 * pi));
+        nearest = std::min(nearest, (q - start).norm());
+      }
+      EXPECT_LE((end - start).norm(), nearest + 1e-3) << robot.name << " segment " << k;
+    }
+  }
 }
 
 TEST(Trajectory, AnElbowFlipForcedByAJointLimitIsABranchJumpAtItsTime) {
