@@ -72,6 +72,10 @@ if(MS_PROJECT_FUZZER)
   add_executable(ms_project_fuzzer ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_project_file.cpp)
   target_link_libraries(ms_project_fuzzer PRIVATE ms_core ms_warnings)
   target_link_options(ms_project_fuzzer PRIVATE -fsanitize=fuzzer)
+  # Campaign files, drive catalogues and timed paths, one target chosen by the first byte.
+  add_executable(ms_inputs_fuzzer ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_inputs.cpp)
+  target_link_libraries(ms_inputs_fuzzer PRIVATE ms_core ms_warnings)
+  target_link_options(ms_inputs_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
 # URDF export and import (urdfdom): a library of its own, so the core stays free of it.

@@ -33,6 +33,6 @@ stage "core and CLI without the URDF and symbolic libraries: the fallback branch
 cmake --preset minimal >/dev/null
 cmake --build --preset minimal -j "$jobs"
 
-stage "fuzzing the project and URDF readers, 30 s each"
+stage "fuzzing the project, URDF, campaign, catalogue and path readers, 30 s each"
 scripts/fuzz.sh 30
 stage "done"
