@@ -150,13 +150,15 @@ std::string describe(const Robot& r) {
          (r.convention == DhConvention::Standard ? "standard" : "modified") + " DH";
 }
 
-void addCommonOptions(CLI::App* cmd, Options& o) {
+void addCommonOptions(CLI::App* cmd, Options& o, bool jointValues) {
   cmd->add_option("project", o.project, "project file (JSON)")->required();
   cmd->add_option("--robot", o.robot,
                   "robot name or 0-based index (needed when the project has several)");
-  cmd->add_option("--q", o.q,
-                  "joint values, comma separated (rad or m; deg with --deg); default 0");
-  cmd->add_flag("--deg", o.degrees, "revolute joint values in degrees (prismatic stay in metres)");
+  if (jointValues) { // only where a verb reads them (trajectory --help listed a --q that did nothing)
+    cmd->add_option("--q", o.q,
+                    "joint values, comma separated (rad or m; deg with --deg); default 0");
+    cmd->add_flag("--deg", o.degrees, "revolute joint values in degrees (prismatic stay in metres)");
+  }
   cmd->add_flag("--json", o.asJson, "print a JSON document instead of tables");
 }
 

@@ -111,8 +111,10 @@ void requireTask(const Loaded& l, const Options& o);
 /// The first keys of every verb's JSON document: verb, robot, dof.
 nlohmann::json header(const Robot& r, const char* verb);
 
-/// PROJECT, --robot, --q, --deg and --json: the options of every verb on one robot.
-void addCommonOptions(CLI::App* cmd, Options& o);
+/// PROJECT, --robot, --json and (where the verb reads them) --q and --deg: the options of every
+/// verb on one robot.
+/// `jointValues`: --q and --deg too (fk, jacobian, dynamics, indices, analyze's first start).
+void addCommonOptions(CLI::App* cmd, Options& o, bool jointValues = true);
 
 /// "robot 'name': 3 joints (RRR), standard DH".
 std::string describe(const Robot& r);

@@ -94,7 +94,10 @@ DesignSettings designSettings(const Options& o, const std::optional<DesignRun>& 
     s.parameters = chosen;
   }
   if (given("--bounds")) {
-    if (s.parameters.empty()) s.parameters = DesignSpace::thesisDefault(robot).parameters;
+    // With --free, the bounds set or add to its quantities; alone, they are the design space:
+    // the run designs what they name and nothing else (they used to add to the default space,
+    // so a SCARA given the bounds of its lengths came back with new twists' lengths too).
+    if (!given("--free")) s.parameters.clear();
 
     for (const std::string& item : splitList(o.bounds)) {
       const auto eq = item.find('='), colon = item.find(':');
@@ -440,7 +443,7 @@ void addDesignCommand(CLI::App& app, Options& o) {
                   "length and mass, as the thesis); joints and type2 free the number of joints "
                   "and a joint's type");
   des->add_option("--bounds", o.bounds,
-                  "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2 (adds them if not free); "
+                  "bounds of free quantities, e.g. a2=0.1:0.9,mass3=0.5:2: alone, exactly what the run designs; with --free, added to its quantities; "
                   "joints=3:6 the range of the number of joints");
   des->add_option("--indices", o.indices,
                   "criteria in the fitness, e.g. CN,KM,DM or KM:lower to reverse a direction, "

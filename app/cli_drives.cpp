@@ -176,7 +176,7 @@ void addSizeCommand(CLI::App& app, Options& o) {
       "size", "choose every joint's motor and gearbox from the drive catalogues for the task's "
               "timed path (or --check the project's drives); exit status 3 when some joint has "
               "no drive that passes");
-  addCommonOptions(cmd, o);
+  addCommonOptions(cmd, o, /*jointValues=*/false);
   addPathOptions(cmd, c.path);
   cmd->add_option("--catalogue", c.catalogues,
                   "a drive catalogue file (JSON) added to the bundled one; its entries replace "

@@ -9,6 +9,7 @@
 #include "io/trajectory_export.hpp"
 #include "trajectory/trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -154,11 +155,41 @@ int runTrajectory(const Options& o, const PathCli& c) {
   if (task.path->payload.mass > 0.0)
     std::cout << ", payload " << text(task.path->payload.mass) << " kg";
   std::cout << "\n\n";
+  // Distances and speeds with their units: along the path for LIN and CIRC (m, or rad when only
+  // the orientation turns); for PTP, whose profile is the normalised 0 to 1, the joint that
+  // travels farthest, its travel and its peak speed (it printed "distance 1" without a unit).
   Table seg({"segment", "kind", "start [s]", "duration [s]", "distance", "peak speed"}, "llrrrr");
-  for (std::size_t k = 0; k < r.profiles.size(); ++k)
-    seg.add({std::to_string(k + 1), std::string(segmentKindName(task.path->segments[k].kind)),
-             text(r.segmentStart[k], 4), text(r.profiles[k].duration, 4),
-             text(r.profiles[k].distance, 4), text(r.profiles[k].peakSpeed, 4)});
+  for (std::size_t k = 0; k < r.profiles.size(); ++k) {
+    const PathSegment& ps = task.path->segments[k];
+    std::string distance, speed;
+    if (ps.kind == SegmentKind::Ptp) {
+      const TrajectorySample* first = nullptr;
+      const TrajectorySample* last = nullptr;
+      for (std::size_t i = 0; i < r.samples.size(); ++i)
+        if (r.samples[i].segment == static_cast<int>(k)) {
+          if (!first) first = i > 0 ? &r.samples[i - 1] : &r.samples[i];
+          last = &r.samples[i];
+        }
+      if (first && last) {
+        Eigen::Index j = 0;
+        (last->q - first->q).cwiseAbs().maxCoeff(&j);
+        double peak = 0.0;
+        for (const TrajectorySample& smp : r.samples)
+          if (smp.segment == static_cast<int>(k)) peak = std::max(peak, std::abs(smp.qd(j)));
+        const bool revolute = robot.joints[static_cast<std::size_t>(j)].isRevolute();
+        distance = text(std::abs(last->q(j) - first->q(j)), 4) + (revolute ? " rad" : " m") +
+                   " (joint " + std::to_string(j + 1) + ")";
+        speed = text(peak, 4) + (revolute ? " rad/s" : " m/s");
+      }
+    } else {
+      const bool turnOnly = r.profiles[k].distance > 0.0 && ps.kind == SegmentKind::Lin &&
+                            (task.waypoints[k + 1].position - task.waypoints[k].position).norm() == 0.0;
+      distance = text(r.profiles[k].distance, 4) + (turnOnly ? " rad" : " m");
+      speed = text(r.profiles[k].peakSpeed, 4) + (turnOnly ? " rad/s" : " m/s");
+    }
+    seg.add({std::to_string(k + 1), std::string(segmentKindName(ps.kind)),
+             text(r.segmentStart[k], 4), text(r.profiles[k].duration, 4), distance, speed});
+  }
   std::cout << seg.str() << '\n';
   Table joints({"joint", "peak |qd|", "limit", "peak |tau|", "RMS tau", "limit"}, "lrrrrr");
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
@@ -199,7 +230,7 @@ void addTrajectoryCommand(CLI::App& app, Options& o) {
   CLI::App* cmd = app.add_subcommand(
       "trajectory", "the task as a timed path: joint motion, speeds and torques along it, the "
                     "indices' statistics and every event; exit status 3 when infeasible");
-  addCommonOptions(cmd, o);
+  addCommonOptions(cmd, o, /*jointValues=*/false);
   addPathOptions(cmd, c);
   cmd->add_option("--length", o.length,
                   "characteristic length L in metres for mixed rows, or auto (default)");

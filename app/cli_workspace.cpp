@@ -236,7 +236,7 @@ void addWorkspaceCommand(CLI::App& app, Options& o) {
   CLI::App* cmd = app.add_subcommand(
       "workspace", "the workspace sampled over joint space: global indices, GCI and reachable "
                    "volume with 95 % intervals");
-  addCommonOptions(cmd, o);
+  addCommonOptions(cmd, o, /*jointValues=*/false);
   cmd->add_option("--samples", w.samples, "samples in all (default 100000)")
       ->check(CLI::Range(2L, 50'000'000L));
   cmd->add_option("--replicas", w.replicas,

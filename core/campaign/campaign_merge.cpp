@@ -1,5 +1,6 @@
 #include "campaign/campaign_merge.hpp"
 
+#include "design/algorithms.hpp"
 #include "io/atomic_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,22 @@ std::string objectivesKey(const DesignSettings& s) {
   return k.str();
 }
 
+std::string fitnessKey(const DesignSettings& s) { // fitnessKind()
+  std::ostringstream k;
+  k.precision(17);
+  const bool front = algorithmInfo(s.algorithm).multiObjective;
+  k << (front ? "front " : s.fitness == FitnessForm::Thesis ? "thesis " : "weighted ")
+    << objectivesKey(s);
+  if (!front && s.fitness == FitnessForm::Weighted) {
+    for (std::size_t i = 0; i < kIndexCount; ++i)
+      if (s.useIndex[i]) k << ' ' << s.weights[i];
+    k << " g" << (s.gci.use ? s.gci.weight : 0.0) << " d" << (s.drives.use ? s.drives.weight : 0.0)
+      << " j" << (s.structure.joints ? s.structure.jointsWeight : 0.0) << " c"
+      << (s.structure.closedForm ? s.structure.closedFormWeight : 0.0);
+  }
+  return k.str();
+}
+
 bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
   bool better = false;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -44,6 +61,8 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 } // namespace
+
+std::string fitnessKind(const DesignSettings& settings) { return fitnessKey(settings); }
 
 std::size_t CampaignSummary::count(JobState state) const {
   return static_cast<std::size_t>(
@@ -74,6 +93,10 @@ CampaignRow jobRow(const fs::path& dir, const CampaignPlan& plan, const Campaign
     r.qep = run.best.qep;
     r.fitness = run.bestFitness;
     r.indices = run.best.indices;
+    r.fitnessKind = fitnessKey(run.settings);
+    const std::vector<DesignParameter>& ps = run.settings.parameters;
+    for (std::size_t k = 0; k < ps.size() && static_cast<Eigen::Index>(k) < run.bestDesign.size(); ++k)
+      r.designedValues.emplace_back(ps[k].name(), run.bestDesign(static_cast<Eigen::Index>(k)));
     if (status.resultProject)
       for (const Robot& robot : status.resultProject->robots)
         if (!run.resultRobot.empty() && robot.name == run.resultRobot) {
@@ -157,16 +180,33 @@ std::vector<RowBests> rowBests(const CampaignSummary& s) {
   mark([](const CampaignRow& r) { return -static_cast<double>(r.reached); }, all,
        [](RowBests& b) -> bool& { return b.reached; });
   mark([](const CampaignRow& r) { return r.qep; }, all, [](RowBests& b) -> bool& { return b.qep; });
+  // Fitness values compare only where they mean the same (fitnessKey()).
   mark([](const CampaignRow& r) { return r.fitness; },
-       [](const CampaignRow& r) { return labelOf(r, "fitness"); },
+       [](const CampaignRow& r) { return r.fitnessKind.empty() ? labelOf(r, "fitness") : r.fitnessKind; },
        [](RowBests& b) -> bool& { return b.fitness; });
+  // An index mean is over the reached waypoints: only runs that reach every waypoint compete
+  // (a run that reached 7 of 9 was marked best on two indices).
   for (std::size_t k = 0; k < kIndexCount; ++k) {
     const double sign = indexDirection(kAllIndices[k]) == Better::Lower ? 1.0 : -1.0;
-    mark([&](const CampaignRow& r) { return sign * r.indices[k]; }, all,
-         [k](RowBests& b) -> bool& { return b.indices[k]; });
+    mark([&](const CampaignRow& r) { return r.reached == r.waypoints ? sign * r.indices[k] : kNaN; },
+         all, [k](RowBests& b) -> bool& { return b.indices[k]; });
   }
   return best;
 }
+
+namespace {
+
+/// The free quantities of the finished runs, in the order they first appear.
+std::vector<std::string> designedNames(const CampaignSummary& s) {
+  std::vector<std::string> names;
+  for (const CampaignRow& r : s.rows)
+    if (r.state == JobState::Finished)
+      for (const auto& [name, value] : r.designedValues)
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  return names;
+}
+
+} // namespace
 
 std::string summaryTable(const CampaignSummary& s, TableFormat format) {
   std::vector<std::string> header{"job"};
@@ -176,6 +216,9 @@ std::string summaryTable(const CampaignSummary& s, TableFormat format) {
   header.insert(header.end(), {"reached", "QEP", "fitness"});
   for (Index i : kAllIndices)
     header.push_back(std::string(indexName(i)));
+  // The designed parameters, after the results: empty where a run does not design one.
+  const std::vector<std::string> designed = designedNames(s);
+  header.insert(header.end(), designed.begin(), designed.end());
 
   const std::vector<RowBests> bests = rowBests(s);
   std::vector<std::vector<std::string>> rows;
@@ -191,6 +234,12 @@ std::string summaryTable(const CampaignSummary& s, TableFormat format) {
     row.push_back(formatNumber(r.fitness));
     for (double v : r.indices)
       row.push_back(formatNumber(v));
+    const auto& values = r.designedValues;
+    for (const std::string& name : designed) {
+      const auto it = std::find_if(values.begin(), values.end(),
+                                   [&](const auto& v) { return v.first == name; });
+      row.push_back(it == values.end() ? std::string() : formatNumber(it->second));
+    }
     rows.push_back(std::move(row));
     std::vector<bool> marks(first, false);
     marks.insert(marks.end(), {bests[i].reached, bests[i].qep, bests[i].fitness});
@@ -198,8 +247,73 @@ std::string summaryTable(const CampaignSummary& s, TableFormat format) {
     best.push_back(std::move(marks));
   }
   return markedTable(header, rows, best, format, static_cast<int>(first),
-                     "(* best of the finished runs in that column; fitness among runs of one "
-                     "fitness form)");
+                     "(* best of the finished runs in that column: fitness among runs whose "
+                     "fitness means the same, indices among runs that reach every waypoint)");
+}
+
+bool hasSeedMeans(const CampaignSummary& s) {
+  return std::find(s.varying.begin(), s.varying.end(), "seed") != s.varying.end();
+}
+
+std::string seedMeansTable(const CampaignSummary& s, TableFormat format) {
+  // Groups: the finished rows with the same labels but the seed, in the order they first appear.
+  std::vector<std::string> axes;
+  for (const std::string& a : s.varying)
+    if (a != "seed") axes.push_back(a);
+  std::vector<std::vector<std::string>> keys;
+  std::vector<std::vector<const CampaignRow*>> groups;
+  for (const CampaignRow& r : s.rows) {
+    if (r.state != JobState::Finished) continue;
+    std::vector<std::string> key;
+    for (const std::string& a : axes)
+      key.push_back(labelOf(r, a));
+    auto it = std::find(keys.begin(), keys.end(), key);
+    if (it == keys.end()) {
+      keys.push_back(key);
+      groups.emplace_back();
+      it = keys.end() - 1;
+    }
+    groups[static_cast<std::size_t>(it - keys.begin())].push_back(&r);
+  }
+  std::vector<std::string> header = axes;
+  header.insert(header.end(), {"runs", "reached all", "QEP", "fitness"});
+  for (Index i : kAllIndices)
+    header.push_back(std::string(indexName(i)));
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& rs = groups[g];
+    // The mean of the defined values ("undefined" when none is); QEP and fitness over every
+    // run, the indices over the runs that reach every waypoint, as the summary marks them.
+    const auto mean = [&](auto value, bool reachedOnly) {
+      double sum = 0.0;
+      int count = 0;
+      for (const CampaignRow* r : rs) {
+        const double v = value(*r);
+        if (std::isnan(v) || (reachedOnly && r->reached != r->waypoints)) continue;
+        sum += v;
+        ++count;
+      }
+      return count > 0 ? sum / count : kNaN;
+    };
+    int all = 0;
+    for (const CampaignRow* r : rs)
+      all += r->reached == r->waypoints;
+    std::vector<std::string> row = keys[g];
+    row.push_back(std::to_string(rs.size()));
+    row.push_back(std::to_string(all));
+    row.push_back(formatNumber(mean([](const CampaignRow& r) { return r.qep; }, false)));
+    // A fitness mean only where the group's fitness values mean the same.
+    bool oneMeaning = true;
+    for (const CampaignRow* r : rs)
+      oneMeaning = oneMeaning && r->fitnessKind == rs.front()->fitnessKind &&
+                   labelOf(*r, "fitness") == labelOf(*rs.front(), "fitness");
+    row.push_back(oneMeaning ? formatNumber(mean([](const CampaignRow& r) { return r.fitness; }, false))
+                             : std::string("mixed"));
+    for (std::size_t k = 0; k < kIndexCount; ++k)
+      row.push_back(formatNumber(mean([k](const CampaignRow& r) { return r.indices[k]; }, true)));
+    rows.push_back(std::move(row));
+  }
+  return plainTable(header, rows, format, static_cast<int>(axes.size()));
 }
 
 std::string paretoUnionCsv(const CampaignSummary& s) {
@@ -278,6 +392,13 @@ std::string summaryToJson(const CampaignSummary& s) {
                       {"qep", number(r.qep)},
                       {"fitness", number(r.fitness)},
                       {"indices", indices}});
+    if (!r.fitnessKind.empty()) row["fitness_kind"] = r.fitnessKind;
+    if (!r.designedValues.empty()) {
+      json designed = json::array();
+      for (const auto& [name, value] : r.designedValues)
+        designed.push_back(json{{"name", name}, {"value", number(value)}});
+      row["designed"] = std::move(designed);
+    }
     if (r.designed) row["robot"] = r.designed->name;
     rows.push_back(std::move(row));
   }
@@ -321,6 +442,11 @@ CampaignSummary summaryFromJson(const std::string& text, const std::string& sour
         for (const Criterion& c : criteria())
           r.indices[slot(c.id)] = indices.contains(c.name) ? numberOf(indices.at(std::string(c.name)))
                                                            : std::numeric_limits<double>::quiet_NaN();
+        // Older summaries have neither: then the label stands for the kind, and no columns.
+        r.fitnessKind = row.value("fitness_kind", "");
+        if (row.contains("designed"))
+          for (const json& d : row.at("designed"))
+            r.designedValues.emplace_back(d.at("name").get<std::string>(), numberOf(d.at("value")));
       }
       if (row.contains("robot")) {
         Robot placeholder;
@@ -367,6 +493,12 @@ void writeSummary(const CampaignSummary& s, const fs::path& out, WriteMode mode)
       return r.run && !r.run->pareto.empty();
     });
     if (fronts) writeFileAtomically(partial / "pareto.csv", paretoUnionCsv(s));
+    if (hasSeedMeans(s)) {
+      writeFileAtomically(partial / "means.csv", seedMeansTable(s, TableFormat::Csv));
+      writeFileAtomically(partial / "means.md", seedMeansTable(s, TableFormat::Markdown));
+      writeFileAtomically(partial / "means.tex", seedMeansTable(s, TableFormat::Latex));
+      writeFileAtomically(partial / "means.txt", seedMeansTable(s, TableFormat::Text));
+    }
     saveProject(bestDesignsProject(s), partial / "best-designs.json", WriteMode::NoReplace);
     // Another merge may have written the folder while this one wrote its files: look again.
     refuseWhatIsThere();

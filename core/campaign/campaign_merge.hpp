@@ -32,6 +32,11 @@ struct CampaignRow {
   int reached = 0, waypoints = 0;
   double qep = 0.0, fitness = 0.0;
   PerIndex<double> indices{};
+  /// The best design's free quantities by name ("a2", "mass3"), in the run's order.
+  std::vector<std::pair<std::string, double>> designedValues;
+  /// What the fitness value means (runs with equal kinds compare; empty: unknown, the row's
+  /// "fitness" label stands for it).
+  std::string fitnessKind;
   std::optional<Robot> designed; ///< named after the job (unique in bestDesignsProject)
   std::optional<DesignRun> run;  ///< the job's run, when read from the campaign folder
   std::optional<Task> task;      ///< the job's task, when read from the campaign folder
@@ -64,11 +69,27 @@ struct RowBests {
 std::vector<RowBests> rowBests(const CampaignSummary& summary);
 
 /// The finished runs, one row each: the job, its varying labels, waypoints reached, QEP, the
-/// run's fitness and the six index means of its best design; the best value of each column
-/// marked (most reached, least QEP, each index in its own direction, the least fitness among
-/// runs of one fitness form). Nothing in it depends on wall time, so two merges of the same
-/// campaign run anywhere are equal.
+/// run's fitness, the index means of its best design and its designed parameters (the union of
+/// the runs' free quantities, empty where a run has not that one); the best value of each
+/// column marked (most reached, least QEP, the least fitness among runs whose fitness means the
+/// same: one form, criteria, terms and weights, or one multi-objective kind; each index in its
+/// own direction among the runs that reach every waypoint, since a mean over fewer waypoints
+/// is not comparable). Nothing in it depends on wall time, so two merges of the same campaign
+/// run anywhere are equal.
 std::string summaryTable(const CampaignSummary& summary, TableFormat format);
+
+/// What a run's fitness value means, as a key: runs with equal keys have comparable fitness
+/// values. A multi-objective run's scalar is of its own kind; a scalar fitness depends on its
+/// form, criteria and directions, terms and (weighted form) their weights.
+std::string fitnessKind(const DesignSettings& settings);
+
+/// True when the seed varies: the summary then has means over the seeds.
+bool hasSeedMeans(const CampaignSummary& summary);
+/// One row per group of finished runs that differ only in their seed: the labels that vary
+/// (but the seed), the runs, how many reach every waypoint, the mean QEP and fitness (the
+/// fitness "mixed" where its values mean different things) and the mean of each index over the
+/// runs that reach every waypoint ("undefined" where none does).
+std::string seedMeansTable(const CampaignSummary& summary, TableFormat format);
 
 /// The Pareto fronts of the finished NSGA-II runs as CSV, one design a line: job, point, its
 /// objectives, QEP, reached, the indices, and whether it is non-dominated in the union of the

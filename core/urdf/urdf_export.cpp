@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace ms {
@@ -329,6 +330,21 @@ std::vector<std::string> urdfExportNotes(const Robot& robot) {
   if (!effort.empty())
     notes.push_back("no effort limit is known for joint(s) " + listOf(effort) + "; written as " +
                     unlimited + " (unlimited), not 0");
+  // URDF has no drives: say what is left out rather than drop it silently.
+  std::vector<std::string> driven;
+  double mass = 0.0;
+  for (int j = 0; j < robot.dof(); ++j)
+    if (const Drive* d = robot.drive(j)) {
+      driven.push_back("'" + robot.joints[static_cast<std::size_t>(j)].name + "'");
+      mass += d->mass();
+    }
+  if (!driven.empty()) {
+    char kg[32];
+    std::snprintf(kg, sizeof kg, "%.4g", mass);
+    notes.push_back("the drives of joint(s) " + listOf(driven) + " are not written (URDF has no "
+                    "drives): their " + kg + " kg, armature and friction are not in the links' "
+                    "inertials; the project file keeps them");
+  }
   return notes;
 }
 

@@ -46,7 +46,8 @@ inline constexpr double kUrdfUnboundedLimit = 1e9;
 
 /// What the export writes in place of what the robot does not know: joints with no velocity
 /// or effort limit (written as kUrdfUnboundedLimit, never as 0, which MoveIt would read as a
-/// limit of zero). One sentence per kind; empty when everything is known.
+/// limit of zero), and the drives, which URDF cannot hold (their mass, armature and friction are
+/// left out). One sentence per kind; empty when everything is written.
 std::vector<std::string> urdfExportNotes(const Robot& robot);
 
 /// The robot as URDF text (layout above).

@@ -442,6 +442,22 @@ TEST(Cli, DesignSpaceAndIndicesFromTheCommandLineAndTheProject) {
   EXPECT_GE(after.joints[2].a, 0.2);
   EXPECT_LE(after.joints[2].a, 0.6);
   EXPECT_GE(after.links[1].mass, 1.0);
+  // --bounds alone designs what it names and nothing else (it added to the default space).
+  {
+    const std::string only = ::testing::TempDir() + "/ms-design-bounds-only.json";
+    std::remove(only.c_str());
+    r = run("design " + kPlate +
+                " --robot angular-3dof --population 4 --generations 1 --threads 1 "
+                "--bounds a3=0.2:0.6 -o '" + only + "'",
+            true);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto run1 = nlohmann::json::parse(ms::designRunToJson(ms::loadProject(only).designs.back()));
+    ASSERT_EQ(run1["parameters"].size(), 1u) << run1["parameters"].dump();
+    EXPECT_EQ(run1["parameters"][0]["name"], "a3");
+    EXPECT_NE(r.out.find("designing 1 variable of 'angular-3dof': a3 in [0.2, 0.6]"),
+              std::string::npos) << r.out;
+    std::remove(only.c_str());
+  }
   // The result project's settings are the defaults of the next run on it.
   const std::string again = ::testing::TempDir() + "/ms-design-again.json";
   r = run("design '" + file + "' --robot angular-3dof --generations 1 --force -o '" + again + "'",
@@ -1048,6 +1064,19 @@ TEST(Cli, TrajectoryJsonEqualsTheCoreAndAnInfeasiblePathExitsWith3) {
   EXPECT_EQ(r.status, 0) << r.out;
   r = run("trajectory " + kPlate + " --robot angular-3dof --segments ptp,lin", true);
   EXPECT_NE(r.out.find("--segments: give one kind for every segment or 4"), std::string::npos) << r.out;
+  // Distances and speeds with units: PTP its farthest joint's travel (it printed "distance 1").
+  r = run("trajectory " + kPlate + " --robot angular-3dof --segments ptp,lin,ptp,lin");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find(" rad (joint "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" rad/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.7071 m"), std::string::npos) << r.out;
+  // No option that does nothing: trajectory, size and workspace read no joint values.
+  for (const char* verb : {"trajectory", "size", "workspace"}) {
+    r = run(std::string(verb) + " --help");
+    EXPECT_EQ(r.out.find("--q"), std::string::npos) << verb;
+    EXPECT_EQ(r.out.find("--deg"), std::string::npos) << verb;
+  }
+  EXPECT_NE(run("fk --help").out.find("--q"), std::string::npos);
   std::remove(file.c_str());
   std::remove(csv.c_str());
 }

@@ -384,12 +384,90 @@ TEST(CampaignMerge, TheBestOfEachColumnIsMarked) {
   std::getline(lines, c);
   EXPECT_FALSE(std::getline(lines, extra)) << "an unfinished job is not a row: " << extra;
   EXPECT_EQ(header, "job,fitness,reached,QEP,fitness,CN,KM,FM,MSV,DM,DI,CN_F,1/CN,best");
-  // Most reached: a and c; least QEP: b; least fitness per form: b (thesis), c (weighted).
-  EXPECT_EQ(a.substr(a.rfind(',') + 1), "reached") << a;
-  EXPECT_EQ(b.substr(b.rfind(',') + 1), "QEP;fitness;CN;KM;DI;CN_F") << b;
-  EXPECT_EQ(c.substr(c.rfind(',') + 1), "reached;fitness;FM;MSV;DM;1/CN") << c;
+  // Most reached: a and c; least QEP: b; least fitness per form: b (thesis), c (weighted); the
+  // indices only among a and c, which reach every waypoint (b reaches 2 of 3: its means are
+  // over fewer waypoints), ties all marked.
+  EXPECT_EQ(a.substr(a.rfind(',') + 1), "reached;CN;KM;DI;CN_F") << a;
+  EXPECT_EQ(b.substr(b.rfind(',') + 1), "QEP;fitness") << b;
+  EXPECT_EQ(c.substr(c.rfind(',') + 1), "reached;fitness;KM;FM;MSV;DM;DI;1/CN") << c;
   // Markdown: bold.
   EXPECT_NE(summaryTable(s, TableFormat::Markdown).find("| **0.1** |"), std::string::npos);
+}
+
+// Fitness values are compared only where they mean the same: NSGA-II's scalar is not EvoNorm's
+// weighted score, nor is a weighted score with other weights; the designed parameters are
+// columns; runs that differ only in their seed get means.
+TEST(CampaignMerge, FitnessComparesLikeWithLikeAndSeedsHaveMeans) {
+  const auto withRun = [](CampaignRow r, Algorithm algorithm, FitnessForm form, double weight,
+                          const std::string& seed, std::vector<double> design) {
+    DesignRun run;
+    run.settings.algorithm = algorithm;
+    run.settings.fitness = form;
+    run.settings.weights.fill(weight);
+    DesignParameter a2;
+    a2.joint = 1;
+    a2.quantity = DesignQuantity::A;
+    DesignParameter mass3;
+    mass3.joint = 2;
+    mass3.quantity = DesignQuantity::Mass;
+    run.settings.parameters = {a2, mass3};
+    run.bestDesign = Eigen::Map<Eigen::VectorXd>(design.data(), static_cast<Eigen::Index>(design.size()));
+    r.run = run;
+    // As summarizeCampaign() fills them from the run.
+    r.fitnessKind = fitnessKind(run.settings);
+    r.designedValues = {{"a2", design[0]}, {"mass3", design[1]}};
+    r.labels = {{"algorithm", std::string(algorithmName(algorithm))}, {"seed", seed}};
+    return r;
+  };
+  CampaignSummary s;
+  s.varying = {"algorithm", "seed"};
+  const PerIndex<double> same{1, 1, 1, 1, 1, 1, 1, 1};
+  s.rows.push_back(withRun(row("e1", "", 3, 0.1, -5.0, same), Algorithm::EvoNorm,
+                           FitnessForm::Weighted, 1.0, "1", {0.5, 2.0}));
+  s.rows.push_back(withRun(row("e2", "", 3, 0.3, -4.0, same), Algorithm::EvoNorm,
+                           FitnessForm::Weighted, 1.0, "2", {0.7, 3.0}));
+  s.rows.push_back(withRun(row("n1", "", 3, 0.2, 0.001, same), Algorithm::Nsga2,
+                           FitnessForm::Weighted, 1.0, "1", {0.6, 2.5}));
+  s.rows.push_back(withRun(row("w1", "", 3, 0.2, -9.0, same), Algorithm::EvoNorm,
+                           FitnessForm::Weighted, 2.0, "1", {0.4, 1.0}));
+  const std::vector<RowBests> bests = rowBests(s);
+  EXPECT_TRUE(bests[0].fitness);  // the least of EvoNorm's weight-1 runs
+  EXPECT_FALSE(bests[1].fitness);
+  EXPECT_TRUE(bests[2].fitness);  // NSGA-II's own kind: not beaten by -5
+  EXPECT_TRUE(bests[3].fitness);  // weight 2: its own meaning, not better than -5
+  // The designed parameters are columns, in order.
+  const std::string csv = summaryTable(s, TableFormat::Csv);
+  std::istringstream lines(csv);
+  std::string header, e1;
+  std::getline(lines, header);
+  std::getline(lines, e1);
+  EXPECT_EQ(header.substr(0, header.find(",CN,")), "job,algorithm,seed,reached,QEP,fitness");
+  EXPECT_NE(header.find(",1/CN,a2,mass3,best"), std::string::npos) << header;
+  EXPECT_NE(e1.find(",0.5,2,"), std::string::npos) << e1;
+  // Means over the seeds: EvoNorm's two runs (and its weight-2 run, one more: "mixed"
+  // fitness), NSGA-II's one.
+  ASSERT_TRUE(hasSeedMeans(s));
+  const std::string means = seedMeansTable(s, TableFormat::Csv);
+  std::istringstream m(means);
+  std::string mh, evo, nsga;
+  std::getline(m, mh);
+  std::getline(m, evo);
+  std::getline(m, nsga);
+  EXPECT_EQ(mh, "algorithm,runs,reached all,QEP,fitness,CN,KM,FM,MSV,DM,DI,CN_F,1/CN");
+  EXPECT_EQ(evo, "evonorm,3,3,0.2,mixed,1,1,1,1,1,1,1,1");
+  EXPECT_EQ(nsga, "nsga2,1,1,0.2,0.001,1,1,1,1,1,1,1,1");
+  s.rows.pop_back(); // without the weight-2 run, EvoNorm's fitness has a mean
+  std::istringstream m2(seedMeansTable(s, TableFormat::Csv));
+  std::getline(m2, mh);
+  std::getline(m2, evo);
+  EXPECT_EQ(evo, "evonorm,2,2,0.2,-4.5,1,1,1,1,1,1,1,1");
+  // A run that misses a waypoint leaves the index means to those that reach every one.
+  s.rows[1].reached = 2;
+  s.rows[1].indices[0] = 7.0;
+  std::istringstream m3(seedMeansTable(s, TableFormat::Csv));
+  std::getline(m3, mh);
+  std::getline(m3, evo);
+  EXPECT_EQ(evo, "evonorm,2,1,0.2,-4.5,1,1,1,1,1,1,1,1"); // CN 7 of the 2-of-3 run left out
 }
 
 TEST(CampaignMerge, TheUnionOfParetoFrontsKeepsTheNonDominated) {

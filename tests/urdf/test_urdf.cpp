@@ -264,6 +264,24 @@ TEST(UrdfExport, VisualsAreTheArmTheViewDraws) {
   }
 }
 
+// URDF has no drives: the export says so (with their mass) instead of dropping them silently.
+TEST(UrdfExport, DrivesLeftOutAreNamedInTheNotes) {
+  const Project p = loadProject(resource("examples/thesis-plate-drives.json"));
+  for (const Robot& r : p.robots) {
+    bool driven = false;
+    for (int j = 0; j < r.dof(); ++j)
+      driven = driven || r.drive(j) != nullptr;
+    bool noted = false;
+    for (const std::string& note : urdfExportNotes(r))
+      noted = noted || note.find("drives of joint(s)") != std::string::npos;
+    EXPECT_EQ(noted, driven) << r.name;
+    Robot bare = r;
+    bare.drives.clear();
+    for (const std::string& note : urdfExportNotes(bare))
+      EXPECT_EQ(note.find("drives"), std::string::npos) << note;
+  }
+}
+
 TEST(UrdfExport, NamesWithXmlSpecialsStayNames) {
   Robot robot = loadProject(resource("robots/thesis-a-angular-3dof.json")).robots.at(0);
   robot.name = R"(arm"><link name="evil"/><x a=")";
