@@ -257,6 +257,10 @@
         <source>lists %1 values; at most %2 are allowed</source>
         <translation>enumera %1 valores; se admiten como máximo %2</translation>
     </message>
+    <message>
+        <source>the run needs about %1 GiB of memory and this machine has %2 GiB; choose a smaller population</source>
+        <translation>la ejecución necesita unos %1 GiB de memoria y esta máquina tiene %2 GiB; elija una población menor</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -2719,6 +2723,10 @@ No se escribió ningún archivo.</translation>
     <message>
         <source>the blend</source>
         <translation>la transición</translation>
+    </message>
+    <message>
+        <source>Double-click to choose PTP, LIN or CIRC</source>
+        <translation>Doble clic para elegir PTP, LIN o CIRC</translation>
     </message>
 </context>
 <context>
