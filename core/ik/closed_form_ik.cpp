@@ -651,16 +651,33 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
   if (pose) goal.linear() = rotationFromRpy(*target.rpy);
   const Eigen::Isometry3d homeToGoal = goal * f.home.inverse();
 
+  // The joints' travel from the start: each revolute value is already on its turn nearest the
+  // start within the limits (jointValues()), so the plain difference is what the joint moves.
+  // (Wrapped into [-pi, pi] it put first a branch whose joint the limits send the long way
+  // round, and a PTP segment then ended on a branch that was not the nearest.)
   const auto distanceTo = [&](const JointVector& v, int joints) {
     double d = 0.0;
     for (int i = 0; i < joints; ++i) {
+      const double e = v(i) - start(i);
+      d += e * e;
+    }
+    return d;
+  };
+  // An arm's raw angles, not yet on their turns: wrapped into [-pi, pi] (an order to try them in).
+  const auto wrappedDistanceTo = [&](const JointVector& v, int joints) {
+    double d = 0.0;
+    for (int i = 0; i < joints; ++i) {
       double e = v(i) - start(i);
-      if (robot.joints[static_cast<std::size_t>(i)].isRevolute()) // wrapped into [-pi, pi]
+      if (robot.joints[static_cast<std::size_t>(i)].isRevolute())
         e -= 2.0 * pi * std::nearbyint(e * (0.5 / pi));
       d += e * e;
     }
     return d;
   };
+  // Every branch is computed even when fewer are wanted: the nearest branch is not always the
+  // one whose arm is nearest (its wrist can be far), and `most` keeps the nearest at the end.
+  const int wanted = most;
+  most = 8;
   // Insertion sort of at most 8 indices by a key.
   const auto sortBy = [](std::array<int, 8>& order, const std::array<double, 8>& key, int count) {
     for (int i = 1; i < count; ++i)
@@ -735,7 +752,7 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
       JointVector v(3);
       for (int i = 0; i < 3; ++i)
         v(i) = arms.items[static_cast<std::size_t>(a)].phi[static_cast<std::size_t>(i)] / f.sign[i];
-      armDistance[static_cast<std::size_t>(a)] = distanceTo(v, 3);
+      armDistance[static_cast<std::size_t>(a)] = wrappedDistanceTo(v, 3);
     }
     sortBy(armOrder, armDistance, arms.size);
     for (int a = 0; a < arms.size && static_cast<int>(out.size()) < most; ++a) {
@@ -766,6 +783,7 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
         std::swap(d[j], d[j - 1]);
       }
   }
+  if (static_cast<int>(out.size()) > wanted) out.resize(static_cast<std::size_t>(std::max(wanted, 0)));
   return static_cast<int>(out.size());
 }
 

@@ -102,10 +102,12 @@ struct ClosedFormSolution {
 };
 
 /// The solutions of `target` within the joint limits (every one: at most 8), the nearest
-/// `start` first when it is given (dim dof, or empty); `start` also chooses the turn of each
-/// revolute value and the wrist joints of a position-only waypoint. With `most` < 8 only the
-/// `most` nearest are checked and returned (a design run needs one). Only when
-/// closedFormApplies(); returns the number found. `out` should have room for 8 (no allocation).
+/// `start` first when it is given (dim dof, or empty): the least joint travel from the start,
+/// each revolute value on its turn nearest the start within the limits; `start` also chooses
+/// the wrist joints of a position-only waypoint. With `most` < 8 only the `most` nearest are
+/// returned (a design run needs one; every branch is still computed, since the nearest arm's
+/// wrist is not always the nearest branch). Only when closedFormApplies(); returns the number
+/// found. `out` should have room for 8 (no allocation).
 int solveClosedForm(const IkFamily& family, const Robot& robot, const Waypoint& target,
                     const JointVector& start, std::vector<ClosedFormSolution>& out, int most = 8);
 

@@ -480,7 +480,8 @@ public:
   Planner(const Robot& robot, const Task& task, const TrajectoryOptions& o)
       : m_robot(robot), m_task(task), m_path(*task.path), m_o(o), m_n(robot.dof()),
         m_loaded(withPayload(robot, m_path.payload)),
-        m_size(std::max(lengthScale(robot), 1e-9)), m_solver(o.ik), m_log(m_out.events) {}
+        m_size(std::max(lengthScale(robot), 1e-9)), m_solver(o.ik),
+        m_branchSolver(branchOptions(o.ik)), m_log(m_out.events) {}
 
   TrajectoryResult run() {
     start();
@@ -555,10 +556,21 @@ private:
     m.qStart = m_q;
     m.dq = JointVector::Zero(m_n);
     if (seg.kind == SegmentKind::Ptp) {
-      const IkResult& r = m_solver.solve(m_robot, b, std::span<const JointVector>(&m.qStart, 1), 0);
+      // The end on the branch nearest the start: every solution the closed form or the
+      // restarts find, each unwrapped towards the start, the nearest in joint space (a warm
+      // start alone can land on another branch, which the next segment then inherits).
+      const IkResult& r =
+          m_branchSolver.solve(m_robot, b, std::span<const JointVector>(&m.qStart, 1));
       JointVector qEnd = r.best.q;
       m.endReached = r.status == IkStatus::Converged;
       unwrapTowards(m_robot, m.qStart, qEnd);
+      double nearest = jointDistance(qEnd - m.qStart);
+      for (const IkSolution& solution : r.solutions) {
+        JointVector q = solution.q;
+        unwrapTowards(m_robot, m.qStart, q);
+        const double d = jointDistance(q - m.qStart);
+        if (d < nearest) nearest = d, qEnd = q;
+      }
       m.dq = qEnd - m.qStart;
       // Normalised to [0, 1]: the tightest of each joint's bounds over its own travel.
       double v = std::numeric_limits<double>::infinity(), acc = v;
@@ -849,6 +861,27 @@ private:
   const Robot m_loaded;  ///< the robot carrying the payload, for the dynamic indices
   const double m_size;   ///< the robot's length scale: a prismatic joint's step limit
   IkSolver m_solver;
+  IkSolver m_branchSolver; // PTP ends: every branch it finds
+
+  /// The solver options of a PTP end: enumerating, with restarts where there is no closed form
+  /// (a general 6R has up to 16 branches).
+  static IkOptions branchOptions(IkOptions o) {
+    o.enumerate = true;
+    o.maxSolutions = std::max(o.maxSolutions, 16);
+    o.restarts = std::max(o.restarts, 48);
+    return o;
+  }
+
+  /// A joint-space distance: radians, and a prismatic joint's metres over the robot's size (as
+  /// the branch-jump check counts them).
+  double jointDistance(const JointVector& dq) const {
+    double sum = 0.0;
+    for (int j = 0; j < m_n; ++j) {
+      const double v = m_robot.joints[static_cast<std::size_t>(j)].isRevolute() ? dq(j) : dq(j) / m_size;
+      sum += v * v;
+    }
+    return std::sqrt(sum);
+  }
   IndexData m_indexData;
   DynamicsData m_dyn;
   TrajectoryResult m_out;

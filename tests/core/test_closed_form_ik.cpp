@@ -146,6 +146,39 @@ TEST(ClosedFormIk, PresetsReachEveryRandomPoseWithEveryBranch) {
   }
 }
 
+// The first solution given a start is the branch nearest it in joint space (radians, each
+// revolute value on its turn nearest the start), over every branch: the contract PTP segments
+// and warm starts rest on. Starts near a random solution, targets random within the limits.
+TEST(ClosedFormIk, TheFirstSolutionIsTheBranchNearestTheStart) {
+  for (const char* file : {"puma560.json", "stanford.json", "ur5.json", "thesis-a-angular-3dof.json",
+                           "thesis-b-scara.json"}) {
+    SCOPED_TRACE(file);
+    const Robot robot = loadPreset(file);
+    const IkFamily family = detectIkFamily(robot);
+    const bool pose = robot.dof() == 6;
+    std::mt19937_64 rng(11);
+    std::vector<ClosedFormSolution> all, one;
+    all.reserve(8);
+    one.reserve(8);
+    int wrong = 0, tried = 0;
+    for (int k = 0; k < 300; ++k) {
+      const JointVector goal = randomWithinLimits(rng, robot);
+      const JointVector start = randomWithinLimits(rng, robot);
+      const Waypoint target = targetAt(robot, goal, pose ? ComponentMask::fullPose() : ComponentMask::position());
+      const int n = solveClosedForm(family, robot, target, start, all);
+      if (n == 0) continue;
+      ++tried;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < n; ++i)
+        nearest = std::min(nearest, (all[static_cast<std::size_t>(i)].q - start).norm());
+      ASSERT_EQ(solveClosedForm(family, robot, target, start, one, 1), 1);
+      EXPECT_NEAR((all.front().q - start).norm(), nearest, 1e-9) << k;
+      if ((one.front().q - start).norm() > nearest + 1e-9) ++wrong;
+    }
+    EXPECT_EQ(wrong, 0) << "of " << tried;
+  }
+}
+
 /// A random DH table of a family, in either convention, with random lengths, offsets, signs,
 /// base and tool. `twist(k)` and `length(k)` set the twist and the common normal's length
 /// between the axes of joints k and k+1 (0-based), wherever the convention keeps them.

@@ -29,6 +29,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <numbers>
 
@@ -306,6 +308,67 @@ TEST(Trajectory, APathThroughTheStretchedPoseIsASingularityAtThatTime) {
 
 // A PTP segment ends on the branch nearest its start (docs/trajectory.md): the end joints are
 // the IK solution nearest the start joints among every branch an independent solver finds.
+// Without a closed form the PTP end was the warm start's convergence, which on a 6R full-pose
+// move landed on another branch 3 times in 14 (thesis' angular 6-DOF arm: 3.13 rad of travel
+// where 2.28 would do). Now every branch an enumeration with restarts finds is weighed; the
+// end travels no farther than the nearest branch an independent solver with more restarts
+// finds (within 0.1 rad: two numeric solutions of one branch differ within the tolerance; the
+// branches the warm start chose were 0.85 to 1.6 rad farther).
+TEST(Trajectory, APtpSegmentOfANumericArmEndsOnTheNearestBranch) {
+  for (const char* file : {"thesis-c-angular-6dof.json", "thesis-d-fanuc.json"}) {
+    SCOPED_TRACE(file);
+    const Robot r = loadProject(resource(std::string("robots/") + file)).robots.front();
+    IkOptions all;
+    all.enumerate = true;
+    all.restarts = 100;
+    all.maxSolutions = 16;
+    IkSolver solver(all);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-2.5, 2.5);
+    int tried = 0;
+    for (int i = 0; i < 60; ++i) {
+      JointVector qa(r.dof()), qb(r.dof());
+      for (int j = 0; j < r.dof(); ++j)
+        qa(j) = u(rng), qb(j) = u(rng);
+      KinematicsData ka, kb;
+      forwardKinematics(r, qa, ka);
+      forwardKinematics(r, qb, kb);
+      Waypoint wa;
+      wa.position = ka.tool.translation();
+      wa.rpy = rpyFromRotation(ka.tool.linear());
+      wa.constrained = ComponentMask::fullPose();
+      Waypoint wb = wa;
+      wb.position = kb.tool.translation();
+      wb.rpy = rpyFromRotation(kb.tool.linear());
+      Task t;
+      t.waypoints = {wa, wb};
+      TaskPath path;
+      PathSegment sg;
+      sg.kind = SegmentKind::Ptp;
+      sg.law.speed = 1.0;
+      sg.law.acceleration = 2.0;
+      path.segments = {sg};
+      path.start = qa;
+      t.path = path;
+      TrajectoryOptions o;
+      o.timeStep = 0.05;
+      const TrajectoryResult res = planTrajectory(r, t, o);
+      const IkResult& ik = solver.solve(r, wb, std::span<const JointVector>(&qa, 1));
+      if (ik.status != IkStatus::Converged) continue;
+      ++tried;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const IkSolution& sol : ik.solutions) {
+        JointVector q = sol.q;
+        for (int j = 0; j < r.dof(); ++j) // on the turn nearest the start
+          q(j) += 2 * pi * std::round((qa(j) - q(j)) / (2 * pi));
+        nearest = std::min(nearest, (q - qa).norm());
+      }
+      EXPECT_LE((res.samples.back().q - qa).norm(), nearest + 0.1) << "pair " << i;
+    }
+    EXPECT_GE(tried, 10);
+  }
+}
+
 TEST(Trajectory, APtpSegmentEndsOnTheBranchNearestItsStart) {
   const Project p = loadProject(resource("examples/thesis-plate.json"));
   // A planar 2R whose warm-started return from the far point landed on the elbow farther from
