@@ -674,10 +674,7 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
     }
     return d;
   };
-  // Every branch is computed even when fewer are wanted: the nearest branch is not always the
-  // one whose arm is nearest (its wrist can be far), and `most` keeps the nearest at the end.
-  const int wanted = most;
-  most = 8;
+
   // Insertion sort of at most 8 indices by a key.
   const auto sortBy = [](std::array<int, 8>& order, const std::array<double, 8>& key, int count) {
     for (int i = 1; i < count; ++i)
@@ -783,7 +780,6 @@ int solveClosedForm(const IkFamily& f, const Robot& robot, const Waypoint& targe
         std::swap(d[j], d[j - 1]);
       }
   }
-  if (static_cast<int>(out.size()) > wanted) out.resize(static_cast<std::size_t>(std::max(wanted, 0)));
   return static_cast<int>(out.size());
 }
 

@@ -104,9 +104,10 @@ struct ClosedFormSolution {
 /// The solutions of `target` within the joint limits (every one: at most 8), the nearest
 /// `start` first when it is given (dim dof, or empty): the least joint travel from the start,
 /// each revolute value on its turn nearest the start within the limits; `start` also chooses
-/// the wrist joints of a position-only waypoint. With `most` < 8 only the `most` nearest are
-/// returned (a design run needs one; every branch is still computed, since the nearest arm's
-/// wrist is not always the nearest branch). Only when closedFormApplies(); returns the number
+/// the wrist joints of a position-only waypoint. With `most` < 8 the arms are tried nearest
+/// first and only the first `most` solutions found are returned (a design run needs one): the
+/// nearest arm's nearest wrist, which is not always the nearest branch (ask for every branch,
+/// as a PTP segment's end does, for that). Only when closedFormApplies(); returns the number
 /// found. `out` should have room for 8 (no allocation).
 int solveClosedForm(const IkFamily& family, const Robot& robot, const Waypoint& target,
                     const JointVector& start, std::vector<ClosedFormSolution>& out, int most = 8);
