@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 namespace ms::cli {
 
@@ -159,25 +160,30 @@ int runTrajectory(const Options& o, const PathCli& c) {
   // the orientation turns); for PTP, whose profile is the normalised 0 to 1, the joint that
   // travels farthest, its travel and its peak speed (it printed "distance 1" without a unit).
   Table seg({"segment", "kind", "start [s]", "duration [s]", "distance", "peak speed"}, "llrrrr");
+  // Each segment's samples, [begin, end) in one pass (they come in segment order): a segment
+  // starts at the previous one's last sample.
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> begin(r.profiles.size(), kNone), end(r.profiles.size(), 0);
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    const auto k = static_cast<std::size_t>(r.samples[i].segment);
+    if (k >= begin.size()) continue;
+    if (begin[k] == kNone) begin[k] = i;
+    end[k] = i + 1;
+  }
   for (std::size_t k = 0; k < r.profiles.size(); ++k) {
     const PathSegment& ps = task.path->segments[k];
     std::string distance, speed;
     if (ps.kind == SegmentKind::Ptp) {
-      const TrajectorySample* first = nullptr;
-      const TrajectorySample* last = nullptr;
-      for (std::size_t i = 0; i < r.samples.size(); ++i)
-        if (r.samples[i].segment == static_cast<int>(k)) {
-          if (!first) first = i > 0 ? &r.samples[i - 1] : &r.samples[i];
-          last = &r.samples[i];
-        }
-      if (first && last) {
+      if (begin[k] != kNone) {
+        const TrajectorySample& first = r.samples[begin[k] > 0 ? begin[k] - 1 : 0];
+        const TrajectorySample& last = r.samples[end[k] - 1];
         Eigen::Index j = 0;
-        (last->q - first->q).cwiseAbs().maxCoeff(&j);
+        (last.q - first.q).cwiseAbs().maxCoeff(&j);
         double peak = 0.0;
-        for (const TrajectorySample& smp : r.samples)
-          if (smp.segment == static_cast<int>(k)) peak = std::max(peak, std::abs(smp.qd(j)));
+        for (std::size_t i = begin[k]; i < end[k]; ++i)
+          peak = std::max(peak, std::abs(r.samples[i].qd(j)));
         const bool revolute = robot.joints[static_cast<std::size_t>(j)].isRevolute();
-        distance = text(std::abs(last->q(j) - first->q(j)), 4) + (revolute ? " rad" : " m") +
+        distance = text(std::abs(last.q(j) - first.q(j)), 4) + (revolute ? " rad" : " m") +
                    " (joint " + std::to_string(j + 1) + ")";
         speed = text(peak, 4) + (revolute ? " rad/s" : " m/s");
       }

@@ -262,18 +262,18 @@ std::string seedMeansTable(const CampaignSummary& s, TableFormat format) {
     if (a != "seed") axes.push_back(a);
   std::vector<std::vector<std::string>> keys;
   std::vector<std::vector<const CampaignRow*>> groups;
+  std::map<std::vector<std::string>, std::size_t> groupOf; // a key's group (10,000 jobs)
   for (const CampaignRow& r : s.rows) {
     if (r.state != JobState::Finished) continue;
     std::vector<std::string> key;
     for (const std::string& a : axes)
       key.push_back(labelOf(r, a));
-    auto it = std::find(keys.begin(), keys.end(), key);
-    if (it == keys.end()) {
-      keys.push_back(key);
+    const auto [it, fresh] = groupOf.emplace(key, keys.size());
+    if (fresh) {
+      keys.push_back(std::move(key));
       groups.emplace_back();
-      it = keys.end() - 1;
     }
-    groups[static_cast<std::size_t>(it - keys.begin())].push_back(&r);
+    groups[it->second].push_back(&r);
   }
   std::vector<std::string> header = axes;
   header.insert(header.end(), {"runs", "reached all", "QEP", "fitness"});
